@@ -1,0 +1,126 @@
+// Data movement: strided gather (permute, transpose, expand, slice), the slice backward, copy into
+// a region (concat), and 1-D padding along one dim (constant, replicate, reflect) with its backward.
+
+struct P {
+    n: u32, rank: u32, base: u32, mode: u32,
+    // gather: output shape / input strides. slice backward: input shape / start / step / sliced shape.
+    s0: array<vec4<u32>, 2>,
+    s1: array<vec4<u32>, 2>,
+    s2: array<vec4<u32>, 2>,
+    s3: array<vec4<u32>, 2>,
+    // copy_into and pad: the tensors viewed as (outer, len, inner)
+    outer: u32, len_in: u32, len_out: u32, inner: u32,
+    offset: i32, pad_lo: i32, pad_hi: i32, value: f32,
+}
+@group(0) @binding(0) var<uniform> p: P;
+@group(0) @binding(1) var<storage, read_write> b1: array<f32>;
+@group(0) @binding(2) var<storage, read_write> b2: array<f32>;
+
+// b1 = input, b2 = output: out[i] = in[base + sum_k coord_k(i; s0) * s1[k]]
+@compute @workgroup_size(256)
+fn gather(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 256u);
+    if (i >= p.n) { return; }
+    var rem = i;
+    var off = p.base;
+    for (var k = i32(p.rank) - 1; k >= 0; k--) {
+        let d = at8(p.s0, u32(k));
+        off += (rem % d) * at8(p.s1, u32(k));
+        rem = rem / d;
+    }
+    b2[i] = b1[off];
+}
+
+// Backward of slice: b1 = grad of the slice, b2 = grad of the input (shape s0). Element j of the
+// input takes the slice's gradient if it was selected (start s1, step s2, sliced shape s3), else 0.
+@compute @workgroup_size(256)
+fn slice_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let j = lin_id(gid, nwg, 256u);
+    if (j >= p.n) { return; }
+    var rem = j;
+    var off = 0u;
+    var stride = 1u;
+    var hit = true;
+    for (var k = i32(p.rank) - 1; k >= 0; k--) {
+        let d = at8(p.s0, u32(k));
+        let c = rem % d;
+        rem = rem / d;
+        let st = at8(p.s1, u32(k));
+        let step = at8(p.s2, u32(k));
+        let len = at8(p.s3, u32(k));
+        if (c < st || (c - st) % step != 0u || (c - st) / step >= len) {
+            hit = false;
+        } else {
+            off += ((c - st) / step) * stride;
+        }
+        stride *= len;
+    }
+    b2[j] = select(0.0, b1[off], hit);
+}
+
+// b1 = a part (outer, len_in, inner), b2 = the whole (outer, len_out, inner): copy at `offset`.
+@compute @workgroup_size(256)
+fn copy_into(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 256u);
+    if (i >= p.n) { return; }
+    let inn = i % p.inner;
+    let l = (i / p.inner) % p.len_in;
+    let o = i / (p.inner * p.len_in);
+    b2[(o * p.len_out + l + u32(p.offset)) * p.inner + inn] = b1[i];
+}
+
+// Source index along the padded dim for output position `o`, or -1 for the constant value.
+// mode 0 constant, 1 replicate, 2 reflect (PyTorch's, without repeating the edge).
+fn pad_src(o: i32) -> i32 {
+    let x = o - p.pad_lo;
+    let n = i32(p.len_in);
+    if (p.mode == 0u) {
+        return select(-1, x, x >= 0 && x < n);
+    }
+    if (p.mode == 1u) {
+        return clamp(x, 0, n - 1);
+    }
+    var r = x;
+    if (r < 0) { r = -r; }
+    if (r >= n) { r = 2 * (n - 1) - r; }
+    return r;
+}
+
+// b1 = input (outer, len_in, inner), b2 = output (outer, len_out, inner)
+@compute @workgroup_size(256)
+fn pad_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 256u);
+    if (i >= p.n) { return; }
+    let inn = i % p.inner;
+    let l = (i / p.inner) % p.len_out;
+    let o = i / (p.inner * p.len_out);
+    let s = pad_src(i32(l));
+    b2[i] = select(p.value, b1[(o * p.len_in + u32(max(s, 0))) * p.inner + inn], s >= 0);
+}
+
+// b1 = grad of output (outer, len_out, inner), b2 = grad of input (outer, len_in, inner).
+// Each input element gathers every output position that was copied from it, in a fixed order.
+@compute @workgroup_size(256)
+fn pad_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 256u);
+    if (i >= p.n) { return; }
+    let inn = i % p.inner;
+    let x = i32((i / p.inner) % p.len_in);
+    let o = i / (p.inner * p.len_in);
+    let row = o * p.len_out;
+    var acc = 0.0;
+    let direct = x + p.pad_lo;
+    if (direct >= 0 && direct < i32(p.len_out)) {
+        acc += b1[(row + u32(direct)) * p.inner + inn];
+    }
+    if (p.mode != 0u) {
+        // Only the padded borders can map to x besides the direct position.
+        for (var q = 0; q < min(p.pad_lo, i32(p.len_out)); q++) {
+            if (pad_src(q) == x) { acc += b1[(row + u32(q)) * p.inner + inn]; }
+        }
+        for (var q = max(p.pad_lo + i32(p.len_in), 0); q < i32(p.len_out); q++) {
+            if (pad_src(q) == x) { acc += b1[(row + u32(q)) * p.inner + inn]; }
+        }
+    }
+    b2[i] = acc;
+}

@@ -1,0 +1,57 @@
+// Reductions over a set of dims: OP 0 = sum (times `scale`, so mean is sum with scale 1/R), 1 = max.
+// The input is viewed as kept dims x reduced dims (Rust coalesces contiguous dims first). Each
+// invocation reduces one chunk of one output element sequentially: deterministic. Long reductions
+// with few outputs use nchunks > 1 and a second pass over the partial results.
+override OP: u32 = 0u;
+
+struct P {
+    n: u32, rank_k: u32, rank_r: u32, count: u32,
+    chunk: u32, nchunks: u32, scale: f32, pad: u32,
+    kshape: array<vec4<u32>, 2>,
+    kstride: array<vec4<u32>, 2>,
+    rshape: array<vec4<u32>, 2>,
+    rstride: array<vec4<u32>, 2>,
+}
+@group(0) @binding(0) var<uniform> p: P;
+@group(0) @binding(1) var<storage, read_write> b1: array<f32>;
+@group(0) @binding(2) var<storage, read_write> b2: array<f32>;
+
+// b1 = input, b2 = output (n = outputs x nchunks)
+@compute @workgroup_size(64)
+fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let id = lin_id(gid, nwg, 64u);
+    if (id >= p.n) { return; }
+    let o = id / p.nchunks;
+    let c = id % p.nchunks;
+    var rem = o;
+    var base = 0u;
+    for (var k = i32(p.rank_k) - 1; k >= 0; k--) {
+        let d = at8(p.kshape, u32(k));
+        base += (rem % d) * at8(p.kstride, u32(k));
+        rem = rem / d;
+    }
+    let r0 = c * p.chunk;
+    let r1 = min(p.count, r0 + p.chunk);
+    var acc = select(0.0, -3.4028235e38, OP == 1u);
+    if (p.rank_r == 1u) {
+        let s = at8(p.rstride, 0u);
+        for (var r = r0; r < r1; r++) {
+            let v = b1[base + r * s];
+            if (OP == 1u) { acc = max(acc, v); } else { acc += v; }
+        }
+    } else {
+        for (var r = r0; r < r1; r++) {
+            var rr = r;
+            var off = base;
+            for (var k = i32(p.rank_r) - 1; k >= 0; k--) {
+                let d = at8(p.rshape, u32(k));
+                off += (rr % d) * at8(p.rstride, u32(k));
+                rr = rr / d;
+            }
+            let v = b1[off];
+            if (OP == 1u) { acc = max(acc, v); } else { acc += v; }
+        }
+    }
+    if (OP == 0u) { acc *= p.scale; }
+    b2[id] = acc;
+}

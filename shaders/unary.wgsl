@@ -1,0 +1,121 @@
+// Elementwise unary ops. OP selects the function (see UnaryOp in src/ops/unary.rs);
+// alpha and beta carry its scalar arguments (negative_slope, exponent, min, max, ...).
+override OP: u32 = 0u;
+
+struct P { n: u32, alpha: f32, beta: f32, pad: u32 }
+@group(0) @binding(0) var<uniform> p: P;
+@group(0) @binding(1) var<storage, read_write> b1: array<f32>;
+@group(0) @binding(2) var<storage, read_write> b2: array<f32>;
+@group(0) @binding(3) var<storage, read_write> b3: array<f32>;
+
+const SQRT_2_OVER_PI: f32 = 0.7978845608028654;
+const INV_SQRT_2: f32 = 0.7071067811865476;
+const INV_SQRT_2PI: f32 = 0.3989422804014327;
+
+// erf via Numerical Recipes' erfc (fractional error < 1.2e-7): WGSL has no erf.
+fn erf_(x: f32) -> f32 {
+    let z = abs(x);
+    let t = 1.0 / (1.0 + 0.5 * z);
+    let r = t * exp(-z * z - 1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418 +
+        t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587 +
+        t * (-0.82215223 + t * 0.17087277)))))))));
+    return select(r - 1.0, 1.0 - r, x >= 0.0);
+}
+
+// tanh without overflow for large |x|.
+fn tanh_(x: f32) -> f32 {
+    let t = exp(-2.0 * abs(x));
+    return sign(x) * (1.0 - t) / (1.0 + t);
+}
+
+fn sigmoid_(x: f32) -> f32 {
+    if (x >= 0.0) {
+        return 1.0 / (1.0 + exp(-x));
+    }
+    let e = exp(x);
+    return e / (1.0 + e);
+}
+
+// x^e with PyTorch's results for negative bases and integer exponents, and for zero.
+fn powf_(x: f32, e: f32) -> f32 {
+    if (e == 0.0) {
+        return 1.0;
+    }
+    if (x == 0.0) {
+        return select(1.0 / 0.0, 0.0, e > 0.0);
+    }
+    if (x < 0.0) {
+        if (e == round(e)) {
+            let r = pow(-x, e);
+            let odd = abs(e - 2.0 * floor(e / 2.0)) == 1.0;
+            return select(r, -r, odd);
+        }
+        return bitcast<f32>(0x7fc00000u);
+    }
+    return pow(x, e);
+}
+
+fn f(x: f32) -> f32 {
+    switch OP {
+        case 0u: { return -x; }
+        case 1u: { return max(x, 0.0); }
+        case 2u: { return clamp(x, 0.0, 6.0); }
+        case 3u: { return select(x * p.alpha, x, x > 0.0); }
+        case 4u: { return 0.5 * x * (1.0 + erf_(x * INV_SQRT_2)); }
+        case 5u: { return 0.5 * x * (1.0 + tanh_(SQRT_2_OVER_PI * (x + 0.044715 * x * x * x))); }
+        case 6u: { return x * sigmoid_(x); }
+        case 7u: { return sigmoid_(x); }
+        case 8u: { return tanh_(x); }
+        case 9u: { return exp(x); }
+        case 10u: { return log(x); }
+        case 11u: { return sqrt(x); }
+        case 12u: { return powf_(x, p.alpha); }
+        case 13u: { return min(max(x, p.alpha), p.beta); }
+        case 14u: { return abs(x); }
+        case 15u: { return p.alpha * x + p.beta; }
+        default: { return x; }
+    }
+}
+
+// d f / d x, matching PyTorch's choices at the kinks.
+fn df(x: f32) -> f32 {
+    switch OP {
+        case 0u: { return -1.0; }
+        case 1u: { return select(0.0, 1.0, x > 0.0); }
+        case 2u: { return select(0.0, 1.0, x > 0.0 && x < 6.0); }
+        case 3u: { return select(p.alpha, 1.0, x > 0.0); }
+        case 4u: { return 0.5 * (1.0 + erf_(x * INV_SQRT_2)) + x * INV_SQRT_2PI * exp(-0.5 * x * x); }
+        case 5u: {
+            let u = SQRT_2_OVER_PI * (x + 0.044715 * x * x * x);
+            let t = tanh_(u);
+            return 0.5 * (1.0 + t) + 0.5 * x * (1.0 - t * t) * SQRT_2_OVER_PI * (1.0 + 3.0 * 0.044715 * x * x);
+        }
+        case 6u: { let s = sigmoid_(x); return s * (1.0 + x * (1.0 - s)); }
+        case 7u: { let s = sigmoid_(x); return s * (1.0 - s); }
+        case 8u: { let t = tanh_(x); return 1.0 - t * t; }
+        case 9u: { return exp(x); }
+        case 10u: { return 1.0 / x; }
+        case 11u: { return 0.5 / sqrt(x); }
+        case 12u: { return select(p.alpha * powf_(x, p.alpha - 1.0), 0.0, p.alpha == 0.0); }
+        case 13u: { return select(0.0, 1.0, x >= p.alpha && x <= p.beta); }
+        case 14u: { return sign(x); }
+        case 15u: { return p.alpha; }
+        default: { return 1.0; }
+    }
+}
+
+// b1 = input, b2 = output
+@compute @workgroup_size(256)
+fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 256u);
+    if (i >= p.n) { return; }
+    b2[i] = f(b1[i]);
+}
+
+// b1 = input, b2 = grad of output, b3 = grad of input
+@compute @workgroup_size(256)
+fn backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 256u);
+    if (i >= p.n) { return; }
+    b3[i] = b2[i] * df(b1[i]);
+}

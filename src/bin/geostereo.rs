@@ -1,0 +1,142 @@
+//! `geostereo`: info (adapter, limits, features) and kernel (run one op on safetensors files).
+use geostereo::cli::runner;
+use geostereo::io::safetensors as st;
+use geostereo::{Device, Error};
+use std::collections::BTreeMap;
+use std::process::ExitCode;
+
+const USAGE: &str = "usage:
+  geostereo info [--json]
+  geostereo kernel --list
+  geostereo kernel OP --in in.safetensors --out out.safetensors [--attr KEY=VALUE ...] [--grad-out g.safetensors]";
+
+/// A user mistake (exit 2) or an engine/device failure (exit 1).
+enum Fail {
+    Usage(String),
+    Engine(Error),
+}
+
+impl From<Error> for Fail {
+    fn from(e: Error) -> Fail {
+        match e {
+            Error::Device(_) => Fail::Engine(e),
+            other => Fail::Usage(other.to_string()),
+        }
+    }
+}
+
+fn json_str(s: &str) -> String {
+    let mut o = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => o += "\\\"",
+            '\\' => o += "\\\\",
+            '\n' => o += "\\n",
+            c if (c as u32) < 0x20 => o += &format!("\\u{:04x}", c as u32),
+            c => o.push(c),
+        }
+    }
+    o + "\""
+}
+
+fn info(args: &[String]) -> Result<(), Fail> {
+    let json = match args {
+        [] => false,
+        [j] if j == "--json" => true,
+        _ => return Err(Fail::Usage(format!("info: unexpected arguments {args:?}\n{USAGE}"))),
+    };
+    let dev = Device::new()?;
+    let r = dev.report();
+    if json {
+        let limits: Vec<String> = r.limits.iter().map(|(k, v)| format!("{}: {v}", json_str(k))).collect();
+        let feats: Vec<String> = r.features.iter().map(|f| json_str(f)).collect();
+        println!(
+            "{{\"adapter\": {}, \"backend\": {}, \"device_type\": {}, \"driver\": {}, \"driver_info\": {}, \"limits\": {{{}}}, \"features\": [{}]}}",
+            json_str(&r.name), json_str(&r.backend), json_str(&r.device_type), json_str(&r.driver), json_str(&r.driver_info),
+            limits.join(", "), feats.join(", ")
+        );
+    } else {
+        println!("adapter:     {}", r.name);
+        println!("backend:     {}", r.backend);
+        println!("device type: {}", r.device_type);
+        println!("driver:      {} ({})", r.driver, r.driver_info);
+        println!("limits:");
+        for (k, v) in &r.limits {
+            println!("  {k:<40} {v}");
+        }
+        println!("features:    {}", if r.features.is_empty() { "-".into() } else { r.features.join(", ") });
+    }
+    Ok(())
+}
+
+fn kernel(args: &[String]) -> Result<(), Fail> {
+    if args.first().map(|s| s.as_str()) == Some("--list") {
+        print!("{}", runner::list());
+        return Ok(());
+    }
+    let Some(op) = args.first().filter(|a| !a.starts_with("--")) else {
+        return Err(Fail::Usage(format!("kernel: missing OP\n{USAGE}")));
+    };
+    let (mut input, mut output, mut grad) = (None, None, None);
+    let mut attrs = BTreeMap::new();
+    let mut it = args[1..].iter();
+    while let Some(flag) = it.next() {
+        let mut val = || it.next().cloned().ok_or_else(|| Fail::Usage(format!("kernel: {flag} needs a value")));
+        match flag.as_str() {
+            "--in" => input = Some(val()?),
+            "--out" => output = Some(val()?),
+            "--grad-out" => grad = Some(val()?),
+            "--attr" => {
+                let kv = val()?;
+                let (k, v) = kv.split_once('=').ok_or_else(|| Fail::Usage(format!("kernel: --attr {kv} is not KEY=VALUE")))?;
+                attrs.insert(k.to_string(), v.to_string());
+            }
+            other => return Err(Fail::Usage(format!("kernel: unknown flag {other}\n{USAGE}"))),
+        }
+    }
+    let input = input.ok_or_else(|| Fail::Usage("kernel: --in is required".into()))?;
+    let output = output.ok_or_else(|| Fail::Usage("kernel: --out is required".into()))?;
+    if runner::find(op).is_none() {
+        return Err(Fail::Usage(format!("kernel: unknown op '{op}' (see `geostereo kernel --list`)")));
+    }
+    let (ins, _) = st::read(&input)?;
+    let g = match &grad {
+        Some(path) => {
+            let (mut gs, _) = st::read(path)?;
+            let out = gs.remove("output").ok_or_else(|| Fail::Usage(format!("{path}: no tensor named 'output'")))?;
+            if let Some(extra) = gs.keys().next() {
+                return Err(Fail::Usage(format!("{path}: unexpected tensor '{extra}' (only 'output')")));
+            }
+            Some(out)
+        }
+        None => None,
+    };
+    let dev = Device::new()?;
+    let result = runner::run_op(&dev, op, &ins, &attrs, g.as_ref())?;
+    st::write(&output, &result, None)?;
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let r = match args.first().map(|s| s.as_str()) {
+        Some("info") => info(&args[1..]),
+        Some("kernel") => kernel(&args[1..]),
+        Some("--help") | Some("-h") | Some("help") => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        _ => Err(Fail::Usage(USAGE.into())),
+    };
+    match r {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Fail::Usage(m)) => {
+            eprintln!("error: {m}");
+            ExitCode::from(2)
+        }
+        Err(Fail::Engine(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(1)
+        }
+    }
+}

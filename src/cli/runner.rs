@@ -1,0 +1,280 @@
+//! The op registry behind `geostereo kernel`: every op with its PyTorch argument names, its
+//! attributes (PyTorch keyword arguments) and how to run it. The fixture tests call `run_op`
+//! too, so the command line and the tests exercise the same path.
+use crate::error::{Error, Result};
+use crate::io::safetensors::HostTensor;
+use crate::ops::PadMode;
+use crate::{Device, Tensor};
+use std::collections::BTreeMap;
+
+pub struct Attr {
+    pub name: &'static str,
+    /// Default value as written on the command line; None = required.
+    pub default: Option<&'static str>,
+}
+
+pub struct OpSpec {
+    pub name: &'static str,
+    /// Required tensor inputs. A name ending in `*` takes `name.0`, `name.1`, ... (lists, e.g. cat).
+    pub inputs: &'static [&'static str],
+    pub optional: &'static [&'static str],
+    pub attrs: &'static [Attr],
+    pub run: fn(&Args) -> Result<Tensor>,
+}
+
+/// The inputs and attributes of one call.
+pub struct Args {
+    pub op: &'static str,
+    pub tensors: BTreeMap<String, Tensor>,
+    pub attrs: BTreeMap<String, String>,
+}
+
+fn bad(op: &str, msg: String) -> Error {
+    Error::Argument { op: op.into(), msg }
+}
+
+impl Args {
+    pub fn t(&self, name: &str) -> Result<&Tensor> {
+        self.tensors.get(name).ok_or_else(|| bad(self.op, format!("missing tensor '{name}'")))
+    }
+    pub fn opt(&self, name: &str) -> Option<&Tensor> {
+        self.tensors.get(name)
+    }
+    /// The list input `name.0`, `name.1`, ... in order.
+    pub fn list(&self, name: &str) -> Vec<Tensor> {
+        (0..).map_while(|i| self.tensors.get(&format!("{name}.{i}")).cloned()).collect()
+    }
+    fn raw(&self, name: &str) -> Option<&str> {
+        self.attrs.get(name).map(|s| s.as_str())
+    }
+    pub fn s(&self, name: &str) -> Result<String> {
+        self.raw(name).map(|s| s.to_string()).ok_or_else(|| bad(self.op, format!("missing attribute '{name}'")))
+    }
+    pub fn is_none(&self, name: &str) -> bool {
+        matches!(self.raw(name), None | Some("none") | Some("None"))
+    }
+    pub fn f(&self, name: &str) -> Result<f32> {
+        let s = self.s(name)?;
+        s.parse::<f32>().map_err(|_| bad(self.op, format!("attribute {name}={s} is not a number")))
+    }
+    pub fn opt_f(&self, name: &str) -> Result<Option<f32>> {
+        if self.is_none(name) { Ok(None) } else { self.f(name).map(Some) }
+    }
+    pub fn i(&self, name: &str) -> Result<i64> {
+        let s = self.s(name)?;
+        s.parse::<i64>().map_err(|_| bad(self.op, format!("attribute {name}={s} is not an integer")))
+    }
+    /// A comma-separated tuple of integers ("" or "none" = empty).
+    pub fn ints(&self, name: &str) -> Result<Vec<i64>> {
+        if self.is_none(name) || self.raw(name) == Some("") {
+            return Ok(Vec::new());
+        }
+        let s = self.s(name)?;
+        s.split(',')
+            .map(|x| x.trim().parse::<i64>().map_err(|_| bad(self.op, format!("attribute {name}={s} is not a comma-separated list of integers"))))
+            .collect()
+    }
+    pub fn b(&self, name: &str) -> Result<bool> {
+        match self.s(name)?.as_str() {
+            "true" | "True" | "1" => Ok(true),
+            "false" | "False" | "0" => Ok(false),
+            s => Err(bad(self.op, format!("attribute {name}={s} is not true or false"))),
+        }
+    }
+}
+
+const fn a(name: &'static str, default: &'static str) -> Attr {
+    Attr { name, default: Some(default) }
+}
+const fn req(name: &'static str) -> Attr {
+    Attr { name, default: None }
+}
+
+macro_rules! unary_spec {
+    ($name:literal, $method:ident) => {
+        OpSpec { name: $name, inputs: &["input"], optional: &[], attrs: &[], run: |x| x.t("input")?.$method() }
+    };
+}
+macro_rules! binary_spec {
+    ($name:literal, $method:ident) => {
+        OpSpec { name: $name, inputs: &["input", "other"], optional: &[], attrs: &[], run: |x| x.t("input")?.$method(x.t("other")?) }
+    };
+}
+
+fn usizes(op: &str, v: Vec<i64>) -> Result<Vec<usize>> {
+    v.into_iter().map(|d| usize::try_from(d).map_err(|_| bad(op, format!("negative size {d}")))).collect()
+}
+
+pub static OPS: &[OpSpec] = &[
+    unary_spec!("neg", neg),
+    unary_spec!("relu", relu),
+    unary_spec!("relu6", relu6),
+    OpSpec { name: "leaky_relu", inputs: &["input"], optional: &[], attrs: &[a("negative_slope", "0.01")], run: |x| x.t("input")?.leaky_relu(x.f("negative_slope")?) },
+    OpSpec { name: "gelu", inputs: &["input"], optional: &[], attrs: &[a("approximate", "none")], run: |x| x.t("input")?.gelu(&x.s("approximate")?) },
+    unary_spec!("silu", silu),
+    unary_spec!("sigmoid", sigmoid),
+    unary_spec!("tanh", tanh),
+    unary_spec!("exp", exp),
+    unary_spec!("log", log),
+    unary_spec!("sqrt", sqrt),
+    unary_spec!("abs", abs),
+    OpSpec { name: "clamp", inputs: &["input"], optional: &[], attrs: &[a("min", "none"), a("max", "none")], run: |x| x.t("input")?.clamp(x.opt_f("min")?, x.opt_f("max")?) },
+    OpSpec {
+        name: "pow",
+        inputs: &["input"],
+        optional: &["exponent"],
+        attrs: &[a("exponent", "none")],
+        run: |x| match x.opt("exponent") {
+            Some(e) => x.t("input")?.pow(e),
+            None => x.t("input")?.pow_scalar(x.f("exponent")?),
+        },
+    },
+    OpSpec { name: "add", inputs: &["input", "other"], optional: &[], attrs: &[a("alpha", "1")], run: |x| x.t("input")?.binary(x.t("other")?, crate::ops::BinaryOp::Add { alpha: x.f("alpha")? }) },
+    OpSpec { name: "sub", inputs: &["input", "other"], optional: &[], attrs: &[a("alpha", "1")], run: |x| x.t("input")?.binary(x.t("other")?, crate::ops::BinaryOp::Sub { alpha: x.f("alpha")? }) },
+    binary_spec!("mul", mul),
+    binary_spec!("div", div),
+    binary_spec!("maximum", maximum),
+    binary_spec!("minimum", minimum),
+    OpSpec { name: "sum", inputs: &["input"], optional: &[], attrs: &[a("dim", "none"), a("keepdim", "false")], run: |x| x.t("input")?.sum_dims(&x.ints("dim")?, x.b("keepdim")?) },
+    OpSpec { name: "mean", inputs: &["input"], optional: &[], attrs: &[a("dim", "none"), a("keepdim", "false")], run: |x| x.t("input")?.mean_dims(&x.ints("dim")?, x.b("keepdim")?) },
+    OpSpec { name: "amax", inputs: &["input"], optional: &[], attrs: &[a("dim", "none"), a("keepdim", "false")], run: |x| x.t("input")?.max_dims(&x.ints("dim")?, x.b("keepdim")?) },
+    OpSpec { name: "softmax", inputs: &["input"], optional: &[], attrs: &[req("dim")], run: |x| x.t("input")?.softmax(x.i("dim")?) },
+    OpSpec { name: "log_softmax", inputs: &["input"], optional: &[], attrs: &[req("dim")], run: |x| x.t("input")?.log_softmax(x.i("dim")?) },
+    binary_spec!("matmul", matmul),
+    OpSpec { name: "linear", inputs: &["input", "weight"], optional: &["bias"], attrs: &[], run: |x| x.t("input")?.linear(x.t("weight")?, x.opt("bias")) },
+    OpSpec { name: "permute", inputs: &["input"], optional: &[], attrs: &[req("dims")], run: |x| x.t("input")?.permute(&x.ints("dims")?) },
+    OpSpec { name: "transpose", inputs: &["input"], optional: &[], attrs: &[req("dim0"), req("dim1")], run: |x| x.t("input")?.transpose(x.i("dim0")?, x.i("dim1")?) },
+    OpSpec { name: "reshape", inputs: &["input"], optional: &[], attrs: &[req("shape")], run: |x| x.t("input")?.reshape_infer(&x.ints("shape")?) },
+    OpSpec { name: "expand", inputs: &["input"], optional: &[], attrs: &[req("size")], run: |x| x.t("input")?.expand(&usizes("expand", x.ints("size")?)?) },
+    OpSpec { name: "cat", inputs: &["tensors*"], optional: &[], attrs: &[a("dim", "0")], run: |x| Tensor::cat(&x.list("tensors"), x.i("dim")?) },
+    OpSpec {
+        name: "slice",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[a("dim", "0"), a("start", "0"), a("end", "9223372036854775807"), a("step", "1")],
+        run: |x| {
+            let step = x.i("step")?;
+            if step <= 0 {
+                return Err(bad("slice", format!("step must be positive, got {step}")));
+            }
+            x.t("input")?.slice(x.i("dim")?, x.i("start")?, x.i("end")?, step as usize)
+        },
+    },
+    OpSpec {
+        name: "pad",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("pad"), a("mode", "constant"), a("value", "0")],
+        run: |x| x.t("input")?.pad(&x.ints("pad")?, PadMode::parse(&x.s("mode")?)?, x.f("value")?),
+    },
+];
+
+pub fn find(name: &str) -> Option<&'static OpSpec> {
+    OPS.iter().find(|o| o.name == name)
+}
+
+/// One line per op for `--list`.
+pub fn list() -> String {
+    let mut s = String::new();
+    for o in OPS {
+        let mut ins: Vec<String> = o.inputs.iter().map(|i| i.replace('*', ".0, .1, ...")).collect();
+        ins.extend(o.optional.iter().map(|i| format!("[{i}]")));
+        let attrs: Vec<String> = o.attrs.iter().map(|a| match a.default {
+            Some(d) => format!("{}={d}", a.name),
+            None => format!("{}=<required>", a.name),
+        }).collect();
+        s += &format!("{:<12} inputs: {:<28} attrs: {}   outputs: output\n", o.name, ins.join(", "), if attrs.is_empty() { "-".into() } else { attrs.join(" ") });
+    }
+    s
+}
+
+/// Checks tensor names against the spec: every required input present, nothing unexpected.
+fn check_names(spec: &OpSpec, names: &[&String]) -> Result<()> {
+    let mut known: Vec<String> = Vec::new();
+    for i in spec.inputs {
+        if let Some(base) = i.strip_suffix('*') {
+            let n = (0..).take_while(|k| names.iter().any(|x| **x == format!("{base}.{k}"))).count();
+            if n == 0 {
+                return Err(bad(spec.name, format!("missing tensor '{base}.0' (a list: {base}.0, {base}.1, ...)")));
+            }
+            known.extend((0..n).map(|k| format!("{base}.{k}")));
+        } else {
+            if !names.iter().any(|x| x.as_str() == *i) {
+                return Err(bad(spec.name, format!("missing tensor '{i}'")));
+            }
+            known.push(i.to_string());
+        }
+    }
+    known.extend(spec.optional.iter().map(|s| s.to_string()));
+    if let Some(extra) = names.iter().find(|n| !known.contains(n)) {
+        return Err(bad(spec.name, format!("unexpected tensor '{extra}' (expected {})", known.join(", "))));
+    }
+    Ok(())
+}
+
+/// Runs `op` on host tensors. With `grad_output`, also returns `grad_<name>` for every input,
+/// computed by the backward kernels. Everything is read back in one submission.
+pub fn run_op(
+    dev: &Device,
+    op: &str,
+    inputs: &BTreeMap<String, HostTensor>,
+    attrs: &BTreeMap<String, String>,
+    grad_output: Option<&HostTensor>,
+) -> Result<BTreeMap<String, HostTensor>> {
+    let spec = find(op).ok_or_else(|| bad(op, format!("unknown op '{op}' (see `geostereo kernel --list`)")))?;
+    check_names(spec, &inputs.keys().collect::<Vec<_>>())?;
+    let mut full = BTreeMap::new();
+    for (k, v) in attrs {
+        if !spec.attrs.iter().any(|a| a.name == k) {
+            let names: Vec<&str> = spec.attrs.iter().map(|a| a.name).collect();
+            return Err(bad(op, format!("unknown attribute '{k}' (expected {})", if names.is_empty() { "none".into() } else { names.join(", ") })));
+        }
+        full.insert(k.clone(), v.clone());
+    }
+    for at in spec.attrs {
+        if !full.contains_key(at.name) {
+            match at.default {
+                Some(d) => {
+                    full.insert(at.name.to_string(), d.to_string());
+                }
+                None => return Err(bad(op, format!("missing attribute '{}'", at.name))),
+            }
+        }
+    }
+    let mut tensors = BTreeMap::new();
+    for (k, h) in inputs {
+        if h.data.iter().any(|v| !v.is_finite()) && grad_output.is_some() {
+            return Err(Error::NonFinite { what: format!("{op}: input '{k}'") });
+        }
+        let t = Tensor::from_slice(dev, &h.data, &h.shape)?.requires_grad_(grad_output.is_some());
+        tensors.insert(k.clone(), t);
+    }
+    let args = Args { op: spec.name, tensors, attrs: full };
+    let out = (spec.run)(&args)?;
+    let mut names = vec!["output".to_string()];
+    let mut outs = vec![out.clone()];
+    if let Some(g) = grad_output {
+        if g.shape != out.shape() {
+            return Err(Error::Shape { op: op.into(), msg: format!("grad output 'output' has shape {:?}, the output has {:?}", g.shape, out.shape()) });
+        }
+        let gt = Tensor::from_slice(dev, &g.data, &g.shape)?;
+        if out.requires_grad() {
+            out.backward_with(&gt)?;
+        }
+        for (k, t) in &args.tensors {
+            let grad = match t.grad() {
+                Some(g) => g,
+                None => Tensor::zeros(dev, t.shape())?,
+            };
+            names.push(format!("grad_{k}"));
+            outs.push(grad);
+        }
+    }
+    let refs: Vec<&Tensor> = outs.iter().collect();
+    let vals = dev.read(&refs)?;
+    Ok(names
+        .into_iter()
+        .zip(outs.iter().zip(vals))
+        .map(|(n, (t, data))| (n, HostTensor { shape: t.shape().to_vec(), data }))
+        .collect())
+}

@@ -1,0 +1,263 @@
+//! Adapter choice (real GPU first, CPU adapter such as lavapipe as fallback), device creation with the
+//! adapter's real limits, and the error channel from the driver.
+use super::pipeline::PipelineCache;
+use super::pool::{MemStats, Pool};
+use super::profiler::{Profile, Profiler};
+use crate::error::{Error, Result};
+use std::cell::{Cell, RefCell};
+use std::rc::Rc;
+use std::sync::{Arc, Mutex};
+
+/// A GPU device with its queue, buffer pool and pipeline cache. Cheap to clone (shared handle).
+#[derive(Clone)]
+pub struct Device {
+    pub(crate) inner: Rc<DeviceInner>,
+}
+
+pub(crate) struct DeviceInner {
+    pub(crate) device: wgpu::Device,
+    pub(crate) queue: wgpu::Queue,
+    pub(crate) info: wgpu::AdapterInfo,
+    pub(crate) limits: wgpu::Limits,
+    pub(crate) features: wgpu::Features,
+    pub(crate) pool: RefCell<Pool>,
+    pub(crate) pipelines: RefCell<PipelineCache>,
+    pub(crate) profiler: RefCell<Option<Profiler>>,
+    /// >0 while inside `no_grad` / inference mode: ops record no backward state.
+    pub(crate) no_grad_depth: Cell<u32>,
+    pub(crate) errors: Arc<Mutex<Vec<String>>>,
+    pub(crate) next_id: Cell<u64>,
+}
+
+/// What `geostereo info` prints.
+#[derive(Debug, Clone)]
+pub struct AdapterReport {
+    pub name: String,
+    pub backend: String,
+    pub device_type: String,
+    pub driver: String,
+    pub driver_info: String,
+    pub limits: Vec<(&'static str, u64)>,
+    pub features: Vec<String>,
+}
+
+/// Features we use when the adapter has them; none is required.
+fn wanted_features() -> wgpu::Features {
+    wgpu::Features::SHADER_F16
+        | wgpu::Features::SUBGROUP
+        | wgpu::Features::TIMESTAMP_QUERY
+        | wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS
+        | wgpu::Features::TIMESTAMP_QUERY_INSIDE_PASSES
+}
+
+fn backends_from_env() -> Result<wgpu::Backends> {
+    match std::env::var("GEOSTEREO_BACKEND") {
+        Ok(v) => match v.to_ascii_lowercase().as_str() {
+            "vulkan" => Ok(wgpu::Backends::VULKAN),
+            "metal" => Ok(wgpu::Backends::METAL),
+            "dx12" => Ok(wgpu::Backends::DX12),
+            "gl" => Ok(wgpu::Backends::GL),
+            "all" => Ok(wgpu::Backends::all()),
+            other => Err(Error::Device(format!(
+                "GEOSTEREO_BACKEND={other} is not one of vulkan, metal, dx12, gl, all"
+            ))),
+        },
+        // Explicit per platform so that nothing silently falls back to GL.
+        Err(_) => Ok(if cfg!(target_os = "macos") {
+            wgpu::Backends::METAL
+        } else if cfg!(windows) {
+            wgpu::Backends::DX12 | wgpu::Backends::VULKAN
+        } else {
+            wgpu::Backends::VULKAN
+        }),
+    }
+}
+
+fn type_rank(t: wgpu::DeviceType) -> u32 {
+    match t {
+        wgpu::DeviceType::DiscreteGpu => 0,
+        wgpu::DeviceType::IntegratedGpu => 1,
+        wgpu::DeviceType::VirtualGpu => 2,
+        wgpu::DeviceType::Cpu => 3,
+        wgpu::DeviceType::Other => 4,
+    }
+}
+
+impl Device {
+    /// Picks an adapter (GEOSTEREO_ADAPTER = name substring, GEOSTEREO_BACKEND = vulkan|metal|dx12|gl|all)
+    /// and opens it with its real limits.
+    pub fn new() -> Result<Device> {
+        let backends = backends_from_env()?;
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+        desc.backends = backends;
+        let instance = wgpu::Instance::new(desc);
+        let mut adapters = pollster::block_on(instance.enumerate_adapters(backends));
+        if adapters.is_empty() {
+            return Err(Error::Device(format!(
+                "no adapter found for backends {backends:?} (on Linux without a GPU install mesa-vulkan-drivers for lavapipe)"
+            )));
+        }
+        if let Ok(want) = std::env::var("GEOSTEREO_ADAPTER") {
+            let w = want.to_ascii_lowercase();
+            let names: Vec<String> = adapters.iter().map(|a| a.get_info().name).collect();
+            adapters.retain(|a| a.get_info().name.to_ascii_lowercase().contains(&w));
+            if adapters.is_empty() {
+                return Err(Error::Device(format!(
+                    "GEOSTEREO_ADAPTER={want} matches none of the adapters: {}",
+                    names.join(", ")
+                )));
+            }
+        }
+        adapters.sort_by_key(|a| type_rank(a.get_info().device_type));
+        let adapter = adapters.remove(0);
+        let info = adapter.get_info();
+        let limits = adapter.limits();
+        let features = adapter.features() & wanted_features();
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("geostereo"),
+            required_features: features,
+            required_limits: limits.clone(),
+            experimental_features: wgpu::ExperimentalFeatures::disabled(),
+            memory_hints: wgpu::MemoryHints::Performance,
+            trace: wgpu::Trace::Off,
+        }))
+        .map_err(|e| Error::Device(format!("request_device on {}: {e}", info.name)))?;
+        let errors = Arc::new(Mutex::new(Vec::new()));
+        let sink = errors.clone();
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            sink.lock().unwrap().push(e.to_string());
+        }));
+        Ok(Device {
+            inner: Rc::new(DeviceInner {
+                device,
+                queue,
+                info,
+                limits,
+                features,
+                pool: RefCell::new(Pool::default()),
+                pipelines: RefCell::new(PipelineCache::default()),
+                profiler: RefCell::new(None),
+                no_grad_depth: Cell::new(0),
+                errors,
+                next_id: Cell::new(1),
+            }),
+        })
+    }
+
+    pub fn limits(&self) -> &wgpu::Limits {
+        &self.inner.limits
+    }
+
+    pub fn features(&self) -> wgpu::Features {
+        self.inner.features
+    }
+
+    pub fn adapter_name(&self) -> &str {
+        &self.inner.info.name
+    }
+
+    pub fn is_cpu(&self) -> bool {
+        self.inner.info.device_type == wgpu::DeviceType::Cpu
+    }
+
+    pub fn report(&self) -> AdapterReport {
+        let l = &self.inner.limits;
+        let info = &self.inner.info;
+        AdapterReport {
+            name: info.name.clone(),
+            backend: format!("{:?}", info.backend),
+            device_type: format!("{:?}", info.device_type),
+            driver: info.driver.clone(),
+            driver_info: info.driver_info.clone(),
+            limits: vec![
+                ("max_buffer_size", l.max_buffer_size),
+                ("max_storage_buffer_binding_size", l.max_storage_buffer_binding_size as u64),
+                ("max_uniform_buffer_binding_size", l.max_uniform_buffer_binding_size as u64),
+                ("max_compute_workgroup_storage_size", l.max_compute_workgroup_storage_size as u64),
+                ("max_compute_invocations_per_workgroup", l.max_compute_invocations_per_workgroup as u64),
+                ("max_compute_workgroup_size_x", l.max_compute_workgroup_size_x as u64),
+                ("max_compute_workgroups_per_dimension", l.max_compute_workgroups_per_dimension as u64),
+                ("max_storage_buffers_per_shader_stage", l.max_storage_buffers_per_shader_stage as u64),
+                ("max_bind_groups", l.max_bind_groups as u64),
+                ("min_storage_buffer_offset_alignment", l.min_storage_buffer_offset_alignment as u64),
+            ],
+            features: self.inner.features.iter_names().map(|(n, _)| n.to_string()).collect(),
+        }
+    }
+
+    /// Memory counters of the buffer pool.
+    pub fn mem_stats(&self) -> MemStats {
+        self.inner.pool.borrow().stats.clone()
+    }
+
+    /// Resets the peak counter (e.g. before measuring one forward pass).
+    pub fn reset_peak(&self) {
+        let mut p = self.inner.pool.borrow_mut();
+        p.stats.peak_in_use_bytes = p.stats.in_use_bytes;
+    }
+
+    /// Returns every pooled free buffer to the driver.
+    pub fn trim_pool(&self) {
+        self.inner.pool.borrow_mut().trim();
+    }
+
+    /// Runs `f` with autodiff recording off (inference mode): ops keep no backward state,
+    /// so intermediates are freed as soon as their last user has run.
+    pub fn no_grad<T>(&self, f: impl FnOnce() -> T) -> T {
+        let d = &self.inner.no_grad_depth;
+        d.set(d.get() + 1);
+        let out = f();
+        d.set(d.get() - 1);
+        out
+    }
+
+    pub fn grad_enabled(&self) -> bool {
+        self.inner.no_grad_depth.get() == 0
+    }
+
+    /// Turns per-kernel timestamp profiling on (each dispatch in its own timed pass) or off.
+    pub fn set_profiling(&self, on: bool) -> Result<()> {
+        if on && !self.inner.features.contains(wgpu::Features::TIMESTAMP_QUERY) {
+            return Err(Error::Device(format!("{} has no TIMESTAMP_QUERY feature", self.inner.info.name)));
+        }
+        *self.inner.profiler.borrow_mut() = if on { Some(Profiler::default()) } else { None };
+        Ok(())
+    }
+
+    pub fn has_timestamps(&self) -> bool {
+        self.inner.features.contains(wgpu::Features::TIMESTAMP_QUERY)
+    }
+
+    /// Takes the accumulated per-kernel timings (profiling must be on).
+    pub fn take_profile(&self) -> Profile {
+        self.inner.profiler.borrow_mut().as_mut().map(|p| p.take()).unwrap_or_default()
+    }
+
+    /// Blocks until all submitted work has finished.
+    pub fn wait(&self) -> Result<()> {
+        self.inner
+            .device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| Error::Device(format!("poll: {e}")))?;
+        self.inner.check_errors()
+    }
+}
+
+impl DeviceInner {
+    /// Turns errors the driver reported since the last check into an `Error`.
+    pub(crate) fn check_errors(&self) -> Result<()> {
+        let mut errs = self.errors.lock().unwrap();
+        if errs.is_empty() {
+            return Ok(());
+        }
+        let msg = errs.join("; ");
+        errs.clear();
+        Err(Error::Device(msg))
+    }
+
+    pub(crate) fn fresh_id(&self) -> u64 {
+        let id = self.next_id.get();
+        self.next_id.set(id + 1);
+        id
+    }
+}

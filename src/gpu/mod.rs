@@ -1,0 +1,13 @@
+//! The GPU layer: adapter choice and limits, the buffer pool, the pipeline cache, the profiler.
+mod device;
+mod pipeline;
+mod pool;
+mod profiler;
+pub mod shaders;
+
+pub use device::{AdapterReport, Device};
+pub(crate) use device::DeviceInner;
+pub use pool::MemStats;
+pub(crate) use pool::{BufKind, PooledBuffer};
+pub(crate) use pipeline::PipelineKey;
+pub use profiler::{KernelTiming, Profile};

@@ -1,0 +1,137 @@
+//! Size-bucketed buffer pool: buffers are never destroyed when a tensor dies, they go back to a free
+//! list keyed by (bucket size, kind), so a steady-state forward or training step creates no buffers.
+//!
+//! Reuse inside one unsubmitted command encoder is safe: WebGPU orders dispatches in submission order,
+//! and uploads (`queue.write_buffer`) only happen outside the executor, never into a buffer that the
+//! pending encoder still reads.
+use super::DeviceInner;
+use std::collections::HashMap;
+use std::rc::Rc;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) enum BufKind {
+    /// Tensor storage: STORAGE | COPY_SRC | COPY_DST.
+    Storage,
+    /// Readback staging: MAP_READ | COPY_DST.
+    Staging,
+    /// Kernel parameters: UNIFORM | COPY_DST.
+    Uniform,
+}
+
+impl BufKind {
+    fn usage(self) -> wgpu::BufferUsages {
+        use wgpu::BufferUsages as U;
+        match self {
+            BufKind::Storage => U::STORAGE | U::COPY_SRC | U::COPY_DST,
+            BufKind::Staging => U::MAP_READ | U::COPY_DST,
+            BufKind::Uniform => U::UNIFORM | U::COPY_DST,
+        }
+    }
+}
+
+/// Counters of device memory held by the pool (bytes).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct MemStats {
+    /// Buffers ever created by the pool.
+    pub buffers_created: u64,
+    /// Bytes of all live buffers, in use or free in the pool.
+    pub allocated_bytes: u64,
+    /// Bytes held by live tensors and staging.
+    pub in_use_bytes: u64,
+    /// Highest `in_use_bytes` since the last `reset_peak`.
+    pub peak_in_use_bytes: u64,
+    /// Highest `allocated_bytes` ever.
+    pub peak_allocated_bytes: u64,
+}
+
+#[derive(Default)]
+pub(crate) struct Pool {
+    free: HashMap<(u64, BufKind), Vec<wgpu::Buffer>>,
+    pub(crate) stats: MemStats,
+}
+
+/// Rounds a request up to a bucket: a multiple of 256 below 4 KiB, else the next of
+/// 2^k * {1, 1.25, 1.5, 1.75} (at most 25 % slack).
+pub(crate) fn bucket(bytes: u64) -> u64 {
+    let b = bytes.max(16);
+    if b <= 4096 {
+        return b.div_ceil(256) * 256;
+    }
+    let p = 63 - b.leading_zeros() as u64; // 2^p <= b
+    let base = 1u64 << p;
+    let quarter = base / 4;
+    let steps = (b - base).div_ceil(quarter);
+    base + steps * quarter
+}
+
+impl Pool {
+    pub(crate) fn take(&mut self, device: &wgpu::Device, bytes: u64, kind: BufKind) -> (wgpu::Buffer, u64) {
+        let size = bucket(bytes);
+        let buf = match self.free.get_mut(&(size, kind)).and_then(|v| v.pop()) {
+            Some(b) => b,
+            None => {
+                self.stats.buffers_created += 1;
+                self.stats.allocated_bytes += size;
+                self.stats.peak_allocated_bytes = self.stats.peak_allocated_bytes.max(self.stats.allocated_bytes);
+                device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("geostereo-pool"),
+                    size,
+                    usage: kind.usage(),
+                    mapped_at_creation: false,
+                })
+            }
+        };
+        self.stats.in_use_bytes += size;
+        self.stats.peak_in_use_bytes = self.stats.peak_in_use_bytes.max(self.stats.in_use_bytes);
+        (buf, size)
+    }
+
+    pub(crate) fn give(&mut self, buf: wgpu::Buffer, size: u64, kind: BufKind) {
+        self.stats.in_use_bytes -= size;
+        self.free.entry((size, kind)).or_default().push(buf);
+    }
+
+    pub(crate) fn trim(&mut self) {
+        for (_, v) in self.free.drain() {
+            for b in v {
+                self.stats.allocated_bytes -= b.size();
+                b.destroy();
+            }
+        }
+    }
+}
+
+/// A buffer on loan from the pool; it goes back when the last handle drops.
+pub(crate) struct PooledBuffer {
+    pub(crate) buffer: wgpu::Buffer,
+    pub(crate) size: u64,
+    kind: BufKind,
+    dev: Rc<DeviceInner>,
+}
+
+impl PooledBuffer {
+    pub(crate) fn new(dev: &Rc<DeviceInner>, bytes: u64, kind: BufKind) -> PooledBuffer {
+        let (buffer, size) = dev.pool.borrow_mut().take(&dev.device, bytes, kind);
+        PooledBuffer { buffer, size, kind, dev: dev.clone() }
+    }
+}
+
+impl Drop for PooledBuffer {
+    fn drop(&mut self) {
+        let buf = self.buffer.clone();
+        self.dev.pool.borrow_mut().give(buf, self.size, self.kind);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::bucket;
+    #[test]
+    fn buckets_cover_the_request_with_bounded_slack() {
+        for n in [1u64, 255, 256, 257, 4095, 4096, 4097, 5000, 1 << 20, (1 << 20) + 1, 123_456_789] {
+            let b = bucket(n);
+            assert!(b >= n, "{n} -> {b}");
+            assert!(b <= (n.max(256) as f64 * 1.26) as u64 + 256, "{n} -> {b}");
+        }
+    }
+}

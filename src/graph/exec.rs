@@ -1,0 +1,253 @@
+//! Realizes pending tensors: topological order, pooled outputs, one encoder, one submission.
+//! A node's inputs are released as soon as the node is encoded, so an intermediate whose last
+//! handle was its consumer's input goes back to the pool for the rest of the batch.
+use super::kernel::{BufView, EncodeCtx};
+use crate::error::{Error, Result};
+use crate::gpu::{BufKind, Device, PooledBuffer};
+use crate::tensor::{State, Tensor};
+use std::collections::HashSet;
+use std::rc::Rc;
+
+/// Pending tensors reachable from `roots`, inputs before users.
+fn schedule(roots: &[&Tensor]) -> Vec<Tensor> {
+    let mut order = Vec::new();
+    let mut seen = HashSet::new();
+    // Iterative post-order DFS: (tensor, inputs expanded?)
+    let mut stack: Vec<(Tensor, bool)> = roots.iter().map(|t| ((*t).clone(), false)).collect();
+    while let Some((t, expanded)) = stack.pop() {
+        if expanded {
+            order.push(t);
+            continue;
+        }
+        if !seen.insert(t.id()) {
+            continue;
+        }
+        let inputs: Vec<Tensor> = match &*t.0.state.borrow() {
+            State::Pending(n) => n.inputs.clone(),
+            _ => continue,
+        };
+        stack.push((t, true));
+        for i in inputs.into_iter().rev() {
+            if !seen.contains(&i.id()) {
+                stack.push((i, false));
+            }
+        }
+    }
+    order
+}
+
+fn view(t: &Tensor) -> Result<BufView> {
+    match t.buffer() {
+        Some(b) => Ok(BufView { buffer: b.buffer.clone(), offset: 0, size: (t.numel() as u64 * 4).max(4) }),
+        None => Err(Error::Device(format!("internal: input {t:?} not computed before its user"))),
+    }
+}
+
+/// Computes everything pending behind `roots` and `reads`, then returns the values of `reads`.
+pub(crate) fn execute(dev: &Device, roots: &[&Tensor], reads: &[&Tensor]) -> Result<Vec<Vec<f32>>> {
+    let inner = &dev.inner;
+    let all: Vec<&Tensor> = roots.iter().chain(reads.iter()).copied().collect();
+    let order = schedule(&all);
+    let mut ctx = EncodeCtx { dev: inner.clone(), dispatches: Vec::new(), temps: Vec::new() };
+    for t in &order {
+        let node = match std::mem::replace(&mut *t.0.state.borrow_mut(), State::Running) {
+            State::Pending(n) => n,
+            other => {
+                *t.0.state.borrow_mut() = other;
+                continue;
+            }
+        };
+        let result = (|| {
+            if node.kernel.is_alias() {
+                return node.inputs[0]
+                    .buffer()
+                    .ok_or_else(|| Error::Device("internal: alias input not computed".into()));
+            }
+            let ins = node.inputs.iter().map(view).collect::<Result<Vec<_>>>()?;
+            let out = Rc::new(PooledBuffer::new(inner, t.numel() as u64 * 4, BufKind::Storage));
+            let ov = BufView { buffer: out.buffer.clone(), offset: 0, size: (t.numel() as u64 * 4).max(4) };
+            node.kernel.encode(&mut ctx, &ins, &ov)?;
+            Ok(out)
+        })();
+        match result {
+            Ok(buf) => *t.0.state.borrow_mut() = State::Ready(buf),
+            Err(e) => {
+                *t.0.state.borrow_mut() = State::Pending(node);
+                return Err(e);
+            }
+        }
+        // `node` drops here: inputs whose last handle it held return to the pool.
+    }
+    submit(dev, ctx, reads)
+}
+
+fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32>>> {
+    let inner = &dev.inner;
+    let device = &inner.device;
+    let align = inner.limits.min_uniform_buffer_offset_alignment as usize;
+    // One uniform arena for every dispatch's parameters.
+    let mut arena: Vec<u8> = Vec::new();
+    let mut offsets = Vec::with_capacity(ctx.dispatches.len());
+    for d in &ctx.dispatches {
+        let off = arena.len().div_ceil(align) * align;
+        arena.resize(off, 0);
+        arena.extend_from_slice(&d.params);
+        let padded = off + d.params.len().max(16).div_ceil(16) * 16;
+        arena.resize(padded, 0);
+        offsets.push(off as u32);
+    }
+    let arena_buf = PooledBuffer::new(inner, arena.len().max(256) as u64, BufKind::Uniform);
+    if !arena.is_empty() {
+        inner.queue.write_buffer(&arena_buf.buffer, 0, &arena);
+    }
+    let mut pipes = Vec::with_capacity(ctx.dispatches.len());
+    let mut groups = Vec::with_capacity(ctx.dispatches.len());
+    {
+        let mut cache = inner.pipelines.borrow_mut();
+        for d in &ctx.dispatches {
+            let pipe = cache.pipeline(device, &d.key)?;
+            let bgl = cache.bind_group_layout(device, d.key.n_storage);
+            let psize = d.params.len().max(16).div_ceil(16) * 16;
+            let mut entries = vec![wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &arena_buf.buffer,
+                    offset: 0,
+                    size: wgpu::BufferSize::new(psize as u64),
+                }),
+            }];
+            for (i, b) in d.buffers.iter().enumerate() {
+                entries.push(wgpu::BindGroupEntry {
+                    binding: i as u32 + 1,
+                    resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                        buffer: &b.buffer,
+                        offset: b.offset,
+                        size: wgpu::BufferSize::new(b.size),
+                    }),
+                });
+            }
+            groups.push(device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(d.label),
+                layout: &bgl,
+                entries: &entries,
+            }));
+            pipes.push(pipe);
+        }
+    }
+    let mut enc = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("geostereo") });
+    let profiling = inner.profiler.borrow().is_some() && !ctx.dispatches.is_empty();
+    let mut query: Option<(wgpu::QuerySet, wgpu::Buffer, PooledBuffer, u32)> = None;
+    if profiling {
+        let n = (ctx.dispatches.len() * 2).min(4096) as u32;
+        let qs = device.create_query_set(&wgpu::QuerySetDescriptor {
+            label: Some("geostereo-timestamps"),
+            ty: wgpu::QueryType::Timestamp,
+            count: n,
+        });
+        let resolve = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("timestamps"),
+            size: n as u64 * 8,
+            usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        });
+        let staging = PooledBuffer::new(inner, n as u64 * 8, BufKind::Staging);
+        for (i, d) in ctx.dispatches.iter().enumerate() {
+            let timed = (2 * i as u32 + 1) < n;
+            let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: Some(d.label),
+                timestamp_writes: timed.then(|| wgpu::ComputePassTimestampWrites {
+                    query_set: &qs,
+                    beginning_of_pass_write_index: Some(2 * i as u32),
+                    end_of_pass_write_index: Some(2 * i as u32 + 1),
+                }),
+            });
+            pass.set_pipeline(&pipes[i]);
+            pass.set_bind_group(0, &groups[i], &[offsets[i]]);
+            pass.dispatch_workgroups(d.groups[0], d.groups[1], d.groups[2]);
+        }
+        enc.resolve_query_set(&qs, 0..n, &resolve, 0);
+        enc.copy_buffer_to_buffer(&resolve, 0, &staging.buffer, 0, n as u64 * 8);
+        // Profiling only: the query set and resolve buffer are made per execution, not pooled.
+        query = Some((qs, resolve, staging, n));
+    } else if !ctx.dispatches.is_empty() {
+        let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("geostereo"), timestamp_writes: None });
+        for (i, d) in ctx.dispatches.iter().enumerate() {
+            pass.set_pipeline(&pipes[i]);
+            pass.set_bind_group(0, &groups[i], &[offsets[i]]);
+            pass.dispatch_workgroups(d.groups[0], d.groups[1], d.groups[2]);
+        }
+    }
+    let mut stagings = Vec::with_capacity(reads.len());
+    for t in reads {
+        let bytes = t.numel() as u64 * 4;
+        let st = PooledBuffer::new(inner, bytes.max(4), BufKind::Staging);
+        if bytes > 0 {
+            let src = t.buffer().ok_or_else(|| Error::Device("internal: read of an uncomputed tensor".into()))?;
+            enc.copy_buffer_to_buffer(&src.buffer, 0, &st.buffer, 0, bytes);
+        }
+        stagings.push((st, bytes));
+    }
+    inner.queue.submit([enc.finish()]);
+    inner.check_errors()?;
+    drop(ctx.temps);
+    if stagings.is_empty() && query.is_none() {
+        return Ok(Vec::new());
+    }
+    // Map everything, wait once.
+    for (st, bytes) in &stagings {
+        if *bytes > 0 {
+            st.buffer.map_async(wgpu::MapMode::Read, 0..*bytes, |_| {});
+        }
+    }
+    if let Some((_, _, st, n)) = &query {
+        st.buffer.map_async(wgpu::MapMode::Read, 0..*n as u64 * 8, |_| {});
+    }
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| Error::Device(format!("poll: {e}")))?;
+    inner.check_errors()?;
+    if let Some((_, _, st, n)) = query {
+        let period = inner.queue.get_timestamp_period() as f64;
+        {
+            let data = st.buffer.get_mapped_range(0..n as u64 * 8).map_err(|e| Error::Device(e.to_string()))?;
+            let ts: &[u64] = bytemuck::cast_slice(&data);
+            let mut prof = inner.profiler.borrow_mut();
+            if let Some(p) = prof.as_mut() {
+                for (i, d) in ctx.dispatches.iter().enumerate() {
+                    if 2 * i + 1 < n as usize {
+                        let dt = ts[2 * i + 1].saturating_sub(ts[2 * i]) as f64 * period / 1e6;
+                        p.add(d.label, dt);
+                    }
+                }
+            }
+        }
+        st.buffer.unmap();
+    }
+    let mut out = Vec::with_capacity(stagings.len());
+    for (st, bytes) in stagings {
+        if bytes == 0 {
+            out.push(Vec::new());
+            continue;
+        }
+        let v = {
+            let data = st.buffer.get_mapped_range(0..bytes).map_err(|e| Error::Device(e.to_string()))?;
+            bytemuck::cast_slice::<u8, f32>(&data).to_vec()
+        };
+        st.buffer.unmap();
+        out.push(v);
+    }
+    Ok(out)
+}
+
+impl Device {
+    /// Computes every pending tensor behind `tensors` in one submission (e.g. the parameters after an
+    /// optimizer step) without reading anything back.
+    pub fn run(&self, tensors: &[&Tensor]) -> Result<()> {
+        execute(self, tensors, &[]).map(|_| ())
+    }
+
+    /// Computes and reads back several tensors in one submission.
+    pub fn read(&self, tensors: &[&Tensor]) -> Result<Vec<Vec<f32>>> {
+        execute(self, &[], tensors)
+    }
+}

@@ -1,0 +1,140 @@
+//! What an op implements to take part in the graph: `encode` (its forward dispatches) and
+//! `backward` (the ops, usually its own backward kernels, that map the output gradient to inputs).
+use crate::error::{Error, Result};
+use crate::gpu::{BufKind, DeviceInner, PipelineKey, PooledBuffer};
+use crate::tensor::Tensor;
+use std::rc::Rc;
+
+/// A window of a buffer, in bytes.
+#[derive(Clone)]
+pub struct BufView {
+    pub(crate) buffer: wgpu::Buffer,
+    pub offset: u64,
+    pub size: u64,
+}
+
+impl BufView {
+    /// A sub-window [offset, offset + size) of this view.
+    pub fn window(&self, offset: u64, size: u64) -> BufView {
+        BufView { buffer: self.buffer.clone(), offset: self.offset + offset, size }
+    }
+}
+
+pub(crate) struct Dispatch {
+    pub key: PipelineKey,
+    pub buffers: Vec<BufView>,
+    pub params: Vec<u8>,
+    pub groups: [u32; 3],
+    pub label: &'static str,
+}
+
+/// Collects the dispatches of one execution.
+pub struct EncodeCtx {
+    pub(crate) dev: Rc<DeviceInner>,
+    pub(crate) dispatches: Vec<Dispatch>,
+    pub(crate) temps: Vec<PooledBuffer>,
+}
+
+/// Workgroup counts covering `n` invocations of `wg`-sized groups, folded into x and y so that no
+/// dimension exceeds 65535. Kernels recover the linear index as gid.x + gid.y * nwg.x * wg.
+pub fn grid(n: u64, wg: u32) -> [u32; 3] {
+    let groups = n.div_ceil(wg as u64).max(1);
+    if groups <= 65535 {
+        [groups as u32, 1, 1]
+    } else {
+        let y = groups.div_ceil(65535);
+        let x = groups.div_ceil(y);
+        [x as u32, y as u32, 1]
+    }
+}
+
+impl EncodeCtx {
+    pub fn max_binding(&self) -> u64 {
+        self.dev.limits.max_storage_buffer_binding_size as u64
+    }
+
+    pub fn offset_alignment(&self) -> u64 {
+        self.dev.limits.min_storage_buffer_offset_alignment as u64
+    }
+
+    /// Records one dispatch of `shader::entry` with override `constants`, storage `buffers` bound at
+    /// 1..=n and `params` as the uniform block at binding 0.
+    #[allow(clippy::too_many_arguments)]
+    pub fn dispatch<P: bytemuck::Pod>(
+        &mut self,
+        label: &'static str,
+        shader: &'static str,
+        entry: &'static str,
+        constants: &[(&'static str, f64)],
+        buffers: &[&BufView],
+        params: &P,
+        groups: [u32; 3],
+    ) -> Result<()> {
+        let max = self.max_binding();
+        for b in buffers {
+            if b.size > max {
+                return Err(Error::Limit {
+                    op: label.into(),
+                    limit: "max_storage_buffer_binding_size",
+                    requested: b.size,
+                    max,
+                });
+            }
+        }
+        if groups.contains(&0) {
+            return Ok(());
+        }
+        self.dispatches.push(Dispatch {
+            key: PipelineKey {
+                shader,
+                entry,
+                constants: constants.iter().map(|(n, v)| (*n, v.to_bits())).collect(),
+                n_storage: buffers.len() as u32,
+            },
+            buffers: buffers.iter().map(|b| (*b).clone()).collect(),
+            params: bytemuck::bytes_of(params).to_vec(),
+            groups,
+            label,
+        });
+        Ok(())
+    }
+
+    /// A scratch buffer that lives until this execution is submitted.
+    pub fn temp(&mut self, bytes: u64) -> BufView {
+        let b = PooledBuffer::new(&self.dev, bytes, BufKind::Storage);
+        let v = BufView { buffer: b.buffer.clone(), offset: 0, size: bytes.max(4) };
+        self.temps.push(b);
+        v
+    }
+}
+
+pub trait Kernel: 'static {
+    /// The op name, used in errors and in the profiler.
+    fn name(&self) -> &'static str;
+    /// Records the dispatches that compute `output` from `inputs` (all ready).
+    fn encode(&self, ctx: &mut EncodeCtx, inputs: &[BufView], output: &BufView) -> Result<()>;
+    /// Gradients w.r.t. each input, given the output and its gradient (recorded lazily).
+    fn backward(&self, inputs: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>>;
+    /// True when the output shares the buffer of input 0 (reshape, detach): no dispatch.
+    fn is_alias(&self) -> bool {
+        false
+    }
+}
+
+/// Same data, new shape or identity.
+pub(crate) struct Alias;
+
+impl Kernel for Alias {
+    fn name(&self) -> &'static str {
+        "alias"
+    }
+    fn encode(&self, _: &mut EncodeCtx, _: &[BufView], _: &BufView) -> Result<()> {
+        Ok(())
+    }
+    fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        Ok(vec![Some(grad.reshape(inputs[0].shape())?)])
+    }
+    fn is_alias(&self) -> bool {
+        true
+    }
+}

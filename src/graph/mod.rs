@@ -1,0 +1,9 @@
+//! The graph executor. Ops record `Node`s (a kernel and its input tensors); `exec` realizes the
+//! pending nodes reachable from what is asked for, as one command encoder and one submission;
+//! `autodiff` walks the recorded nodes backward, calling each kernel's hand-written backward.
+pub mod autodiff;
+pub(crate) mod exec;
+mod kernel;
+
+pub use kernel::{grid, BufView, EncodeCtx, Kernel};
+pub(crate) use kernel::Alias;

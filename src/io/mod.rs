@@ -1,0 +1,2 @@
+//! File formats: safetensors (tensors in and out of the engine).
+pub mod safetensors;

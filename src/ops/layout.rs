@@ -1,0 +1,407 @@
+//! Data movement (shaders/layout.wgsl): reshape (no copy), permute/transpose, expand, slice,
+//! concat, pad. All but reshape materialize a contiguous result with the strided `gather` kernel
+//! or a region copy; each backward is the matching inverse movement.
+use super::{check_rank, pack8};
+use crate::error::{arg_err, shape_err, Result};
+use crate::graph::{grid, Alias, BufView, EncodeCtx, Kernel};
+use crate::tensor::{norm_dim, numel, strides, Tensor};
+use std::rc::Rc;
+
+#[repr(C)]
+#[derive(Clone, Copy, Default, bytemuck::Pod, bytemuck::Zeroable)]
+struct Params {
+    n: u32,
+    rank: u32,
+    base: u32,
+    mode: u32,
+    s0: [u32; 8],
+    s1: [u32; 8],
+    s2: [u32; 8],
+    s3: [u32; 8],
+    outer: u32,
+    len_in: u32,
+    len_out: u32,
+    inner: u32,
+    offset: i32,
+    pad_lo: i32,
+    pad_hi: i32,
+    value: f32,
+}
+
+/// out[i] = in[base + sum_k coord_k(i) * istrides[k]] over `out_shape`.
+fn encode_gather(ctx: &mut EncodeCtx, label: &'static str, out_shape: &[usize], istrides: &[usize], base: usize, src: &BufView, dst: &BufView) -> Result<()> {
+    let n = numel(out_shape);
+    let p = Params { n: n as u32, rank: out_shape.len() as u32, base: base as u32, s0: pack8(out_shape), s1: pack8(istrides), ..Default::default() };
+    ctx.dispatch(label, "layout", "gather", &[], &[src, dst], &p, grid(n as u64, 256))
+}
+
+// ---------------------------------------------------------------- permute
+
+struct Permute {
+    dims: Vec<usize>,
+    in_shape: Vec<usize>,
+}
+
+impl Kernel for Permute {
+    fn name(&self) -> &'static str {
+        "permute"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let s = strides(&self.in_shape);
+        let out_shape: Vec<usize> = self.dims.iter().map(|&d| self.in_shape[d]).collect();
+        let ist: Vec<usize> = self.dims.iter().map(|&d| s[d]).collect();
+        encode_gather(ctx, "permute", &out_shape, &ist, 0, &ins[0], out)
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        let mut inv = vec![0i64; self.dims.len()];
+        for (i, &d) in self.dims.iter().enumerate() {
+            inv[d] = i as i64;
+        }
+        Ok(vec![Some(grad.permute(&inv)?)])
+    }
+}
+
+// ---------------------------------------------------------------- expand
+
+struct Expand {
+    in_shape: Vec<usize>,
+    out_shape: Vec<usize>,
+}
+
+impl Kernel for Expand {
+    fn name(&self) -> &'static str {
+        "expand"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let ist = super::binary::broadcast_strides(&self.in_shape, &self.out_shape);
+        encode_gather(ctx, "expand", &self.out_shape, &ist, 0, &ins[0], out)
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        Ok(vec![Some(grad.sum_to_shape(&self.in_shape)?)])
+    }
+}
+
+// ---------------------------------------------------------------- slice
+
+struct Slice {
+    in_shape: Vec<usize>,
+    dim: usize,
+    start: usize,
+    step: usize,
+    len: usize,
+}
+
+impl Slice {
+    fn out_shape(&self) -> Vec<usize> {
+        let mut s = self.in_shape.clone();
+        s[self.dim] = self.len;
+        s
+    }
+}
+
+impl Kernel for Slice {
+    fn name(&self) -> &'static str {
+        "slice"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let mut ist = strides(&self.in_shape);
+        let base = self.start * ist[self.dim];
+        ist[self.dim] *= self.step;
+        encode_gather(ctx, "slice", &self.out_shape(), &ist, base, &ins[0], out)
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        let k = Rc::new(SliceBackward { fwd: Slice { in_shape: self.in_shape.clone(), ..*self } });
+        Ok(vec![Some(Tensor::record(k, vec![grad.clone()], self.in_shape.clone())?)])
+    }
+}
+
+struct SliceBackward {
+    fwd: Slice,
+}
+
+impl Kernel for SliceBackward {
+    fn name(&self) -> &'static str {
+        "slice_backward"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let f = &self.fwd;
+        let r = f.in_shape.len();
+        let (mut start, mut step) = (vec![0; r], vec![1; r]);
+        start[f.dim] = f.start;
+        step[f.dim] = f.step;
+        let n = numel(&f.in_shape);
+        let p = Params {
+            n: n as u32,
+            rank: r as u32,
+            s0: pack8(&f.in_shape),
+            s1: pack8(&start),
+            s2: pack8(&step),
+            s3: pack8(&f.out_shape()),
+            ..Default::default()
+        };
+        ctx.dispatch("slice_backward", "layout", "slice_backward", &[], &[&ins[0], out], &p, grid(n as u64, 256))
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        let f = &self.fwd;
+        let end = f.start + f.len * f.step;
+        Ok(vec![Some(grad.slice(f.dim as i64, f.start as i64, end as i64, f.step)?)])
+    }
+}
+
+// ---------------------------------------------------------------- concat
+
+/// (outer, len, inner) of a tensor around `dim`.
+fn around(shape: &[usize], dim: usize) -> (usize, usize, usize) {
+    (numel(&shape[..dim]), shape[dim], numel(&shape[dim + 1..]))
+}
+
+struct Concat {
+    shapes: Vec<Vec<usize>>,
+    dim: usize,
+}
+
+impl Kernel for Concat {
+    fn name(&self) -> &'static str {
+        "cat"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let total: usize = self.shapes.iter().map(|s| s[self.dim]).sum();
+        let mut off = 0;
+        for (s, b) in self.shapes.iter().zip(ins) {
+            let (outer, len, inner) = around(s, self.dim);
+            let n = outer * len * inner;
+            let p = Params { n: n as u32, outer: outer as u32, len_in: len as u32, len_out: total as u32, inner: inner as u32, offset: off as i32, ..Default::default() };
+            ctx.dispatch("cat", "layout", "copy_into", &[], &[b, out], &p, grid(n as u64, 256))?;
+            off += len;
+        }
+        Ok(())
+    }
+    fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        let mut off = 0;
+        let mut out = Vec::new();
+        for (s, t) in self.shapes.iter().zip(inputs) {
+            let len = s[self.dim];
+            out.push(if t.requires_grad() { Some(grad.slice(self.dim as i64, off as i64, (off + len) as i64, 1)?) } else { None });
+            off += len;
+        }
+        Ok(out)
+    }
+}
+
+// ---------------------------------------------------------------- pad
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PadMode {
+    Constant,
+    Replicate,
+    Reflect,
+}
+
+impl PadMode {
+    pub fn parse(s: &str) -> Result<PadMode> {
+        match s {
+            "constant" => Ok(PadMode::Constant),
+            "replicate" => Ok(PadMode::Replicate),
+            "reflect" => Ok(PadMode::Reflect),
+            other => arg_err("pad", format!("mode must be constant, replicate or reflect, got '{other}'")),
+        }
+    }
+}
+
+/// Padding of one dim; `pad` composes one of these per padded dim (the op is separable).
+struct Pad1d {
+    in_shape: Vec<usize>,
+    dim: usize,
+    lo: i64,
+    hi: i64,
+    mode: PadMode,
+    value: f32,
+}
+
+impl Pad1d {
+    fn params(&self, backward: bool) -> Params {
+        let (outer, len, inner) = around(&self.in_shape, self.dim);
+        let len_out = (len as i64 + self.lo + self.hi) as usize;
+        let n = outer * inner * if backward { len } else { len_out };
+        Params {
+            n: n as u32,
+            mode: self.mode as u32,
+            outer: outer as u32,
+            len_in: len as u32,
+            len_out: len_out as u32,
+            inner: inner as u32,
+            pad_lo: self.lo as i32,
+            pad_hi: self.hi as i32,
+            value: self.value,
+            ..Default::default()
+        }
+    }
+}
+
+impl Kernel for Pad1d {
+    fn name(&self) -> &'static str {
+        "pad"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let p = self.params(false);
+        ctx.dispatch("pad", "layout", "pad_forward", &[], &[&ins[0], out], &p, grid(p.n as u64, 256))
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        let k = Rc::new(Pad1dBackward(Pad1d { in_shape: self.in_shape.clone(), ..*self }));
+        Ok(vec![Some(Tensor::record(k, vec![grad.clone()], self.in_shape.clone())?)])
+    }
+}
+
+struct Pad1dBackward(Pad1d);
+
+impl Kernel for Pad1dBackward {
+    fn name(&self) -> &'static str {
+        "pad_backward"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let p = self.0.params(true);
+        ctx.dispatch("pad_backward", "layout", "pad_backward", &[], &[&ins[0], out], &p, grid(p.n as u64, 256))
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        arg_err("pad_backward", "second-order gradients are not supported")
+    }
+}
+
+// ---------------------------------------------------------------- the API
+
+impl Tensor {
+    /// A view with a new shape (no copy). One entry may be -1 (inferred).
+    pub fn reshape_infer(&self, shape: &[i64]) -> Result<Tensor> {
+        let known: i64 = shape.iter().filter(|&&d| d != -1).product();
+        let infer = shape.iter().filter(|&&d| d == -1).count();
+        if infer > 1 || shape.iter().any(|&d| d < -1) {
+            return arg_err("reshape", format!("invalid shape {shape:?}"));
+        }
+        let s: Vec<usize> = shape
+            .iter()
+            .map(|&d| if d == -1 { if known == 0 { 0 } else { self.numel() / known as usize } } else { d as usize })
+            .collect();
+        self.reshape(&s)
+    }
+
+    pub fn reshape(&self, shape: &[usize]) -> Result<Tensor> {
+        if numel(shape) != self.numel() {
+            return shape_err("reshape", format!("shape {shape:?} is invalid for input of size {}", self.numel()));
+        }
+        check_rank("reshape", shape)?;
+        Tensor::record(Rc::new(Alias), vec![self.clone()], shape.to_vec())
+    }
+
+    /// torch.permute(input, dims)
+    pub fn permute(&self, dims: &[i64]) -> Result<Tensor> {
+        let r = self.rank();
+        if dims.len() != r {
+            return shape_err("permute", format!("dims {dims:?} do not match rank {r}"));
+        }
+        let d: Vec<usize> = dims.iter().map(|&x| norm_dim("permute", x, r)).collect::<Result<_>>()?;
+        let mut seen = vec![false; r];
+        for &x in &d {
+            if seen[x] {
+                return arg_err("permute", format!("dim {x} repeats in {dims:?}"));
+            }
+            seen[x] = true;
+        }
+        check_rank("permute", self.shape())?;
+        let out: Vec<usize> = d.iter().map(|&x| self.shape()[x]).collect();
+        Tensor::record(Rc::new(Permute { dims: d, in_shape: self.shape().to_vec() }), vec![self.clone()], out)
+    }
+
+    /// torch.transpose(input, dim0, dim1)
+    pub fn transpose(&self, dim0: i64, dim1: i64) -> Result<Tensor> {
+        let r = self.rank();
+        let (a, b) = (norm_dim("transpose", dim0, r)?, norm_dim("transpose", dim1, r)?);
+        let mut dims: Vec<i64> = (0..r as i64).collect();
+        dims.swap(a, b);
+        self.permute(&dims)
+    }
+
+    /// Broadcasts to `shape` (torch.Tensor.expand / broadcast_to), materialized.
+    pub fn expand(&self, shape: &[usize]) -> Result<Tensor> {
+        let b = super::binary::broadcast_shape("expand", self.shape(), shape)?;
+        if b != shape {
+            return shape_err("expand", format!("cannot expand {:?} to {shape:?}", self.shape()));
+        }
+        check_rank("expand", shape)?;
+        Tensor::record(Rc::new(Expand { in_shape: self.shape().to_vec(), out_shape: shape.to_vec() }), vec![self.clone()], shape.to_vec())
+    }
+
+    /// input[..., start:end:step, ...] along `dim` (negative and out-of-range bounds clamp as in Python).
+    pub fn slice(&self, dim: i64, start: i64, end: i64, step: usize) -> Result<Tensor> {
+        let d = norm_dim("slice", dim, self.rank())?;
+        if step == 0 {
+            return arg_err("slice", "step must be positive");
+        }
+        let n = self.shape()[d] as i64;
+        let clampi = |x: i64| if x < 0 { (x + n).max(0) } else { x.min(n) };
+        let (s, e) = (clampi(start), clampi(end));
+        let len = if e > s { ((e - s) as usize).div_ceil(step) } else { 0 };
+        let k = Slice { in_shape: self.shape().to_vec(), dim: d, start: s as usize, step, len };
+        let out = k.out_shape();
+        Tensor::record(Rc::new(k), vec![self.clone()], out)
+    }
+
+    /// torch.cat(tensors, dim)
+    pub fn cat(tensors: &[Tensor], dim: i64) -> Result<Tensor> {
+        let Some(first) = tensors.first() else { return arg_err("cat", "expected a non-empty list of tensors") };
+        let d = norm_dim("cat", dim, first.rank())?;
+        let mut out = first.shape().to_vec();
+        out[d] = 0;
+        for (i, t) in tensors.iter().enumerate() {
+            let s = t.shape();
+            if s.len() != out.len() || s.iter().enumerate().any(|(k, &x)| k != d && x != out[k]) {
+                return shape_err("cat", format!("tensor {i} has shape {s:?}, expected {:?} except in dim {d}", first.shape()));
+            }
+            out[d] += s[d];
+        }
+        let k = Concat { shapes: tensors.iter().map(|t| t.shape().to_vec()).collect(), dim: d };
+        Tensor::record(Rc::new(k), tensors.to_vec(), out)
+    }
+
+    /// torch.nn.functional.pad(input, pad, mode, value): `pad` lists (left, right) pairs from the
+    /// last dim backward. Negative pads crop (constant mode only).
+    pub fn pad(&self, pad: &[i64], mode: PadMode, value: f32) -> Result<Tensor> {
+        if pad.len() % 2 != 0 || pad.len() / 2 > self.rank() {
+            return arg_err("pad", format!("pad {pad:?} must have an even length of at most 2 x rank ({})", self.rank()));
+        }
+        let mut t = self.clone();
+        for (i, pair) in pad.chunks(2).enumerate() {
+            let dim = self.rank() - 1 - i;
+            let (lo, hi) = (pair[0], pair[1]);
+            if lo == 0 && hi == 0 {
+                continue;
+            }
+            let n = t.shape()[dim] as i64;
+            match mode {
+                PadMode::Constant => {
+                    if n + lo + hi < 0 {
+                        return shape_err("pad", format!("padding {pair:?} makes dim {dim} of size {n} negative"));
+                    }
+                }
+                PadMode::Replicate | PadMode::Reflect => {
+                    if lo < 0 || hi < 0 {
+                        return arg_err("pad", format!("negative padding {pair:?} needs mode constant"));
+                    }
+                    if n == 0 {
+                        return shape_err("pad", format!("cannot {mode:?}-pad an empty dim {dim}"));
+                    }
+                    if mode == PadMode::Reflect && (lo >= n || hi >= n) {
+                        return arg_err("pad", format!("reflect padding {pair:?} must be smaller than dim {dim} of size {n}"));
+                    }
+                }
+            }
+            let mut out = t.shape().to_vec();
+            out[dim] = (n + lo + hi) as usize;
+            let k = Pad1d { in_shape: t.shape().to_vec(), dim, lo, hi, mode, value };
+            t = Tensor::record(Rc::new(k), vec![t], out)?;
+        }
+        if Rc::ptr_eq(&t.0, &self.0) {
+            return self.reshape(self.shape());
+        }
+        Ok(t)
+    }
+}

@@ -1,0 +1,144 @@
+//! Batched matmul with broadcasting (torch.matmul for operands of rank >= 2) and linear
+//! (shaders/matmul.wgsl). Backward: dA = dC @ B^T and dB = A^T @ dC through the same forward kernel
+//! on materialized transposes, summed over broadcast batch dims.
+use super::binary::{aligned_shape, broadcast_shape, broadcast_strides};
+use super::{check_rank, pack8};
+use crate::error::{shape_err, Result};
+use crate::graph::{BufView, EncodeCtx, Kernel};
+use crate::tensor::{numel, Tensor};
+use std::rc::Rc;
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct Params {
+    m: u32,
+    n: u32,
+    k: u32,
+    rank_b: u32,
+    bshape: [u32; 8],
+    sa: [u32; 8],
+    sb: [u32; 8],
+}
+
+struct Matmul {
+    a: Vec<usize>,
+    b: Vec<usize>,
+    batch: Vec<usize>,
+    bias: bool,
+}
+
+impl Matmul {
+    fn mnk(&self) -> (usize, usize, usize) {
+        let r = self.a.len();
+        (self.a[r - 2], self.b[self.b.len() - 1], self.a[r - 1])
+    }
+}
+
+/// vec4 bindings must cover whole vec4s; pool buffers are sized in 256-byte steps, so round up.
+fn vec4_view(v: &BufView) -> BufView {
+    v.window(0, v.size.div_ceil(16) * 16)
+}
+
+impl Kernel for Matmul {
+    fn name(&self) -> &'static str {
+        if self.bias { "linear" } else { "matmul" }
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let (m, n, k) = self.mnk();
+        let nb = numel(&self.batch);
+        let mat = |s: &[usize]| s[..s.len() - 2].to_vec();
+        let sa: Vec<usize> = broadcast_strides(&mat(&self.a), &self.batch).iter().map(|s| s * m * k).collect();
+        let sb: Vec<usize> = broadcast_strides(&mat(&self.b), &self.batch).iter().map(|s| s * k * n).collect();
+        let p = Params { m: m as u32, n: n as u32, k: k as u32, rank_b: self.batch.len() as u32, bshape: pack8(&self.batch), sa: pack8(&sa), sb: pack8(&sb) };
+        if nb > 65535 {
+            return shape_err(self.name(), format!("batch of {nb} matrices is over 65535"));
+        }
+        let dummy;
+        let bias = if self.bias { vec4_view(&ins[2]) } else { dummy = ctx.temp(16); dummy };
+        let c = [("HAS_BIAS", if self.bias { 1.0 } else { 0.0 })];
+        let bufs = [&vec4_view(&ins[0]), &vec4_view(&ins[1]), &vec4_view(out), &bias];
+        if k % 4 == 0 && n % 4 == 0 {
+            let groups = [(n.div_ceil(8) as u32).div_ceil(8), (m.div_ceil(8) as u32).div_ceil(8), nb as u32];
+            ctx.dispatch(self.name(), "matmul", "forward_vec4", &c, &bufs, &p, groups)
+        } else {
+            let groups = [(n.div_ceil(4) as u32).div_ceil(8), (m.div_ceil(4) as u32).div_ceil(8), nb as u32];
+            ctx.dispatch(self.name(), "matmul", "forward", &c, &bufs, &p, groups)
+        }
+    }
+    fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        let (a, b) = (&inputs[0], &inputs[1]);
+        let ga = if a.requires_grad() { Some(grad.matmul(&b.transpose(-1, -2)?)?.sum_to_shape(a.shape())?) } else { None };
+        let gb = if b.requires_grad() { Some(a.transpose(-1, -2)?.matmul(grad)?.sum_to_shape(b.shape())?) } else { None };
+        let mut out = vec![ga, gb];
+        if self.bias {
+            let g = &inputs[2];
+            out.push(if g.requires_grad() { Some(grad.sum_to_shape(g.shape())?) } else { None });
+        }
+        Ok(out)
+    }
+}
+
+impl Tensor {
+    /// torch.matmul for operands of rank >= 2 (1-D operands are promoted as in PyTorch).
+    pub fn matmul(&self, other: &Tensor) -> Result<Tensor> {
+        if self.rank() == 0 || other.rank() == 0 {
+            return shape_err("matmul", "both arguments need at least one dim");
+        }
+        // 1-D promotion, as torch.matmul does, then squeeze the added dim.
+        if self.rank() == 1 {
+            let r = self.reshape(&[1, self.numel()])?.matmul(other)?;
+            let mut s = r.shape().to_vec();
+            s.remove(s.len() - 2);
+            return r.reshape(&s);
+        }
+        if other.rank() == 1 {
+            let r = self.matmul(&other.reshape(&[other.numel(), 1])?)?;
+            let mut s = r.shape().to_vec();
+            s.pop();
+            return r.reshape(&s);
+        }
+        self.matmul_bias(other, None, "matmul")
+    }
+
+    fn matmul_bias(&self, other: &Tensor, bias: Option<&Tensor>, op: &str) -> Result<Tensor> {
+        check_rank(op, self.shape())?;
+        check_rank(op, other.shape())?;
+        let (a, b) = (self.shape(), other.shape());
+        let (m, k) = (a[a.len() - 2], a[a.len() - 1]);
+        let (k2, n) = (b[b.len() - 2], b[b.len() - 1]);
+        if k != k2 {
+            return shape_err(op, format!("mat1 and mat2 shapes cannot be multiplied ({m}x{k} and {k2}x{n}); shapes {a:?} and {b:?}"));
+        }
+        let batch = broadcast_shape(op, &a[..a.len() - 2], &b[..b.len() - 2])?;
+        let rank = batch.len();
+        let a_full = [aligned_shape(&a[..a.len() - 2], rank), vec![m, k]].concat();
+        let b_full = [aligned_shape(&b[..b.len() - 2], rank), vec![k, n]].concat();
+        let mut out = batch.clone();
+        out.extend([m, n]);
+        let mut inputs = vec![self.reshape(&a_full)?, other.reshape(&b_full)?];
+        if let Some(bias) = bias {
+            if bias.shape() != [n] {
+                return shape_err(op, format!("bias of shape {:?} for {n} output features", bias.shape()));
+            }
+            inputs.push(bias.clone());
+        }
+        let kern = Matmul { a: a_full, b: b_full, batch, bias: bias.is_some() };
+        Tensor::record(Rc::new(kern), inputs, out)
+    }
+
+    /// torch.nn.functional.linear(input, weight, bias): input (..., in), weight (out, in), bias (out).
+    pub fn linear(&self, weight: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
+        if weight.rank() != 2 {
+            return shape_err("linear", format!("weight must be 2-D (out_features, in_features), got {:?}", weight.shape()));
+        }
+        if self.rank() == 0 || self.shape()[self.rank() - 1] != weight.shape()[1] {
+            return shape_err("linear", format!("input {:?} does not end in in_features = {}", self.shape(), weight.shape()[1]));
+        }
+        let lead = &self.shape()[..self.rank() - 1];
+        let x2 = self.reshape(&[numel(lead), weight.shape()[1]])?;
+        let y = x2.matmul_bias(&weight.transpose(0, 1)?, bias, "linear")?;
+        let mut s = lead.to_vec();
+        s.push(weight.shape()[0]);
+        y.reshape(&s)
+    }
+}

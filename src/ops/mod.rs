@@ -1,0 +1,34 @@
+//! One file per kernel family: shape rules, dispatch, and the backward each op registers.
+//! Every public op here has a forward and a backward WGSL entry point in shaders/<family>.wgsl.
+pub mod binary;
+pub mod layout;
+pub mod matmul;
+pub mod reduce;
+pub mod reference;
+pub mod softmax;
+pub mod unary;
+
+pub use binary::BinaryOp;
+pub use layout::PadMode;
+pub use unary::UnaryOp;
+
+/// Packs up to 8 dims into the shaders' `array<vec4<u32>, 2>`.
+pub(crate) fn pack8(v: &[usize]) -> [u32; 8] {
+    let mut a = [0u32; 8];
+    for (i, x) in v.iter().enumerate() {
+        a[i] = *x as u32;
+    }
+    a
+}
+
+pub(crate) const MAX_RANK: usize = 8;
+
+pub(crate) fn check_rank(op: &str, shape: &[usize]) -> crate::Result<()> {
+    if shape.len() > MAX_RANK {
+        return crate::error::shape_err(op, format!("rank {} is over the supported {MAX_RANK}", shape.len()));
+    }
+    if shape.iter().any(|&d| d > u32::MAX as usize) || crate::tensor::numel(shape) > u32::MAX as usize {
+        return crate::error::shape_err(op, format!("shape {shape:?} has more than 2^32 elements"));
+    }
+    Ok(())
+}

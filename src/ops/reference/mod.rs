@@ -1,0 +1,1 @@
+//! f64 CPU references of every op, used by the finite-difference gradient checks.

@@ -1,0 +1,222 @@
+//! Elementwise unary ops (shaders/unary.wgsl). Large tensors are processed in windows of at most
+//! max_storage_buffer_binding_size, so they work past the binding limit.
+use crate::error::{arg_err, Result};
+use crate::graph::{grid, BufView, EncodeCtx, Kernel};
+use crate::tensor::Tensor;
+use std::rc::Rc;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum UnaryOp {
+    Neg,
+    Relu,
+    Relu6,
+    LeakyRelu { negative_slope: f32 },
+    /// GELU with the exact erf form (`approximate='none'`).
+    Gelu,
+    /// GELU with the tanh approximation (`approximate='tanh'`).
+    GeluTanh,
+    Silu,
+    Sigmoid,
+    Tanh,
+    Exp,
+    Log,
+    Sqrt,
+    Pow { exponent: f32 },
+    Clamp { min: f32, max: f32 },
+    Abs,
+    /// alpha * x + beta (scalar multiply and add).
+    Affine { alpha: f32, beta: f32 },
+}
+
+impl UnaryOp {
+    fn code(self) -> (u32, f32, f32) {
+        use UnaryOp::*;
+        match self {
+            Neg => (0, 0.0, 0.0),
+            Relu => (1, 0.0, 0.0),
+            Relu6 => (2, 0.0, 0.0),
+            LeakyRelu { negative_slope } => (3, negative_slope, 0.0),
+            Gelu => (4, 0.0, 0.0),
+            GeluTanh => (5, 0.0, 0.0),
+            Silu => (6, 0.0, 0.0),
+            Sigmoid => (7, 0.0, 0.0),
+            Tanh => (8, 0.0, 0.0),
+            Exp => (9, 0.0, 0.0),
+            Log => (10, 0.0, 0.0),
+            Sqrt => (11, 0.0, 0.0),
+            Pow { exponent } => (12, exponent, 0.0),
+            Clamp { min, max } => (13, min, max),
+            Abs => (14, 0.0, 0.0),
+            Affine { alpha, beta } => (15, alpha, beta),
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        use UnaryOp::*;
+        match self {
+            Neg => "neg",
+            Relu => "relu",
+            Relu6 => "relu6",
+            LeakyRelu { .. } => "leaky_relu",
+            Gelu | GeluTanh => "gelu",
+            Silu => "silu",
+            Sigmoid => "sigmoid",
+            Tanh => "tanh",
+            Exp => "exp",
+            Log => "log",
+            Sqrt => "sqrt",
+            Pow { .. } => "pow",
+            Clamp { .. } => "clamp",
+            Abs => "abs",
+            Affine { .. } => "affine",
+        }
+    }
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct Params {
+    n: u32,
+    alpha: f32,
+    beta: f32,
+    pad: u32,
+}
+
+/// Splits `n` f32 elements into windows that fit one binding and start on an aligned offset.
+pub(crate) fn windows(ctx: &EncodeCtx, n: u64) -> Vec<(u64, u64)> {
+    let align_el = ctx.offset_alignment().max(4) / 4;
+    let max_el = (ctx.max_binding() / 4) / align_el * align_el;
+    let mut out = Vec::new();
+    let mut start = 0;
+    while start < n || (n == 0 && out.is_empty()) {
+        let len = (n - start).min(max_el);
+        out.push((start, len));
+        start += len;
+        if n == 0 {
+            break;
+        }
+    }
+    out
+}
+
+struct Unary {
+    op: UnaryOp,
+    n: usize,
+}
+
+impl Kernel for Unary {
+    fn name(&self) -> &'static str {
+        self.op.name()
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let (code, alpha, beta) = self.op.code();
+        for (s, len) in windows(ctx, self.n as u64) {
+            let p = Params { n: len as u32, alpha, beta, pad: 0 };
+            let (o, b) = (s * 4, (len * 4).max(4));
+            ctx.dispatch(self.name(), "unary", "forward", &[("OP", code as f64)], &[&ins[0].window(o, b), &out.window(o, b)], &p, grid(len, 256))?;
+        }
+        Ok(())
+    }
+    fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        let k = Rc::new(UnaryBackward { op: self.op, n: self.n });
+        Ok(vec![Some(Tensor::record(k, vec![inputs[0].clone(), grad.clone()], inputs[0].shape().to_vec())?)])
+    }
+}
+
+/// gx = gy * f'(x): its own kernel (the `backward` entry point), itself differentiable only to
+/// first order.
+struct UnaryBackward {
+    op: UnaryOp,
+    n: usize,
+}
+
+impl Kernel for UnaryBackward {
+    fn name(&self) -> &'static str {
+        "unary_backward"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let (code, alpha, beta) = self.op.code();
+        for (s, len) in windows(ctx, self.n as u64) {
+            let p = Params { n: len as u32, alpha, beta, pad: 0 };
+            let (o, b) = (s * 4, (len * 4).max(4));
+            ctx.dispatch(
+                "unary_backward",
+                "unary",
+                "backward",
+                &[("OP", code as f64)],
+                &[&ins[0].window(o, b), &ins[1].window(o, b), &out.window(o, b)],
+                &p,
+                grid(len, 256),
+            )?;
+        }
+        Ok(())
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        arg_err("unary_backward", "second-order gradients are not supported")
+    }
+}
+
+impl Tensor {
+    pub fn unary(&self, op: UnaryOp) -> Result<Tensor> {
+        super::check_rank(op.name(), self.shape())?;
+        Tensor::record(Rc::new(Unary { op, n: self.numel() }), vec![self.clone()], self.shape().to_vec())
+    }
+    pub fn neg(&self) -> Result<Tensor> {
+        self.unary(UnaryOp::Neg)
+    }
+    pub fn relu(&self) -> Result<Tensor> {
+        self.unary(UnaryOp::Relu)
+    }
+    pub fn relu6(&self) -> Result<Tensor> {
+        self.unary(UnaryOp::Relu6)
+    }
+    pub fn leaky_relu(&self, negative_slope: f32) -> Result<Tensor> {
+        self.unary(UnaryOp::LeakyRelu { negative_slope })
+    }
+    /// `approximate` is "none" or "tanh", as in torch.nn.functional.gelu.
+    pub fn gelu(&self, approximate: &str) -> Result<Tensor> {
+        match approximate {
+            "none" => self.unary(UnaryOp::Gelu),
+            "tanh" => self.unary(UnaryOp::GeluTanh),
+            other => arg_err("gelu", format!("approximate must be 'none' or 'tanh', got '{other}'")),
+        }
+    }
+    pub fn silu(&self) -> Result<Tensor> {
+        self.unary(UnaryOp::Silu)
+    }
+    pub fn sigmoid(&self) -> Result<Tensor> {
+        self.unary(UnaryOp::Sigmoid)
+    }
+    pub fn tanh(&self) -> Result<Tensor> {
+        self.unary(UnaryOp::Tanh)
+    }
+    pub fn exp(&self) -> Result<Tensor> {
+        self.unary(UnaryOp::Exp)
+    }
+    pub fn log(&self) -> Result<Tensor> {
+        self.unary(UnaryOp::Log)
+    }
+    pub fn sqrt(&self) -> Result<Tensor> {
+        self.unary(UnaryOp::Sqrt)
+    }
+    pub fn abs(&self) -> Result<Tensor> {
+        self.unary(UnaryOp::Abs)
+    }
+    /// Elementwise power with a scalar exponent (torch.pow(input, exponent: float)).
+    pub fn pow_scalar(&self, exponent: f32) -> Result<Tensor> {
+        self.unary(UnaryOp::Pow { exponent })
+    }
+    /// torch.clamp(input, min, max); a missing bound is None.
+    pub fn clamp(&self, min: Option<f32>, max: Option<f32>) -> Result<Tensor> {
+        if min.is_none() && max.is_none() {
+            return arg_err("clamp", "at least one of min or max must be given");
+        }
+        self.unary(UnaryOp::Clamp { min: min.unwrap_or(f32::MIN), max: max.unwrap_or(f32::MAX) })
+    }
+    pub fn mul_scalar(&self, s: f32) -> Result<Tensor> {
+        self.unary(UnaryOp::Affine { alpha: s, beta: 0.0 })
+    }
+    pub fn add_scalar(&self, s: f32) -> Result<Tensor> {
+        self.unary(UnaryOp::Affine { alpha: 1.0, beta: s })
+    }
+}

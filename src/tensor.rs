@@ -1,0 +1,242 @@
+//! The tensor handle: shape, device, and either a pending graph node or a ready pooled buffer.
+//! Tensors are lazy: an op records a node; nothing runs until a result is read or `Device::run`
+//! realizes it. Layout is always contiguous row-major f32.
+use crate::error::{shape_err, Error, Result};
+use crate::gpu::{BufKind, Device, PooledBuffer};
+use crate::graph::{exec, Kernel};
+use std::cell::{Cell, RefCell};
+use std::rc::Rc;
+
+#[derive(Clone)]
+pub struct Tensor(pub(crate) Rc<TensorInner>);
+
+pub(crate) struct TensorInner {
+    pub(crate) id: u64,
+    pub(crate) shape: Vec<usize>,
+    pub(crate) dev: Device,
+    pub(crate) state: RefCell<State>,
+    /// The node that produced this tensor, kept for backward while autodiff records.
+    pub(crate) grad_fn: RefCell<Option<Node>>,
+    pub(crate) requires_grad: Cell<bool>,
+    pub(crate) grad: RefCell<Option<Tensor>>,
+}
+
+pub(crate) enum State {
+    Pending(Node),
+    Ready(Rc<PooledBuffer>),
+    /// Transient while the executor holds the node.
+    Running,
+}
+
+#[derive(Clone)]
+pub(crate) struct Node {
+    pub(crate) kernel: Rc<dyn Kernel>,
+    pub(crate) inputs: Vec<Tensor>,
+}
+
+pub fn numel(shape: &[usize]) -> usize {
+    shape.iter().product()
+}
+
+/// Row-major strides in elements.
+pub fn strides(shape: &[usize]) -> Vec<usize> {
+    let mut s = vec![1; shape.len()];
+    for i in (0..shape.len().saturating_sub(1)).rev() {
+        s[i] = s[i + 1] * shape[i + 1];
+    }
+    s
+}
+
+/// Normalizes a possibly negative dim (PyTorch style) against a rank.
+pub fn norm_dim(op: &str, dim: i64, rank: usize) -> Result<usize> {
+    let r = rank.max(1) as i64;
+    let d = if dim < 0 { dim + r } else { dim };
+    if d < 0 || d >= r {
+        return Err(Error::Argument {
+            op: op.into(),
+            msg: format!("dim {dim} is out of range for a tensor of rank {rank}"),
+        });
+    }
+    Ok(d as usize)
+}
+
+impl Tensor {
+    fn make(dev: &Device, shape: Vec<usize>, state: State) -> Tensor {
+        Tensor(Rc::new(TensorInner {
+            id: dev.inner.fresh_id(),
+            shape,
+            dev: dev.clone(),
+            state: RefCell::new(state),
+            grad_fn: RefCell::new(None),
+            requires_grad: Cell::new(false),
+            grad: RefCell::new(None),
+        }))
+    }
+
+    pub(crate) fn check_size(dev: &Device, op: &str, shape: &[usize]) -> Result<u64> {
+        let bytes = numel(shape) as u64 * 4;
+        let max = dev.limits().max_buffer_size;
+        if bytes > max {
+            return Err(Error::Limit { op: op.into(), limit: "max_buffer_size", requested: bytes, max });
+        }
+        Ok(bytes)
+    }
+
+    /// Uploads host data. `data.len()` must equal the product of `shape`.
+    pub fn from_slice(dev: &Device, data: &[f32], shape: &[usize]) -> Result<Tensor> {
+        if data.len() != numel(shape) {
+            return shape_err("from_slice", format!("{} values do not fill shape {:?}", data.len(), shape));
+        }
+        let bytes = Self::check_size(dev, "from_slice", shape)?;
+        let buf = PooledBuffer::new(&dev.inner, bytes, BufKind::Storage);
+        if bytes > 0 {
+            dev.inner.queue.write_buffer(&buf.buffer, 0, bytemuck::cast_slice(data));
+        }
+        Ok(Self::make(dev, shape.to_vec(), State::Ready(Rc::new(buf))))
+    }
+
+    pub fn full(dev: &Device, shape: &[usize], value: f32) -> Result<Tensor> {
+        Self::from_slice(dev, &vec![value; numel(shape)], shape)
+    }
+
+    pub fn zeros(dev: &Device, shape: &[usize]) -> Result<Tensor> {
+        Self::full(dev, shape, 0.0)
+    }
+
+    pub fn ones(dev: &Device, shape: &[usize]) -> Result<Tensor> {
+        Self::full(dev, shape, 1.0)
+    }
+
+    pub fn scalar(dev: &Device, value: f32) -> Result<Tensor> {
+        Self::from_slice(dev, &[value], &[])
+    }
+
+    /// Records a node. Autodiff state is kept when grad mode is on and an input requires grad.
+    pub(crate) fn record(kernel: Rc<dyn Kernel>, inputs: Vec<Tensor>, shape: Vec<usize>) -> Result<Tensor> {
+        let dev = inputs[0].0.dev.clone();
+        if let Some(bad) = inputs.iter().find(|t| !Rc::ptr_eq(&t.0.dev.inner, &dev.inner)) {
+            return shape_err(kernel.name(), format!("input {:?} lives on another device", bad.shape()));
+        }
+        Self::check_size(&dev, kernel.name(), &shape)?;
+        let track = dev.grad_enabled() && inputs.iter().any(|t| t.requires_grad());
+        let node = Node { kernel, inputs };
+        let t = Self::make(&dev, shape, State::Pending(node.clone()));
+        if track {
+            *t.0.grad_fn.borrow_mut() = Some(node);
+            t.0.requires_grad.set(true);
+        }
+        Ok(t)
+    }
+
+    pub fn shape(&self) -> &[usize] {
+        &self.0.shape
+    }
+
+    pub fn rank(&self) -> usize {
+        self.0.shape.len()
+    }
+
+    pub fn numel(&self) -> usize {
+        numel(&self.0.shape)
+    }
+
+    pub fn device(&self) -> &Device {
+        &self.0.dev
+    }
+
+    pub fn id(&self) -> u64 {
+        self.0.id
+    }
+
+    /// Size of `dim` (negative counts from the end).
+    pub fn size(&self, dim: i64) -> Result<usize> {
+        Ok(self.0.shape[norm_dim("size", dim, self.rank())?])
+    }
+
+    pub fn requires_grad(&self) -> bool {
+        self.0.requires_grad.get()
+    }
+
+    /// Marks a leaf as a parameter whose gradient is accumulated by `backward`.
+    pub fn requires_grad_(self, on: bool) -> Tensor {
+        self.0.requires_grad.set(on);
+        self
+    }
+
+    pub fn is_leaf(&self) -> bool {
+        self.0.grad_fn.borrow().is_none()
+    }
+
+    /// The accumulated gradient of a leaf, if backward has reached it.
+    pub fn grad(&self) -> Option<Tensor> {
+        self.0.grad.borrow().clone()
+    }
+
+    pub fn zero_grad(&self) {
+        *self.0.grad.borrow_mut() = None;
+    }
+
+    /// A tensor with the same value that autodiff does not see through.
+    pub fn detach(&self) -> Tensor {
+        let t = Self::make(&self.0.dev, self.0.shape.clone(), State::Running);
+        *t.0.state.borrow_mut() = match &*self.0.state.borrow() {
+            State::Ready(b) => State::Ready(b.clone()),
+            _ => State::Pending(Node { kernel: Rc::new(crate::graph::Alias), inputs: vec![self.clone()] }),
+        };
+        t
+    }
+
+    pub fn is_ready(&self) -> bool {
+        matches!(&*self.0.state.borrow(), State::Ready(_))
+    }
+
+    /// Computes the tensor (if pending) and reads it back.
+    pub fn to_vec(&self) -> Result<Vec<f32>> {
+        Ok(exec::execute(&self.0.dev, &[], &[self])?.remove(0))
+    }
+
+    /// The single value of a one-element tensor.
+    pub fn item(&self) -> Result<f32> {
+        if self.numel() != 1 {
+            return shape_err("item", format!("tensor of shape {:?} has {} elements, not 1", self.shape(), self.numel()));
+        }
+        Ok(self.to_vec()?[0])
+    }
+
+    /// Replaces this tensor's value (keeping its identity, e.g. a parameter) by `f(old value)`.
+    /// Used by optimizers; the update is recorded lazily like any op.
+    pub fn update(&self, f: impl FnOnce(&Tensor) -> Result<Tensor>) -> Result<()> {
+        let old_state = std::mem::replace(&mut *self.0.state.borrow_mut(), State::Running);
+        let old = Self::make(&self.0.dev, self.0.shape.clone(), old_state);
+        let new = match self.0.dev.no_grad(|| f(&old)) {
+            Ok(n) => n,
+            Err(e) => {
+                let back = std::mem::replace(&mut *old.0.state.borrow_mut(), State::Running);
+                *self.0.state.borrow_mut() = back;
+                return Err(e);
+            }
+        };
+        if new.shape() != self.shape() {
+            return shape_err("update", format!("new value {:?} for tensor {:?}", new.shape(), self.shape()));
+        }
+        let state = match Rc::try_unwrap(new.0) {
+            Ok(inner) => inner.state.into_inner(),
+            Err(rc) => State::Pending(Node { kernel: Rc::new(crate::graph::Alias), inputs: vec![Tensor(rc)] }),
+        };
+        *self.0.state.borrow_mut() = state;
+        Ok(())
+    }
+
+    pub(crate) fn buffer(&self) -> Option<Rc<PooledBuffer>> {
+        match &*self.0.state.borrow() {
+            State::Ready(b) => Some(b.clone()),
+            _ => None,
+        }
+    }
+}
+
+impl std::fmt::Debug for Tensor {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Tensor(id={}, shape={:?}, ready={})", self.0.id, self.0.shape, self.is_ready())
+    }
+}
