@@ -17,19 +17,6 @@ struct P {
 @group(0) @binding(3) var<storage, read_write> b3: array<f32>;
 @group(0) @binding(4) var<storage, read_write> b4: array<f32>;
 
-fn powf_(x: f32, e: f32) -> f32 {
-    if (e == 0.0) { return 1.0; }
-    if (x == 0.0) { return select(1.0 / 0.0, 0.0, e > 0.0); }
-    if (x < 0.0) {
-        if (e == round(e)) {
-            let r = pow(-x, e);
-            return select(r, -r, abs(e - 2.0 * floor(e / 2.0)) == 1.0);
-        }
-        return bitcast<f32>(0x7fc00000u);
-    }
-    return pow(x, e);
-}
-
 fn f(a: f32, b: f32) -> f32 {
     switch OP {
         case 0u: { return a + p.alpha * b; }

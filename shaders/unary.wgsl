@@ -36,25 +36,6 @@ fn sigmoid_(x: f32) -> f32 {
     return e / (1.0 + e);
 }
 
-// x^e with PyTorch's results for negative bases and integer exponents, and for zero.
-fn powf_(x: f32, e: f32) -> f32 {
-    if (e == 0.0) {
-        return 1.0;
-    }
-    if (x == 0.0) {
-        return select(1.0 / 0.0, 0.0, e > 0.0);
-    }
-    if (x < 0.0) {
-        if (e == round(e)) {
-            let r = pow(-x, e);
-            let odd = abs(e - 2.0 * floor(e / 2.0)) == 1.0;
-            return select(r, -r, odd);
-        }
-        return bitcast<f32>(0x7fc00000u);
-    }
-    return pow(x, e);
-}
-
 fn f(x: f32) -> f32 {
     switch OP {
         case 0u: { return -x; }

@@ -22,11 +22,23 @@ pub struct OpSpec {
     pub run: fn(&Args) -> Result<Tensor>,
 }
 
-/// The inputs and attributes of one call.
+/// The inputs and (defaulted) attributes of one call.
 pub struct Args {
-    pub op: &'static str,
     pub tensors: BTreeMap<String, Tensor>,
-    pub attrs: BTreeMap<String, String>,
+    pub attrs: Attrs,
+}
+
+/// Attribute values of one call, every default filled in, with typed accessors.
+pub struct Attrs {
+    pub op: &'static str,
+    pub values: BTreeMap<String, String>,
+}
+
+impl std::ops::Deref for Args {
+    type Target = Attrs;
+    fn deref(&self) -> &Attrs {
+        &self.attrs
+    }
 }
 
 fn bad(op: &str, msg: String) -> Error {
@@ -35,7 +47,8 @@ fn bad(op: &str, msg: String) -> Error {
 
 impl Args {
     pub fn t(&self, name: &str) -> Result<&Tensor> {
-        self.tensors.get(name).ok_or_else(|| bad(self.op, format!("missing tensor '{name}'")))
+        let op = self.attrs.op;
+        self.tensors.get(name).ok_or_else(|| bad(op, format!("missing tensor '{name}'")))
     }
     pub fn opt(&self, name: &str) -> Option<&Tensor> {
         self.tensors.get(name)
@@ -44,8 +57,11 @@ impl Args {
     pub fn list(&self, name: &str) -> Vec<Tensor> {
         (0..).map_while(|i| self.tensors.get(&format!("{name}.{i}")).cloned()).collect()
     }
+}
+
+impl Attrs {
     fn raw(&self, name: &str) -> Option<&str> {
-        self.attrs.get(name).map(|s| s.as_str())
+        self.values.get(name).map(|s| s.as_str())
     }
     pub fn s(&self, name: &str) -> Result<String> {
         self.raw(name).map(|s| s.to_string()).ok_or_else(|| bad(self.op, format!("missing attribute '{name}'")))
@@ -223,24 +239,7 @@ pub fn run_op(
 ) -> Result<BTreeMap<String, HostTensor>> {
     let spec = find(op).ok_or_else(|| bad(op, format!("unknown op '{op}' (see `geostereo kernel --list`)")))?;
     check_names(spec, &inputs.keys().collect::<Vec<_>>())?;
-    let mut full = BTreeMap::new();
-    for (k, v) in attrs {
-        if !spec.attrs.iter().any(|a| a.name == k) {
-            let names: Vec<&str> = spec.attrs.iter().map(|a| a.name).collect();
-            return Err(bad(op, format!("unknown attribute '{k}' (expected {})", if names.is_empty() { "none".into() } else { names.join(", ") })));
-        }
-        full.insert(k.clone(), v.clone());
-    }
-    for at in spec.attrs {
-        if !full.contains_key(at.name) {
-            match at.default {
-                Some(d) => {
-                    full.insert(at.name.to_string(), d.to_string());
-                }
-                None => return Err(bad(op, format!("missing attribute '{}'", at.name))),
-            }
-        }
-    }
+    let attrs = resolve_attrs(spec, attrs)?;
     let mut tensors = BTreeMap::new();
     for (k, h) in inputs {
         if h.data.iter().any(|v| !v.is_finite()) && grad_output.is_some() {
@@ -249,7 +248,7 @@ pub fn run_op(
         let t = Tensor::from_slice(dev, &h.data, &h.shape)?.requires_grad_(grad_output.is_some());
         tensors.insert(k.clone(), t);
     }
-    let args = Args { op: spec.name, tensors, attrs: full };
+    let args = Args { tensors, attrs };
     let out = (spec.run)(&args)?;
     let mut names = vec!["output".to_string()];
     let mut outs = vec![out.clone()];
@@ -278,3 +277,28 @@ pub fn run_op(
         .map(|(n, (t, data))| (n, HostTensor { shape: t.shape().to_vec(), data }))
         .collect())
 }
+
+/// Checks attribute names against the spec and fills in the defaults.
+pub fn resolve_attrs(spec: &OpSpec, attrs: &BTreeMap<String, String>) -> Result<Attrs> {
+    let op = spec.name;
+    let mut full = BTreeMap::new();
+    for (k, v) in attrs {
+        if !spec.attrs.iter().any(|a| a.name == k) {
+            let names: Vec<&str> = spec.attrs.iter().map(|a| a.name).collect();
+            return Err(bad(op, format!("unknown attribute '{k}' (expected {})", if names.is_empty() { "none".into() } else { names.join(", ") })));
+        }
+        full.insert(k.clone(), v.clone());
+    }
+    for at in spec.attrs {
+        if !full.contains_key(at.name) {
+            match at.default {
+                Some(d) => {
+                    full.insert(at.name.to_string(), d.to_string());
+                }
+                None => return Err(bad(op, format!("missing attribute '{}'", at.name))),
+            }
+        }
+    }
+    Ok(Attrs { op: spec.name, values: full })
+}
+

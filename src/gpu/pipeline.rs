@@ -101,7 +101,4 @@ impl PipelineCache {
         Ok(p)
     }
 
-    pub(crate) fn len(&self) -> usize {
-        self.pipelines.len()
-    }
 }

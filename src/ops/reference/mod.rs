@@ -1,1 +1,341 @@
-//! f64 CPU references of every op, used by the finite-difference gradient checks.
+//! f64 CPU references of every op in the kernel runner, with the same argument names and
+//! attributes. They define the finite-difference gradient checks (tests/kernels.rs) and are kept
+//! deliberately naive: plain loops over coordinates, no sharing with the GPU path.
+use crate::cli::runner::Attrs;
+use crate::error::{arg_err, Result};
+use crate::tensor::numel;
+use std::collections::BTreeMap;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct RefTensor {
+    pub shape: Vec<usize>,
+    pub data: Vec<f64>,
+}
+
+impl RefTensor {
+    pub fn new(shape: Vec<usize>, data: Vec<f64>) -> RefTensor {
+        assert_eq!(numel(&shape), data.len());
+        RefTensor { shape, data }
+    }
+    fn map(&self, f: impl Fn(f64) -> f64) -> RefTensor {
+        RefTensor::new(self.shape.clone(), self.data.iter().map(|&x| f(x)).collect())
+    }
+}
+
+fn unravel(mut i: usize, shape: &[usize]) -> Vec<usize> {
+    let mut c = vec![0; shape.len()];
+    for k in (0..shape.len()).rev() {
+        c[k] = i % shape[k];
+        i /= shape[k];
+    }
+    c
+}
+
+fn ravel(c: &[usize], shape: &[usize]) -> usize {
+    c.iter().zip(shape).fold(0, |acc, (&x, &d)| acc * d + x)
+}
+
+fn norm(op: &str, d: i64, r: usize) -> Result<usize> {
+    crate::tensor::norm_dim(op, d, r)
+}
+
+/// erf to ~1e-13: Taylor series below 4, asymptotic erfc above.
+pub fn erf(x: f64) -> f64 {
+    let z = x.abs();
+    let r = if z < 4.0 {
+        let mut term = z;
+        let mut sum = z;
+        let mut n = 0.0;
+        while term.abs() > 1e-17 * sum.abs() {
+            n += 1.0;
+            term *= -z * z / n;
+            sum += term / (2.0 * n + 1.0);
+        }
+        sum * 2.0 / std::f64::consts::PI.sqrt()
+    } else {
+        let x2 = z * z;
+        1.0 - (-x2).exp() / (z * std::f64::consts::PI.sqrt()) * (1.0 - 1.0 / (2.0 * x2) + 3.0 / (4.0 * x2 * x2) - 15.0 / (8.0 * x2 * x2 * x2))
+    };
+    r.copysign(x)
+}
+
+fn sigmoid(x: f64) -> f64 {
+    1.0 / (1.0 + (-x).exp())
+}
+
+fn broadcast(a: &RefTensor, b: &RefTensor, f: impl Fn(f64, f64) -> f64) -> Result<RefTensor> {
+    let out = super::binary::broadcast_shape("reference", &a.shape, &b.shape)?;
+    let r = out.len();
+    let al = super::binary::aligned_shape(&a.shape, r);
+    let bl = super::binary::aligned_shape(&b.shape, r);
+    let data = (0..numel(&out))
+        .map(|i| {
+            let c = unravel(i, &out);
+            let ca: Vec<usize> = c.iter().zip(&al).map(|(&x, &d)| if d == 1 { 0 } else { x }).collect();
+            let cb: Vec<usize> = c.iter().zip(&bl).map(|(&x, &d)| if d == 1 { 0 } else { x }).collect();
+            f(a.data[ravel(&ca, &al)], b.data[ravel(&cb, &bl)])
+        })
+        .collect();
+    Ok(RefTensor::new(out, data))
+}
+
+fn reduce(x: &RefTensor, dims: &[i64], keepdim: bool, init: f64, f: impl Fn(f64, f64) -> f64, mean: bool) -> Result<RefTensor> {
+    let r = x.shape.len();
+    let mut ds: Vec<usize> = if dims.is_empty() { (0..r).collect() } else { dims.iter().map(|&d| norm("reduce", d, r)).collect::<Result<_>>()? };
+    ds.sort();
+    let keep: Vec<usize> = (0..r).map(|i| if ds.contains(&i) { 1 } else { x.shape[i] }).collect();
+    let mut out = vec![init; numel(&keep)];
+    for (i, &v) in x.data.iter().enumerate() {
+        let mut c = unravel(i, &x.shape);
+        for &d in &ds {
+            c[d] = 0;
+        }
+        let o = ravel(&c, &keep);
+        out[o] = f(out[o], v);
+    }
+    if mean {
+        let n: usize = ds.iter().map(|&d| x.shape[d]).product();
+        out.iter_mut().for_each(|v| *v /= n as f64);
+    }
+    let shape = if keepdim { keep } else { (0..r).filter(|i| !ds.contains(i)).map(|i| x.shape[i]).collect() };
+    Ok(RefTensor::new(shape, out))
+}
+
+fn softmax(x: &RefTensor, dim: i64, log: bool) -> Result<RefTensor> {
+    let d = norm("softmax", dim, x.shape.len())?;
+    let (outer, n, inner) = (numel(&x.shape[..d]), x.shape[d], numel(&x.shape[d + 1..]));
+    let mut out = x.data.clone();
+    for o in 0..outer {
+        for i in 0..inner {
+            let idx = |k: usize| (o * n + k) * inner + i;
+            let m = (0..n).map(|k| x.data[idx(k)]).fold(f64::NEG_INFINITY, f64::max);
+            let s: f64 = (0..n).map(|k| (x.data[idx(k)] - m).exp()).sum();
+            for k in 0..n {
+                let v = x.data[idx(k)] - m;
+                out[idx(k)] = if log { v - s.ln() } else { v.exp() / s };
+            }
+        }
+    }
+    Ok(RefTensor::new(x.shape.clone(), out))
+}
+
+fn matmul(a: &RefTensor, b: &RefTensor) -> Result<RefTensor> {
+    let a2 = if a.shape.len() == 1 { RefTensor::new(vec![1, a.shape[0]], a.data.clone()) } else { a.clone() };
+    let b2 = if b.shape.len() == 1 { RefTensor::new(vec![b.shape[0], 1], b.data.clone()) } else { b.clone() };
+    let (ra, rb) = (a2.shape.len(), b2.shape.len());
+    let (m, k, n) = (a2.shape[ra - 2], a2.shape[ra - 1], b2.shape[rb - 1]);
+    if b2.shape[rb - 2] != k {
+        return arg_err("matmul", "inner dims differ");
+    }
+    let batch = super::binary::broadcast_shape("matmul", &a2.shape[..ra - 2], &b2.shape[..rb - 2])?;
+    let al = super::binary::aligned_shape(&a2.shape[..ra - 2], batch.len());
+    let bl = super::binary::aligned_shape(&b2.shape[..rb - 2], batch.len());
+    let nb = numel(&batch);
+    let mut out = vec![0.0; nb * m * n];
+    for z in 0..nb {
+        let c = unravel(z, &batch);
+        let za = ravel(&c.iter().zip(&al).map(|(&x, &d)| if d == 1 { 0 } else { x }).collect::<Vec<_>>(), &al);
+        let zb = ravel(&c.iter().zip(&bl).map(|(&x, &d)| if d == 1 { 0 } else { x }).collect::<Vec<_>>(), &bl);
+        for i in 0..m {
+            for j in 0..n {
+                out[(z * m + i) * n + j] = (0..k).map(|t| a2.data[(za * m + i) * k + t] * b2.data[(zb * k + t) * n + j]).sum();
+            }
+        }
+    }
+    let mut shape = batch;
+    if a.shape.len() > 1 {
+        shape.push(m);
+    }
+    if b.shape.len() > 1 {
+        shape.push(n);
+    }
+    Ok(RefTensor::new(shape, out))
+}
+
+fn gather(x: &RefTensor, out_shape: Vec<usize>, src: impl Fn(&[usize]) -> Option<Vec<usize>>, fill: f64) -> RefTensor {
+    let data = (0..numel(&out_shape))
+        .map(|i| match src(&unravel(i, &out_shape)) {
+            Some(c) => x.data[ravel(&c, &x.shape)],
+            None => fill,
+        })
+        .collect();
+    RefTensor::new(out_shape, data)
+}
+
+fn pad(x: &RefTensor, pad: &[i64], mode: &str, value: f64) -> Result<RefTensor> {
+    let r = x.shape.len();
+    let mut lo = vec![0i64; r];
+    let mut out = x.shape.clone();
+    for (i, p) in pad.chunks(2).enumerate() {
+        let d = r - 1 - i;
+        lo[d] = p[0];
+        out[d] = (x.shape[d] as i64 + p[0] + p[1]) as usize;
+    }
+    let shape = x.shape.clone();
+    let mode = mode.to_string();
+    Ok(gather(
+        x,
+        out,
+        |c| {
+            let mut s = Vec::with_capacity(r);
+            for d in 0..r {
+                let n = shape[d] as i64;
+                let mut v = c[d] as i64 - lo[d];
+                match mode.as_str() {
+                    "replicate" => v = v.clamp(0, n - 1),
+                    "reflect" => {
+                        if v < 0 {
+                            v = -v;
+                        }
+                        if v >= n {
+                            v = 2 * (n - 1) - v;
+                        }
+                    }
+                    _ => {
+                        if v < 0 || v >= n {
+                            return None;
+                        }
+                    }
+                }
+                s.push(v as usize);
+            }
+            Some(s)
+        },
+        value,
+    ))
+}
+
+/// Evaluates `op` in f64. `inputs` are named as in the kernel runner.
+pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefTensor> {
+    let t = |n: &str| x.get(n).ok_or_else(|| crate::Error::Argument { op: op.into(), msg: format!("missing {n}") });
+    let input = || t("input");
+    Ok(match op {
+        "neg" => input()?.map(|v| -v),
+        "relu" => input()?.map(|v| v.max(0.0)),
+        "relu6" => input()?.map(|v| v.clamp(0.0, 6.0)),
+        "leaky_relu" => {
+            let s = a.f("negative_slope")? as f64;
+            input()?.map(|v| if v > 0.0 { v } else { v * s })
+        }
+        "gelu" => {
+            if a.s("approximate")? == "tanh" {
+                let c = (2.0 / std::f64::consts::PI).sqrt();
+                input()?.map(|v| 0.5 * v * (1.0 + (c * (v + 0.044715 * v * v * v)).tanh()))
+            } else {
+                input()?.map(|v| 0.5 * v * (1.0 + erf(v / std::f64::consts::SQRT_2)))
+            }
+        }
+        "silu" => input()?.map(|v| v * sigmoid(v)),
+        "sigmoid" => input()?.map(sigmoid),
+        "tanh" => input()?.map(f64::tanh),
+        "exp" => input()?.map(f64::exp),
+        "log" => input()?.map(f64::ln),
+        "sqrt" => input()?.map(f64::sqrt),
+        "abs" => input()?.map(f64::abs),
+        "clamp" => {
+            let (lo, hi) = (a.opt_f("min")?.map(|v| v as f64), a.opt_f("max")?.map(|v| v as f64));
+            input()?.map(|v| {
+                let v = lo.map_or(v, |l| v.max(l));
+                hi.map_or(v, |h| v.min(h))
+            })
+        }
+        "pow" => match x.get("exponent") {
+            Some(e) => broadcast(input()?, e, f64::powf)?,
+            None => {
+                let e = a.f("exponent")? as f64;
+                input()?.map(|v| v.powf(e))
+            }
+        },
+        "add" | "sub" => {
+            let al = a.f("alpha")? as f64 * if op == "sub" { -1.0 } else { 1.0 };
+            broadcast(input()?, t("other")?, |p, q| p + al * q)?
+        }
+        "mul" => broadcast(input()?, t("other")?, |p, q| p * q)?,
+        "div" => broadcast(input()?, t("other")?, |p, q| p / q)?,
+        "maximum" => broadcast(input()?, t("other")?, f64::max)?,
+        "minimum" => broadcast(input()?, t("other")?, f64::min)?,
+        "sum" => reduce(input()?, &a.ints("dim")?, a.b("keepdim")?, 0.0, |p, q| p + q, false)?,
+        "mean" => reduce(input()?, &a.ints("dim")?, a.b("keepdim")?, 0.0, |p, q| p + q, true)?,
+        "amax" => reduce(input()?, &a.ints("dim")?, a.b("keepdim")?, f64::NEG_INFINITY, f64::max, false)?,
+        "softmax" => softmax(input()?, a.i("dim")?, false)?,
+        "log_softmax" => softmax(input()?, a.i("dim")?, true)?,
+        "matmul" => matmul(input()?, t("other")?)?,
+        "linear" => {
+            let w = t("weight")?;
+            let wt = RefTensor::new(vec![w.shape[1], w.shape[0]], (0..w.data.len()).map(|i| w.data[(i % w.shape[0]) * w.shape[1] + i / w.shape[0]]).collect());
+            let y = matmul(input()?, &wt)?;
+            match x.get("bias") {
+                Some(b) => broadcast(&y, b, |p, q| p + q)?,
+                None => y,
+            }
+        }
+        "permute" | "transpose" => {
+            let i = input()?;
+            let r = i.shape.len();
+            let dims: Vec<usize> = if op == "permute" {
+                a.ints("dims")?.iter().map(|&d| norm(op, d, r)).collect::<Result<_>>()?
+            } else {
+                let mut d: Vec<usize> = (0..r).collect();
+                d.swap(norm(op, a.i("dim0")?, r)?, norm(op, a.i("dim1")?, r)?);
+                d
+            };
+            let out: Vec<usize> = dims.iter().map(|&d| i.shape[d]).collect();
+            gather(i, out, |c| {
+                let mut s = vec![0; r];
+                for (k, &d) in dims.iter().enumerate() {
+                    s[d] = c[k];
+                }
+                Some(s)
+            }, 0.0)
+        }
+        "reshape" => {
+            let i = input()?;
+            let sh = a.ints("shape")?;
+            let known: i64 = sh.iter().filter(|&&d| d != -1).product();
+            RefTensor::new(sh.iter().map(|&d| if d == -1 { i.data.len() / known as usize } else { d as usize }).collect(), i.data.clone())
+        }
+        "expand" => {
+            let i = input()?;
+            let out: Vec<usize> = a.ints("size")?.iter().map(|&d| d as usize).collect();
+            let al = super::binary::aligned_shape(&i.shape, out.len());
+            let lead = out.len() - i.shape.len();
+            gather(i, out, |c| Some((lead..c.len()).map(|k| if al[k] == 1 { 0 } else { c[k] }).collect()), 0.0)
+        }
+        "cat" => {
+            let parts: Vec<&RefTensor> = (0..).map_while(|k| x.get(&format!("tensors.{k}"))).collect();
+            let d = norm(op, a.i("dim")?, parts[0].shape.len())?;
+            let mut out = parts[0].shape.clone();
+            out[d] = parts.iter().map(|p| p.shape[d]).sum();
+            let data = (0..numel(&out))
+                .map(|i| {
+                    let mut c = unravel(i, &out);
+                    for p in &parts {
+                        if c[d] < p.shape[d] {
+                            return p.data[ravel(&c, &p.shape)];
+                        }
+                        c[d] -= p.shape[d];
+                    }
+                    unreachable!()
+                })
+                .collect();
+            RefTensor::new(out, data)
+        }
+        "slice" => {
+            let i = input()?;
+            let d = norm(op, a.i("dim")?, i.shape.len())?;
+            let n = i.shape[d] as i64;
+            let cl = |v: i64| if v < 0 { (v + n).max(0) } else { v.min(n) };
+            let (s, e, st) = (cl(a.i("start")?), cl(a.i("end")?), a.i("step")? as usize);
+            let len = if e > s { ((e - s) as usize).div_ceil(st) } else { 0 };
+            let mut out = i.shape.clone();
+            out[d] = len;
+            gather(i, out, |c| {
+                let mut c = c.to_vec();
+                c[d] = s as usize + c[d] * st;
+                Some(c)
+            }, 0.0)
+        }
+        "pad" => pad(input()?, &a.ints("pad")?, &a.s("mode")?, a.f("value")? as f64)?,
+        other => return arg_err(other, "no f64 reference for this op"),
+    })
+}

@@ -1,0 +1,117 @@
+//! Kernel-level regression tests: every op of `geostereo kernel`, forward and backward, against the
+//! PyTorch fixtures in tests/fixtures/ops (made by tests/fixtures/generate.py), plus a
+//! finite-difference check of every backward against the f64 CPU reference.
+mod common;
+use common::{device, load_fixtures, worst};
+use geostereo::cli::runner::{self, resolve_attrs};
+use geostereo::ops::reference::{eval, RefTensor};
+use std::collections::BTreeMap;
+
+/// f32 parity with PyTorch (computed in f64), as the issue sets it.
+const ABS: f64 = 1e-5;
+const REL: f64 = 1e-4;
+
+#[test]
+fn every_op_matches_pytorch_forward_and_backward() {
+    let dev = device();
+    let mut failures = Vec::new();
+    for fx in load_fixtures() {
+        let got = match runner::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)) {
+            Ok(g) => g,
+            Err(e) => {
+                failures.push(format!("{}: {e}", fx.name));
+                continue;
+            }
+        };
+        let out = &got["output"];
+        if out.shape != fx.output.shape {
+            failures.push(format!("{}: output shape {:?}, torch {:?}", fx.name, out.shape, fx.output.shape));
+            continue;
+        }
+        if let Some((i, ex, g)) = worst(&out.data, &fx.output.data, ABS, REL) {
+            failures.push(format!("{}: output[{i}] = {g}, torch {} (excess {ex:e})", fx.name, fx.output.data[i]));
+        }
+        for (n, want) in &fx.grads {
+            let g = &got[&format!("grad_{n}")];
+            assert_eq!(g.shape, want.shape, "{}: grad_{n} shape", fx.name);
+            if let Some((i, ex, v)) = worst(&g.data, &want.data, ABS, REL) {
+                failures.push(format!("{}: grad_{n}[{i}] = {v}, torch {} (excess {ex:e})", fx.name, want.data[i]));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{} mismatches:\n{}", failures.len(), failures.join("\n"));
+}
+
+#[test]
+fn every_op_in_the_runner_has_fixtures() {
+    let ops: std::collections::BTreeSet<String> = load_fixtures().into_iter().map(|f| f.op).collect();
+    let missing: Vec<&str> = runner::OPS.iter().map(|o| o.name).filter(|n| !ops.contains(*n)).collect();
+    assert!(missing.is_empty(), "ops without PyTorch fixtures: {missing:?}");
+}
+
+fn to_ref(h: &geostereo::io::safetensors::HostTensor) -> RefTensor {
+    RefTensor::new(h.shape.clone(), h.data.iter().map(|&v| v as f64).collect())
+}
+
+#[test]
+fn f64_reference_matches_pytorch() {
+    let mut failures = Vec::new();
+    for fx in load_fixtures() {
+        let spec = runner::find(&fx.op).unwrap();
+        let attrs = resolve_attrs(spec, &fx.attrs).unwrap();
+        let ins: BTreeMap<String, RefTensor> = fx.inputs.iter().map(|(k, v)| (k.clone(), to_ref(v))).collect();
+        let out = eval(&fx.op, &ins, &attrs).unwrap();
+        assert_eq!(out.shape, fx.output.shape, "{}", fx.name);
+        let got: Vec<f32> = out.data.iter().map(|&v| v as f32).collect();
+        if let Some((i, ex, g)) = worst(&got, &fx.output.data, 1e-7, 1e-6) {
+            failures.push(format!("{}: reference[{i}] = {g}, torch {} (excess {ex:e})", fx.name, fx.output.data[i]));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Central differences of L(x) = sum(reference(x) * grad_output) in f64, against the GPU's
+/// backward kernels. The tolerance is looser than parity: the GPU side is f32.
+#[test]
+fn every_backward_matches_finite_differences() {
+    let dev = device();
+    let h = 1e-5;
+    let mut failures = Vec::new();
+    let mut checked = 0usize;
+    for fx in load_fixtures() {
+        // Tied maxima are a kink: central differences see one side only. PyTorch's tie rule
+        // (the gradient split evenly) is checked by the parity test instead.
+        if fx.name.contains("ties") {
+            continue;
+        }
+        let spec = runner::find(&fx.op).unwrap();
+        let attrs = resolve_attrs(spec, &fx.attrs).unwrap();
+        let gout: Vec<f64> = fx.grad_output.data.iter().map(|&v| v as f64).collect();
+        let base: BTreeMap<String, RefTensor> = fx.inputs.iter().map(|(k, v)| (k.clone(), to_ref(v))).collect();
+        let loss = |ins: &BTreeMap<String, RefTensor>| -> f64 {
+            eval(&fx.op, ins, &attrs).unwrap().data.iter().zip(&gout).map(|(a, b)| a * b).sum()
+        };
+        let gpu = runner::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
+        for name in fx.inputs.keys() {
+            let mut ins = base.clone();
+            let n = ins[name].data.len();
+            let mut fd = vec![0f32; n];
+            for (i, slot) in fd.iter_mut().enumerate() {
+                let x0 = base[name].data[i];
+                ins.get_mut(name).unwrap().data[i] = x0 + h;
+                let lp = loss(&ins);
+                ins.get_mut(name).unwrap().data[i] = x0 - h;
+                let lm = loss(&ins);
+                ins.get_mut(name).unwrap().data[i] = x0;
+                *slot = ((lp - lm) / (2.0 * h)) as f32;
+            }
+            checked += n;
+            let g = &gpu[&format!("grad_{name}")];
+            if let Some((i, ex, v)) = worst(&g.data, &fd, 1e-4, 1e-3) {
+                failures.push(format!("{}: grad_{name}[{i}] = {v}, finite difference {} (excess {ex:e})", fx.name, fd[i]));
+            }
+        }
+    }
+    assert!(checked > 1000);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

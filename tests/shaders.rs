@@ -1,0 +1,36 @@
+//! Every embedded WGSL module parses and validates with naga (the same front end wgpu uses).
+use geostereo::gpu::shaders;
+
+#[test]
+fn every_shader_validates_with_naga() {
+    let mut failures = Vec::new();
+    let mut count = 0;
+    for (name, src) in shaders::all() {
+        count += 1;
+        let module = match naga::front::wgsl::parse_str(src) {
+            Ok(m) => m,
+            Err(e) => {
+                failures.push(format!("{name}: {}", e.emit_to_string(src)));
+                continue;
+            }
+        };
+        let mut v = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all());
+        if let Err(e) = v.validate(&module) {
+            failures.push(format!("{name}: {}", e.emit_to_string(src)));
+        }
+        assert!(!module.entry_points.is_empty(), "{name} has no entry point");
+    }
+    assert_eq!(count, shaders::FAMILIES.len());
+    assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+}
+
+#[test]
+fn every_family_has_forward_and_backward_entry_points() {
+    for (name, src) in shaders::all() {
+        let module = naga::front::wgsl::parse_str(src).unwrap();
+        let entries: Vec<&str> = module.entry_points.iter().map(|e| e.name.as_str()).collect();
+        let fwd = entries.iter().any(|e| e.starts_with("forward") || *e == "gather");
+        let bwd = entries.iter().any(|e| e.contains("backward")) || name == "matmul" || name == "reduce";
+        assert!(fwd && bwd, "{name}: entry points {entries:?}");
+    }
+}
