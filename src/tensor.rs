@@ -203,30 +203,6 @@ impl Tensor {
         Ok(self.to_vec()?[0])
     }
 
-    /// Replaces this tensor's value (keeping its identity, e.g. a parameter) by `f(old value)`.
-    /// Used by optimizers; the update is recorded lazily like any op.
-    pub fn update(&self, f: impl FnOnce(&Tensor) -> Result<Tensor>) -> Result<()> {
-        let old_state = std::mem::replace(&mut *self.0.state.borrow_mut(), State::Running);
-        let old = Self::make(&self.0.dev, self.0.shape.clone(), old_state);
-        let new = match self.0.dev.no_grad(|| f(&old)) {
-            Ok(n) => n,
-            Err(e) => {
-                let back = std::mem::replace(&mut *old.0.state.borrow_mut(), State::Running);
-                *self.0.state.borrow_mut() = back;
-                return Err(e);
-            }
-        };
-        if new.shape() != self.shape() {
-            return shape_err("update", format!("new value {:?} for tensor {:?}", new.shape(), self.shape()));
-        }
-        let state = match Rc::try_unwrap(new.0) {
-            Ok(inner) => inner.state.into_inner(),
-            Err(rc) => State::Pending(Node { kernel: Rc::new(crate::graph::Alias), inputs: vec![Tensor(rc)] }),
-        };
-        *self.0.state.borrow_mut() = state;
-        Ok(())
-    }
-
     pub(crate) fn buffer(&self) -> Option<Rc<PooledBuffer>> {
         match &*self.0.state.borrow() {
             State::Ready(b) => Some(b.clone()),

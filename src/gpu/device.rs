@@ -27,6 +27,7 @@ pub(crate) struct DeviceInner {
     pub(crate) no_grad_depth: Cell<u32>,
     pub(crate) errors: Arc<Mutex<Vec<String>>>,
     pub(crate) next_id: Cell<u64>,
+    pub(crate) submissions: Cell<u64>,
 }
 
 /// What `geostereo info` prints.
@@ -140,6 +141,7 @@ impl Device {
                 no_grad_depth: Cell::new(0),
                 errors,
                 next_id: Cell::new(1),
+                submissions: Cell::new(0),
             }),
         })
     }
@@ -231,6 +233,16 @@ impl Device {
     /// Takes the accumulated per-kernel timings (profiling must be on).
     pub fn take_profile(&self) -> Profile {
         self.inner.profiler.borrow_mut().as_mut().map(|p| p.take()).unwrap_or_default()
+    }
+
+    /// Queue submissions made so far (the executor makes one per realization).
+    pub fn submissions(&self) -> u64 {
+        self.inner.submissions.get()
+    }
+
+    /// Compute pipelines compiled so far (each shader variant once).
+    pub fn pipelines_compiled(&self) -> usize {
+        self.inner.pipelines.borrow().len()
     }
 
     /// Blocks until all submitted work has finished.

@@ -101,4 +101,8 @@ impl PipelineCache {
         Ok(p)
     }
 
+
+    pub(crate) fn len(&self) -> usize {
+        self.pipelines.len()
+    }
 }

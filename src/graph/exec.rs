@@ -188,6 +188,7 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
         stagings.push((st, bytes));
     }
     inner.queue.submit([enc.finish()]);
+    inner.submissions.set(inner.submissions.get() + 1);
     inner.check_errors()?;
     drop(ctx.temps);
     if stagings.is_empty() && query.is_none() {

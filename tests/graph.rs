@@ -1,0 +1,172 @@
+//! The graph executor and autodiff: training, pooling, batching, inference mode, device limits,
+//! and the errors that bad shapes get.
+mod common;
+use common::device;
+use geostereo::{Error, Tensor};
+
+fn lcg(seed: &mut u64) -> f32 {
+    *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    ((*seed >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
+}
+
+fn randn(dev: &geostereo::Device, shape: &[usize], scale: f32, seed: &mut u64) -> Tensor {
+    let n: usize = shape.iter().product();
+    let v: Vec<f32> = (0..n).map(|_| lcg(seed) * scale).collect();
+    Tensor::from_slice(dev, &v, shape).unwrap()
+}
+
+#[test]
+fn mlp_trains_and_the_pool_stops_allocating_after_the_first_step() {
+    let dev = device();
+    let mut seed = 7;
+    // Regress y = sin(3 x0) + x1^2 with a 2-16-1 MLP (GELU), full-batch SGD.
+    let n = 64;
+    let xs: Vec<f32> = (0..n * 2).map(|_| lcg(&mut seed)).collect();
+    let ys: Vec<f32> = (0..n).map(|i| (3.0 * xs[2 * i]).sin() + xs[2 * i + 1] * xs[2 * i + 1]).collect();
+    let x = Tensor::from_slice(&dev, &xs, &[n, 2]).unwrap();
+    let y = Tensor::from_slice(&dev, &ys, &[n, 1]).unwrap();
+    let mut params = vec![
+        randn(&dev, &[16, 2], 0.7, &mut seed).requires_grad_(true),
+        Tensor::zeros(&dev, &[16]).unwrap().requires_grad_(true),
+        randn(&dev, &[1, 16], 0.25, &mut seed).requires_grad_(true),
+        Tensor::zeros(&dev, &[1]).unwrap().requires_grad_(true),
+    ];
+    let mut losses = Vec::new();
+    let mut created_after_first = 0;
+    let submissions_before = dev.submissions();
+    let steps = 150;
+    for step in 0..steps {
+        let h = x.linear(&params[0], Some(&params[1])).unwrap().gelu("none").unwrap();
+        let pred = h.linear(&params[2], Some(&params[3])).unwrap();
+        let loss = pred.sub(&y).unwrap().pow_scalar(2.0).unwrap().mean().unwrap();
+        loss.backward().unwrap();
+        // Functional SGD: new parameter tensors; the recorded graph keeps the values it saw.
+        params = dev.no_grad(|| {
+            params
+                .iter()
+                .map(|p| p.binary(&p.grad().unwrap(), geostereo::ops::BinaryOp::Sub { alpha: 0.2 }).unwrap().requires_grad_(true))
+                .collect()
+        });
+        // One submission realizes the loss and every updated parameter.
+        let mut all: Vec<&Tensor> = params.iter().collect();
+        all.push(&loss);
+        let vals = dev.read(&all).unwrap();
+        losses.push(vals[4][0]);
+        if step == 0 {
+            created_after_first = dev.mem_stats().buffers_created;
+        }
+    }
+    assert_eq!(dev.submissions() - submissions_before, steps as u64, "one submission per training step");
+    let (first, last) = (losses[0], *losses.last().unwrap());
+    assert!(last < first * 0.3, "loss did not fall enough: {first} -> {last}");
+    assert!(losses.iter().all(|l| l.is_finite()));
+    assert_eq!(dev.mem_stats().buffers_created, created_after_first, "the pool created buffers after the first step");
+}
+
+#[test]
+fn a_long_chain_runs_in_one_submission_and_pipelines_are_cached() {
+    let dev = device();
+    let x = Tensor::from_slice(&dev, &[0.5, -1.0, 2.0], &[3]).unwrap();
+    let mut y = x.clone();
+    for _ in 0..50 {
+        y = y.mul_scalar(1.01).unwrap().tanh().unwrap();
+    }
+    let before = dev.submissions();
+    let v = y.to_vec().unwrap();
+    assert_eq!(dev.submissions() - before, 1);
+    let mut want = [0.5f32, -1.0, 2.0];
+    for _ in 0..50 {
+        want = want.map(|w| (w * 1.01).tanh());
+    }
+    for (a, b) in v.iter().zip(want) {
+        assert!((a - b).abs() < 1e-5, "{a} vs {b}");
+    }
+    let compiled = dev.pipelines_compiled();
+    y.add_scalar(1.0).unwrap().tanh().unwrap().to_vec().unwrap();
+    assert_eq!(dev.pipelines_compiled(), compiled, "tanh was compiled again, or affine with new values was");
+}
+
+#[test]
+fn inference_mode_keeps_no_backward_state() {
+    let dev = device();
+    let x = Tensor::from_slice(&dev, &vec![1.0; 1 << 16], &[1 << 16]).unwrap().requires_grad_(true);
+    let chain = |x: &Tensor| x.exp().unwrap().mul_scalar(0.5).unwrap().relu().unwrap().sqrt().unwrap();
+    let y = chain(&x);
+    y.to_vec().unwrap();
+    let with_grad = dev.mem_stats().in_use_bytes;
+    assert!(y.requires_grad() && !y.is_leaf());
+    drop(y);
+    let z = dev.no_grad(|| chain(&x));
+    assert!(!z.requires_grad() && z.is_leaf());
+    z.to_vec().unwrap();
+    let no_grad = dev.mem_stats().in_use_bytes;
+    // With grad: x, y and the three saved intermediates; without: x and z only.
+    assert!(no_grad + 3 * (1 << 18) <= with_grad, "no_grad {no_grad} vs grad {with_grad}");
+    assert!(matches!(z.backward(), Err(Error::Shape { .. }) | Err(Error::Argument { .. })));
+}
+
+#[test]
+fn gradients_accumulate_over_uses_and_calls() {
+    let dev = device();
+    let x = Tensor::from_slice(&dev, &[1.5, -2.0], &[2]).unwrap().requires_grad_(true);
+    let y = x.mul(&x).unwrap().sum().unwrap();
+    y.backward().unwrap();
+    assert_eq!(x.grad().unwrap().to_vec().unwrap(), vec![3.0, -4.0]);
+    let y2 = x.mul_scalar(2.0).unwrap().sum().unwrap();
+    y2.backward().unwrap();
+    assert_eq!(x.grad().unwrap().to_vec().unwrap(), vec![5.0, -2.0]);
+}
+
+#[test]
+fn elementwise_ops_work_past_the_storage_binding_limit() {
+    let dev = device();
+    let limit = dev.limits().max_storage_buffer_binding_size as usize / 4;
+    let n = limit + limit / 4 + 37;
+    let data: Vec<f32> = (0..n).map(|i| ((i % 1000) as f32) - 500.0).collect();
+    let x = Tensor::from_slice(&dev, &data, &[n]).unwrap();
+    let y = x.relu().unwrap().add(&x).unwrap();
+    let v = y.to_vec().unwrap();
+    for i in [0, 1, 499, 500, 501, limit - 1, limit, limit + 1, n - 1] {
+        let e = data[i].max(0.0) + data[i];
+        assert_eq!(v[i], e, "element {i}");
+    }
+}
+
+#[test]
+fn ops_past_the_binding_limit_without_windows_fail_naming_the_op_and_limit() {
+    let dev = device();
+    let limit = dev.limits().max_storage_buffer_binding_size as usize / 4;
+    let rows = limit / 256 + 1;
+    let a = Tensor::zeros(&dev, &[rows, 256]).unwrap();
+    let b = Tensor::zeros(&dev, &[256, 1]).unwrap();
+    match a.matmul(&b).unwrap().to_vec() {
+        Err(Error::Limit { op, limit, .. }) => {
+            assert_eq!(op, "matmul");
+            assert_eq!(limit, "max_storage_buffer_binding_size");
+        }
+        other => panic!("expected a limit error, got {other:?}"),
+    }
+    let huge = dev.limits().max_buffer_size as usize / 4 + 1;
+    let big = [huge];
+    match Tensor::zeros(&dev, &[1]).unwrap().expand(&big) {
+        Err(Error::Limit { op, limit, .. }) => assert_eq!((op.as_str(), limit), ("expand", "max_buffer_size")),
+        other => panic!("expected a limit error, got {other:?}"),
+    }
+}
+
+#[test]
+fn bad_shapes_give_errors_that_name_the_op() {
+    let dev = device();
+    let a = Tensor::zeros(&dev, &[2, 3]).unwrap();
+    let b = Tensor::zeros(&dev, &[4, 3]).unwrap();
+    let msg = |r: geostereo::Result<Tensor>| r.unwrap_err().to_string();
+    assert!(msg(a.add(&b)).starts_with("add: shape error"), "{}", msg(a.add(&b)));
+    assert!(msg(a.matmul(&b)).contains("cannot be multiplied"));
+    assert!(msg(a.reshape(&[5])).starts_with("reshape"));
+    assert!(msg(Tensor::cat(&[a.clone(), Tensor::zeros(&dev, &[2, 3, 1]).unwrap()], 0)).starts_with("cat"));
+    assert!(msg(a.permute(&[0, 0])).starts_with("permute"));
+    assert!(msg(a.softmax(2)).contains("out of range"));
+    assert!(msg(a.pad(&[3, 3], geostereo::ops::PadMode::Reflect, 0.0)).starts_with("pad"));
+    assert!(msg(a.linear(&Tensor::zeros(&dev, &[4, 5]).unwrap(), None)).starts_with("linear"));
+    assert!(Tensor::from_slice(&dev, &[1.0, 2.0], &[3]).is_err());
+}
