@@ -1,1 +1,281 @@
-fn main(){}
+//! geostereo-bench: times each kernel family after warm-up (GPU timestamps where the adapter has
+//! them, else wall clock around submit + wait) and prints ms, GFLOP/s or GB/s, and the share of
+//! the device's measured peak (an FMA probe and a copy probe run first).
+//!
+//!   geostereo-bench [--json] [--filter SUBSTR] [--iters N] [--quick]
+use geostereo::ops::{peak, PadMode};
+use geostereo::{Device, Result, Tensor};
+use std::time::Instant;
+
+struct Case {
+    name: &'static str,
+    shape: String,
+    flops: f64,
+    bytes: f64,
+    inputs: Vec<Tensor>,
+    run: Box<dyn Fn(&[Tensor]) -> Result<Vec<Tensor>>>,
+}
+
+struct Row {
+    name: &'static str,
+    shape: String,
+    ms: f64,
+    gflops: f64,
+    gbs: f64,
+    pct: f64,
+}
+
+fn rand(dev: &Device, shape: &[usize], seed: u64, grad: bool) -> Tensor {
+    let n: usize = shape.iter().product();
+    let mut s = seed.wrapping_mul(0x9E3779B97F4A7C15) | 1;
+    let v: Vec<f32> = (0..n)
+        .map(|_| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            ((s >> 40) as f32 / (1u64 << 24) as f32) - 0.5
+        })
+        .collect();
+    Tensor::from_slice(dev, &v, shape).unwrap().requires_grad_(grad)
+}
+
+/// Best time of `iters` iterations in ms: GPU timestamps if available, else wall clock.
+fn time(dev: &Device, c: &Case, iters: usize) -> Result<f64> {
+    let run = || -> Result<()> {
+        let outs = (c.run)(&c.inputs)?;
+        dev.run(&outs.iter().collect::<Vec<_>>())?;
+        dev.wait()
+    };
+    run()?; // compile + warm up
+    run()?;
+    let ts = dev.has_timestamps();
+    let mut samples = Vec::with_capacity(iters);
+    for _ in 0..iters {
+        if ts {
+            dev.set_profiling(true)?;
+            run()?;
+            samples.push(dev.take_profile().total_ms());
+            dev.set_profiling(false)?;
+        } else {
+            let t0 = Instant::now();
+            run()?;
+            samples.push(t0.elapsed().as_secs_f64() * 1e3);
+        }
+    }
+    samples.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    // The best sample: on a shared CPU the median mixes in other tenants' load.
+    Ok(samples[0])
+}
+
+fn cases(dev: &Device, quick: bool) -> Vec<Case> {
+    let q = |full: usize, small: usize| if quick { small } else { full };
+    let mut v = Vec::new();
+    let mm = q(1024, 128);
+    v.push(Case {
+        name: "matmul",
+        shape: format!("{mm}x{mm}x{mm}"),
+        flops: 2.0 * (mm * mm * mm) as f64,
+        bytes: 12.0 * (mm * mm) as f64,
+        inputs: vec![rand(dev, &[mm, mm], 1, false), rand(dev, &[mm, mm], 2, false)],
+        run: Box::new(|x| Ok(vec![x[0].matmul(&x[1])?])),
+    });
+    let (b, s) = (8, q(256, 32));
+    v.push(Case {
+        name: "matmul_batched",
+        shape: format!("{b}x{s}x{s}x{s}"),
+        flops: 2.0 * (b * s * s * s) as f64,
+        bytes: 12.0 * (b * s * s) as f64,
+        inputs: vec![rand(dev, &[b, s, s], 3, false), rand(dev, &[b, s, s], 4, false)],
+        run: Box::new(|x| Ok(vec![x[0].matmul(&x[1])?])),
+    });
+    let (m, k, n) = (q(4096, 256), q(320, 64), q(1280, 64));
+    v.push(Case {
+        name: "linear",
+        shape: format!("({m},{k})->({m},{n})"),
+        flops: 2.0 * (m * k * n) as f64,
+        bytes: 4.0 * (m * k + k * n + m * n) as f64,
+        inputs: vec![rand(dev, &[m, k], 5, false), rand(dev, &[n, k], 6, false), rand(dev, &[n], 7, false)],
+        run: Box::new(|x| Ok(vec![x[0].linear(&x[1], Some(&x[2]))?])),
+    });
+    v.push(Case {
+        name: "matmul_backward",
+        shape: format!("{mm}x{mm}x{mm}"),
+        flops: 4.0 * (mm * mm * mm) as f64,
+        bytes: 28.0 * (mm * mm) as f64,
+        inputs: vec![rand(dev, &[mm, mm], 8, true), rand(dev, &[mm, mm], 9, true), rand(dev, &[mm, mm], 10, false)],
+        run: Box::new(|x| {
+            let y = x[0].matmul(&x[1])?;
+            y.backward_with(&x[2])?;
+            let g = vec![x[0].grad().unwrap(), x[1].grad().unwrap()];
+            x[0].zero_grad();
+            x[1].zero_grad();
+            Ok(g)
+        }),
+    });
+    let e = q(16 << 20, 1 << 16);
+    v.push(Case {
+        name: "gelu",
+        shape: format!("{e}"),
+        flops: 0.0,
+        bytes: 8.0 * e as f64,
+        inputs: vec![rand(dev, &[e], 11, false)],
+        run: Box::new(|x| Ok(vec![x[0].gelu("none")?])),
+    });
+    v.push(Case {
+        name: "gelu_backward",
+        shape: format!("{e}"),
+        flops: 0.0,
+        bytes: 12.0 * e as f64,
+        inputs: vec![rand(dev, &[e], 12, true), rand(dev, &[e], 13, false)],
+        run: Box::new(|x| {
+            x[0].gelu("none")?.backward_with(&x[1])?;
+            let g = x[0].grad().unwrap();
+            x[0].zero_grad();
+            Ok(vec![g])
+        }),
+    });
+    v.push(Case {
+        name: "add",
+        shape: format!("{e} + {e}"),
+        flops: 0.0,
+        bytes: 12.0 * e as f64,
+        inputs: vec![rand(dev, &[e], 14, false), rand(dev, &[e], 15, false)],
+        run: Box::new(|x| Ok(vec![x[0].add(&x[1])?])),
+    });
+    let (c, hw) = (q(320, 32), q(64 * 64, 256));
+    v.push(Case {
+        name: "add_broadcast",
+        shape: format!("(1,{c},{hw}) + ({c},1)"),
+        flops: 0.0,
+        bytes: 8.0 * (c * hw) as f64,
+        inputs: vec![rand(dev, &[1, c, hw], 16, false), rand(dev, &[c, 1], 17, false)],
+        run: Box::new(|x| Ok(vec![x[0].add(&x[1])?])),
+    });
+    let (r, cc) = (q(4096, 256), q(4096, 256));
+    v.push(Case {
+        name: "sum_last_dim",
+        shape: format!("({r},{cc}) dim=-1"),
+        flops: 0.0,
+        bytes: 4.0 * (r * cc) as f64,
+        inputs: vec![rand(dev, &[r, cc], 18, false)],
+        run: Box::new(|x| Ok(vec![x[0].sum_dims(&[-1], false)?])),
+    });
+    v.push(Case {
+        name: "sum_all",
+        shape: format!("({r},{cc})"),
+        flops: 0.0,
+        bytes: 4.0 * (r * cc) as f64,
+        inputs: vec![rand(dev, &[r, cc], 19, false)],
+        run: Box::new(|x| Ok(vec![x[0].sum()?])),
+    });
+    let (sr, sd) = (q(4096, 256), q(1024, 128));
+    v.push(Case {
+        name: "softmax",
+        shape: format!("({sr},{sd}) dim=-1"),
+        flops: 0.0,
+        bytes: 8.0 * (sr * sd) as f64,
+        inputs: vec![rand(dev, &[sr, sd], 20, false)],
+        run: Box::new(|x| Ok(vec![x[0].softmax(-1)?])),
+    });
+    let (pc, ph) = (q(64, 8), q(256, 32));
+    v.push(Case {
+        name: "permute",
+        shape: format!("(1,{pc},{ph},{ph}) -> (0,2,3,1)"),
+        flops: 0.0,
+        bytes: 8.0 * (pc * ph * ph) as f64,
+        inputs: vec![rand(dev, &[1, pc, ph, ph], 21, false)],
+        run: Box::new(|x| Ok(vec![x[0].permute(&[0, 2, 3, 1])?])),
+    });
+    v.push(Case {
+        name: "pad_reflect",
+        shape: format!("(1,{pc},{ph},{ph}) pad=1,1,1,1"),
+        flops: 0.0,
+        bytes: 4.0 * (pc * ph * ph) as f64 + 4.0 * (pc * (ph + 2) * (ph + 2)) as f64,
+        inputs: vec![rand(dev, &[1, pc, ph, ph], 22, false)],
+        run: Box::new(|x| Ok(vec![x[0].pad(&[1, 1, 1, 1], PadMode::Reflect, 0.0)?])),
+    });
+    v.push(Case {
+        name: "cat",
+        shape: format!("2 x (1,{pc},{ph},{ph}) dim=1"),
+        flops: 0.0,
+        bytes: 16.0 * (pc * ph * ph) as f64,
+        inputs: vec![rand(dev, &[1, pc, ph, ph], 23, false), rand(dev, &[1, pc, ph, ph], 24, false)],
+        run: Box::new(|x| Ok(vec![Tensor::cat(&[x[0].clone(), x[1].clone()], 1)?])),
+    });
+    v
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let json = args.iter().any(|a| a == "--json");
+    let quick = args.iter().any(|a| a == "--quick");
+    let flag = |name: &str| args.iter().position(|a| a == name).and_then(|i| args.get(i + 1)).cloned();
+    let filter = flag("--filter");
+    let iters: usize = match flag("--iters").map(|s| s.parse()) {
+        None => 5,
+        Some(Ok(n)) if n > 0 => n,
+        _ => {
+            eprintln!("error: --iters needs a positive integer");
+            std::process::exit(2);
+        }
+    };
+    let dev = match Device::new() {
+        Ok(d) => d,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::exit(1);
+        }
+    };
+    let fail = |e: geostereo::Error| -> ! {
+        eprintln!("error: {e}");
+        std::process::exit(1)
+    };
+    // Peaks: FMA throughput and copy bandwidth of this device.
+    let seed = rand(&dev, &[256], 99, false);
+    let inv = if quick { 1 << 12 } else { 1 << 16 };
+    let (fl, flops) = {
+        let (_, f) = peak::fma_probe(&seed, inv, 256).unwrap_or_else(|e| fail(e));
+        let c = Case { name: "peak_fma", shape: String::new(), flops: f, bytes: 0.0, inputs: vec![seed.clone()], run: Box::new(move |x| Ok(vec![peak::fma_probe(&x[0], inv, 256)?.0])) };
+        (time(&dev, &c, iters).unwrap_or_else(|e| fail(e)), f)
+    };
+    let peak_gflops = flops / fl / 1e6;
+    let cn = if quick { 1 << 18 } else { 16 << 20 };
+    let big = rand(&dev, &[cn], 98, false);
+    let c = Case { name: "peak_copy", shape: String::new(), flops: 0.0, bytes: 8.0 * cn as f64, inputs: vec![big], run: Box::new(|x| Ok(vec![peak::copy_probe(&x[0])?])) };
+    let peak_gbs = c.bytes / time(&dev, &c, iters).unwrap_or_else(|e| fail(e)) / 1e6;
+    drop(c);
+    let mut rows = Vec::new();
+    for c in cases(&dev, quick) {
+        if filter.as_ref().is_some_and(|f| !c.name.contains(f.as_str())) {
+            continue;
+        }
+        let ms = time(&dev, &c, iters).unwrap_or_else(|e| fail(e));
+        let gflops = c.flops / ms / 1e6;
+        let gbs = c.bytes / ms / 1e6;
+        let pct = if c.flops > 0.0 { 100.0 * gflops / peak_gflops } else { 100.0 * gbs / peak_gbs };
+        rows.push(Row { name: c.name, shape: c.shape.clone(), ms, gflops, gbs, pct });
+    }
+    let mem = dev.mem_stats();
+    let timer = if dev.has_timestamps() { "gpu-timestamps" } else { "wall-clock" };
+    if json {
+        let items: Vec<String> = rows
+            .iter()
+            .map(|r| format!("{{\"name\": \"{}\", \"shape\": \"{}\", \"ms\": {:.4}, \"gflops\": {:.3}, \"gbs\": {:.3}, \"pct_of_peak\": {:.2}}}", r.name, r.shape, r.ms, r.gflops, r.gbs, r.pct))
+            .collect();
+        println!(
+            "{{\"adapter\": \"{}\", \"timer\": \"{timer}\", \"peak_gflops\": {peak_gflops:.3}, \"peak_copy_gbs\": {peak_gbs:.3}, \"peak_memory_bytes\": {}, \"kernels\": [{}]}}",
+            dev.adapter_name(),
+            mem.peak_allocated_bytes,
+            items.join(", ")
+        );
+    } else {
+        println!("adapter: {}   timer: {timer}   iterations: {iters} (best)", dev.adapter_name());
+        println!("measured peak: {peak_gflops:.1} GFLOP/s (FMA probe), {peak_gbs:.1} GB/s (copy probe)");
+        println!("{:<16} {:<32} {:>10} {:>10} {:>10} {:>8}", "kernel", "shape", "ms", "GFLOP/s", "GB/s", "% peak");
+        for r in &rows {
+            let gf = if r.gflops > 0.0 { format!("{:.1}", r.gflops) } else { "-".into() };
+            println!("{:<16} {:<32} {:>10.3} {:>10} {:>10.1} {:>7.1}%", r.name, r.shape, r.ms, gf, r.gbs, r.pct);
+        }
+        println!("peak device memory: {:.1} MiB", mem.peak_allocated_bytes as f64 / (1 << 20) as f64);
+    }
+}

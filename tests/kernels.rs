@@ -42,6 +42,23 @@ fn every_op_matches_pytorch_forward_and_backward() {
     assert!(failures.is_empty(), "{} mismatches:\n{}", failures.len(), failures.join("\n"));
 }
 
+/// The portable matmul kernels (what GPUs run) against the same fixtures, on the CPU adapter too.
+#[test]
+fn portable_matmul_kernels_match_pytorch() {
+    let dev = device();
+    dev.set_simd_subgroups(false).unwrap();
+    let mut n = 0;
+    for fx in load_fixtures().into_iter().filter(|f| f.op == "matmul" || f.op == "linear") {
+        let got = runner::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
+        assert!(worst(&got["output"].data, &fx.output.data, ABS, REL).is_none(), "{}", fx.name);
+        for (k, want) in &fx.grads {
+            assert!(worst(&got[&format!("grad_{k}")].data, &want.data, ABS, REL).is_none(), "{}: grad_{k}", fx.name);
+        }
+        n += 1;
+    }
+    assert!(n >= 8);
+}
+
 #[test]
 fn every_op_in_the_runner_has_fixtures() {
     let ops: std::collections::BTreeSet<String> = load_fixtures().into_iter().map(|f| f.op).collect();

@@ -20,7 +20,7 @@ fn every_shader_validates_with_naga() {
         }
         assert!(!module.entry_points.is_empty(), "{name} has no entry point");
     }
-    assert_eq!(count, shaders::FAMILIES.len());
+    assert!(count > shaders::FAMILIES.len(), "the subgroup variants are validated too");
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
 }
 
@@ -29,8 +29,11 @@ fn every_family_has_forward_and_backward_entry_points() {
     for (name, src) in shaders::all() {
         let module = naga::front::wgsl::parse_str(src).unwrap();
         let entries: Vec<&str> = module.entry_points.iter().map(|e| e.name.as_str()).collect();
+        if name.starts_with("peak") {
+            continue; // device probes for the benchmark, not a layer
+        }
         let fwd = entries.iter().any(|e| e.starts_with("forward") || *e == "gather");
-        let bwd = entries.iter().any(|e| e.contains("backward")) || name == "matmul" || name == "reduce";
+        let bwd = entries.iter().any(|e| e.contains("backward")) || name.starts_with("matmul") || name == "reduce";
         assert!(fwd && bwd, "{name}: entry points {entries:?}");
     }
 }

@@ -28,6 +28,7 @@ pub(crate) struct DeviceInner {
     pub(crate) errors: Arc<Mutex<Vec<String>>>,
     pub(crate) next_id: Cell<u64>,
     pub(crate) submissions: Cell<u64>,
+    pub(crate) simd_subgroups: Cell<bool>,
 }
 
 /// What `geostereo info` prints.
@@ -123,6 +124,12 @@ impl Device {
             trace: wgpu::Trace::Off,
         }))
         .map_err(|e| Error::Device(format!("request_device on {}: {e}", info.name)))?;
+        // CPU adapters (lavapipe) run a workgroup of 8 as one SIMD register: with subgroups of at
+        // least 8 lanes the subgroup-tiled kernels apply. GEOSTEREO_NO_SUBGROUPS=1 turns them off.
+        let simd = features.contains(wgpu::Features::SUBGROUP)
+            && info.device_type == wgpu::DeviceType::Cpu
+            && info.subgroup_min_size >= 8
+            && std::env::var_os("GEOSTEREO_NO_SUBGROUPS").is_none();
         let errors = Arc::new(Mutex::new(Vec::new()));
         let sink = errors.clone();
         device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
@@ -142,6 +149,7 @@ impl Device {
                 errors,
                 next_id: Cell::new(1),
                 submissions: Cell::new(0),
+                simd_subgroups: Cell::new(simd),
             }),
         })
     }
@@ -233,6 +241,20 @@ impl Device {
     /// Takes the accumulated per-kernel timings (profiling must be on).
     pub fn take_profile(&self) -> Profile {
         self.inner.profiler.borrow_mut().as_mut().map(|p| p.take()).unwrap_or_default()
+    }
+
+    /// Chooses between the subgroup-tiled CPU kernels and the portable ones (on by default on CPU
+    /// adapters with SUBGROUP; turning it on elsewhere is refused).
+    pub fn set_simd_subgroups(&self, on: bool) -> Result<()> {
+        if on && !self.inner.features.contains(wgpu::Features::SUBGROUP) {
+            return Err(Error::Device(format!("{} has no SUBGROUP feature", self.inner.info.name)));
+        }
+        self.inner.simd_subgroups.set(on);
+        Ok(())
+    }
+
+    pub fn simd_subgroups(&self) -> bool {
+        self.inner.simd_subgroups.get()
     }
 
     /// Queue submissions made so far (the executor makes one per realization).

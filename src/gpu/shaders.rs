@@ -12,11 +12,49 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ("softmax", include_str!("../../shaders/softmax.wgsl")),
     ("matmul", include_str!("../../shaders/matmul.wgsl")),
     ("layout", include_str!("../../shaders/layout.wgsl")),
+    ("peak", include_str!("../../shaders/peak.wgsl")),
 ];
 
+/// Families with a section between `// #ifdef SUBGROUPS` and `// #endif` get a second module,
+/// `<name>+subgroups`, that keeps it; the plain module drops it, so that devices without the
+/// SUBGROUP feature can still create it.
 fn composed() -> &'static Vec<(&'static str, String)> {
     static ALL: OnceLock<Vec<(&'static str, String)>> = OnceLock::new();
-    ALL.get_or_init(|| FAMILIES.iter().map(|(n, s)| (*n, format!("{PRELUDE}\n{s}"))).collect())
+    ALL.get_or_init(|| {
+        let mut v = Vec::new();
+        for (n, s) in FAMILIES {
+            v.push((*n, compose(&section(s, false))));
+            if s.contains("// #ifdef SUBGROUPS") {
+                let name: &'static str = Box::leak(format!("{n}+subgroups").into_boxed_str());
+                v.push((name, compose(&section(s, true))));
+            }
+        }
+        v
+    })
+}
+
+fn section(src: &str, subgroups: bool) -> String {
+    let mut keep = true;
+    let mut out = String::new();
+    for line in src.lines() {
+        match line.trim() {
+            "// #ifdef SUBGROUPS" => keep = subgroups,
+            "// #endif" => keep = true,
+            _ if keep => {
+                out += line;
+                out.push('\n');
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// Prelude + family, with the family's `enable` directives hoisted to the top (WGSL wants them
+/// before any declaration).
+fn compose(family: &str) -> String {
+    let (directives, body): (Vec<&str>, Vec<&str>) = family.lines().partition(|l| l.trim_start().starts_with("enable "));
+    format!("{}\n{PRELUDE}\n{}", directives.join("\n"), body.join("\n"))
 }
 
 /// The full source (prelude + family) of a module.

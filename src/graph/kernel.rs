@@ -53,6 +53,12 @@ impl EncodeCtx {
         self.dev.limits.max_storage_buffer_binding_size as u64
     }
 
+    /// Whether the kernels that treat a workgroup of 8 as one SIMD register apply
+    /// (see `Device::set_simd_subgroups`).
+    pub fn simd_subgroups(&self) -> bool {
+        self.dev.simd_subgroups.get()
+    }
+
     pub fn offset_alignment(&self) -> u64 {
         self.dev.limits.min_storage_buffer_offset_alignment as u64
     }

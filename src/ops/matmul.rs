@@ -50,14 +50,15 @@ impl Kernel for Matmul {
         let sa: Vec<usize> = broadcast_strides(&mat(&self.a), &self.batch).iter().map(|s| s * m * k).collect();
         let sb: Vec<usize> = broadcast_strides(&mat(&self.b), &self.batch).iter().map(|s| s * k * n).collect();
         let p = Params { m: m as u32, n: n as u32, k: k as u32, rank_b: self.batch.len() as u32, bshape: pack8(&self.batch), sa: pack8(&sa), sb: pack8(&sb) };
-        if nb > 65535 {
-            return shape_err(self.name(), format!("batch of {nb} matrices is over 65535"));
-        }
         let dummy;
         let bias = if self.bias { vec4_view(&ins[2]) } else { dummy = ctx.temp(16); dummy };
         let c = [("HAS_BIAS", if self.bias { 1.0 } else { 0.0 })];
         let bufs = [&vec4_view(&ins[0]), &vec4_view(&ins[1]), &vec4_view(out), &bias];
-        if k % 4 == 0 && n % 4 == 0 {
+        if k % 4 == 0 && n % 4 == 0 && ctx.simd_subgroups() {
+            // The tile of forward_sg (shaders/gen/matmul_sg.py): 32 rows x 64 columns; rows vary fastest.
+            let groups = [m.div_ceil(32) as u32, n.div_ceil(64) as u32, nb as u32];
+            ctx.dispatch(self.name(), "matmul+subgroups", "forward_sg", &c, &bufs, &p, groups)
+        } else if k % 4 == 0 && n % 4 == 0 {
             let groups = [(n.div_ceil(8) as u32).div_ceil(8), (m.div_ceil(8) as u32).div_ceil(8), nb as u32];
             ctx.dispatch(self.name(), "matmul", "forward_vec4", &c, &bufs, &p, groups)
         } else {

@@ -3,6 +3,7 @@
 pub mod binary;
 pub mod layout;
 pub mod matmul;
+pub mod peak;
 pub mod reduce;
 pub mod reference;
 pub mod softmax;
