@@ -242,7 +242,7 @@ pub fn run_op(
     let attrs = resolve_attrs(spec, attrs)?;
     let mut tensors = BTreeMap::new();
     for (k, h) in inputs {
-        if h.data.iter().any(|v| !v.is_finite()) && grad_output.is_some() {
+        if h.data.iter().any(|v| !v.is_finite()) {
             return Err(Error::NonFinite { what: format!("{op}: input '{k}'") });
         }
         let t = Tensor::from_slice(dev, &h.data, &h.shape)?.requires_grad_(grad_output.is_some());
@@ -255,6 +255,9 @@ pub fn run_op(
     if let Some(g) = grad_output {
         if g.shape != out.shape() {
             return Err(Error::Shape { op: op.into(), msg: format!("grad output 'output' has shape {:?}, the output has {:?}", g.shape, out.shape()) });
+        }
+        if g.data.iter().any(|v| !v.is_finite()) {
+            return Err(Error::NonFinite { what: format!("{op}: grad output 'output'") });
         }
         let gt = Tensor::from_slice(dev, &g.data, &g.shape)?;
         if out.requires_grad() {

@@ -1,0 +1,119 @@
+//! The binaries as a user calls them, bad input included: every mistake is one line on stderr,
+//! exit code 2, and no output file.
+use geostereo::io::safetensors::{self as st, HostTensor};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_geostereo"));
+    c.env("NODEVICE_SELECT", "1");
+    c
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("geostereo-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn write(path: &Path, tensors: &[(&str, Vec<usize>, Vec<f32>)]) {
+    let m: BTreeMap<String, HostTensor> = tensors.iter().map(|(n, s, d)| (n.to_string(), HostTensor { shape: s.clone(), data: d.clone() })).collect();
+    st::write(path, &m, None).unwrap();
+}
+
+/// Runs the kernel runner; returns (exit code, stderr).
+fn kernel(args: &[&str]) -> (i32, String) {
+    let out = bin().arg("kernel").args(args).output().unwrap();
+    (out.status.code().unwrap(), String::from_utf8_lossy(&out.stderr).into_owned())
+}
+
+#[test]
+fn info_prints_the_adapter_as_text_and_json() {
+    let out = bin().arg("info").output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("adapter:") && text.contains("max_storage_buffer_binding_size"), "{text}");
+    let out = bin().args(["info", "--json"]).output().unwrap();
+    let json = String::from_utf8_lossy(&out.stdout);
+    assert!(json.trim_start().starts_with('{') && json.trim_end().ends_with('}'), "{json}");
+    assert!(json.contains("\"limits\"") && json.contains("\"features\"") && json.contains("\"backend\""), "{json}");
+}
+
+#[test]
+fn kernel_list_names_every_op() {
+    let out = bin().args(["kernel", "--list"]).output().unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    for op in geostereo::cli::runner::OPS {
+        assert!(text.lines().any(|l| l.starts_with(op.name)), "{} missing from --list", op.name);
+    }
+}
+
+#[test]
+fn kernel_runs_forward_and_backward() {
+    let d = tmp("ok");
+    let (i, g, o) = (d.join("in.safetensors"), d.join("g.safetensors"), d.join("out.safetensors"));
+    write(&i, &[("input", vec![2, 2], vec![-1.0, 2.0, -3.0, 4.0])]);
+    write(&g, &[("output", vec![2, 2], vec![1.0, 1.0, 1.0, 1.0])]);
+    let (code, err) = kernel(&["leaky_relu", "--in", i.to_str().unwrap(), "--out", o.to_str().unwrap(), "--attr", "negative_slope=0.5", "--grad-out", g.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let (t, _) = st::read(&o).unwrap();
+    assert_eq!(t["output"].data, vec![-0.5, 2.0, -1.5, 4.0]);
+    assert_eq!(t["grad_input"].data, vec![0.5, 1.0, 0.5, 1.0]);
+}
+
+fn expect_usage_error(args: &[&str], out: &Path, needle: &str) {
+    let _ = std::fs::remove_file(out);
+    let (code, err) = kernel(args);
+    assert_eq!(code, 2, "args {args:?}: {err}");
+    assert!(err.contains(needle), "args {args:?}: stderr {err:?} does not name {needle:?}");
+    assert_eq!(err.trim().lines().count(), 1, "one line: {err:?}");
+    assert!(!out.exists(), "an output file was written for {args:?}");
+}
+
+#[test]
+fn kernel_rejects_bad_input_with_one_line_and_exit_2() {
+    let d = tmp("bad");
+    let o = d.join("out.safetensors");
+    let os = o.to_str().unwrap();
+    let good = d.join("good.safetensors");
+    write(&good, &[("input", vec![3], vec![1.0, 2.0, 3.0])]);
+    let gs = good.to_str().unwrap();
+    expect_usage_error(&["nosuchop", "--in", gs, "--out", os], &o, "nosuchop");
+    let wrong = d.join("wrong.safetensors");
+    write(&wrong, &[("x", vec![3], vec![1.0, 2.0, 3.0])]);
+    expect_usage_error(&["relu", "--in", wrong.to_str().unwrap(), "--out", os], &o, "'input'");
+    let extra = d.join("extra.safetensors");
+    write(&extra, &[("input", vec![3], vec![1.0; 3]), ("other", vec![3], vec![1.0; 3])]);
+    expect_usage_error(&["relu", "--in", extra.to_str().unwrap(), "--out", os], &o, "'other'");
+    let mm = d.join("mm.safetensors");
+    write(&mm, &[("input", vec![2, 3], vec![1.0; 6]), ("other", vec![2, 3], vec![1.0; 6])]);
+    expect_usage_error(&["matmul", "--in", mm.to_str().unwrap(), "--out", os], &o, "cannot be multiplied");
+    expect_usage_error(&["leaky_relu", "--in", gs, "--out", os, "--attr", "negative_slope=abc"], &o, "negative_slope");
+    expect_usage_error(&["relu", "--in", gs, "--out", os, "--attr", "alpha=1"], &o, "unknown attribute 'alpha'");
+    expect_usage_error(&["softmax", "--in", gs, "--out", os], &o, "missing attribute 'dim'");
+    expect_usage_error(&["softmax", "--in", gs, "--out", os, "--attr", "dim=3"], &o, "out of range");
+    let corrupt = d.join("corrupt.safetensors");
+    std::fs::write(&corrupt, b"\x10\x00\x00\x00\x00\x00\x00\x00{not json").unwrap();
+    expect_usage_error(&["relu", "--in", corrupt.to_str().unwrap(), "--out", os], &o, "corrupt.safetensors");
+    expect_usage_error(&["relu", "--in", d.join("missing.safetensors").to_str().unwrap(), "--out", os], &o, "missing.safetensors");
+    let nan = d.join("nan.safetensors");
+    write(&nan, &[("input", vec![2], vec![1.0, f32::NAN])]);
+    expect_usage_error(&["relu", "--in", nan.to_str().unwrap(), "--out", os], &o, "non-finite");
+    let g = d.join("g.safetensors");
+    write(&g, &[("output", vec![4], vec![1.0; 4])]);
+    expect_usage_error(&["relu", "--in", gs, "--out", os, "--grad-out", g.to_str().unwrap()], &o, "grad output");
+    expect_usage_error(&["relu", "--in", gs], &o, "--out");
+}
+
+#[test]
+fn bench_runs_and_prints_json() {
+    let out = Command::new(env!("CARGO_BIN_EXE_geostereo-bench"))
+        .env("NODEVICE_SELECT", "1")
+        .args(["--quick", "--iters", "1", "--filter", "add", "--json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let json = String::from_utf8_lossy(&out.stdout);
+    assert!(json.contains("\"peak_gflops\"") && json.contains("\"name\": \"add\""), "{json}");
+}
