@@ -78,6 +78,17 @@ fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroup
     b3[i] = f(b1[oa], b2[ob]);
 }
 
+// The same over at most 3 coalesced dims, coordinates from the grid (shape = (d0, d1, d2), d2
+// innermost): no per-element loop over dims, which CPU SIMD lanes run slowly.
+@compute @workgroup_size(64)
+fn forward3(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let d = vec3<u32>(at8(p.shape, 0u), at8(p.shape, 1u), at8(p.shape, 2u));
+    if (gid.x >= d.z || gid.y >= d.y || gid.z >= d.x) { return; }
+    let oa = gid.z * at8(p.sa, 0u) + gid.y * at8(p.sa, 1u) + gid.x * at8(p.sa, 2u);
+    let ob = gid.z * at8(p.sb, 0u) + gid.y * at8(p.sb, 1u) + gid.x * at8(p.sb, 2u);
+    b3[(gid.z * d.y + gid.y) * d.z + gid.x] = f(b1[oa], b2[ob]);
+}
+
 // b1 = input, b2 = other, b3 = grad of output, b4 = grad of the input selected by `which`, in its own
 // (rank-aligned) shape `tshape`. Each invocation sums over the dims that input was broadcast along,
 // in a fixed order: deterministic, no atomics. p.n = number of elements of that input.

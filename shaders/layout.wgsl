@@ -31,6 +31,37 @@ fn gather(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups
     b2[i] = b1[off];
 }
 
+// gather over at most 3 (coalesced) dims, coordinates straight from the grid: no integer division,
+// which CPU SIMD lanes do one lane at a time. s0 = (d0, d1, d2) with d2 innermost, s1 = strides.
+@compute @workgroup_size(64)
+fn gather3(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let d = vec3<u32>(at8(p.s0, 0u), at8(p.s0, 1u), at8(p.s0, 2u));
+    if (gid.x >= d.z || gid.y >= d.y || gid.z >= d.x) { return; }
+    let src = p.base + gid.z * at8(p.s1, 0u) + gid.y * at8(p.s1, 1u) + gid.x * at8(p.s1, 2u);
+    b2[(gid.z * d.y + gid.y) * d.z + gid.x] = b1[src];
+}
+
+// A batched 2-D transpose-like gather: output (d0, d1, d2) where the source is contiguous along d1
+// (s1[1] == 1) but strided along d2. Each invocation moves a 4 x 4 block so that both the reads
+// (along d1, across lanes) and the writes (4 consecutive floats) stay in cache lines.
+@compute @workgroup_size(64)
+fn gather_t(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let d = vec3<u32>(at8(p.s0, 0u), at8(p.s0, 1u), at8(p.s0, 2u));
+    let i1 = gid.x * 4u;
+    let i2 = gid.y * 4u;
+    if (i1 >= d.y || i2 >= d.z || gid.z >= d.x) { return; }
+    let t0 = at8(p.s1, 0u);
+    let t2 = at8(p.s1, 2u);
+    for (var a = 0u; a < 4u; a++) {
+        if (i1 + a >= d.y) { break; }
+        let o = (gid.z * d.y + i1 + a) * d.z;
+        for (var b = 0u; b < 4u; b++) {
+            if (i2 + b >= d.z) { break; }
+            b2[o + i2 + b] = b1[p.base + gid.z * t0 + (i1 + a) + (i2 + b) * t2];
+        }
+    }
+}
+
 // Backward of slice: b1 = grad of the slice, b2 = grad of the input (shape s0). Element j of the
 // input takes the slice's gradient if it was selected (start s1, step s2, sliced shape s3), else 0.
 @compute @workgroup_size(256)
@@ -59,14 +90,29 @@ fn slice_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_wo
 }
 
 // b1 = a part (outer, len_in, inner), b2 = the whole (outer, len_out, inner): copy at `offset`.
-@compute @workgroup_size(256)
+// The (outer, len, inner) kernels take their coordinates from the grid when it fits, since SIMD
+// CPU lanes divide one lane at a time: GRID3 = 1: x = inner, y = len, z = outer; GRID3 = 2 (inner
+// == 1, e.g. padding the last dim): x = len, outer folded over y and z.
+override GRID3: u32 = 0u;
+
+fn coords(gid: vec3<u32>, nwg: vec3<u32>, len: u32) -> vec4<u32> {
+    // (outer, l, inner, valid)
+    if (GRID3 == 1u) {
+        return vec4<u32>(gid.z, gid.y, gid.x, select(0u, 1u, gid.x < p.inner));
+    }
+    if (GRID3 == 2u) {
+        let o = gid.y + gid.z * nwg.y;
+        return vec4<u32>(o, gid.x, 0u, select(0u, 1u, gid.x < len && o < p.outer));
+    }
+    let i = lin_id(gid, nwg, 64u);
+    return vec4<u32>(i / (p.inner * len), (i / p.inner) % len, i % p.inner, select(0u, 1u, i < p.n));
+}
+
+@compute @workgroup_size(64)
 fn copy_into(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let i = lin_id(gid, nwg, 256u);
-    if (i >= p.n) { return; }
-    let inn = i % p.inner;
-    let l = (i / p.inner) % p.len_in;
-    let o = i / (p.inner * p.len_in);
-    b2[(o * p.len_out + l + u32(p.offset)) * p.inner + inn] = b1[i];
+    let c = coords(gid, nwg, p.len_in);
+    if (c.w == 0u) { return; }
+    b2[(c.x * p.len_out + c.y + u32(p.offset)) * p.inner + c.z] = b1[(c.x * p.len_in + c.y) * p.inner + c.z];
 }
 
 // Source index along the padded dim for output position `o`, or -1 for the constant value.
@@ -87,27 +133,25 @@ fn pad_src(o: i32) -> i32 {
 }
 
 // b1 = input (outer, len_in, inner), b2 = output (outer, len_out, inner)
-@compute @workgroup_size(256)
+@compute @workgroup_size(64)
 fn pad_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let i = lin_id(gid, nwg, 256u);
-    if (i >= p.n) { return; }
-    let inn = i % p.inner;
-    let l = (i / p.inner) % p.len_out;
-    let o = i / (p.inner * p.len_out);
-    let s = pad_src(i32(l));
-    b2[i] = select(p.value, b1[(o * p.len_in + u32(max(s, 0))) * p.inner + inn], s >= 0);
+    let c = coords(gid, nwg, p.len_out);
+    if (c.w == 0u) { return; }
+    let s = pad_src(i32(c.y));
+    let v = select(p.value, b1[(c.x * p.len_in + u32(max(s, 0))) * p.inner + c.z], s >= 0);
+    b2[(c.x * p.len_out + c.y) * p.inner + c.z] = v;
 }
 
 // b1 = grad of output (outer, len_out, inner), b2 = grad of input (outer, len_in, inner).
 // Each input element gathers every output position that was copied from it, in a fixed order.
-@compute @workgroup_size(256)
+@compute @workgroup_size(64)
 fn pad_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let i = lin_id(gid, nwg, 256u);
-    if (i >= p.n) { return; }
-    let inn = i % p.inner;
-    let x = i32((i / p.inner) % p.len_in);
-    let o = i / (p.inner * p.len_in);
-    let row = o * p.len_out;
+    let c = coords(gid, nwg, p.len_in);
+    if (c.w == 0u) { return; }
+    let inn = c.z;
+    let x = i32(c.y);
+    let row = c.x * p.len_out;
+    let i = (c.x * p.len_in + c.y) * p.inner + c.z;
     var acc = 0.0;
     let direct = x + p.pad_lo;
     if (direct >= 0 && direct < i32(p.len_out)) {

@@ -146,6 +146,38 @@ impl Kernel for Binary {
             }
             return Ok(());
         }
+        // Coalesce dims that are contiguous for both inputs; up to 3 dims go on the grid.
+        let (sa, sb) = (broadcast_strides(&self.a, &self.out), broadcast_strides(&self.b, &self.out));
+        let (mut shape, mut ta, mut tb) = (Vec::new(), Vec::new(), Vec::new());
+        for k in 0..self.out.len() {
+            let d = self.out[k];
+            if d == 1 {
+                continue;
+            }
+            if let Some(last) = shape.len().checked_sub(1) {
+                if ta[last] == sa[k] * d && tb[last] == sb[k] * d {
+                    shape[last] *= d;
+                    ta[last] = sa[k];
+                    tb[last] = sb[k];
+                    continue;
+                }
+            }
+            shape.push(d);
+            ta.push(sa[k]);
+            tb.push(sb[k]);
+        }
+        if shape.len() <= 3 {
+            while shape.len() < 3 {
+                shape.insert(0, 1);
+                ta.insert(0, 0);
+                tb.insert(0, 0);
+            }
+            if shape[0] <= 65535 && shape[1] <= 65535 && shape[2] <= 65535 * 64 {
+                let p = Params { n: n as u32, rank: 3, which: 0, alpha: self.op.code().1, shape: pack8(&shape), sa: pack8(&ta), sb: pack8(&tb), tshape: [0; 8] };
+                let groups = [(shape[2] as u32).div_ceil(64), shape[1] as u32, shape[0] as u32];
+                return ctx.dispatch(self.name(), "binary", "forward3", &c, &[&ins[0], &ins[1], out], &p, groups);
+            }
+        }
         let p = self.params(n, 0, &self.out);
         ctx.dispatch(self.name(), "binary", "forward", &c, &[&ins[0], &ins[1], out], &p, grid(n as u64, 256))
     }

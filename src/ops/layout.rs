@@ -28,10 +28,62 @@ struct Params {
     value: f32,
 }
 
+/// Drops size-1 dims and merges neighbours that are contiguous in the source too, so that a
+/// permute or slice becomes at most a few (size, stride) pairs.
+pub(crate) fn coalesce_strided(shape: &[usize], strides: &[usize]) -> (Vec<usize>, Vec<usize>) {
+    let (mut s, mut t): (Vec<usize>, Vec<usize>) = (Vec::new(), Vec::new());
+    for (&d, &st) in shape.iter().zip(strides) {
+        if d == 1 {
+            continue;
+        }
+        if let (Some(ls), Some(lt)) = (s.last_mut(), t.last_mut()) {
+            if *lt == st * d {
+                *ls *= d;
+                *lt = st;
+                continue;
+            }
+        }
+        s.push(d);
+        t.push(st);
+    }
+    (s, t)
+}
+
+/// Dispatch of an (outer, len, inner) kernel: a 3-D grid when it fits, else a folded 1-D one.
+fn dispatch_oli(ctx: &mut EncodeCtx, label: &'static str, entry: &'static str, p: &Params, len: u32, bufs: &[&BufView]) -> Result<()> {
+    let (outer, inner) = (p.outer, p.inner);
+    if inner == 1 && len <= 65535 * 64 {
+        let yz = grid(outer as u64, 1);
+        return ctx.dispatch(label, "layout", entry, &[("GRID3", 2.0)], bufs, p, [len.div_ceil(64), yz[0], yz[1]]);
+    }
+    if inner >= 16 && inner <= 65535 * 64 && len <= 65535 && outer <= 65535 {
+        ctx.dispatch(label, "layout", entry, &[("GRID3", 1.0)], bufs, p, [inner.div_ceil(64), len, outer])
+    } else {
+        ctx.dispatch(label, "layout", entry, &[("GRID3", 0.0)], bufs, p, grid(p.n as u64, 64))
+    }
+}
+
 /// out[i] = in[base + sum_k coord_k(i) * istrides[k]] over `out_shape`.
 fn encode_gather(ctx: &mut EncodeCtx, label: &'static str, out_shape: &[usize], istrides: &[usize], base: usize, src: &BufView, dst: &BufView) -> Result<()> {
     let n = numel(out_shape);
-    let p = Params { n: n as u32, rank: out_shape.len() as u32, base: base as u32, s0: pack8(out_shape), s1: pack8(istrides), ..Default::default() };
+    let (mut s, mut t) = coalesce_strided(out_shape, istrides);
+    if s.len() <= 3 {
+        while s.len() < 3 {
+            s.insert(0, 1);
+            t.insert(0, 0);
+        }
+        if t[1] == 1 && t[2] > 1 && s[0] <= 65535 && s[1] <= 65535 * 256 && s[2] <= 65535 * 4 {
+            let p = Params { n: n as u32, rank: 3, base: base as u32, s0: pack8(&s), s1: pack8(&t), ..Default::default() };
+            let groups = [(s[1] as u32).div_ceil(256), (s[2] as u32).div_ceil(4), s[0] as u32];
+            return ctx.dispatch(label, "layout", "gather_t", &[], &[src, dst], &p, groups);
+        }
+        if s[0] <= 65535 && s[1] <= 65535 && s[2] <= 65535 * 64 {
+            let p = Params { n: n as u32, rank: 3, base: base as u32, s0: pack8(&s), s1: pack8(&t), ..Default::default() };
+            let groups = [(s[2] as u32).div_ceil(64), s[1] as u32, s[0] as u32];
+            return ctx.dispatch(label, "layout", "gather3", &[], &[src, dst], &p, groups);
+        }
+    }
+    let p = Params { n: n as u32, rank: s.len() as u32, base: base as u32, s0: pack8(&s), s1: pack8(&t), ..Default::default() };
     ctx.dispatch(label, "layout", "gather", &[], &[src, dst], &p, grid(n as u64, 256))
 }
 
@@ -171,7 +223,7 @@ impl Kernel for Concat {
             let (outer, len, inner) = around(s, self.dim);
             let n = outer * len * inner;
             let p = Params { n: n as u32, outer: outer as u32, len_in: len as u32, len_out: total as u32, inner: inner as u32, offset: off as i32, ..Default::default() };
-            ctx.dispatch("cat", "layout", "copy_into", &[], &[b, out], &p, grid(n as u64, 256))?;
+            dispatch_oli(ctx, "cat", "copy_into", &p, len as u32, &[b, out])?;
             off += len;
         }
         Ok(())
@@ -244,7 +296,7 @@ impl Kernel for Pad1d {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let p = self.params(false);
-        ctx.dispatch("pad", "layout", "pad_forward", &[], &[&ins[0], out], &p, grid(p.n as u64, 256))
+        dispatch_oli(ctx, "pad", "pad_forward", &p, p.len_out, &[&ins[0], out])
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let k = Rc::new(Pad1dBackward(Pad1d { in_shape: self.in_shape.clone(), ..*self }));
@@ -260,7 +312,7 @@ impl Kernel for Pad1dBackward {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let p = self.0.params(true);
-        ctx.dispatch("pad_backward", "layout", "pad_backward", &[], &[&ins[0], out], &p, grid(p.n as u64, 256))
+        dispatch_oli(ctx, "pad_backward", "pad_backward", &p, p.len_in, &[&ins[0], out])
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
         arg_err("pad_backward", "second-order gradients are not supported")

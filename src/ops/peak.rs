@@ -25,18 +25,19 @@ impl Kernel for Probe {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let p = Params { n: self.n, iters: self.iters, pad0: 0, pad1: 0 };
-        ctx.dispatch(self.entry, "peak", self.entry, &[], &[&ins[0], out], &p, grid(self.n as u64, 64))
+        let wg = if self.iters > 0 { 8 } else { 64 };
+        ctx.dispatch(self.entry, "peak", self.entry, &[], &[&ins[0], out], &p, grid(self.n as u64, wg))
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
         Ok(vec![None])
     }
 }
 
-/// `invocations` x `iters` rounds of 8 vec4 FMAs (64 FLOP each) on a small input; returns the
+/// `invocations` x `iters` rounds of 32 vec4 FMAs (256 FLOP each) on a small input; returns the
 /// (invocations x 4) output, and the FLOP count.
 pub fn fma_probe(x: &Tensor, invocations: u32, iters: u32) -> Result<(Tensor, f64)> {
     let t = Tensor::record(Rc::new(Probe { entry: "fma_peak", n: invocations, iters }), vec![x.clone()], vec![invocations as usize * 4])?;
-    Ok((t, invocations as f64 * iters as f64 * 64.0))
+    Ok((t, invocations as f64 * iters as f64 * 256.0))
 }
 
 /// A plain vec4 copy of `x` (numel a multiple of 4).
