@@ -13,4 +13,4 @@ pub mod tensor;
 
 pub use error::{Error, Result};
 pub use gpu::{Device, MemStats};
-pub use tensor::Tensor;
+pub use tensor::{DType, Tensor};

@@ -10,9 +10,29 @@ use std::rc::Rc;
 #[derive(Clone)]
 pub struct Tensor(pub(crate) Rc<TensorInner>);
 
+/// Element type on the device. F16 is storage only (two halves packed per u32, converted with
+/// WGSL's pack2x16float / unpack2x16float, so no device feature is needed); kernels compute in f32.
+/// Ops take f32 unless they say otherwise; `to_dtype` converts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum DType {
+    F32,
+    F16,
+}
+
+impl DType {
+    /// Bytes of `n` elements on the device, rounded up to whole 32-bit words.
+    pub fn bytes(self, n: usize) -> u64 {
+        match self {
+            DType::F32 => n as u64 * 4,
+            DType::F16 => (n as u64).div_ceil(2) * 4,
+        }
+    }
+}
+
 pub(crate) struct TensorInner {
     pub(crate) id: u64,
     pub(crate) shape: Vec<usize>,
+    pub(crate) dtype: DType,
     pub(crate) dev: Device,
     pub(crate) state: RefCell<State>,
     /// The node that produced this tensor, kept for backward while autodiff records.
@@ -61,10 +81,11 @@ pub fn norm_dim(op: &str, dim: i64, rank: usize) -> Result<usize> {
 }
 
 impl Tensor {
-    fn make(dev: &Device, shape: Vec<usize>, state: State) -> Tensor {
+    fn make(dev: &Device, shape: Vec<usize>, dtype: DType, state: State) -> Tensor {
         Tensor(Rc::new(TensorInner {
             id: dev.inner.fresh_id(),
             shape,
+            dtype,
             dev: dev.clone(),
             state: RefCell::new(state),
             grad_fn: RefCell::new(None),
@@ -73,8 +94,8 @@ impl Tensor {
         }))
     }
 
-    pub(crate) fn check_size(dev: &Device, op: &str, shape: &[usize]) -> Result<u64> {
-        let bytes = numel(shape) as u64 * 4;
+    pub(crate) fn check_size(dev: &Device, op: &str, shape: &[usize], dtype: DType) -> Result<u64> {
+        let bytes = dtype.bytes(numel(shape));
         let max = dev.limits().max_buffer_size;
         if bytes > max {
             return Err(Error::Limit { op: op.into(), limit: "max_buffer_size", requested: bytes, max });
@@ -84,15 +105,36 @@ impl Tensor {
 
     /// Uploads host data. `data.len()` must equal the product of `shape`.
     pub fn from_slice(dev: &Device, data: &[f32], shape: &[usize]) -> Result<Tensor> {
+        Self::from_slice_as(dev, data, shape, DType::F32)
+    }
+
+    /// Uploads host data stored as `dtype` (f32 values are rounded to f16 for DType::F16).
+    pub fn from_slice_as(dev: &Device, data: &[f32], shape: &[usize], dtype: DType) -> Result<Tensor> {
         if data.len() != numel(shape) {
             return shape_err("from_slice", format!("{} values do not fill shape {:?}", data.len(), shape));
         }
-        let bytes = Self::check_size(dev, "from_slice", shape)?;
+        let bytes = Self::check_size(dev, "from_slice", shape, dtype)?;
         let buf = PooledBuffer::new(&dev.inner, bytes, BufKind::Storage);
         if bytes > 0 {
-            dev.inner.queue.write_buffer(&buf.buffer, 0, bytemuck::cast_slice(data));
+            match dtype {
+                DType::F32 => dev.inner.queue.write_buffer(&buf.buffer, 0, bytemuck::cast_slice(data)),
+                DType::F16 => {
+                    let mut h: Vec<half::f16> = data.iter().map(|&v| half::f16::from_f32(v)).collect();
+                    h.resize(bytes as usize / 2, half::f16::ZERO);
+                    dev.inner.queue.write_buffer(&buf.buffer, 0, bytemuck::cast_slice(&h));
+                }
+            }
         }
-        Ok(Self::make(dev, shape.to_vec(), State::Ready(Rc::new(buf))))
+        Ok(Self::make(dev, shape.to_vec(), dtype, State::Ready(Rc::new(buf))))
+    }
+
+    pub fn dtype(&self) -> DType {
+        self.0.dtype
+    }
+
+    /// Bytes of the tensor's data on the device.
+    pub fn nbytes(&self) -> u64 {
+        self.0.dtype.bytes(self.numel())
     }
 
     pub fn full(dev: &Device, shape: &[usize], value: f32) -> Result<Tensor> {
@@ -111,16 +153,30 @@ impl Tensor {
         Self::from_slice(dev, &[value], &[])
     }
 
-    /// Records a node. Autodiff state is kept when grad mode is on and an input requires grad.
+    /// Records a node with an f32 output. Autodiff state is kept when grad mode is on and an
+    /// input requires grad.
     pub(crate) fn record(kernel: Rc<dyn Kernel>, inputs: Vec<Tensor>, shape: Vec<usize>) -> Result<Tensor> {
+        Self::record_as(kernel, inputs, shape, DType::F32)
+    }
+
+    pub(crate) fn record_as(kernel: Rc<dyn Kernel>, inputs: Vec<Tensor>, shape: Vec<usize>, dtype: DType) -> Result<Tensor> {
         let dev = inputs[0].0.dev.clone();
         if let Some(bad) = inputs.iter().find(|t| !Rc::ptr_eq(&t.0.dev.inner, &dev.inner)) {
             return shape_err(kernel.name(), format!("input {:?} lives on another device", bad.shape()));
         }
-        Self::check_size(&dev, kernel.name(), &shape)?;
+        if !kernel.accepts_f16() {
+            if let Some(bad) = inputs.iter().find(|t| t.dtype() != DType::F32) {
+                return Err(Error::Argument {
+                    op: kernel.name().into(),
+                    msg: format!("takes f32 tensors, got {:?} {:?}; convert with .to_dtype(DType::F32)", bad.dtype(), bad.shape()),
+                });
+            }
+        }
+        let dtype = if kernel.is_alias() { inputs[0].dtype() } else { dtype };
+        Self::check_size(&dev, kernel.name(), &shape, dtype)?;
         let track = dev.grad_enabled() && inputs.iter().any(|t| t.requires_grad());
         let node = Node { kernel, inputs };
-        let t = Self::make(&dev, shape, State::Pending(node.clone()));
+        let t = Self::make(&dev, shape, dtype, State::Pending(node.clone()));
         if track {
             *t.0.grad_fn.borrow_mut() = Some(node);
             t.0.requires_grad.set(true);
@@ -178,7 +234,7 @@ impl Tensor {
 
     /// A tensor with the same value that autodiff does not see through.
     pub fn detach(&self) -> Tensor {
-        let t = Self::make(&self.0.dev, self.0.shape.clone(), State::Running);
+        let t = Self::make(&self.0.dev, self.0.shape.clone(), self.0.dtype, State::Running);
         *t.0.state.borrow_mut() = match &*self.0.state.borrow() {
             State::Ready(b) => State::Ready(b.clone()),
             _ => State::Pending(Node { kernel: Rc::new(crate::graph::Alias), inputs: vec![self.clone()] }),

@@ -170,3 +170,40 @@ fn bad_shapes_give_errors_that_name_the_op() {
     assert!(msg(a.linear(&Tensor::zeros(&dev, &[4, 5]).unwrap(), None)).starts_with("linear"));
     assert!(Tensor::from_slice(&dev, &[1.0, 2.0], &[3]).is_err());
 }
+
+#[test]
+fn f16_storage_halves_memory_and_ops_ask_for_f32() {
+    let dev = device();
+    let v: Vec<f32> = (0..1001).map(|i| i as f32 * 0.37 - 100.0).collect();
+    let h = Tensor::from_slice_as(&dev, &v, &[7, 11, 13], geostereo::DType::F16).unwrap();
+    assert_eq!(h.nbytes(), 1001u64.div_ceil(2) * 4);
+    let back = h.to_vec().unwrap();
+    for (a, b) in back.iter().zip(&v) {
+        assert_eq!(*a, half::f16::from_f32(*b).to_f32());
+    }
+    let e = h.relu().unwrap_err().to_string();
+    assert!(e.starts_with("relu: takes f32 tensors") && e.contains("to_dtype"), "{e}");
+    let y = h.to_dtype(geostereo::DType::F32).unwrap().relu().unwrap().to_dtype(geostereo::DType::F16).unwrap();
+    assert_eq!(y.dtype(), geostereo::DType::F16);
+    assert_eq!(y.reshape(&[1001]).unwrap().dtype(), geostereo::DType::F16);
+    let r = y.to_vec().unwrap();
+    assert_eq!(r[0], 0.0);
+    assert_eq!(r[1000], half::f16::from_f32(v[1000]).to_f32());
+}
+
+#[test]
+fn safetensors_f16_weights_can_stay_f16_on_the_device() {
+    let dev = device();
+    let dir = std::env::temp_dir().join(format!("geostereo-f16-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("w.safetensors");
+    let data: Vec<half::f16> = (0..6).map(|i| half::f16::from_f32(i as f32 * 0.5)).collect();
+    let bytes: &[u8] = bytemuck::cast_slice(&data);
+    let view = safetensors::tensor::TensorView::new(safetensors::Dtype::F16, vec![2, 3], bytes).unwrap();
+    std::fs::write(&path, safetensors::serialize([("w", view)], None).unwrap()).unwrap();
+    let kept = geostereo::io::safetensors::load_with(&dev, &path, true).unwrap();
+    assert_eq!(kept["w"].dtype(), geostereo::DType::F16);
+    assert_eq!(kept["w"].to_vec().unwrap(), vec![0.0, 0.5, 1.0, 1.5, 2.0, 2.5]);
+    let f = geostereo::io::safetensors::load(&dev, &path).unwrap();
+    assert_eq!(f["w"].dtype(), geostereo::DType::F32);
+}

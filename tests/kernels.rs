@@ -101,6 +101,11 @@ fn every_backward_matches_finite_differences() {
         if fx.name.contains("ties") {
             continue;
         }
+        // Rounding to f16 is piecewise constant; PyTorch (and we) pass the gradient straight
+        // through, which the parity test checks.
+        if fx.op == "to" {
+            continue;
+        }
         let spec = runner::find(&fx.op).unwrap();
         let attrs = resolve_attrs(spec, &fx.attrs).unwrap();
         let gout: Vec<f64> = fx.grad_output.data.iter().map(|&v| v as f64).collect();

@@ -177,6 +177,20 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
+        name: "to",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("dtype")],
+        run: |x| {
+            let d = match x.s("dtype")?.as_str() {
+                "float16" | "torch.float16" | "half" => crate::DType::F16,
+                "float32" | "torch.float32" | "float" => crate::DType::F32,
+                other => return Err(bad("to", format!("dtype must be float16 or float32, got '{other}'"))),
+            };
+            x.t("input")?.to_dtype(d)
+        },
+    },
+    OpSpec {
         name: "pad",
         inputs: &["input"],
         optional: &[],
@@ -259,7 +273,8 @@ pub fn run_op(
         if g.data.iter().any(|v| !v.is_finite()) {
             return Err(Error::NonFinite { what: format!("{op}: grad output 'output'") });
         }
-        let gt = Tensor::from_slice(dev, &g.data, &g.shape)?;
+        // The upstream gradient has the output's dtype, as in PyTorch.
+        let gt = Tensor::from_slice_as(dev, &g.data, &g.shape, out.dtype())?;
         if out.requires_grad() {
             out.backward_with(&gt)?;
         }

@@ -8,6 +8,7 @@ const PRELUDE: &str = include_str!("../../shaders/prelude.wgsl");
 pub const FAMILIES: &[(&str, &str)] = &[
     ("unary", include_str!("../../shaders/unary.wgsl")),
     ("binary", include_str!("../../shaders/binary.wgsl")),
+    ("cast", include_str!("../../shaders/cast.wgsl")),
     ("reduce", include_str!("../../shaders/reduce.wgsl")),
     ("softmax", include_str!("../../shaders/softmax.wgsl")),
     ("matmul", include_str!("../../shaders/matmul.wgsl")),

@@ -4,7 +4,7 @@
 use super::kernel::{BufView, EncodeCtx};
 use crate::error::{Error, Result};
 use crate::gpu::{BufKind, Device, PooledBuffer};
-use crate::tensor::{State, Tensor};
+use crate::tensor::{DType, State, Tensor};
 use std::collections::HashSet;
 use std::rc::Rc;
 
@@ -38,7 +38,7 @@ fn schedule(roots: &[&Tensor]) -> Vec<Tensor> {
 
 fn view(t: &Tensor) -> Result<BufView> {
     match t.buffer() {
-        Some(b) => Ok(BufView { buffer: b.buffer.clone(), offset: 0, size: (t.numel() as u64 * 4).max(4) }),
+        Some(b) => Ok(BufView { buffer: b.buffer.clone(), offset: 0, size: t.nbytes().max(4) }),
         None => Err(Error::Device(format!("internal: input {t:?} not computed before its user"))),
     }
 }
@@ -64,8 +64,8 @@ pub(crate) fn execute(dev: &Device, roots: &[&Tensor], reads: &[&Tensor]) -> Res
                     .ok_or_else(|| Error::Device("internal: alias input not computed".into()));
             }
             let ins = node.inputs.iter().map(view).collect::<Result<Vec<_>>>()?;
-            let out = Rc::new(PooledBuffer::new(inner, t.numel() as u64 * 4, BufKind::Storage));
-            let ov = BufView { buffer: out.buffer.clone(), offset: 0, size: (t.numel() as u64 * 4).max(4) };
+            let out = Rc::new(PooledBuffer::new(inner, t.nbytes(), BufKind::Storage));
+            let ov = BufView { buffer: out.buffer.clone(), offset: 0, size: t.nbytes().max(4) };
             node.kernel.encode(&mut ctx, &ins, &ov)?;
             Ok(out)
         })();
@@ -179,13 +179,13 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
     }
     let mut stagings = Vec::with_capacity(reads.len());
     for t in reads {
-        let bytes = t.numel() as u64 * 4;
+        let bytes = t.nbytes();
         let st = PooledBuffer::new(inner, bytes.max(4), BufKind::Staging);
         if bytes > 0 {
             let src = t.buffer().ok_or_else(|| Error::Device("internal: read of an uncomputed tensor".into()))?;
             enc.copy_buffer_to_buffer(&src.buffer, 0, &st.buffer, 0, bytes);
         }
-        stagings.push((st, bytes));
+        stagings.push((st, bytes, t.dtype(), t.numel()));
     }
     inner.queue.submit([enc.finish()]);
     inner.submissions.set(inner.submissions.get() + 1);
@@ -195,7 +195,7 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
         return Ok(Vec::new());
     }
     // Map everything, wait once.
-    for (st, bytes) in &stagings {
+    for (st, bytes, _, _) in &stagings {
         if *bytes > 0 {
             st.buffer.map_async(wgpu::MapMode::Read, 0..*bytes, |_| {});
         }
@@ -225,14 +225,17 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
         st.buffer.unmap();
     }
     let mut out = Vec::with_capacity(stagings.len());
-    for (st, bytes) in stagings {
+    for (st, bytes, dtype, n) in stagings {
         if bytes == 0 {
             out.push(Vec::new());
             continue;
         }
         let v = {
             let data = st.buffer.get_mapped_range(0..bytes).map_err(|e| Error::Device(e.to_string()))?;
-            bytemuck::cast_slice::<u8, f32>(&data).to_vec()
+            match dtype {
+                DType::F32 => bytemuck::cast_slice::<u8, f32>(&data).to_vec(),
+                DType::F16 => bytemuck::cast_slice::<u8, half::f16>(&data)[..n].iter().map(|h| h.to_f32()).collect(),
+            }
         };
         st.buffer.unmap();
         out.push(v);

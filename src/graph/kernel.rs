@@ -125,6 +125,10 @@ pub trait Kernel: 'static {
     fn is_alias(&self) -> bool {
         false
     }
+    /// True for kernels that read f16 storage themselves; every other kernel gets f32 inputs.
+    fn accepts_f16(&self) -> bool {
+        false
+    }
 }
 
 /// Same data, new shape or identity.
@@ -141,6 +145,9 @@ impl Kernel for Alias {
         Ok(vec![Some(grad.reshape(inputs[0].shape())?)])
     }
     fn is_alias(&self) -> bool {
+        true
+    }
+    fn accepts_f16(&self) -> bool {
         true
     }
 }

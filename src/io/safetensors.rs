@@ -7,11 +7,16 @@ use safetensors::{Dtype, SafeTensors};
 use std::collections::BTreeMap;
 use std::path::Path;
 
-/// Host-side tensor: shape and f32 values.
+/// Host-side tensor: shape and f32 values (and whether the file stored it as 16-bit floats).
 #[derive(Debug, Clone, PartialEq)]
 pub struct HostTensor {
     pub shape: Vec<usize>,
     pub data: Vec<f32>,
+}
+
+/// The dtype a tensor had in its file, for loaders that keep f16 weights as f16 on the device.
+fn was_half(dtype: Dtype) -> bool {
+    matches!(dtype, Dtype::F16 | Dtype::BF16)
 }
 
 fn to_f32(path: &str, name: &str, dtype: Dtype, bytes: &[u8]) -> Result<Vec<f32>> {
@@ -31,6 +36,12 @@ fn to_f32(path: &str, name: &str, dtype: Dtype, bytes: &[u8]) -> Result<Vec<f32>
 
 /// Reads every tensor of a safetensors file (names sorted) plus its metadata.
 pub fn read(path: impl AsRef<Path>) -> Result<(BTreeMap<String, HostTensor>, BTreeMap<String, String>)> {
+    read_typed(path).map(|(t, m)| (t.into_iter().map(|(k, (h, _))| (k, h)).collect(), m))
+}
+
+type Typed = BTreeMap<String, (HostTensor, bool)>;
+
+fn read_typed(path: impl AsRef<Path>) -> Result<(Typed, BTreeMap<String, String>)> {
     let p = path.as_ref();
     let ps = p.display().to_string();
     let bytes = std::fs::read(p).map_err(|e| Error::Io { path: ps.clone(), msg: e.to_string() })?;
@@ -39,16 +50,27 @@ pub fn read(path: impl AsRef<Path>) -> Result<(BTreeMap<String, HostTensor>, BTr
     let mut out = BTreeMap::new();
     for (name, view) in st.tensors() {
         let data = to_f32(&ps, &name, view.dtype(), view.data())?;
-        out.insert(name, HostTensor { shape: view.shape().to_vec(), data });
+        out.insert(name, (HostTensor { shape: view.shape().to_vec(), data }, was_half(view.dtype())));
     }
     let metadata = meta.metadata().clone().unwrap_or_default().into_iter().collect();
     Ok((out, metadata))
 }
 
-/// Reads a file and uploads every tensor.
+/// Reads a file and uploads every tensor as f32.
 pub fn load(dev: &Device, path: impl AsRef<Path>) -> Result<BTreeMap<String, Tensor>> {
-    let (host, _) = read(path)?;
-    host.into_iter().map(|(k, h)| Ok((k, Tensor::from_slice(dev, &h.data, &h.shape)?))).collect()
+    load_with(dev, path, false)
+}
+
+/// Reads a file and uploads every tensor; with `keep_f16`, F16/BF16 tensors stay 16-bit on the
+/// device (f16 storage: half the memory; convert with `to_dtype` where an op needs f32).
+pub fn load_with(dev: &Device, path: impl AsRef<Path>, keep_f16: bool) -> Result<BTreeMap<String, Tensor>> {
+    let (host, _) = read_typed(path)?;
+    host.into_iter()
+        .map(|(k, (h, half))| {
+            let dt = if keep_f16 && half { crate::DType::F16 } else { crate::DType::F32 };
+            Ok((k, Tensor::from_slice_as(dev, &h.data, &h.shape, dt)?))
+        })
+        .collect()
 }
 
 /// Writes f32 host tensors atomically.

@@ -1,6 +1,7 @@
 //! One file per kernel family: shape rules, dispatch, and the backward each op registers.
 //! Every public op here has a forward and a backward WGSL entry point in shaders/<family>.wgsl.
 pub mod binary;
+pub mod cast;
 pub mod layout;
 pub mod matmul;
 pub mod peak;

@@ -335,6 +335,10 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
                 Some(c)
             }, 0.0)
         }
+        "to" => match a.s("dtype")?.as_str() {
+            "float16" | "torch.float16" | "half" => input()?.map(|v| half::f16::from_f64(v).to_f64()),
+            _ => input()?.clone(),
+        },
         "pad" => pad(input()?, &a.ints("pad")?, &a.s("mode")?, a.f("value")? as f64)?,
         other => return arg_err(other, "no f64 reference for this op"),
     })
