@@ -3,6 +3,23 @@
 //! Layers, bottom up (see ARCHITECTURE.md): `gpu` (adapter, pool, pipelines, profiler) ->
 //! `tensor` and `graph` (lazy recording, batched execution, autodiff) -> `ops` (one file per
 //! kernel family, WGSL in shaders/) -> `io`, and the CLI runner in `cli`.
+//!
+//! ```
+//! use geostereo::{Device, Tensor};
+//! # fn main() -> geostereo::Result<()> {
+//! let dev = Device::new()?;
+//! let x = Tensor::from_slice(&dev, &[1.0, -2.0, 3.0], &[3])?.requires_grad_(true);
+//! let w = Tensor::from_slice(&dev, &[0.5; 6], &[2, 3])?.requires_grad_(true);
+//! let loss = x.linear(&w, None)?.gelu("tanh")?.sum()?;
+//! loss.backward()?;
+//! let l = loss.item()?;
+//! let g = w.grad().unwrap().to_vec()?;
+//! assert!(l.is_finite() && g.len() == 6);
+//! let y = dev.no_grad(|| x.exp())?; // inference mode: no backward state
+//! assert!(!y.requires_grad());
+//! # Ok(())
+//! # }
+//! ```
 pub mod cli;
 pub mod error;
 pub mod gpu;
