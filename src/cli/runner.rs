@@ -90,6 +90,16 @@ impl Attrs {
             .map(|x| x.trim().parse::<i64>().map_err(|_| bad(self.op, format!("attribute {name}={s} is not a comma-separated list of integers"))))
             .collect()
     }
+    /// An int or a pair of non-negative ints ("1" or "1,2"), as PyTorch's _pair.
+    pub fn pair(&self, name: &str) -> Result<[usize; 2]> {
+        let v = self.ints(name)?;
+        let ok = |x: i64| usize::try_from(x).map_err(|_| bad(self.op, format!("attribute {name} must not be negative")));
+        match v.as_slice() {
+            [a] => Ok([ok(*a)?; 2]),
+            [a, b] => Ok([ok(*a)?, ok(*b)?]),
+            _ => Err(bad(self.op, format!("attribute {name} takes one or two integers"))),
+        }
+    }
     pub fn b(&self, name: &str) -> Result<bool> {
         match self.s(name)?.as_str() {
             "true" | "True" | "1" => Ok(true),
@@ -174,6 +184,24 @@ pub static OPS: &[OpSpec] = &[
                 return Err(bad("slice", format!("step must be positive, got {step}")));
             }
             x.t("input")?.slice(x.i("dim")?, x.i("start")?, x.i("end")?, step as usize)
+        },
+    },
+    OpSpec {
+        name: "conv2d",
+        inputs: &["input", "weight"],
+        optional: &["bias"],
+        attrs: &[a("stride", "1"), a("padding", "0"), a("dilation", "1"), a("groups", "1")],
+        run: |x| {
+            let padding = match x.s("padding")?.as_str() {
+                "same" => crate::ops::conv::Padding::Same,
+                "valid" => crate::ops::conv::Padding::Valid,
+                _ => crate::ops::conv::Padding::Explicit(x.pair("padding")?),
+            };
+            let groups = x.i("groups")?;
+            if groups <= 0 {
+                return Err(bad("conv2d", format!("groups must be positive, got {groups}")));
+            }
+            x.t("input")?.conv2d(x.t("weight")?, x.opt("bias"), x.pair("stride")?, padding, x.pair("dilation")?, groups as usize)
         },
     },
     OpSpec {

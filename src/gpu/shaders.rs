@@ -9,6 +9,7 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ("unary", include_str!("../../shaders/unary.wgsl")),
     ("binary", include_str!("../../shaders/binary.wgsl")),
     ("cast", include_str!("../../shaders/cast.wgsl")),
+    ("conv2d", include_str!("../../shaders/conv2d.wgsl")),
     ("reduce", include_str!("../../shaders/reduce.wgsl")),
     ("softmax", include_str!("../../shaders/softmax.wgsl")),
     ("matmul", include_str!("../../shaders/matmul.wgsl")),

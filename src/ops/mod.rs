@@ -2,6 +2,7 @@
 //! Every public op here has a forward and a backward WGSL entry point in shaders/<family>.wgsl.
 pub mod binary;
 pub mod cast;
+pub mod conv;
 pub mod layout;
 pub mod matmul;
 pub mod peak;

@@ -205,6 +205,56 @@ fn pad(x: &RefTensor, pad: &[i64], mode: &str, value: f64) -> Result<RefTensor> 
     ))
 }
 
+fn conv2d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Result<RefTensor> {
+    let pair = |n: &str| -> Result<[usize; 2]> {
+        let v = a.ints(n)?;
+        Ok(if v.len() == 1 { [v[0] as usize; 2] } else { [v[0] as usize, v[1] as usize] })
+    };
+    let (s, d, g) = (pair("stride")?, pair("dilation")?, a.i("groups")? as usize);
+    let (n, cin, h, wd) = (x.shape[0], x.shape[1], x.shape[2], x.shape[3]);
+    let (cout, cig, kh, kw) = (w.shape[0], w.shape[1], w.shape[2], w.shape[3]);
+    // (top, left) padding and the padded extent, as PyTorch computes "same".
+    let (pt, pl, he, we) = match a.s("padding")?.as_str() {
+        "valid" => (0, 0, h, wd),
+        "same" => {
+            let (th, tw) = (d[0] * (kh - 1), d[1] * (kw - 1));
+            (th / 2, tw / 2, h + th, wd + tw)
+        }
+        _ => {
+            let p = pair("padding")?;
+            (p[0], p[1], h + 2 * p[0], wd + 2 * p[1])
+        }
+    };
+    let oh = (he - (d[0] * (kh - 1) + 1)) / s[0] + 1;
+    let ow = (we - (d[1] * (kw - 1) + 1)) / s[1] + 1;
+    let cog = cout / g;
+    let mut out = vec![0.0; n * cout * oh * ow];
+    for ni in 0..n {
+        for co in 0..cout {
+            let gi = co / cog;
+            for y in 0..oh {
+                for xo in 0..ow {
+                    let mut acc = b.map_or(0.0, |b| b.data[co]);
+                    for cl in 0..cig {
+                        let ci = gi * cig + cl;
+                        for ky in 0..kh {
+                            for kx in 0..kw {
+                                let iy = (y * s[0] + ky * d[0]) as i64 - pt as i64;
+                                let ix = (xo * s[1] + kx * d[1]) as i64 - pl as i64;
+                                if iy >= 0 && iy < h as i64 && ix >= 0 && ix < wd as i64 {
+                                    acc += w.data[((co * cig + cl) * kh + ky) * kw + kx] * x.data[((ni * cin + ci) * h + iy as usize) * wd + ix as usize];
+                                }
+                            }
+                        }
+                    }
+                    out[((ni * cout + co) * oh + y) * ow + xo] = acc;
+                }
+            }
+        }
+    }
+    Ok(RefTensor::new(vec![n, cout, oh, ow], out))
+}
+
 /// Evaluates `op` in f64. `inputs` are named as in the kernel runner.
 pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefTensor> {
     let t = |n: &str| x.get(n).ok_or_else(|| crate::Error::Argument { op: op.into(), msg: format!("missing {n}") });
@@ -335,6 +385,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
                 Some(c)
             }, 0.0)
         }
+        "conv2d" => conv2d(input()?, t("weight")?, x.get("bias"), a)?,
         "to" => match a.s("dtype")?.as_str() {
             "float16" | "torch.float16" | "half" => input()?.map(|v| half::f16::from_f64(v).to_f64()),
             _ => input()?.clone(),

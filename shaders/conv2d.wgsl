@@ -1,0 +1,138 @@
+// conv2d as in torch.nn.functional.conv2d (stride, padding, dilation, groups, bias), as three
+// kernels (forward, backward-data, backward-weight), each direct (no im2col buffer).
+// input (N, Cin, H, W), weight (Cout, Cin / groups, KH, KW), output (N, Cout, OH, OW).
+// forward: one invocation computes COB output channels x 4 output pixels along a row; lanes run
+// along the row, so weight loads are the same for every lane of a subgroup.
+override COB: u32 = 1u;      // 4 when Cout / groups is a multiple of 4, else 1
+override HAS_BIAS: u32 = 0u;
+
+struct P {
+    n: u32, cin: u32, h: u32, w: u32,
+    cout: u32, oh: u32, ow: u32, groups: u32,
+    kh: u32, kw: u32, sh: u32, sw: u32,
+    ph: u32, pw: u32, dh: u32, dw: u32,
+    chunk: u32, nchunks: u32, pad0: u32, pad1: u32,
+}
+@group(0) @binding(0) var<uniform> p: P;
+@group(0) @binding(1) var<storage, read_write> b1: array<f32>;
+@group(0) @binding(2) var<storage, read_write> b2: array<f32>;
+@group(0) @binding(3) var<storage, read_write> b3: array<f32>;
+@group(0) @binding(4) var<storage, read_write> b4: array<f32>;
+
+// b1 = input, b2 = weight, b3 = bias (or a dummy), b4 = output.
+// Grid: x = ceil(OW / 4), y = Cout / COB, z = N * OH.
+@compute @workgroup_size(8)
+fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let ow0 = gid.x * 4u;
+    if (ow0 >= p.ow) { return; }
+    let co0 = wid.y * COB;
+    let n = wid.z / p.oh;
+    let oh = wid.z % p.oh;
+    let cin_g = p.cin / p.groups;
+    let cout_g = p.cout / p.groups;
+    let g = co0 / cout_g;
+    var acc: array<vec4<f32>, 4>;
+    for (var j = 0u; j < 4u; j++) { acc[j] = vec4<f32>(0.0); }
+    let ih0 = i32(oh * p.sh) - i32(p.ph);
+    let iw0 = vec4<i32>(i32(ow0 * p.sw), i32((ow0 + 1u) * p.sw), i32((ow0 + 2u) * p.sw), i32((ow0 + 3u) * p.sw)) - vec4<i32>(i32(p.pw));
+    for (var cl = 0u; cl < cin_g; cl++) {
+        let ci = g * cin_g + cl;
+        let xbase = (n * p.cin + ci) * p.h;
+        for (var ky = 0u; ky < p.kh; ky++) {
+            let ih = ih0 + i32(ky * p.dh);
+            if (ih < 0 || ih >= i32(p.h)) { continue; }
+            let xrow = (xbase + u32(ih)) * p.w;
+            for (var kx = 0u; kx < p.kw; kx++) {
+                let iw = iw0 + vec4<i32>(i32(kx * p.dw));
+                let ok = (iw >= vec4<i32>(0)) & (iw < vec4<i32>(i32(p.w)));
+                let cw = vec4<u32>(clamp(iw, vec4<i32>(0), vec4<i32>(i32(p.w) - 1)));
+                let xv = select(vec4<f32>(0.0), vec4<f32>(b1[xrow + cw.x], b1[xrow + cw.y], b1[xrow + cw.z], b1[xrow + cw.w]), ok);
+                let widx = ((co0 * cin_g + cl) * p.kh + ky) * p.kw + kx;
+                let wstride = cin_g * p.kh * p.kw;
+                for (var j = 0u; j < COB; j++) {
+                    acc[j] = fma(vec4<f32>(b2[widx + j * wstride]), xv, acc[j]);
+                }
+            }
+        }
+    }
+    for (var j = 0u; j < COB; j++) {
+        let co = co0 + j;
+        var bv = 0.0;
+        if (HAS_BIAS == 1u) { bv = b3[co]; }
+        let obase = ((n * p.cout + co) * p.oh + oh) * p.ow;
+        for (var q = 0u; q < 4u; q++) {
+            if (ow0 + q < p.ow) { b4[obase + ow0 + q] = acc[j][q] + bv; }
+        }
+    }
+}
+
+// Backward w.r.t. the input: b1 = grad of output, b2 = weight, b4 = grad of input. Each input
+// element gathers the output positions it fed (oh * s - p + k * d == ih), in a fixed order.
+// Grid: folded over N * Cin * H * W.
+@compute @workgroup_size(64)
+fn backward_data(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 64u);
+    if (i >= p.n * p.cin * p.h * p.w) { return; }
+    let iw = i % p.w;
+    let ih = (i / p.w) % p.h;
+    let ci = (i / (p.w * p.h)) % p.cin;
+    let n = i / (p.w * p.h * p.cin);
+    let cin_g = p.cin / p.groups;
+    let cout_g = p.cout / p.groups;
+    let g = ci / cin_g;
+    let cl = ci % cin_g;
+    var acc = 0.0;
+    for (var ky = 0u; ky < p.kh; ky++) {
+        let ty = i32(ih + p.ph) - i32(ky * p.dh);
+        if (ty < 0 || ty % i32(p.sh) != 0) { continue; }
+        let oh = u32(ty) / p.sh;
+        if (oh >= p.oh) { continue; }
+        for (var kx = 0u; kx < p.kw; kx++) {
+            let tx = i32(iw + p.pw) - i32(kx * p.dw);
+            if (tx < 0 || tx % i32(p.sw) != 0) { continue; }
+            let ow = u32(tx) / p.sw;
+            if (ow >= p.ow) { continue; }
+            for (var cj = 0u; cj < cout_g; cj++) {
+                let co = g * cout_g + cj;
+                acc += b1[((n * p.cout + co) * p.oh + oh) * p.ow + ow] * b2[((co * cin_g + cl) * p.kh + ky) * p.kw + kx];
+            }
+        }
+    }
+    b4[i] = acc;
+}
+
+// Backward w.r.t. the weight: b1 = grad of output, b2 = input, b4 = partial sums (nchunks, weight
+// numel): chunk c sums the (n, oh) rows c * chunk .. (c + 1) * chunk; the chunks are then summed
+// by the reduce kernel in a fixed order. Grid: folded over nchunks * weight numel.
+@compute @workgroup_size(64)
+fn backward_weight(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let cin_g = p.cin / p.groups;
+    let wn = p.cout * cin_g * p.kh * p.kw;
+    let i = lin_id(gid, nwg, 64u);
+    if (i >= wn * p.nchunks) { return; }
+    let c = i / wn;
+    let wi = i % wn;
+    let kx = wi % p.kw;
+    let ky = (wi / p.kw) % p.kh;
+    let cl = (wi / (p.kw * p.kh)) % cin_g;
+    let co = wi / (p.kw * p.kh * cin_g);
+    let ci = (co / (p.cout / p.groups)) * cin_g + cl;
+    let r0 = c * p.chunk;
+    let r1 = min(r0 + p.chunk, p.n * p.oh);
+    var acc = 0.0;
+    for (var r = r0; r < r1; r++) {
+        let n = r / p.oh;
+        let oh = r % p.oh;
+        let ih = i32(oh * p.sh + ky * p.dh) - i32(p.ph);
+        if (ih < 0 || ih >= i32(p.h)) { continue; }
+        let grow = ((n * p.cout + co) * p.oh + oh) * p.ow;
+        let xrow = ((n * p.cin + ci) * p.h + u32(ih)) * p.w;
+        for (var ow = 0u; ow < p.ow; ow++) {
+            let iw = i32(ow * p.sw + kx * p.dw) - i32(p.pw);
+            if (iw >= 0 && iw < i32(p.w)) {
+                acc += b1[grow + ow] * b2[xrow + u32(iw)];
+            }
+        }
+    }
+    b4[i] = acc;
+}

@@ -1,0 +1,235 @@
+//! conv2d (shaders/conv2d.wgsl) with PyTorch's semantics: stride, padding (ints or "same" /
+//! "valid"), dilation, groups, bias. Three kernels, as Burn splits them: forward, backward-data,
+//! backward-weight; the bias gradient is a reduction of the output gradient.
+use crate::error::{arg_err, shape_err, Result};
+use crate::graph::{grid, BufView, EncodeCtx, Kernel};
+use crate::tensor::Tensor;
+use std::rc::Rc;
+
+#[repr(C)]
+#[derive(Clone, Copy, Default, bytemuck::Pod, bytemuck::Zeroable)]
+struct Params {
+    n: u32,
+    cin: u32,
+    h: u32,
+    w: u32,
+    cout: u32,
+    oh: u32,
+    ow: u32,
+    groups: u32,
+    kh: u32,
+    kw: u32,
+    sh: u32,
+    sw: u32,
+    ph: u32,
+    pw: u32,
+    dh: u32,
+    dw: u32,
+    chunk: u32,
+    nchunks: u32,
+    pad0: u32,
+    pad1: u32,
+}
+
+/// Geometry of one conv2d call (symmetric padding; "same" with an even kernel pads first).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Conv2dSpec {
+    pub stride: [usize; 2],
+    pub padding: [usize; 2],
+    pub dilation: [usize; 2],
+    pub groups: usize,
+}
+
+impl Default for Conv2dSpec {
+    fn default() -> Self {
+        Conv2dSpec { stride: [1, 1], padding: [0, 0], dilation: [1, 1], groups: 1 }
+    }
+}
+
+#[derive(Clone)]
+struct Geo {
+    x: [usize; 4],
+    wt: [usize; 4],
+    out: [usize; 4],
+    spec: Conv2dSpec,
+}
+
+impl Geo {
+    fn params(&self) -> Params {
+        let s = &self.spec;
+        Params {
+            n: self.x[0] as u32,
+            cin: self.x[1] as u32,
+            h: self.x[2] as u32,
+            w: self.x[3] as u32,
+            cout: self.wt[0] as u32,
+            oh: self.out[2] as u32,
+            ow: self.out[3] as u32,
+            groups: s.groups as u32,
+            kh: self.wt[2] as u32,
+            kw: self.wt[3] as u32,
+            sh: s.stride[0] as u32,
+            sw: s.stride[1] as u32,
+            ph: s.padding[0] as u32,
+            pw: s.padding[1] as u32,
+            dh: s.dilation[0] as u32,
+            dw: s.dilation[1] as u32,
+            ..Default::default()
+        }
+    }
+}
+
+struct Conv2d {
+    geo: Geo,
+    bias: bool,
+}
+
+impl Kernel for Conv2d {
+    fn name(&self) -> &'static str {
+        "conv2d"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let g = &self.geo;
+        let cout_g = g.wt[0] / g.spec.groups;
+        let cob = if cout_g % 4 == 0 { 4 } else { 1 };
+        let z = g.out[0] * g.out[2];
+        if z > 65535 {
+            return shape_err("conv2d", format!("batch x output rows = {z} is over 65535"));
+        }
+        let dummy;
+        let bias = if self.bias { &ins[2] } else { dummy = ctx.temp(16); &dummy };
+        let c = [("COB", cob as f64), ("HAS_BIAS", if self.bias { 1.0 } else { 0.0 })];
+        let groups = [(g.out[3].div_ceil(4) as u32).div_ceil(8), (g.wt[0] / cob) as u32, z as u32];
+        ctx.dispatch("conv2d", "conv2d", "forward", &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups)
+    }
+    fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        let g = &self.geo;
+        let gx = if inputs[0].requires_grad() {
+            Some(Tensor::record(Rc::new(ConvBackwardData { geo: g.clone() }), vec![grad.clone(), inputs[1].clone()], g.x.to_vec())?)
+        } else {
+            None
+        };
+        let gw = if inputs[1].requires_grad() {
+            let wn: usize = g.wt.iter().product();
+            let rows = g.out[0] * g.out[2];
+            let nchunks = 4096usize.div_ceil(wn.max(1)).clamp(1, rows.max(1));
+            let chunk = rows.div_ceil(nchunks);
+            let nchunks = rows.div_ceil(chunk.max(1)).max(1);
+            let k = ConvBackwardWeight { geo: g.clone(), chunk, nchunks };
+            let partial = Tensor::record(Rc::new(k), vec![grad.clone(), inputs[0].clone()], vec![nchunks, wn])?;
+            Some(partial.sum_dims(&[0], false)?.reshape(&g.wt)?)
+        } else {
+            None
+        };
+        let mut out = vec![gx, gw];
+        if self.bias {
+            out.push(if inputs[2].requires_grad() { Some(grad.sum_dims(&[0, 2, 3], false)?) } else { None });
+        }
+        Ok(out)
+    }
+}
+
+struct ConvBackwardData {
+    geo: Geo,
+}
+
+impl Kernel for ConvBackwardData {
+    fn name(&self) -> &'static str {
+        "conv2d_backward_data"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let n: usize = self.geo.x.iter().product();
+        let dummy = ctx.temp(16);
+        ctx.dispatch(self.name(), "conv2d", "backward_data", &[], &[&ins[0], &ins[1], &dummy, out], &self.geo.params(), grid(n as u64, 64))
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        arg_err(self.name(), "second-order gradients are not supported")
+    }
+}
+
+struct ConvBackwardWeight {
+    geo: Geo,
+    chunk: usize,
+    nchunks: usize,
+}
+
+impl Kernel for ConvBackwardWeight {
+    fn name(&self) -> &'static str {
+        "conv2d_backward_weight"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let wn: usize = self.geo.wt.iter().product();
+        let p = Params { chunk: self.chunk as u32, nchunks: self.nchunks as u32, ..self.geo.params() };
+        let dummy = ctx.temp(16);
+        ctx.dispatch(self.name(), "conv2d", "backward_weight", &[], &[&ins[0], &ins[1], &dummy, out], &p, grid((wn * self.nchunks) as u64, 64))
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        arg_err(self.name(), "second-order gradients are not supported")
+    }
+}
+
+/// PyTorch's `padding` argument of conv2d.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Padding {
+    Explicit([usize; 2]),
+    Same,
+    Valid,
+}
+
+impl Tensor {
+    /// torch.nn.functional.conv2d(input, weight, bias, stride, padding, dilation, groups)
+    pub fn conv2d(&self, weight: &Tensor, bias: Option<&Tensor>, stride: [usize; 2], padding: Padding, dilation: [usize; 2], groups: usize) -> Result<Tensor> {
+        let op = "conv2d";
+        let (x, w) = (self.shape(), weight.shape());
+        if x.len() != 4 {
+            return shape_err(op, format!("input must be 4-D (N, C, H, W), got {x:?}"));
+        }
+        if w.len() != 4 {
+            return shape_err(op, format!("weight must be 4-D (Cout, Cin/groups, KH, KW), got {w:?}"));
+        }
+        if groups == 0 || x[1] % groups != 0 || w[0] % groups != 0 {
+            return arg_err(op, format!("groups={groups} must divide in_channels={} and out_channels={}", x[1], w[0]));
+        }
+        if w[1] * groups != x[1] {
+            return shape_err(op, format!("weight {w:?} expects {} input channels with groups={groups}, input has {}", w[1] * groups, x[1]));
+        }
+        if stride.contains(&0) || dilation.contains(&0) {
+            return arg_err(op, "stride and dilation must be positive");
+        }
+        if let Some(b) = bias {
+            if b.shape() != [w[0]] {
+                return shape_err(op, format!("bias {:?} for {} output channels", b.shape(), w[0]));
+            }
+        }
+        let mut input = self.clone();
+        let pad = match padding {
+            Padding::Explicit(p) => p,
+            Padding::Valid => [0, 0],
+            Padding::Same => {
+                if stride != [1, 1] {
+                    return arg_err(op, "padding='same' is not supported for strided convolutions");
+                }
+                // Total d (k - 1); an odd total puts the extra row/column at the end, as PyTorch does.
+                let tot = [dilation[0] * (w[2] - 1), dilation[1] * (w[3] - 1)];
+                if tot[0] % 2 == 1 || tot[1] % 2 == 1 {
+                    input = input.pad(&[0, (tot[1] % 2) as i64, 0, (tot[0] % 2) as i64], super::PadMode::Constant, 0.0)?;
+                }
+                [tot[0] / 2, tot[1] / 2]
+            }
+        };
+        let xs = input.shape().to_vec();
+        let span = |i: usize, k: usize| (xs[2 + i] + 2 * pad[i]) as i64 - (dilation[i] * (k - 1) + 1) as i64;
+        let (sh, sw) = (span(0, w[2]), span(1, w[3]));
+        if sh < 0 || sw < 0 {
+            return shape_err(op, format!("kernel {:?} (dilation {dilation:?}) is larger than the padded input {:?}", &w[2..], &xs[2..]));
+        }
+        let out = [xs[0], w[0], sh as usize / stride[0] + 1, sw as usize / stride[1] + 1];
+        let geo = Geo { x: [xs[0], xs[1], xs[2], xs[3]], wt: [w[0], w[1], w[2], w[3]], out, spec: Conv2dSpec { stride, padding: pad, dilation, groups } };
+        let mut inputs = vec![input, weight.clone()];
+        if let Some(b) = bias {
+            inputs.push(b.clone());
+        }
+        super::check_rank(op, &out)?;
+        Tensor::record(Rc::new(Conv2d { geo, bias: bias.is_some() }), inputs, out.to_vec())
+    }
+}
