@@ -112,6 +112,42 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
             Ok(g)
         }),
     });
+    for (c, hw) in [(q(64, 8), q(128, 16)), (q(320, 16), q(64, 8))] {
+        let flops = 2.0 * (c * c * 9 * hw * hw) as f64;
+        let bytes = 4.0 * (2 * c * hw * hw + c * c * 9) as f64;
+        v.push(Case {
+            name: "conv2d_3x3",
+            shape: format!("(1,{c},{hw},{hw})->{c}"),
+            flops,
+            bytes,
+            inputs: vec![rand(dev, &[1, c, hw, hw], 30, false), rand(dev, &[c, c, 3, 3], 31, false), rand(dev, &[c], 32, false)],
+            run: Box::new(|x| Ok(vec![x[0].conv2d(&x[1], Some(&x[2]), [1, 1], geostereo::ops::conv::Padding::Explicit([1, 1]), [1, 1], 1)?])),
+        });
+        v.push(Case {
+            name: "conv2d_3x3_bwd",
+            shape: format!("(1,{c},{hw},{hw})->{c}"),
+            flops: 2.0 * flops,
+            bytes: 2.0 * bytes,
+            inputs: vec![rand(dev, &[1, c, hw, hw], 33, true), rand(dev, &[c, c, 3, 3], 34, true), rand(dev, &[1, c, hw, hw], 35, false)],
+            run: Box::new(|x| {
+                let y = x[0].conv2d(&x[1], None, [1, 1], geostereo::ops::conv::Padding::Explicit([1, 1]), [1, 1], 1)?;
+                y.backward_with(&x[2])?;
+                let g = vec![x[0].grad().unwrap(), x[1].grad().unwrap()];
+                x[0].zero_grad();
+                x[1].zero_grad();
+                Ok(g)
+            }),
+        });
+    }
+    let (c1, hw1) = (q(320, 16), q(64, 8));
+    v.push(Case {
+        name: "conv2d_1x1",
+        shape: format!("(1,{c1},{hw1},{hw1})->{c1}"),
+        flops: 2.0 * (c1 * c1 * hw1 * hw1) as f64,
+        bytes: 4.0 * (2 * c1 * hw1 * hw1 + c1 * c1) as f64,
+        inputs: vec![rand(dev, &[1, c1, hw1, hw1], 36, false), rand(dev, &[c1, c1, 1, 1], 37, false), rand(dev, &[c1], 38, false)],
+        run: Box::new(|x| Ok(vec![x[0].conv2d(&x[1], Some(&x[2]), [1, 1], geostereo::ops::conv::Padding::Explicit([0, 0]), [1, 1], 1)?])),
+    });
     let e = q(16 << 20, 1 << 16);
     v.push(Case {
         name: "gelu",

@@ -225,6 +225,15 @@ impl Tensor {
         }
         let out = [xs[0], w[0], sh as usize / stride[0] + 1, sw as usize / stride[1] + 1];
         let geo = Geo { x: [xs[0], xs[1], xs[2], xs[3]], wt: [w[0], w[1], w[2], w[3]], out, spec: Conv2dSpec { stride, padding: pad, dilation, groups } };
+        // A pointwise conv is a batched matmul: (Cout, Cin) @ (N, Cin, H W), on the tuned matmul.
+        if w[2] == 1 && w[3] == 1 && stride == [1, 1] && pad == [0, 0] && groups == 1 {
+            let y = weight.reshape(&[w[0], w[1]])?.matmul(&input.reshape(&[xs[0], xs[1], xs[2] * xs[3]])?)?;
+            let y = match bias {
+                Some(b) => y.add(&b.reshape(&[w[0], 1])?)?,
+                None => y,
+            };
+            return y.reshape(&out);
+        }
         let mut inputs = vec![input, weight.clone()];
         if let Some(b) = bias {
             inputs.push(b.clone());
