@@ -148,6 +148,23 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         inputs: vec![rand(dev, &[1, c1, hw1, hw1], 36, false), rand(dev, &[c1, c1, 1, 1], 37, false), rand(dev, &[c1], 38, false)],
         run: Box::new(|x| Ok(vec![x[0].conv2d(&x[1], Some(&x[2]), [1, 1], geostereo::ops::conv::Padding::Explicit([0, 0]), [1, 1], 1)?])),
     });
+    let (gc, ghw) = (q(320, 32), q(64, 8));
+    v.push(Case {
+        name: "group_norm",
+        shape: format!("(1,{gc},{ghw},{ghw}) G=32"),
+        flops: 0.0,
+        bytes: 12.0 * (gc * ghw * ghw) as f64, // stats pass reads x, the normalize pass reads x and writes y
+        inputs: vec![rand(dev, &[1, gc, ghw, ghw], 39, false), rand(dev, &[gc], 40, false), rand(dev, &[gc], 41, false)],
+        run: Box::new(|x| Ok(vec![x[0].group_norm(32, Some(&x[1]), Some(&x[2]), 1e-5)?])),
+    });
+    v.push(Case {
+        name: "layer_norm",
+        shape: format!("({},{}) over last", q(4096, 64), q(1024, 64)),
+        flops: 0.0,
+        bytes: 12.0 * (q(4096, 64) * q(1024, 64)) as f64,
+        inputs: vec![rand(dev, &[q(4096, 64), q(1024, 64)], 42, false), rand(dev, &[q(1024, 64)], 43, false), rand(dev, &[q(1024, 64)], 44, false)],
+        run: Box::new(move |x| Ok(vec![x[0].layer_norm(&[x[0].shape()[1]], Some(&x[1]), Some(&x[2]), 1e-5)?])),
+    });
     let e = q(16 << 20, 1 << 16);
     v.push(Case {
         name: "gelu",

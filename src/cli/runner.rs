@@ -205,6 +205,33 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
+        name: "group_norm",
+        inputs: &["input"],
+        optional: &["weight", "bias"],
+        attrs: &[req("num_groups"), a("eps", "1e-05")],
+        run: |x| {
+            let g = x.i("num_groups")?;
+            if g <= 0 {
+                return Err(bad("group_norm", format!("num_groups must be positive, got {g}")));
+            }
+            x.t("input")?.group_norm(g as usize, x.opt("weight"), x.opt("bias"), x.f("eps")?)
+        },
+    },
+    OpSpec {
+        name: "layer_norm",
+        inputs: &["input"],
+        optional: &["weight", "bias"],
+        attrs: &[req("normalized_shape"), a("eps", "1e-05")],
+        run: |x| x.t("input")?.layer_norm(&usizes("layer_norm", x.ints("normalized_shape")?)?, x.opt("weight"), x.opt("bias"), x.f("eps")?),
+    },
+    OpSpec {
+        name: "instance_norm",
+        inputs: &["input"],
+        optional: &["weight", "bias"],
+        attrs: &[a("eps", "1e-05")],
+        run: |x| x.t("input")?.instance_norm(x.opt("weight"), x.opt("bias"), x.f("eps")?),
+    },
+    OpSpec {
         name: "to",
         inputs: &["input"],
         optional: &[],

@@ -13,6 +13,7 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ("reduce", include_str!("../../shaders/reduce.wgsl")),
     ("softmax", include_str!("../../shaders/softmax.wgsl")),
     ("matmul", include_str!("../../shaders/matmul.wgsl")),
+    ("norm", include_str!("../../shaders/norm.wgsl")),
     ("layout", include_str!("../../shaders/layout.wgsl")),
     ("peak", include_str!("../../shaders/peak.wgsl")),
 ];

@@ -5,6 +5,7 @@ pub mod cast;
 pub mod conv;
 pub mod layout;
 pub mod matmul;
+pub mod norm;
 pub mod peak;
 pub mod reduce;
 pub mod reference;

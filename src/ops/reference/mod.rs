@@ -255,6 +255,30 @@ fn conv2d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Res
     Ok(RefTensor::new(vec![n, cout, oh, ow], out))
 }
 
+/// Normalization over rows of m elements; affine index (r % g) * (m / s) + j / s.
+#[allow(clippy::too_many_arguments)]
+fn norm_rows(x: &RefTensor, rows: usize, m: usize, s: usize, g: usize, w: Option<&RefTensor>, b: Option<&RefTensor>, eps: f64) -> RefTensor {
+    let mut out = x.data.clone();
+    for r in 0..rows {
+        let row = &x.data[r * m..(r + 1) * m];
+        let mean = row.iter().sum::<f64>() / m as f64;
+        let var = row.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / m as f64;
+        let rstd = 1.0 / (var + eps).sqrt();
+        for j in 0..m {
+            let a = (r % g) * (m / s) + j / s;
+            let mut v = (row[j] - mean) * rstd;
+            if let Some(w) = w {
+                v *= w.data[a];
+            }
+            if let Some(b) = b {
+                v += b.data[a];
+            }
+            out[r * m + j] = v;
+        }
+    }
+    RefTensor::new(x.shape.clone(), out)
+}
+
 /// Evaluates `op` in f64. `inputs` are named as in the kernel runner.
 pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefTensor> {
     let t = |n: &str| x.get(n).ok_or_else(|| crate::Error::Argument { op: op.into(), msg: format!("missing {n}") });
@@ -386,6 +410,18 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
             }, 0.0)
         }
         "conv2d" => conv2d(input()?, t("weight")?, x.get("bias"), a)?,
+        "group_norm" | "instance_norm" => {
+            let i = input()?;
+            let c = i.shape[1];
+            let g = if op == "group_norm" { a.i("num_groups")? as usize } else { c };
+            let sp: usize = i.shape[2..].iter().product();
+            norm_rows(i, i.shape[0] * g, c / g * sp, sp, g, x.get("weight"), x.get("bias"), a.f("eps")? as f64)
+        }
+        "layer_norm" => {
+            let i = input()?;
+            let m: usize = a.ints("normalized_shape")?.iter().map(|&d| d as usize).product();
+            norm_rows(i, i.data.len() / m, m, 1, 1, x.get("weight"), x.get("bias"), a.f("eps")? as f64)
+        }
         "to" => match a.s("dtype")?.as_str() {
             "float16" | "torch.float16" | "half" => input()?.map(|v| half::f16::from_f64(v).to_f64()),
             _ => input()?.clone(),

@@ -1,0 +1,167 @@
+// group_norm, layer_norm and instance_norm as one family: the input is viewed as R rows of M
+// elements (a row is one (sample, group), or one layer-norm vector); a row is S-element blocks of
+// M / S affine channels (GroupNorm: S = H * W; LayerNorm: S = 1). Affine index of element j of row
+// r: (r % G) * (M / S) + j / S. Statistics use Welford per chunk, combined in a fixed order, so the
+// results are deterministic; the backward recomputes them instead of storing them.
+override HAS_W: u32 = 0u;
+override HAS_B: u32 = 0u;
+
+struct P {
+    rows: u32, m: u32, s: u32, g: u32,
+    chunk: u32, nchunks: u32, eps: f32, pad: u32,
+}
+@group(0) @binding(0) var<uniform> p: P;
+@group(0) @binding(1) var<storage, read_write> b1: array<f32>;
+@group(0) @binding(2) var<storage, read_write> b2: array<f32>;
+@group(0) @binding(3) var<storage, read_write> b3: array<f32>;
+@group(0) @binding(4) var<storage, read_write> b4: array<f32>;
+@group(0) @binding(5) var<storage, read_write> b5: array<f32>;
+
+fn aff(r: u32, c: u32) -> u32 {
+    return (r % p.g) * (p.m / p.s) + c;
+}
+
+// b1 = x, b5 = partial (rows * nchunks, 3) = (count, mean, M2). Chunks are whole S-blocks.
+@compute @workgroup_size(64)
+fn stats(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 64u);
+    if (i >= p.rows * p.nchunks) { return; }
+    let r = i / p.nchunks;
+    let j0 = (i % p.nchunks) * p.chunk;
+    let j1 = min(j0 + p.chunk, p.m);
+    var cnt = 0.0;
+    var mean = 0.0;
+    var m2 = 0.0;
+    for (var j = j0; j < j1; j++) {
+        let v = b1[r * p.m + j];
+        cnt += 1.0;
+        let d = v - mean;
+        mean += d / cnt;
+        m2 += d * (v - mean);
+    }
+    b5[3u * i] = cnt;
+    b5[3u * i + 1u] = mean;
+    b5[3u * i + 2u] = m2;
+}
+
+// b1 = partial from `stats`, b5 = (rows, 2) = (mean, rstd), Chan's combination in chunk order.
+@compute @workgroup_size(64)
+fn stats_combine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let r = lin_id(gid, nwg, 64u);
+    if (r >= p.rows) { return; }
+    var cnt = 0.0;
+    var mean = 0.0;
+    var m2 = 0.0;
+    for (var c = 0u; c < p.nchunks; c++) {
+        let k = 3u * (r * p.nchunks + c);
+        let nb = b1[k];
+        if (nb == 0.0) { continue; }
+        let d = b1[k + 1u] - mean;
+        let tot = cnt + nb;
+        mean += d * nb / tot;
+        m2 += b1[k + 2u] + d * d * cnt * nb / tot;
+        cnt = tot;
+    }
+    b5[2u * r] = mean;
+    b5[2u * r + 1u] = 1.0 / sqrt(m2 / max(cnt, 1.0) + p.eps);
+}
+
+// b1 = x, b2 = stats (rows, 2), b3 = weight, b4 = bias, b5 = y. Grid: x = s, y = channel in row,
+// z = row (S > 1), or x = element, y = row (S == 1).
+@compute @workgroup_size(64)
+fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    var r: u32; var c: u32; var s: u32;
+    if (p.s == 1u) { r = gid.y + gid.z * nwg.y; c = gid.x; s = 0u; if (c >= p.m || r >= p.rows) { return; } }
+    else { r = gid.z; c = gid.y; s = gid.x; if (s >= p.s) { return; } }
+    let i = r * p.m + c * p.s + s;
+    var v = (b1[i] - b2[2u * r]) * b2[2u * r + 1u];
+    let a = aff(r, c);
+    if (HAS_W == 1u) { v *= b3[a]; }
+    if (HAS_B == 1u) { v += b4[a]; }
+    b5[i] = v;
+}
+
+// b1 = x, b2 = stats, b3 = weight, b4 = grad y, b5 = partial (rows * nchunks, 2) of
+// (sum gxhat, sum gxhat * xhat) with gxhat = gy * w. Chunks are whole S-blocks.
+@compute @workgroup_size(64)
+fn backward_stats(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 64u);
+    if (i >= p.rows * p.nchunks) { return; }
+    let r = i / p.nchunks;
+    let j0 = (i % p.nchunks) * p.chunk;
+    let j1 = min(j0 + p.chunk, p.m);
+    let mean = b2[2u * r];
+    let rstd = b2[2u * r + 1u];
+    var sa = 0.0;
+    var sb = 0.0;
+    for (var c = j0 / p.s; c < j1 / p.s; c++) {
+        var w = 1.0;
+        if (HAS_W == 1u) { w = b3[aff(r, c)]; }
+        for (var s = 0u; s < p.s; s++) {
+            let k = r * p.m + c * p.s + s;
+            let gx = b4[k] * w;
+            sa += gx;
+            sb += gx * (b1[k] - mean) * rstd;
+        }
+    }
+    b5[2u * i] = sa;
+    b5[2u * i + 1u] = sb;
+}
+
+// b1 = partial from `backward_stats`, b5 = the stats buffer (rows, 4): writes the row means of
+// gxhat and gxhat * xhat after (mean, rstd), at 2 rows + 2 r.
+@compute @workgroup_size(64)
+fn backward_combine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let r = lin_id(gid, nwg, 64u);
+    if (r >= p.rows) { return; }
+    var sa = 0.0;
+    var sb = 0.0;
+    for (var c = 0u; c < p.nchunks; c++) {
+        sa += b1[2u * (r * p.nchunks + c)];
+        sb += b1[2u * (r * p.nchunks + c) + 1u];
+    }
+    b5[2u * p.rows + 2u * r] = sa / f32(p.m);
+    b5[2u * p.rows + 2u * r + 1u] = sb / f32(p.m);
+}
+
+// b1 = x, b2 = stats (with the backward row means), b3 = weight, b4 = grad y, b5 = grad x:
+// gx = rstd * (gxhat - mean(gxhat) - xhat * mean(gxhat * xhat)).
+@compute @workgroup_size(64)
+fn backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    var r: u32; var c: u32; var s: u32;
+    if (p.s == 1u) { r = gid.y + gid.z * nwg.y; c = gid.x; s = 0u; if (c >= p.m || r >= p.rows) { return; } }
+    else { r = gid.z; c = gid.y; s = gid.x; if (s >= p.s) { return; } }
+    let i = r * p.m + c * p.s + s;
+    let rstd = b2[2u * r + 1u];
+    let xhat = (b1[i] - b2[2u * r]) * rstd;
+    var w = 1.0;
+    if (HAS_W == 1u) { w = b3[aff(r, c)]; }
+    let ma = b2[2u * p.rows + 2u * r];
+    let mb = b2[2u * p.rows + 2u * r + 1u];
+    b5[i] = rstd * (b4[i] * w - ma - xhat * mb);
+}
+
+// b1 = x, b2 = stats, b4 = grad y, b5 = (2, P): grad weight then grad bias, P = G * M / S affine
+// parameters; each sums over its rows (r % G fixed) and S-blocks in a fixed order.
+@compute @workgroup_size(64)
+fn backward_affine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let cpr = p.m / p.s;
+    let np = p.g * cpr;
+    let a = lin_id(gid, nwg, 64u);
+    if (a >= np) { return; }
+    let g = a / cpr;
+    let c = a % cpr;
+    var gw = 0.0;
+    var gb = 0.0;
+    for (var r = g; r < p.rows; r += p.g) {
+        let mean = b2[2u * r];
+        let rstd = b2[2u * r + 1u];
+        for (var s = 0u; s < p.s; s++) {
+            let k = r * p.m + c * p.s + s;
+            gw += b4[k] * (b1[k] - mean) * rstd;
+            gb += b4[k];
+        }
+    }
+    b5[a] = gw;
+    b5[np + a] = gb;
+}

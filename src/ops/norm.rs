@@ -1,0 +1,238 @@
+//! group_norm, layer_norm, instance_norm (shaders/norm.wgsl) with PyTorch's semantics (biased
+//! variance, eps inside the square root). One kernel family: the input is R rows of M elements,
+//! each row S-element blocks of M / S affine channels.
+use crate::error::{arg_err, shape_err, Result};
+use crate::graph::{BufView, EncodeCtx, Kernel};
+use crate::tensor::{numel, Tensor};
+use std::rc::Rc;
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct Params {
+    rows: u32,
+    m: u32,
+    s: u32,
+    g: u32,
+    chunk: u32,
+    nchunks: u32,
+    eps: f32,
+    pad: u32,
+}
+
+#[derive(Clone, Copy)]
+struct Layout {
+    rows: usize,
+    m: usize,
+    s: usize,
+    g: usize,
+    eps: f32,
+    has_w: bool,
+    has_b: bool,
+}
+
+impl Layout {
+    fn params(&self) -> Params {
+        // Few rows: split each into chunks of whole S-blocks so that enough invocations run.
+        let chunk = if self.rows < 256 { (self.s * 4096usize.div_ceil(self.s)).min(self.m) } else { self.m };
+        let chunk = chunk.max(1);
+        Params {
+            rows: self.rows as u32,
+            m: self.m as u32,
+            s: self.s as u32,
+            g: self.g as u32,
+            chunk: chunk as u32,
+            nchunks: self.m.div_ceil(chunk).max(1) as u32,
+            eps: self.eps,
+            pad: 0,
+        }
+    }
+    fn consts(&self) -> [(&'static str, f64); 2] {
+        [("HAS_W", self.has_w as u32 as f64), ("HAS_B", self.has_b as u32 as f64)]
+    }
+    /// Grid of the elementwise entry points.
+    fn elementwise_groups(&self) -> [u32; 3] {
+        if self.s == 1 {
+            let yz = crate::graph::grid(self.rows as u64, 1);
+            [(self.m as u32).div_ceil(64), yz[0], yz[1]]
+        } else {
+            [(self.s as u32).div_ceil(64), (self.m / self.s) as u32, self.rows as u32]
+        }
+    }
+    /// Records the statistics (rows x 4: mean, rstd, and room for the backward's row means).
+    fn encode_stats(&self, ctx: &mut EncodeCtx, label: &'static str, x: &BufView) -> Result<BufView> {
+        let p = self.params();
+        let partial = ctx.temp(p.rows as u64 * p.nchunks as u64 * 12);
+        let stats = ctx.temp(p.rows as u64 * 16);
+        let d = ctx.temp(16);
+        let c = self.consts();
+        let n = p.rows as u64 * p.nchunks as u64;
+        ctx.dispatch(label, "norm", "stats", &c, &[x, &d, &d, &d, &partial], &p, crate::graph::grid(n, 64))?;
+        ctx.dispatch(label, "norm", "stats_combine", &c, &[&partial, &d, &d, &d, &stats], &p, crate::graph::grid(p.rows as u64, 64))?;
+        Ok(stats)
+    }
+}
+
+fn check_elementwise(op: &str, l: &Layout) -> Result<()> {
+    if l.s > 1 && (l.rows > 65535 || l.m / l.s > 65535) {
+        return shape_err(op, format!("{} rows of {} channels is over the 65535 grid limit", l.rows, l.m / l.s));
+    }
+    Ok(())
+}
+
+struct Norm {
+    name: &'static str,
+    l: Layout,
+}
+
+impl Kernel for Norm {
+    fn name(&self) -> &'static str {
+        self.name
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let l = &self.l;
+        let stats = l.encode_stats(ctx, self.name, &ins[0])?;
+        let d = ctx.temp(16);
+        let w = if l.has_w { &ins[1] } else { &d };
+        let b = if l.has_b { &ins[1 + l.has_w as usize] } else { &d };
+        ctx.dispatch(self.name, "norm", "forward", &l.consts(), &[&ins[0], &stats, w, b, out], &l.params(), l.elementwise_groups())
+    }
+    fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        let l = self.l;
+        let x = &inputs[0];
+        let mut out = Vec::new();
+        out.push(if x.requires_grad() {
+            let mut ins = vec![x.clone()];
+            if l.has_w {
+                ins.push(inputs[1].clone());
+            }
+            ins.push(grad.clone());
+            Some(Tensor::record(Rc::new(NormBackward { l }), ins, x.shape().to_vec())?)
+        } else {
+            None
+        });
+        if l.has_w || l.has_b {
+            let np = l.g * (l.m / l.s);
+            let both = Tensor::record(Rc::new(NormAffineBackward { l }), vec![x.clone(), grad.clone()], vec![2, np])?;
+            if l.has_w {
+                let w = &inputs[1];
+                out.push(Some(both.slice(0, 0, 1, 1)?.reshape(w.shape())?));
+            }
+            if l.has_b {
+                let b = &inputs[1 + l.has_w as usize];
+                out.push(Some(both.slice(0, 1, 2, 1)?.reshape(b.shape())?));
+            }
+        }
+        Ok(out)
+    }
+}
+
+struct NormBackward {
+    l: Layout,
+}
+
+impl Kernel for NormBackward {
+    fn name(&self) -> &'static str {
+        "norm_backward"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let l = &self.l;
+        let p = l.params();
+        let c = l.consts();
+        let stats = l.encode_stats(ctx, "norm_backward", &ins[0])?;
+        let d = ctx.temp(16);
+        let (w, gy) = if l.has_w { (&ins[1], &ins[2]) } else { (&d, &ins[1]) };
+        let partial = ctx.temp(p.rows as u64 * p.nchunks as u64 * 8);
+        let n = p.rows as u64 * p.nchunks as u64;
+        ctx.dispatch("norm_backward", "norm", "backward_stats", &c, &[&ins[0], &stats, w, gy, &partial], &p, crate::graph::grid(n, 64))?;
+        ctx.dispatch("norm_backward", "norm", "backward_combine", &c, &[&partial, &d, &d, &d, &stats], &p, crate::graph::grid(p.rows as u64, 64))?;
+        ctx.dispatch("norm_backward", "norm", "backward", &c, &[&ins[0], &stats, w, gy, out], &p, l.elementwise_groups())
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        arg_err("norm_backward", "second-order gradients are not supported")
+    }
+}
+
+struct NormAffineBackward {
+    l: Layout,
+}
+
+impl Kernel for NormAffineBackward {
+    fn name(&self) -> &'static str {
+        "norm_affine_backward"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let l = &self.l;
+        let stats = l.encode_stats(ctx, "norm_affine_backward", &ins[0])?;
+        let d = ctx.temp(16);
+        let np = l.g * (l.m / l.s);
+        ctx.dispatch("norm_affine_backward", "norm", "backward_affine", &l.consts(), &[&ins[0], &stats, &d, &ins[1], out], &l.params(), crate::graph::grid(np as u64, 64))
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        arg_err("norm_affine_backward", "second-order gradients are not supported")
+    }
+}
+
+fn record_norm(name: &'static str, x: &Tensor, l: Layout, weight: Option<&Tensor>, bias: Option<&Tensor>, affine_shape: &[usize]) -> Result<Tensor> {
+    if !(l.eps.is_finite() && l.eps >= 0.0) {
+        return arg_err(name, format!("eps must be a non-negative number, got {}", l.eps));
+    }
+    for (what, t) in [("weight", weight), ("bias", bias)] {
+        if let Some(t) = t {
+            if t.shape() != affine_shape {
+                return shape_err(name, format!("{what} has shape {:?}, expected {affine_shape:?}", t.shape()));
+            }
+        }
+    }
+    check_elementwise(name, &l)?;
+    let mut ins = vec![x.clone()];
+    ins.extend(weight.cloned());
+    ins.extend(bias.cloned());
+    let l = Layout { has_w: weight.is_some(), has_b: bias.is_some(), ..l };
+    Tensor::record(Rc::new(Norm { name, l }), ins, x.shape().to_vec())
+}
+
+impl Tensor {
+    /// torch.nn.functional.group_norm(input, num_groups, weight, bias, eps)
+    pub fn group_norm(&self, num_groups: usize, weight: Option<&Tensor>, bias: Option<&Tensor>, eps: f32) -> Result<Tensor> {
+        let x = self.shape();
+        if x.len() < 2 {
+            return shape_err("group_norm", format!("input must be (N, C, *), got {x:?}"));
+        }
+        if num_groups == 0 || x[1] % num_groups != 0 {
+            return arg_err("group_norm", format!("num_groups={num_groups} must divide the {} channels", x[1]));
+        }
+        let s = numel(&x[2..]);
+        let l = Layout { rows: x[0] * num_groups, m: x[1] / num_groups * s, s: s.max(1), g: num_groups, eps, has_w: false, has_b: false };
+        if s == 0 {
+            return shape_err("group_norm", format!("input {x:?} has no elements per channel"));
+        }
+        record_norm("group_norm", self, l, weight, bias, &[x[1]])
+    }
+
+    /// torch.nn.functional.instance_norm with use_input_stats=True (statistics per sample and channel).
+    pub fn instance_norm(&self, weight: Option<&Tensor>, bias: Option<&Tensor>, eps: f32) -> Result<Tensor> {
+        if self.rank() < 3 {
+            return shape_err("instance_norm", format!("input must be (N, C, *spatial), got {:?}", self.shape()));
+        }
+        let c = self.shape()[1];
+        self.group_norm(c, weight, bias, eps).map_err(|e| match e {
+            crate::Error::Shape { msg, .. } => crate::Error::Shape { op: "instance_norm".into(), msg },
+            other => other,
+        })
+    }
+
+    /// torch.nn.functional.layer_norm(input, normalized_shape, weight, bias, eps)
+    pub fn layer_norm(&self, normalized_shape: &[usize], weight: Option<&Tensor>, bias: Option<&Tensor>, eps: f32) -> Result<Tensor> {
+        let x = self.shape();
+        let k = normalized_shape.len();
+        if k == 0 || k > x.len() || x[x.len() - k..] != *normalized_shape {
+            return shape_err("layer_norm", format!("normalized_shape {normalized_shape:?} is not the trailing shape of input {x:?}"));
+        }
+        let m = numel(normalized_shape);
+        if m == 0 {
+            return shape_err("layer_norm", "normalized_shape has no elements");
+        }
+        let l = Layout { rows: self.numel() / m, m, s: 1, g: 1, eps, has_w: false, has_b: false };
+        record_norm("layer_norm", self, l, weight, bias, normalized_shape)
+    }
+}
