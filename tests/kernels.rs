@@ -42,13 +42,14 @@ fn every_op_matches_pytorch_forward_and_backward() {
     assert!(failures.is_empty(), "{} mismatches:\n{}", failures.len(), failures.join("\n"));
 }
 
-/// The portable matmul kernels (what GPUs run) against the same fixtures, on the CPU adapter too.
+/// The portable matmul and conv kernels (what GPUs run) against the same fixtures, on the CPU
+/// adapter too.
 #[test]
-fn portable_matmul_kernels_match_pytorch() {
+fn portable_kernels_match_pytorch() {
     let dev = device();
     dev.set_simd_subgroups(false).unwrap();
     let mut n = 0;
-    for fx in load_fixtures().into_iter().filter(|f| f.op == "matmul" || f.op == "linear") {
+    for fx in load_fixtures().into_iter().filter(|f| ["matmul", "linear", "conv2d"].contains(&f.op.as_str())) {
         let got = runner::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
         assert!(worst(&got["output"].data, &fx.output.data, ABS, REL).is_none(), "{}", fx.name);
         for (k, want) in &fx.grads {
@@ -56,7 +57,7 @@ fn portable_matmul_kernels_match_pytorch() {
         }
         n += 1;
     }
-    assert!(n >= 8);
+    assert!(n >= 20);
 }
 
 #[test]

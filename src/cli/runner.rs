@@ -169,6 +169,7 @@ pub static OPS: &[OpSpec] = &[
     binary_spec!("matmul", matmul),
     OpSpec { name: "linear", inputs: &["input", "weight"], optional: &["bias"], attrs: &[], run: |x| x.t("input")?.linear(x.t("weight")?, x.opt("bias")) },
     OpSpec { name: "permute", inputs: &["input"], optional: &[], attrs: &[req("dims")], run: |x| x.t("input")?.permute(&x.ints("dims")?) },
+    OpSpec { name: "flip", inputs: &["input"], optional: &[], attrs: &[req("dims")], run: |x| x.t("input")?.flip(&x.ints("dims")?) },
     OpSpec { name: "transpose", inputs: &["input"], optional: &[], attrs: &[req("dim0"), req("dim1")], run: |x| x.t("input")?.transpose(x.i("dim0")?, x.i("dim1")?) },
     OpSpec { name: "reshape", inputs: &["input"], optional: &[], attrs: &[req("shape")], run: |x| x.t("input")?.reshape_infer(&x.ints("shape")?) },
     OpSpec { name: "expand", inputs: &["input"], optional: &[], attrs: &[req("size")], run: |x| x.t("input")?.expand(&usizes("expand", x.ints("size")?)?) },

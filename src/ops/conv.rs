@@ -99,15 +99,25 @@ impl Kernel for Conv2d {
         let dummy;
         let bias = if self.bias { &ins[2] } else { dummy = ctx.temp(16); &dummy };
         let c = [("COB", cob as f64), ("HAS_BIAS", if self.bias { 1.0 } else { 0.0 })];
+        let kdim = g.wt[1] * g.wt[2] * g.wt[3];
+        let npix = g.out[2] * g.out[3];
+        if ctx.simd_subgroups() && kdim % 4 == 0 && g.out[0] * g.spec.groups <= 65535 {
+            // Implicit GEMM (shaders/gen/conv2d_sg.py): 32 output channels x 64 pixels per workgroup.
+            let wv = ins[1].window(0, ins[1].size.div_ceil(16) * 16);
+            let groups = [cout_g.div_ceil(32) as u32, npix.div_ceil(64) as u32, (g.out[0] * g.spec.groups) as u32];
+            return ctx.dispatch("conv2d", "conv2d+subgroups", "forward_sg", &c, &[&ins[0], &ins[1], bias, out, &wv], &g.params(), groups);
+        }
         let groups = [(g.out[3].div_ceil(4) as u32).div_ceil(8), (g.wt[0] / cob) as u32, z as u32];
         ctx.dispatch("conv2d", "conv2d", "forward", &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups)
     }
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let g = &self.geo;
-        let gx = if inputs[0].requires_grad() {
-            Some(Tensor::record(Rc::new(ConvBackwardData { geo: g.clone() }), vec![grad.clone(), inputs[1].clone()], g.x.to_vec())?)
-        } else {
+        let gx = if !inputs[0].requires_grad() {
             None
+        } else if let Some(gx) = backward_data_as_conv(g, grad, &inputs[1])? {
+            Some(gx)
+        } else {
+            Some(Tensor::record(Rc::new(ConvBackwardData { geo: g.clone() }), vec![grad.clone(), inputs[1].clone()], g.x.to_vec())?)
         };
         let gw = if inputs[1].requires_grad() {
             let wn: usize = g.wt.iter().product();
@@ -127,6 +137,30 @@ impl Kernel for Conv2d {
         }
         Ok(out)
     }
+}
+
+/// With stride 1 the input gradient is itself a convolution: of the output gradient with the
+/// flipped, channel-transposed weight and padding d (k - 1) - p, so it runs on the fast forward
+/// kernel. None when that does not apply (strides, or padding beyond the kernel's reach).
+fn backward_data_as_conv(g: &Geo, grad: &Tensor, weight: &Tensor) -> Result<Option<Tensor>> {
+    let s = &g.spec;
+    let (kh, kw) = (g.wt[2], g.wt[3]);
+    let reach = [s.dilation[0] * (kh - 1), s.dilation[1] * (kw - 1)];
+    if s.stride != [1, 1] || s.padding[0] > reach[0] || s.padding[1] > reach[1] {
+        return Ok(None);
+    }
+    let (gr, cout_g, cin_g) = (s.groups, g.wt[0] / s.groups, g.wt[1]);
+    let wt = weight
+        .reshape(&[gr, cout_g, cin_g, kh, kw])?
+        .permute(&[0, 2, 1, 3, 4])?
+        .flip(&[3, 4])?
+        .reshape(&[gr * cin_g, cout_g, kh, kw])?;
+    let pad = Padding::Explicit([reach[0] - s.padding[0], reach[1] - s.padding[1]]);
+    let gx = grad.conv2d(&wt, None, [1, 1], pad, s.dilation, gr)?;
+    if gx.shape() != g.x {
+        return Ok(None);
+    }
+    Ok(Some(gx))
 }
 
 struct ConvBackwardData {

@@ -113,6 +113,41 @@ impl Kernel for Permute {
     }
 }
 
+// ---------------------------------------------------------------- flip
+
+struct Flip {
+    dims: Vec<usize>,
+    in_shape: Vec<usize>,
+}
+
+impl Kernel for Flip {
+    fn name(&self) -> &'static str {
+        "flip"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        // Negative strides in wrapping u32 arithmetic: base points at the last element of each
+        // flipped dim, and the sum wraps back into range.
+        let s = strides(&self.in_shape);
+        let mut base = 0i64;
+        let ist: Vec<usize> = (0..s.len())
+            .map(|k| {
+                if self.dims.contains(&k) {
+                    base += ((self.in_shape[k] as i64) - 1) * s[k] as i64;
+                    (-(s[k] as i64)) as u32 as usize
+                } else {
+                    s[k]
+                }
+            })
+            .collect();
+        let n = numel(&self.in_shape);
+        let p = Params { n: n as u32, rank: s.len() as u32, base: base as u32, s0: pack8(&self.in_shape), s1: pack8(&ist), ..Default::default() };
+        ctx.dispatch("flip", "layout", "gather", &[], &[&ins[0], out], &p, grid(n as u64, 256))
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        Ok(vec![Some(grad.flip(&self.dims.iter().map(|&d| d as i64).collect::<Vec<_>>())?)])
+    }
+}
+
 // ---------------------------------------------------------------- expand
 
 struct Expand {
@@ -361,6 +396,18 @@ impl Tensor {
         check_rank("permute", self.shape())?;
         let out: Vec<usize> = d.iter().map(|&x| self.shape()[x]).collect();
         Tensor::record(Rc::new(Permute { dims: d, in_shape: self.shape().to_vec() }), vec![self.clone()], out)
+    }
+
+    /// torch.flip(input, dims)
+    pub fn flip(&self, dims: &[i64]) -> Result<Tensor> {
+        let mut d: Vec<usize> = dims.iter().map(|&x| norm_dim("flip", x, self.rank())).collect::<Result<_>>()?;
+        d.sort();
+        d.dedup();
+        if d.len() != dims.len() {
+            return arg_err("flip", format!("dims {dims:?} repeat a dim"));
+        }
+        check_rank("flip", self.shape())?;
+        Tensor::record(Rc::new(Flip { dims: d, in_shape: self.shape().to_vec() }), vec![self.clone()], self.shape().to_vec())
     }
 
     /// torch.transpose(input, dim0, dim1)

@@ -362,6 +362,13 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
                 Some(s)
             }, 0.0)
         }
+        "flip" => {
+            let i = input()?;
+            let r = i.shape.len();
+            let dims: Vec<usize> = a.ints("dims")?.iter().map(|&d| norm(op, d, r)).collect::<Result<_>>()?;
+            let sh = i.shape.clone();
+            gather(i, sh.clone(), |c| Some((0..r).map(|k| if dims.contains(&k) { sh[k] - 1 - c[k] } else { c[k] }).collect()), 0.0)
+        }
         "reshape" => {
             let i = input()?;
             let sh = a.ints("shape")?;
