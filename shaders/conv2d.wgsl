@@ -613,4 +613,374 @@ fn forward_sg(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_i
         }
     }
 }
+
+// backward_weight_sg: the weight gradient as an implicit GEMM per group,
+// GW[co, k] = sum over (sample, pixel) of GY[co, pix] X[pix, k], k = (ci, ky, kx). Lane l loads
+// output-gradient rows co0 + l + 8 q as vec4 along the pixels (needs OH OW % 4 == 0) and shares
+// them by broadcast; it owns 8 consecutive k and gathers their input taps. The (sample, pixel)
+// range is split into `nchunks` chunks (wid.z = group x chunk) whose partial sums the reduce
+// kernel adds in order. b1 = input, gv = grad output as vec4, b4 = partial (nchunks, weight).
+@group(0) @binding(6) var<storage, read_write> gv: array<vec4<f32>>;
+
+// The input samples of one output pixel (oy, ox) for a lane's 4 k, zero in the padding.
+fn taps_k(chan: vec4<i32>, dy: vec4<i32>, dx: vec4<i32>, oy: i32, ox: i32, xb: i32) -> vec4<f32> {
+    let ih = vec4<i32>(oy) + dy;
+    let iw = vec4<i32>(ox) + dx;
+    let ok = (ih >= vec4<i32>(0)) & (ih < vec4<i32>(i32(p.h))) & (iw >= vec4<i32>(0)) & (iw < vec4<i32>(i32(p.w)));
+    let a = vec4<u32>(select(vec4<i32>(0), vec4<i32>(xb) + chan + ih * vec4<i32>(i32(p.w)) + iw, ok));
+    return select(vec4<f32>(0.0), vec4<f32>(b1[a.x], b1[a.y], b1[a.z], b1[a.w]), ok);
+}
+
+@compute @workgroup_size(8)
+fn backward_weight_sg(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let lane = lid.x;
+    let cin_g = p.cin / p.groups;
+    let cout_g = p.cout / p.groups;
+    let kd = cin_g * p.kh * p.kw;
+    let gi = wid.z / p.nchunks;
+    let chunk = wid.z % p.nchunks;
+    let c0 = wid.x * 32u;
+    let k0 = (wid.y * 8u + lane) * 8u;
+    let npix = p.oh * p.ow;
+    let np4 = npix / 4u;
+    let total = p.n * np4;
+    let q0 = min(chunk * p.chunk, total);
+    let q1 = min(q0 + p.chunk, total);
+    let crow0 = gi * cout_g + min(c0 + 0u + lane, cout_g - 1u);
+    let crow1 = gi * cout_g + min(c0 + 8u + lane, cout_g - 1u);
+    let crow2 = gi * cout_g + min(c0 + 16u + lane, cout_g - 1u);
+    let crow3 = gi * cout_g + min(c0 + 24u + lane, cout_g - 1u);
+    let kv0 = vec4<u32>(min(k0 + 0u, kd - 1u), min(k0 + 1u, kd - 1u), min(k0 + 2u, kd - 1u), min(k0 + 3u, kd - 1u));
+    let kxv0 = kv0 % vec4<u32>(p.kw);
+    let kyv0 = (kv0 / vec4<u32>(p.kw)) % vec4<u32>(p.kh);
+    let civ0 = kv0 / vec4<u32>(p.kw * p.kh);
+    let chan0 = vec4<i32>((civ0 + vec4<u32>(gi * cin_g)) * vec4<u32>(p.h * p.w));
+    let dy0 = vec4<i32>(kyv0 * vec4<u32>(p.dh)) - vec4<i32>(i32(p.ph));
+    let dx0 = vec4<i32>(kxv0 * vec4<u32>(p.dw)) - vec4<i32>(i32(p.pw));
+    let kv1 = vec4<u32>(min(k0 + 4u, kd - 1u), min(k0 + 5u, kd - 1u), min(k0 + 6u, kd - 1u), min(k0 + 7u, kd - 1u));
+    let kxv1 = kv1 % vec4<u32>(p.kw);
+    let kyv1 = (kv1 / vec4<u32>(p.kw)) % vec4<u32>(p.kh);
+    let civ1 = kv1 / vec4<u32>(p.kw * p.kh);
+    let chan1 = vec4<i32>((civ1 + vec4<u32>(gi * cin_g)) * vec4<u32>(p.h * p.w));
+    let dy1 = vec4<i32>(kyv1 * vec4<u32>(p.dh)) - vec4<i32>(i32(p.ph));
+    let dx1 = vec4<i32>(kxv1 * vec4<u32>(p.dw)) - vec4<i32>(i32(p.pw));
+    var acc0_0_0 = vec4<f32>(0.0); var acc0_0_1 = vec4<f32>(0.0);
+    var acc0_1_0 = vec4<f32>(0.0); var acc0_1_1 = vec4<f32>(0.0);
+    var acc0_2_0 = vec4<f32>(0.0); var acc0_2_1 = vec4<f32>(0.0);
+    var acc0_3_0 = vec4<f32>(0.0); var acc0_3_1 = vec4<f32>(0.0);
+    var acc0_4_0 = vec4<f32>(0.0); var acc0_4_1 = vec4<f32>(0.0);
+    var acc0_5_0 = vec4<f32>(0.0); var acc0_5_1 = vec4<f32>(0.0);
+    var acc0_6_0 = vec4<f32>(0.0); var acc0_6_1 = vec4<f32>(0.0);
+    var acc0_7_0 = vec4<f32>(0.0); var acc0_7_1 = vec4<f32>(0.0);
+    var acc1_0_0 = vec4<f32>(0.0); var acc1_0_1 = vec4<f32>(0.0);
+    var acc1_1_0 = vec4<f32>(0.0); var acc1_1_1 = vec4<f32>(0.0);
+    var acc1_2_0 = vec4<f32>(0.0); var acc1_2_1 = vec4<f32>(0.0);
+    var acc1_3_0 = vec4<f32>(0.0); var acc1_3_1 = vec4<f32>(0.0);
+    var acc1_4_0 = vec4<f32>(0.0); var acc1_4_1 = vec4<f32>(0.0);
+    var acc1_5_0 = vec4<f32>(0.0); var acc1_5_1 = vec4<f32>(0.0);
+    var acc1_6_0 = vec4<f32>(0.0); var acc1_6_1 = vec4<f32>(0.0);
+    var acc1_7_0 = vec4<f32>(0.0); var acc1_7_1 = vec4<f32>(0.0);
+    var acc2_0_0 = vec4<f32>(0.0); var acc2_0_1 = vec4<f32>(0.0);
+    var acc2_1_0 = vec4<f32>(0.0); var acc2_1_1 = vec4<f32>(0.0);
+    var acc2_2_0 = vec4<f32>(0.0); var acc2_2_1 = vec4<f32>(0.0);
+    var acc2_3_0 = vec4<f32>(0.0); var acc2_3_1 = vec4<f32>(0.0);
+    var acc2_4_0 = vec4<f32>(0.0); var acc2_4_1 = vec4<f32>(0.0);
+    var acc2_5_0 = vec4<f32>(0.0); var acc2_5_1 = vec4<f32>(0.0);
+    var acc2_6_0 = vec4<f32>(0.0); var acc2_6_1 = vec4<f32>(0.0);
+    var acc2_7_0 = vec4<f32>(0.0); var acc2_7_1 = vec4<f32>(0.0);
+    var acc3_0_0 = vec4<f32>(0.0); var acc3_0_1 = vec4<f32>(0.0);
+    var acc3_1_0 = vec4<f32>(0.0); var acc3_1_1 = vec4<f32>(0.0);
+    var acc3_2_0 = vec4<f32>(0.0); var acc3_2_1 = vec4<f32>(0.0);
+    var acc3_3_0 = vec4<f32>(0.0); var acc3_3_1 = vec4<f32>(0.0);
+    var acc3_4_0 = vec4<f32>(0.0); var acc3_4_1 = vec4<f32>(0.0);
+    var acc3_5_0 = vec4<f32>(0.0); var acc3_5_1 = vec4<f32>(0.0);
+    var acc3_6_0 = vec4<f32>(0.0); var acc3_6_1 = vec4<f32>(0.0);
+    var acc3_7_0 = vec4<f32>(0.0); var acc3_7_1 = vec4<f32>(0.0);
+    for (var qq = q0; qq < q1; qq++) {
+        let n = qq / np4;
+        let pq = (qq % np4) * 4u;
+        let xb = i32(n * p.cin * p.h * p.w);
+        let oy0 = i32(((pq + 0u) / p.ow) * p.sh);
+        let ox0 = i32(((pq + 0u) % p.ow) * p.sw);
+        let b00 = taps_k(chan0, dy0, dx0, oy0, ox0, xb);
+        let b01 = taps_k(chan1, dy1, dx1, oy0, ox0, xb);
+        let oy1 = i32(((pq + 1u) / p.ow) * p.sh);
+        let ox1 = i32(((pq + 1u) % p.ow) * p.sw);
+        let b10 = taps_k(chan0, dy0, dx0, oy1, ox1, xb);
+        let b11 = taps_k(chan1, dy1, dx1, oy1, ox1, xb);
+        let oy2 = i32(((pq + 2u) / p.ow) * p.sh);
+        let ox2 = i32(((pq + 2u) % p.ow) * p.sw);
+        let b20 = taps_k(chan0, dy0, dx0, oy2, ox2, xb);
+        let b21 = taps_k(chan1, dy1, dx1, oy2, ox2, xb);
+        let oy3 = i32(((pq + 3u) / p.ow) * p.sh);
+        let ox3 = i32(((pq + 3u) % p.ow) * p.sw);
+        let b30 = taps_k(chan0, dy0, dx0, oy3, ox3, xb);
+        let b31 = taps_k(chan1, dy1, dx1, oy3, ox3, xb);
+        let av0 = gv[((n * p.cout + crow0) * npix + pq) / 4u];
+        let r0_0 = subgroupBroadcast(av0, 0u);
+        let r1_0 = subgroupBroadcast(av0, 1u);
+        let r2_0 = subgroupBroadcast(av0, 2u);
+        let r3_0 = subgroupBroadcast(av0, 3u);
+        let r4_0 = subgroupBroadcast(av0, 4u);
+        let r5_0 = subgroupBroadcast(av0, 5u);
+        let r6_0 = subgroupBroadcast(av0, 6u);
+        let r7_0 = subgroupBroadcast(av0, 7u);
+        acc0_0_0 = mac(acc0_0_0, r0_0, b00, b10, b20, b30);
+        acc0_0_1 = mac(acc0_0_1, r0_0, b01, b11, b21, b31);
+        acc0_1_0 = mac(acc0_1_0, r1_0, b00, b10, b20, b30);
+        acc0_1_1 = mac(acc0_1_1, r1_0, b01, b11, b21, b31);
+        acc0_2_0 = mac(acc0_2_0, r2_0, b00, b10, b20, b30);
+        acc0_2_1 = mac(acc0_2_1, r2_0, b01, b11, b21, b31);
+        acc0_3_0 = mac(acc0_3_0, r3_0, b00, b10, b20, b30);
+        acc0_3_1 = mac(acc0_3_1, r3_0, b01, b11, b21, b31);
+        acc0_4_0 = mac(acc0_4_0, r4_0, b00, b10, b20, b30);
+        acc0_4_1 = mac(acc0_4_1, r4_0, b01, b11, b21, b31);
+        acc0_5_0 = mac(acc0_5_0, r5_0, b00, b10, b20, b30);
+        acc0_5_1 = mac(acc0_5_1, r5_0, b01, b11, b21, b31);
+        acc0_6_0 = mac(acc0_6_0, r6_0, b00, b10, b20, b30);
+        acc0_6_1 = mac(acc0_6_1, r6_0, b01, b11, b21, b31);
+        acc0_7_0 = mac(acc0_7_0, r7_0, b00, b10, b20, b30);
+        acc0_7_1 = mac(acc0_7_1, r7_0, b01, b11, b21, b31);
+        let av1 = gv[((n * p.cout + crow1) * npix + pq) / 4u];
+        let r0_1 = subgroupBroadcast(av1, 0u);
+        let r1_1 = subgroupBroadcast(av1, 1u);
+        let r2_1 = subgroupBroadcast(av1, 2u);
+        let r3_1 = subgroupBroadcast(av1, 3u);
+        let r4_1 = subgroupBroadcast(av1, 4u);
+        let r5_1 = subgroupBroadcast(av1, 5u);
+        let r6_1 = subgroupBroadcast(av1, 6u);
+        let r7_1 = subgroupBroadcast(av1, 7u);
+        acc1_0_0 = mac(acc1_0_0, r0_1, b00, b10, b20, b30);
+        acc1_0_1 = mac(acc1_0_1, r0_1, b01, b11, b21, b31);
+        acc1_1_0 = mac(acc1_1_0, r1_1, b00, b10, b20, b30);
+        acc1_1_1 = mac(acc1_1_1, r1_1, b01, b11, b21, b31);
+        acc1_2_0 = mac(acc1_2_0, r2_1, b00, b10, b20, b30);
+        acc1_2_1 = mac(acc1_2_1, r2_1, b01, b11, b21, b31);
+        acc1_3_0 = mac(acc1_3_0, r3_1, b00, b10, b20, b30);
+        acc1_3_1 = mac(acc1_3_1, r3_1, b01, b11, b21, b31);
+        acc1_4_0 = mac(acc1_4_0, r4_1, b00, b10, b20, b30);
+        acc1_4_1 = mac(acc1_4_1, r4_1, b01, b11, b21, b31);
+        acc1_5_0 = mac(acc1_5_0, r5_1, b00, b10, b20, b30);
+        acc1_5_1 = mac(acc1_5_1, r5_1, b01, b11, b21, b31);
+        acc1_6_0 = mac(acc1_6_0, r6_1, b00, b10, b20, b30);
+        acc1_6_1 = mac(acc1_6_1, r6_1, b01, b11, b21, b31);
+        acc1_7_0 = mac(acc1_7_0, r7_1, b00, b10, b20, b30);
+        acc1_7_1 = mac(acc1_7_1, r7_1, b01, b11, b21, b31);
+        let av2 = gv[((n * p.cout + crow2) * npix + pq) / 4u];
+        let r0_2 = subgroupBroadcast(av2, 0u);
+        let r1_2 = subgroupBroadcast(av2, 1u);
+        let r2_2 = subgroupBroadcast(av2, 2u);
+        let r3_2 = subgroupBroadcast(av2, 3u);
+        let r4_2 = subgroupBroadcast(av2, 4u);
+        let r5_2 = subgroupBroadcast(av2, 5u);
+        let r6_2 = subgroupBroadcast(av2, 6u);
+        let r7_2 = subgroupBroadcast(av2, 7u);
+        acc2_0_0 = mac(acc2_0_0, r0_2, b00, b10, b20, b30);
+        acc2_0_1 = mac(acc2_0_1, r0_2, b01, b11, b21, b31);
+        acc2_1_0 = mac(acc2_1_0, r1_2, b00, b10, b20, b30);
+        acc2_1_1 = mac(acc2_1_1, r1_2, b01, b11, b21, b31);
+        acc2_2_0 = mac(acc2_2_0, r2_2, b00, b10, b20, b30);
+        acc2_2_1 = mac(acc2_2_1, r2_2, b01, b11, b21, b31);
+        acc2_3_0 = mac(acc2_3_0, r3_2, b00, b10, b20, b30);
+        acc2_3_1 = mac(acc2_3_1, r3_2, b01, b11, b21, b31);
+        acc2_4_0 = mac(acc2_4_0, r4_2, b00, b10, b20, b30);
+        acc2_4_1 = mac(acc2_4_1, r4_2, b01, b11, b21, b31);
+        acc2_5_0 = mac(acc2_5_0, r5_2, b00, b10, b20, b30);
+        acc2_5_1 = mac(acc2_5_1, r5_2, b01, b11, b21, b31);
+        acc2_6_0 = mac(acc2_6_0, r6_2, b00, b10, b20, b30);
+        acc2_6_1 = mac(acc2_6_1, r6_2, b01, b11, b21, b31);
+        acc2_7_0 = mac(acc2_7_0, r7_2, b00, b10, b20, b30);
+        acc2_7_1 = mac(acc2_7_1, r7_2, b01, b11, b21, b31);
+        let av3 = gv[((n * p.cout + crow3) * npix + pq) / 4u];
+        let r0_3 = subgroupBroadcast(av3, 0u);
+        let r1_3 = subgroupBroadcast(av3, 1u);
+        let r2_3 = subgroupBroadcast(av3, 2u);
+        let r3_3 = subgroupBroadcast(av3, 3u);
+        let r4_3 = subgroupBroadcast(av3, 4u);
+        let r5_3 = subgroupBroadcast(av3, 5u);
+        let r6_3 = subgroupBroadcast(av3, 6u);
+        let r7_3 = subgroupBroadcast(av3, 7u);
+        acc3_0_0 = mac(acc3_0_0, r0_3, b00, b10, b20, b30);
+        acc3_0_1 = mac(acc3_0_1, r0_3, b01, b11, b21, b31);
+        acc3_1_0 = mac(acc3_1_0, r1_3, b00, b10, b20, b30);
+        acc3_1_1 = mac(acc3_1_1, r1_3, b01, b11, b21, b31);
+        acc3_2_0 = mac(acc3_2_0, r2_3, b00, b10, b20, b30);
+        acc3_2_1 = mac(acc3_2_1, r2_3, b01, b11, b21, b31);
+        acc3_3_0 = mac(acc3_3_0, r3_3, b00, b10, b20, b30);
+        acc3_3_1 = mac(acc3_3_1, r3_3, b01, b11, b21, b31);
+        acc3_4_0 = mac(acc3_4_0, r4_3, b00, b10, b20, b30);
+        acc3_4_1 = mac(acc3_4_1, r4_3, b01, b11, b21, b31);
+        acc3_5_0 = mac(acc3_5_0, r5_3, b00, b10, b20, b30);
+        acc3_5_1 = mac(acc3_5_1, r5_3, b01, b11, b21, b31);
+        acc3_6_0 = mac(acc3_6_0, r6_3, b00, b10, b20, b30);
+        acc3_6_1 = mac(acc3_6_1, r6_3, b01, b11, b21, b31);
+        acc3_7_0 = mac(acc3_7_0, r7_3, b00, b10, b20, b30);
+        acc3_7_1 = mac(acc3_7_1, r7_3, b01, b11, b21, b31);
+    }
+    let wn = p.cout * kd;
+    for (var j = 0u; j < 4u; j++) {
+        let kk0 = k0 + 0u + j;
+        let kk1 = k0 + 4u + j;
+        if (c0 + 0u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 0u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc0_0_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc0_0_1[j]; }
+        }
+        if (c0 + 1u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 1u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc0_1_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc0_1_1[j]; }
+        }
+        if (c0 + 2u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 2u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc0_2_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc0_2_1[j]; }
+        }
+        if (c0 + 3u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 3u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc0_3_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc0_3_1[j]; }
+        }
+        if (c0 + 4u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 4u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc0_4_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc0_4_1[j]; }
+        }
+        if (c0 + 5u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 5u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc0_5_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc0_5_1[j]; }
+        }
+        if (c0 + 6u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 6u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc0_6_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc0_6_1[j]; }
+        }
+        if (c0 + 7u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 7u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc0_7_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc0_7_1[j]; }
+        }
+        if (c0 + 8u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 8u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc1_0_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc1_0_1[j]; }
+        }
+        if (c0 + 9u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 9u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc1_1_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc1_1_1[j]; }
+        }
+        if (c0 + 10u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 10u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc1_2_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc1_2_1[j]; }
+        }
+        if (c0 + 11u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 11u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc1_3_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc1_3_1[j]; }
+        }
+        if (c0 + 12u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 12u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc1_4_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc1_4_1[j]; }
+        }
+        if (c0 + 13u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 13u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc1_5_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc1_5_1[j]; }
+        }
+        if (c0 + 14u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 14u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc1_6_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc1_6_1[j]; }
+        }
+        if (c0 + 15u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 15u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc1_7_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc1_7_1[j]; }
+        }
+        if (c0 + 16u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 16u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc2_0_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc2_0_1[j]; }
+        }
+        if (c0 + 17u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 17u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc2_1_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc2_1_1[j]; }
+        }
+        if (c0 + 18u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 18u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc2_2_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc2_2_1[j]; }
+        }
+        if (c0 + 19u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 19u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc2_3_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc2_3_1[j]; }
+        }
+        if (c0 + 20u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 20u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc2_4_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc2_4_1[j]; }
+        }
+        if (c0 + 21u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 21u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc2_5_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc2_5_1[j]; }
+        }
+        if (c0 + 22u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 22u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc2_6_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc2_6_1[j]; }
+        }
+        if (c0 + 23u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 23u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc2_7_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc2_7_1[j]; }
+        }
+        if (c0 + 24u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 24u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc3_0_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc3_0_1[j]; }
+        }
+        if (c0 + 25u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 25u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc3_1_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc3_1_1[j]; }
+        }
+        if (c0 + 26u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 26u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc3_2_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc3_2_1[j]; }
+        }
+        if (c0 + 27u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 27u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc3_3_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc3_3_1[j]; }
+        }
+        if (c0 + 28u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 28u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc3_4_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc3_4_1[j]; }
+        }
+        if (c0 + 29u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 29u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc3_5_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc3_5_1[j]; }
+        }
+        if (c0 + 30u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 30u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc3_6_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc3_6_1[j]; }
+        }
+        if (c0 + 31u < cout_g) {
+            let ob = chunk * wn + (gi * cout_g + c0 + 31u) * kd;
+            if (kk0 < kd) { b4[ob + kk0] = acc3_7_0[j]; }
+            if (kk1 < kd) { b4[ob + kk1] = acc3_7_1[j]; }
+        }
+    }
+}
 // #endif

@@ -100,8 +100,90 @@ def kernel():
             w("        }")
     w("    }")
     w("}")
+    backward_weight(w)
     w("// #endif")
     return "\n".join(o) + "\n"
+
+
+def backward_weight(w):
+    w("")
+    w("// backward_weight_sg: the weight gradient as an implicit GEMM per group,")
+    w("// GW[co, k] = sum over (sample, pixel) of GY[co, pix] X[pix, k], k = (ci, ky, kx). Lane l loads")
+    w("// output-gradient rows co0 + l + 8 q as vec4 along the pixels (needs OH OW % 4 == 0) and shares")
+    w("// them by broadcast; it owns 8 consecutive k and gathers their input taps. The (sample, pixel)")
+    w("// range is split into `nchunks` chunks (wid.z = group x chunk) whose partial sums the reduce")
+    w("// kernel adds in order. b1 = input, gv = grad output as vec4, b4 = partial (nchunks, weight).")
+    w("@group(0) @binding(6) var<storage, read_write> gv: array<vec4<f32>>;")
+    w("")
+    w("// The input samples of one output pixel (oy, ox) for a lane's 4 k, zero in the padding.")
+    w("fn taps_k(chan: vec4<i32>, dy: vec4<i32>, dx: vec4<i32>, oy: i32, ox: i32, xb: i32) -> vec4<f32> {")
+    w("    let ih = vec4<i32>(oy) + dy;")
+    w("    let iw = vec4<i32>(ox) + dx;")
+    w("    let ok = (ih >= vec4<i32>(0)) & (ih < vec4<i32>(i32(p.h))) & (iw >= vec4<i32>(0)) & (iw < vec4<i32>(i32(p.w)));")
+    w("    let a = vec4<u32>(select(vec4<i32>(0), vec4<i32>(xb) + chan + ih * vec4<i32>(i32(p.w)) + iw, ok));")
+    w("    return select(vec4<f32>(0.0), vec4<f32>(b1[a.x], b1[a.y], b1[a.z], b1[a.w]), ok);")
+    w("}")
+    w("")
+    w("@compute @workgroup_size(8)")
+    w("fn backward_weight_sg(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {")
+    w("    let lane = lid.x;")
+    w("    let cin_g = p.cin / p.groups;")
+    w("    let cout_g = p.cout / p.groups;")
+    w("    let kd = cin_g * p.kh * p.kw;")
+    w("    let gi = wid.z / p.nchunks;")
+    w("    let chunk = wid.z % p.nchunks;")
+    w(f"    let c0 = wid.x * {8 * RB}u;")
+    w(f"    let k0 = (wid.y * 8u + lane) * {4 * BNV}u;")
+    w("    let npix = p.oh * p.ow;")
+    w("    let np4 = npix / 4u;")
+    w("    let total = p.n * np4;")
+    w("    let q0 = min(chunk * p.chunk, total);")
+    w("    let q1 = min(q0 + p.chunk, total);")
+    for q in range(RB):
+        w(f"    let crow{q} = gi * cout_g + min(c0 + {8 * q}u + lane, cout_g - 1u);")
+    for c in range(BNV):
+        ks = ", ".join(f"min(k0 + {4 * c + j}u, kd - 1u)" for j in range(4))
+        w(f"    let kv{c} = vec4<u32>({ks});")
+        w(f"    let kxv{c} = kv{c} % vec4<u32>(p.kw);")
+        w(f"    let kyv{c} = (kv{c} / vec4<u32>(p.kw)) % vec4<u32>(p.kh);")
+        w(f"    let civ{c} = kv{c} / vec4<u32>(p.kw * p.kh);")
+        w(f"    let chan{c} = vec4<i32>((civ{c} + vec4<u32>(gi * cin_g)) * vec4<u32>(p.h * p.w));")
+        w(f"    let dy{c} = vec4<i32>(kyv{c} * vec4<u32>(p.dh)) - vec4<i32>(i32(p.ph));")
+        w(f"    let dx{c} = vec4<i32>(kxv{c} * vec4<u32>(p.dw)) - vec4<i32>(i32(p.pw));")
+    for q in range(RB):
+        for r in range(8):
+            w("    " + " ".join(f"var acc{q}_{r}_{c} = vec4<f32>(0.0);" for c in range(BNV)))
+    w("    for (var qq = q0; qq < q1; qq++) {")
+    w("        let n = qq / np4;")
+    w("        let pq = (qq % np4) * 4u;")
+    w("        let xb = i32(n * p.cin * p.h * p.w);")
+    for t in range(4):
+        w(f"        let oy{t} = i32(((pq + {t}u) / p.ow) * p.sh);")
+        w(f"        let ox{t} = i32(((pq + {t}u) % p.ow) * p.sw);")
+        for c in range(BNV):
+            w(f"        let b{t}{c} = taps_k(chan{c}, dy{c}, dx{c}, oy{t}, ox{t}, xb);")
+    for q in range(RB):
+        w(f"        let av{q} = gv[((n * p.cout + crow{q}) * npix + pq) / 4u];")
+        for r in range(8):
+            w(f"        let r{r}_{q} = subgroupBroadcast(av{q}, {r}u);")
+        for r in range(8):
+            for c in range(BNV):
+                a = f"acc{q}_{r}_{c}"
+                w(f"        {a} = mac({a}, r{r}_{q}, b0{c}, b1{c}, b2{c}, b3{c});")
+    w("    }")
+    w("    let wn = p.cout * kd;")
+    w("    for (var j = 0u; j < 4u; j++) {")
+    for c in range(BNV):
+        w(f"        let kk{c} = k0 + {4 * c}u + j;")
+    for q in range(RB):
+        for r in range(8):
+            w(f"        if (c0 + {8 * q + r}u < cout_g) {{")
+            w(f"            let ob = chunk * wn + (gi * cout_g + c0 + {8 * q + r}u) * kd;")
+            for c in range(BNV):
+                w(f"            if (kk{c} < kd) {{ b4[ob + kk{c}] = acc{q}_{r}_{c}[j]; }}")
+            w("        }")
+    w("    }")
+    w("}")
 
 
 src = open(PATH).read()

@@ -82,6 +82,8 @@ impl Geo {
 struct Conv2d {
     geo: Geo,
     bias: bool,
+    /// Whether the device runs the subgroup kernels (decides the backward's chunking).
+    simd: bool,
 }
 
 impl Kernel for Conv2d {
@@ -121,11 +123,23 @@ impl Kernel for Conv2d {
         };
         let gw = if inputs[1].requires_grad() {
             let wn: usize = g.wt.iter().product();
-            let rows = g.out[0] * g.out[2];
-            let nchunks = 4096usize.div_ceil(wn.max(1)).clamp(1, rows.max(1));
-            let chunk = rows.div_ceil(nchunks);
-            let nchunks = rows.div_ceil(chunk.max(1)).max(1);
-            let k = ConvBackwardWeight { geo: g.clone(), chunk, nchunks };
+            let npix = g.out[2] * g.out[3];
+            let kd = g.wt[1] * g.wt[2] * g.wt[3];
+            let fast = ConvBackwardWeight::use_sg(g, self.simd);
+            let (chunk, nchunks) = if fast {
+                // GEMM tiles of 32 x 64; split the (sample, pixel / 4) range so that >= 16 workgroups run.
+                let tiles = (g.wt[0] / g.spec.groups).div_ceil(32) * kd.div_ceil(64) * g.spec.groups;
+                let total = g.out[0] * npix / 4;
+                let want = 16usize.div_ceil(tiles).clamp(1, total.max(1));
+                let chunk = total.div_ceil(want).max(1);
+                (chunk, total.div_ceil(chunk).max(1))
+            } else {
+                let rows = g.out[0] * g.out[2];
+                let nchunks = 4096usize.div_ceil(wn.max(1)).clamp(1, rows.max(1));
+                let chunk = rows.div_ceil(nchunks);
+                (chunk, rows.div_ceil(chunk.max(1)).max(1))
+            };
+            let k = ConvBackwardWeight { geo: g.clone(), chunk, nchunks, fast };
             let partial = Tensor::record(Rc::new(k), vec![grad.clone(), inputs[0].clone()], vec![nchunks, wn])?;
             Some(partial.sum_dims(&[0], false)?.reshape(&g.wt)?)
         } else {
@@ -185,6 +199,14 @@ struct ConvBackwardWeight {
     geo: Geo,
     chunk: usize,
     nchunks: usize,
+    fast: bool,
+}
+
+impl ConvBackwardWeight {
+    fn use_sg(g: &Geo, simd: bool) -> bool {
+        // the grid's z is groups x chunks (at most 16 chunks)
+        simd && (g.out[2] * g.out[3]) % 4 == 0 && g.spec.groups <= 4000
+    }
 }
 
 impl Kernel for ConvBackwardWeight {
@@ -195,6 +217,14 @@ impl Kernel for ConvBackwardWeight {
         let wn: usize = self.geo.wt.iter().product();
         let p = Params { chunk: self.chunk as u32, nchunks: self.nchunks as u32, ..self.geo.params() };
         let dummy = ctx.temp(16);
+        if self.fast {
+            let g = &self.geo;
+            let kd = g.wt[1] * g.wt[2] * g.wt[3];
+            let gv = ins[0].window(0, ins[0].size.div_ceil(16) * 16);
+            let groups = [(g.wt[0] / g.spec.groups).div_ceil(32) as u32, kd.div_ceil(64) as u32, (g.spec.groups * self.nchunks) as u32];
+            let bufs = [&ins[1], &dummy, &dummy, out, &dummy, &gv];
+            return ctx.dispatch(self.name(), "conv2d+subgroups", "backward_weight_sg", &[("COB", 1.0), ("HAS_BIAS", 0.0)], &bufs, &p, groups);
+        }
         ctx.dispatch(self.name(), "conv2d", "backward_weight", &[], &[&ins[0], &ins[1], &dummy, out], &p, grid((wn * self.nchunks) as u64, 64))
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
@@ -273,6 +303,7 @@ impl Tensor {
             inputs.push(b.clone());
         }
         super::check_rank(op, &out)?;
-        Tensor::record(Rc::new(Conv2d { geo, bias: bias.is_some() }), inputs, out.to_vec())
+        let simd = self.device().simd_subgroups();
+        Tensor::record(Rc::new(Conv2d { geo, bias: bias.is_some(), simd }), inputs, out.to_vec())
     }
 }
