@@ -165,6 +165,31 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         inputs: vec![rand(dev, &[q(4096, 64), q(1024, 64)], 42, false), rand(dev, &[q(1024, 64)], 43, false), rand(dev, &[q(1024, 64)], 44, false)],
         run: Box::new(move |x| Ok(vec![x[0].layer_norm(&[x[0].shape()[1]], Some(&x[1]), Some(&x[2]), 1e-5)?])),
     });
+    let (ah, al, ad) = (8, q(1024, 64), 40);
+    v.push(Case {
+        name: "sdpa",
+        shape: format!("(1,{ah},{al},{ad})"),
+        flops: 4.0 * (ah * al * al * ad) as f64,
+        bytes: 16.0 * (ah * al * ad) as f64,
+        inputs: vec![rand(dev, &[1, ah, al, ad], 45, false), rand(dev, &[1, ah, al, ad], 46, false), rand(dev, &[1, ah, al, ad], 47, false)],
+        run: Box::new(|x| Ok(vec![x[0].scaled_dot_product_attention(&x[1], &x[2], None, false, None)?])),
+    });
+    v.push(Case {
+        name: "sdpa_backward",
+        shape: format!("(1,{ah},{al},{ad})"),
+        flops: 10.0 * (ah * al * al * ad) as f64,
+        bytes: 32.0 * (ah * al * ad) as f64,
+        inputs: vec![rand(dev, &[1, ah, al, ad], 48, true), rand(dev, &[1, ah, al, ad], 49, true), rand(dev, &[1, ah, al, ad], 50, true), rand(dev, &[1, ah, al, ad], 51, false)],
+        run: Box::new(|x| {
+            let y = x[0].scaled_dot_product_attention(&x[1], &x[2], None, false, None)?;
+            y.backward_with(&x[3])?;
+            let g = vec![x[0].grad().unwrap(), x[1].grad().unwrap(), x[2].grad().unwrap()];
+            for t in &x[..3] {
+                t.zero_grad();
+            }
+            Ok(g)
+        }),
+    });
     let e = q(16 << 20, 1 << 16);
     v.push(Case {
         name: "gelu",

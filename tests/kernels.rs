@@ -115,7 +115,7 @@ fn every_backward_matches_finite_differences() {
             eval(&fx.op, ins, &attrs).unwrap().data.iter().zip(&gout).map(|(a, b)| a * b).sum()
         };
         let gpu = runner::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
-        for name in fx.inputs.keys() {
+        for name in fx.inputs.keys().filter(|n| !fx.nograd.contains(n)) {
             let mut ins = base.clone();
             let n = ins[name].data.len();
             let mut fd = vec![0f32; n];

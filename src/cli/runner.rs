@@ -233,6 +233,18 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.instance_norm(x.opt("weight"), x.opt("bias"), x.f("eps")?),
     },
     OpSpec {
+        name: "scaled_dot_product_attention",
+        inputs: &["query", "key", "value"],
+        optional: &["attn_mask"],
+        attrs: &[a("is_causal", "false"), a("scale", "none"), a("dropout_p", "0")],
+        run: |x| {
+            if x.f("dropout_p")? != 0.0 {
+                return Err(bad("scaled_dot_product_attention", "dropout_p must be 0 (no dropout in this engine)".into()));
+            }
+            x.t("query")?.scaled_dot_product_attention(x.t("key")?, x.t("value")?, x.opt("attn_mask"), x.b("is_causal")?, x.opt_f("scale")?)
+        },
+    },
+    OpSpec {
         name: "to",
         inputs: &["input"],
         optional: &[],

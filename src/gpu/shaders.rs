@@ -7,6 +7,7 @@ const PRELUDE: &str = include_str!("../../shaders/prelude.wgsl");
 /// (name, source without prelude) of each kernel family.
 pub const FAMILIES: &[(&str, &str)] = &[
     ("unary", include_str!("../../shaders/unary.wgsl")),
+    ("attention", include_str!("../../shaders/attention.wgsl")),
     ("binary", include_str!("../../shaders/binary.wgsl")),
     ("cast", include_str!("../../shaders/cast.wgsl")),
     ("conv2d", include_str!("../../shaders/conv2d.wgsl")),

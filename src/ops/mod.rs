@@ -1,5 +1,6 @@
 //! One file per kernel family: shape rules, dispatch, and the backward each op registers.
 //! Every public op here has a forward and a backward WGSL entry point in shaders/<family>.wgsl.
+pub mod attention;
 pub mod binary;
 pub mod cast;
 pub mod conv;

@@ -18,6 +18,8 @@ pub struct Fixture {
     pub output: HostTensor,
     pub grad_output: HostTensor,
     pub grads: BTreeMap<String, HostTensor>,
+    /// Inputs PyTorch did not differentiate (e.g. an attention mask): their gradient is zero.
+    pub nograd: Vec<String>,
 }
 
 pub fn fixtures_dir() -> PathBuf {
@@ -61,12 +63,13 @@ pub fn load_fixtures() -> Vec<Fixture> {
         .into_iter()
         .map(|p| {
             let (mut t, meta) = st::read(&p).unwrap();
-            let names: Vec<String> = {
-                let s = &meta["inputs"];
+            let list = |s: &str| -> Vec<String> {
                 parse_attrs(&format!("{{{}}}", s.trim_start_matches('[').trim_end_matches(']').split(',').map(|x| format!("{0}: {0}", x.trim())).collect::<Vec<_>>().join(", ")))
                     .into_keys()
                     .collect()
             };
+            let names = list(&meta["inputs"]);
+            let nograd = meta.get("nograd").map(|s| list(s)).unwrap_or_default();
             let inputs = names.iter().map(|n| (n.clone(), t.remove(n).unwrap())).collect();
             let grads = names.iter().map(|n| (n.clone(), t.remove(&format!("grad_{n}")).unwrap())).collect();
             Fixture {
@@ -77,6 +80,7 @@ pub fn load_fixtures() -> Vec<Fixture> {
                 output: t.remove("output").unwrap(),
                 grad_output: t.remove("grad_output").unwrap(),
                 grads,
+                nograd,
             }
         })
         .collect()

@@ -279,6 +279,42 @@ fn norm_rows(x: &RefTensor, rows: usize, m: usize, s: usize, g: usize, w: Option
     RefTensor::new(x.shape.clone(), out)
 }
 
+fn sdpa(q: &RefTensor, k: &RefTensor, v: &RefTensor, mask: Option<&RefTensor>, causal: bool, scale: Option<f64>) -> RefTensor {
+    let (b, h, l, d) = (q.shape[0], q.shape[1], q.shape[2], q.shape[3]);
+    let (s, dv) = (k.shape[2], v.shape[3]);
+    let scale = scale.unwrap_or(1.0 / (d as f64).sqrt());
+    let ml = mask.map(|m| super::binary::aligned_shape(&m.shape, 4));
+    let mut out = vec![0.0; b * h * l * dv];
+    for bh in 0..b * h {
+        for i in 0..l {
+            let mut sc: Vec<f64> = (0..s)
+                .map(|j| {
+                    if causal && j > i {
+                        return f64::NEG_INFINITY;
+                    }
+                    let dot: f64 = (0..d).map(|t| q.data[(bh * l + i) * d + t] * k.data[(bh * s + j) * d + t]).sum();
+                    let add = match (mask, &ml) {
+                        (Some(m), Some(ms)) => {
+                            let c = [bh / h, bh % h, i, j];
+                            let cc: Vec<usize> = c.iter().zip(ms).map(|(&x, &dd)| if dd == 1 { 0 } else { x }).collect();
+                            m.data[ravel(&cc, ms)]
+                        }
+                        _ => 0.0,
+                    };
+                    dot * scale + add
+                })
+                .collect();
+            let mx = sc.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+            sc.iter_mut().for_each(|x| *x = (*x - mx).exp());
+            let z: f64 = sc.iter().sum();
+            for t in 0..dv {
+                out[(bh * l + i) * dv + t] = (0..s).map(|j| sc[j] / z * v.data[(bh * s + j) * dv + t]).sum();
+            }
+        }
+    }
+    RefTensor::new(vec![b, h, l, dv], out)
+}
+
 /// Evaluates `op` in f64. `inputs` are named as in the kernel runner.
 pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefTensor> {
     let t = |n: &str| x.get(n).ok_or_else(|| crate::Error::Argument { op: op.into(), msg: format!("missing {n}") });
@@ -429,6 +465,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
             let m: usize = a.ints("normalized_shape")?.iter().map(|&d| d as usize).product();
             norm_rows(i, i.data.len() / m, m, 1, 1, x.get("weight"), x.get("bias"), a.f("eps")? as f64)
         }
+        "scaled_dot_product_attention" => sdpa(t("query")?, t("key")?, t("value")?, x.get("attn_mask"), a.b("is_causal")?, a.opt_f("scale")?.map(|v| v as f64)),
         "to" => match a.s("dtype")?.as_str() {
             "float16" | "torch.float16" | "half" => input()?.map(|v| half::f16::from_f64(v).to_f64()),
             _ => input()?.clone(),

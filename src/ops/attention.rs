@@ -1,0 +1,171 @@
+//! scaled_dot_product_attention (shaders/attention.wgsl) with PyTorch's semantics: optional
+//! additive float mask broadcast to (B, H, L, S), is_causal, scale (default 1 / sqrt(D)).
+//! Streaming softmax forward and backward: memory is O(L + S) per head, never O(L S).
+use super::binary::broadcast_strides;
+use crate::error::{arg_err, shape_err, Result};
+use crate::graph::{grid, BufView, EncodeCtx, Kernel};
+use crate::tensor::Tensor;
+use std::rc::Rc;
+
+/// The shader keeps one row of D (and Dv) accumulators per invocation.
+pub const MAX_HEAD_DIM: usize = 256;
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct Params {
+    b: u32,
+    h: u32,
+    l: u32,
+    s: u32,
+    d: u32,
+    dv: u32,
+    scale: f32,
+    pad: u32,
+    ms: [u32; 4],
+}
+
+#[derive(Clone)]
+struct Geo {
+    b: usize,
+    h: usize,
+    l: usize,
+    s: usize,
+    d: usize,
+    dv: usize,
+    scale: f32,
+    causal: bool,
+    mask: Option<Vec<usize>>,
+}
+
+impl Geo {
+    fn params(&self) -> Params {
+        let ms = match &self.mask {
+            Some(m) => {
+                let st = broadcast_strides(m, &[self.b, self.h, self.l, self.s]);
+                [st[0] as u32, st[1] as u32, st[2] as u32, st[3] as u32]
+            }
+            None => [0; 4],
+        };
+        Params { b: self.b as u32, h: self.h as u32, l: self.l as u32, s: self.s as u32, d: self.d as u32, dv: self.dv as u32, scale: self.scale, pad: 0, ms }
+    }
+    fn consts(&self) -> [(&'static str, f64); 2] {
+        [("CAUSAL", self.causal as u32 as f64), ("HAS_MASK", self.mask.is_some() as u32 as f64)]
+    }
+}
+
+/// Binds (q, k, v, mask, b5, b6, b7), filling absent ones with a dummy.
+fn bufs<'a>(ins: &'a [BufView], has_mask: bool, rest: [Option<&'a BufView>; 3], d: &'a BufView) -> [&'a BufView; 7] {
+    [&ins[0], &ins[1], &ins[2], if has_mask { &ins[3] } else { d }, rest[0].unwrap_or(d), rest[1].unwrap_or(d), rest[2].unwrap_or(d)]
+}
+
+struct Sdpa {
+    g: Geo,
+}
+
+impl Kernel for Sdpa {
+    fn name(&self) -> &'static str {
+        "scaled_dot_product_attention"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let g = &self.g;
+        let d = ctx.temp(16);
+        let b = bufs(ins, g.mask.is_some(), [Some(out), None, None], &d);
+        ctx.dispatch(self.name(), "attention", "forward", &g.consts(), &b, &g.params(), grid((g.b * g.h * g.l) as u64, 64))
+    }
+    fn backward(&self, inputs: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        let g = &self.g;
+        let mut ins = inputs.to_vec();
+        ins.push(output.clone());
+        ins.push(grad.clone());
+        let nk = g.b * g.h * g.s;
+        let need_q = inputs[0].requires_grad();
+        let need_kv = inputs[1].requires_grad() || inputs[2].requires_grad();
+        let gq = if need_q { Some(Tensor::record(Rc::new(SdpaBackward { g: g.clone(), kv: false }), ins.clone(), inputs[0].shape().to_vec())?) } else { None };
+        let (mut gk, mut gv) = (None, None);
+        if need_kv {
+            let both = Tensor::record(Rc::new(SdpaBackward { g: g.clone(), kv: true }), ins, vec![nk * (g.d + g.dv)])?;
+            gk = Some(both.slice(0, 0, (nk * g.d) as i64, 1)?.reshape(inputs[1].shape())?);
+            gv = Some(both.slice(0, (nk * g.d) as i64, (nk * (g.d + g.dv)) as i64, 1)?.reshape(inputs[2].shape())?);
+        }
+        let mut out = vec![gq, gk, gv];
+        if g.mask.is_some() {
+            out.push(None); // the mask is not differentiated
+        }
+        Ok(out)
+    }
+}
+
+/// Inputs (q, k, v, [mask], output, grad output). kv = false: grad of Q; true: grads of K and V.
+struct SdpaBackward {
+    g: Geo,
+    kv: bool,
+}
+
+impl Kernel for SdpaBackward {
+    fn name(&self) -> &'static str {
+        "sdpa_backward"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let g = &self.g;
+        let m = g.mask.is_some() as usize;
+        let (o, go) = (&ins[3 + m], &ins[4 + m]);
+        let d = ctx.temp(16);
+        let nq = (g.b * g.h * g.l) as u64;
+        let stats = ctx.temp(nq * 8);
+        let (p, c) = (g.params(), g.consts());
+        // row_stats reads O through binding 3 (the `v` slot is only for the other entries).
+        let b = [&ins[0], &ins[1], o, if m == 1 { &ins[3] } else { &d }, go, &stats, &d];
+        ctx.dispatch("sdpa_backward", "attention", "row_stats", &c, &b, &p, grid(nq, 64))?;
+        let b = bufs(ins, m == 1, [Some(go), Some(&stats), Some(out)], &d);
+        if self.kv {
+            ctx.dispatch("sdpa_backward", "attention", "backward_kv", &c, &b, &p, grid((g.b * g.h * g.s) as u64, 64))
+        } else {
+            ctx.dispatch("sdpa_backward", "attention", "backward_q", &c, &b, &p, grid(nq, 64))
+        }
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        arg_err("sdpa_backward", "second-order gradients are not supported")
+    }
+}
+
+impl Tensor {
+    /// torch.nn.functional.scaled_dot_product_attention(query, key, value, attn_mask, dropout_p=0,
+    /// is_causal, scale) for 4-D (B, H, L, D) operands; `attn_mask` is additive (float).
+    pub fn scaled_dot_product_attention(&self, key: &Tensor, value: &Tensor, attn_mask: Option<&Tensor>, is_causal: bool, scale: Option<f32>) -> Result<Tensor> {
+        let op = "scaled_dot_product_attention";
+        let (q, k, v) = (self.shape(), key.shape(), value.shape());
+        if q.len() != 4 || k.len() != 4 || v.len() != 4 {
+            return shape_err(op, format!("query, key and value must be 4-D (B, H, L, D); got {q:?}, {k:?}, {v:?}"));
+        }
+        if k[..2] != q[..2] || v[..3] != k[..3] || k[3] != q[3] {
+            return shape_err(op, format!("query {q:?}, key {k:?} and value {v:?} do not match"));
+        }
+        if q[3] > MAX_HEAD_DIM || v[3] > MAX_HEAD_DIM {
+            return shape_err(op, format!("head dims {} and {} must be at most {MAX_HEAD_DIM}", q[3], v[3]));
+        }
+        if is_causal && attn_mask.is_some() {
+            return arg_err(op, "attn_mask and is_causal cannot both be set");
+        }
+        let full = [q[0], q[1], q[2], k[2]];
+        if let Some(m) = attn_mask {
+            let b = super::binary::broadcast_shape(op, m.shape(), &full)?;
+            if b != full || m.rank() > 4 {
+                return shape_err(op, format!("attn_mask {:?} does not broadcast to {full:?}", m.shape()));
+            }
+        }
+        let g = Geo {
+            b: q[0],
+            h: q[1],
+            l: q[2],
+            s: k[2],
+            d: q[3],
+            dv: v[3],
+            scale: scale.unwrap_or(1.0 / (q[3] as f32).sqrt()),
+            causal: is_causal,
+            mask: attn_mask.map(|m| m.shape().to_vec()),
+        };
+        let mut ins = vec![self.clone(), key.clone(), value.clone()];
+        ins.extend(attn_mask.cloned());
+        Tensor::record(Rc::new(Sdpa { g }), ins, vec![q[0], q[1], q[2], v[3]])
+    }
+}
