@@ -121,7 +121,9 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
             flops,
             bytes,
             inputs: vec![rand(dev, &[1, c, hw, hw], 30, false), rand(dev, &[c, c, 3, 3], 31, false), rand(dev, &[c], 32, false)],
-            run: Box::new(|x| Ok(vec![x[0].conv2d(&x[1], Some(&x[2]), [1, 1], geostereo::ops::conv::Padding::Explicit([1, 1]), [1, 1], 1)?])),
+            run: Box::new(|x| {
+                Ok(vec![x[0].conv2d(&x[1], Some(&x[2]), [1, 1], geostereo::ops::conv::Padding::Explicit([1, 1]), [1, 1], 1)?])
+            }),
         });
         v.push(Case {
             name: "conv2d_3x3_bwd",
@@ -162,7 +164,11 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         shape: format!("({},{}) over last", q(4096, 64), q(1024, 64)),
         flops: 0.0,
         bytes: 12.0 * (q(4096, 64) * q(1024, 64)) as f64,
-        inputs: vec![rand(dev, &[q(4096, 64), q(1024, 64)], 42, false), rand(dev, &[q(1024, 64)], 43, false), rand(dev, &[q(1024, 64)], 44, false)],
+        inputs: vec![
+            rand(dev, &[q(4096, 64), q(1024, 64)], 42, false),
+            rand(dev, &[q(1024, 64)], 43, false),
+            rand(dev, &[q(1024, 64)], 44, false),
+        ],
         run: Box::new(move |x| Ok(vec![x[0].layer_norm(&[x[0].shape()[1]], Some(&x[1]), Some(&x[2]), 1e-5)?])),
     });
     let (ah, al, ad) = (8, q(1024, 64), 40);
@@ -171,7 +177,11 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         shape: format!("(1,{ah},{al},{ad})"),
         flops: 4.0 * (ah * al * al * ad) as f64,
         bytes: 16.0 * (ah * al * ad) as f64,
-        inputs: vec![rand(dev, &[1, ah, al, ad], 45, false), rand(dev, &[1, ah, al, ad], 46, false), rand(dev, &[1, ah, al, ad], 47, false)],
+        inputs: vec![
+            rand(dev, &[1, ah, al, ad], 45, false),
+            rand(dev, &[1, ah, al, ad], 46, false),
+            rand(dev, &[1, ah, al, ad], 47, false),
+        ],
         run: Box::new(|x| Ok(vec![x[0].scaled_dot_product_attention(&x[1], &x[2], None, false, None)?])),
     });
     v.push(Case {
@@ -179,7 +189,12 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         shape: format!("(1,{ah},{al},{ad})"),
         flops: 10.0 * (ah * al * al * ad) as f64,
         bytes: 32.0 * (ah * al * ad) as f64,
-        inputs: vec![rand(dev, &[1, ah, al, ad], 48, true), rand(dev, &[1, ah, al, ad], 49, true), rand(dev, &[1, ah, al, ad], 50, true), rand(dev, &[1, ah, al, ad], 51, false)],
+        inputs: vec![
+            rand(dev, &[1, ah, al, ad], 48, true),
+            rand(dev, &[1, ah, al, ad], 49, true),
+            rand(dev, &[1, ah, al, ad], 50, true),
+            rand(dev, &[1, ah, al, ad], 51, false),
+        ],
         run: Box::new(|x| {
             let y = x[0].scaled_dot_product_attention(&x[1], &x[2], None, false, None)?;
             y.backward_with(&x[3])?;
@@ -313,13 +328,27 @@ fn main() {
     let inv = if quick { 1 << 12 } else { 1 << 16 };
     let (fl, flops) = {
         let (_, f) = peak::fma_probe(&seed, inv, 256).unwrap_or_else(|e| fail(e));
-        let c = Case { name: "peak_fma", shape: String::new(), flops: f, bytes: 0.0, inputs: vec![seed.clone()], run: Box::new(move |x| Ok(vec![peak::fma_probe(&x[0], inv, 256)?.0])) };
+        let c = Case {
+            name: "peak_fma",
+            shape: String::new(),
+            flops: f,
+            bytes: 0.0,
+            inputs: vec![seed.clone()],
+            run: Box::new(move |x| Ok(vec![peak::fma_probe(&x[0], inv, 256)?.0])),
+        };
         (time(&dev, &c, iters).unwrap_or_else(|e| fail(e)), f)
     };
     let peak_gflops = flops / fl / 1e6;
     let cn = if quick { 1 << 18 } else { 16 << 20 };
     let big = rand(&dev, &[cn], 98, false);
-    let c = Case { name: "peak_copy", shape: String::new(), flops: 0.0, bytes: 8.0 * cn as f64, inputs: vec![big], run: Box::new(|x| Ok(vec![peak::copy_probe(&x[0])?])) };
+    let c = Case {
+        name: "peak_copy",
+        shape: String::new(),
+        flops: 0.0,
+        bytes: 8.0 * cn as f64,
+        inputs: vec![big],
+        run: Box::new(|x| Ok(vec![peak::copy_probe(&x[0])?])),
+    };
     let peak_gbs = c.bytes / time(&dev, &c, iters).unwrap_or_else(|e| fail(e)) / 1e6;
     drop(c);
     let mut rows = Vec::new();
@@ -338,7 +367,12 @@ fn main() {
     if json {
         let items: Vec<String> = rows
             .iter()
-            .map(|r| format!("{{\"name\": \"{}\", \"shape\": \"{}\", \"ms\": {:.4}, \"gflops\": {:.3}, \"gbs\": {:.3}, \"pct_of_peak\": {:.2}}}", r.name, r.shape, r.ms, r.gflops, r.gbs, r.pct))
+            .map(|r| {
+                format!(
+                    "{{\"name\": \"{}\", \"shape\": \"{}\", \"ms\": {:.4}, \"gflops\": {:.3}, \"gbs\": {:.3}, \"pct_of_peak\": {:.2}}}",
+                    r.name, r.shape, r.ms, r.gflops, r.gbs, r.pct
+                )
+            })
             .collect();
         println!(
             "{{\"adapter\": \"{}\", \"timer\": \"{timer}\", \"peak_gflops\": {peak_gflops:.3}, \"peak_copy_gbs\": {peak_gbs:.3}, \"peak_memory_bytes\": {}, \"kernels\": [{}]}}",

@@ -27,10 +27,9 @@ impl fmt::Display for Error {
             Error::Device(m) => write!(f, "device error: {m}"),
             Error::Shape { op, msg } => write!(f, "{op}: shape error: {msg}"),
             Error::Argument { op, msg } => write!(f, "{op}: {msg}"),
-            Error::Limit { op, limit, requested, max } => write!(
-                f,
-                "{op}: needs {requested} bytes but the device limit {limit} is {max} bytes"
-            ),
+            Error::Limit { op, limit, requested, max } => {
+                write!(f, "{op}: needs {requested} bytes but the device limit {limit} is {max} bytes")
+            }
             Error::Io { path, msg } => write!(f, "{path}: {msg}"),
             Error::Format { path, msg } => write!(f, "{path}: {msg}"),
             Error::NonFinite { what } => write!(f, "{what} holds non-finite values (NaN or infinity)"),

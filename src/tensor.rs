@@ -72,10 +72,7 @@ pub fn norm_dim(op: &str, dim: i64, rank: usize) -> Result<usize> {
     let r = rank.max(1) as i64;
     let d = if dim < 0 { dim + r } else { dim };
     if d < 0 || d >= r {
-        return Err(Error::Argument {
-            op: op.into(),
-            msg: format!("dim {dim} is out of range for a tensor of rank {rank}"),
-        });
+        return Err(Error::Argument { op: op.into(), msg: format!("dim {dim} is out of range for a tensor of rank {rank}") });
     }
     Ok(d as usize)
 }

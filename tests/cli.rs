@@ -18,7 +18,8 @@ fn tmp(name: &str) -> PathBuf {
 }
 
 fn write(path: &Path, tensors: &[(&str, Vec<usize>, Vec<f32>)]) {
-    let m: BTreeMap<String, HostTensor> = tensors.iter().map(|(n, s, d)| (n.to_string(), HostTensor { shape: s.clone(), data: d.clone() })).collect();
+    let m: BTreeMap<String, HostTensor> =
+        tensors.iter().map(|(n, s, d)| (n.to_string(), HostTensor { shape: s.clone(), data: d.clone() })).collect();
     st::write(path, &m, None).unwrap();
 }
 
@@ -55,7 +56,17 @@ fn kernel_runs_forward_and_backward() {
     let (i, g, o) = (d.join("in.safetensors"), d.join("g.safetensors"), d.join("out.safetensors"));
     write(&i, &[("input", vec![2, 2], vec![-1.0, 2.0, -3.0, 4.0])]);
     write(&g, &[("output", vec![2, 2], vec![1.0, 1.0, 1.0, 1.0])]);
-    let (code, err) = kernel(&["leaky_relu", "--in", i.to_str().unwrap(), "--out", o.to_str().unwrap(), "--attr", "negative_slope=0.5", "--grad-out", g.to_str().unwrap()]);
+    let (code, err) = kernel(&[
+        "leaky_relu",
+        "--in",
+        i.to_str().unwrap(),
+        "--out",
+        o.to_str().unwrap(),
+        "--attr",
+        "negative_slope=0.5",
+        "--grad-out",
+        g.to_str().unwrap(),
+    ]);
     assert_eq!(code, 0, "{err}");
     let (t, _) = st::read(&o).unwrap();
     assert_eq!(t["output"].data, vec![-0.5, 2.0, -1.5, 4.0]);

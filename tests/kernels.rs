@@ -49,7 +49,7 @@ fn portable_kernels_match_pytorch() {
     let dev = device();
     dev.set_simd_subgroups(false).unwrap();
     let mut n = 0;
-    for fx in load_fixtures().into_iter().filter(|f| ["matmul", "linear", "conv2d"].contains(&f.op.as_str())) {
+    for fx in load_fixtures().into_iter().filter(|f| ["matmul", "linear", "conv2d", "conv_transpose2d"].contains(&f.op.as_str())) {
         let got = runner::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
         assert!(worst(&got["output"].data, &fx.output.data, ABS, REL).is_none(), "{}", fx.name);
         for (k, want) in &fx.grads {

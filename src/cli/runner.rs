@@ -74,7 +74,11 @@ impl Attrs {
         s.parse::<f32>().map_err(|_| bad(self.op, format!("attribute {name}={s} is not a number")))
     }
     pub fn opt_f(&self, name: &str) -> Result<Option<f32>> {
-        if self.is_none(name) { Ok(None) } else { self.f(name).map(Some) }
+        if self.is_none(name) {
+            Ok(None)
+        } else {
+            self.f(name).map(Some)
+        }
     }
     pub fn i(&self, name: &str) -> Result<i64> {
         let s = self.s(name)?;
@@ -87,7 +91,9 @@ impl Attrs {
         }
         let s = self.s(name)?;
         s.split(',')
-            .map(|x| x.trim().parse::<i64>().map_err(|_| bad(self.op, format!("attribute {name}={s} is not a comma-separated list of integers"))))
+            .map(|x| {
+                x.trim().parse::<i64>().map_err(|_| bad(self.op, format!("attribute {name}={s} is not a comma-separated list of integers")))
+            })
             .collect()
     }
     /// An int or a pair of non-negative ints ("1" or "1,2"), as PyTorch's _pair.
@@ -135,8 +141,20 @@ pub static OPS: &[OpSpec] = &[
     unary_spec!("neg", neg),
     unary_spec!("relu", relu),
     unary_spec!("relu6", relu6),
-    OpSpec { name: "leaky_relu", inputs: &["input"], optional: &[], attrs: &[a("negative_slope", "0.01")], run: |x| x.t("input")?.leaky_relu(x.f("negative_slope")?) },
-    OpSpec { name: "gelu", inputs: &["input"], optional: &[], attrs: &[a("approximate", "none")], run: |x| x.t("input")?.gelu(&x.s("approximate")?) },
+    OpSpec {
+        name: "leaky_relu",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[a("negative_slope", "0.01")],
+        run: |x| x.t("input")?.leaky_relu(x.f("negative_slope")?),
+    },
+    OpSpec {
+        name: "gelu",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[a("approximate", "none")],
+        run: |x| x.t("input")?.gelu(&x.s("approximate")?),
+    },
     unary_spec!("silu", silu),
     unary_spec!("sigmoid", sigmoid),
     unary_spec!("tanh", tanh),
@@ -144,7 +162,13 @@ pub static OPS: &[OpSpec] = &[
     unary_spec!("log", log),
     unary_spec!("sqrt", sqrt),
     unary_spec!("abs", abs),
-    OpSpec { name: "clamp", inputs: &["input"], optional: &[], attrs: &[a("min", "none"), a("max", "none")], run: |x| x.t("input")?.clamp(x.opt_f("min")?, x.opt_f("max")?) },
+    OpSpec {
+        name: "clamp",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[a("min", "none"), a("max", "none")],
+        run: |x| x.t("input")?.clamp(x.opt_f("min")?, x.opt_f("max")?),
+    },
     OpSpec {
         name: "pow",
         inputs: &["input"],
@@ -155,25 +179,91 @@ pub static OPS: &[OpSpec] = &[
             None => x.t("input")?.pow_scalar(x.f("exponent")?),
         },
     },
-    OpSpec { name: "add", inputs: &["input", "other"], optional: &[], attrs: &[a("alpha", "1")], run: |x| x.t("input")?.binary(x.t("other")?, crate::ops::BinaryOp::Add { alpha: x.f("alpha")? }) },
-    OpSpec { name: "sub", inputs: &["input", "other"], optional: &[], attrs: &[a("alpha", "1")], run: |x| x.t("input")?.binary(x.t("other")?, crate::ops::BinaryOp::Sub { alpha: x.f("alpha")? }) },
+    OpSpec {
+        name: "add",
+        inputs: &["input", "other"],
+        optional: &[],
+        attrs: &[a("alpha", "1")],
+        run: |x| x.t("input")?.binary(x.t("other")?, crate::ops::BinaryOp::Add { alpha: x.f("alpha")? }),
+    },
+    OpSpec {
+        name: "sub",
+        inputs: &["input", "other"],
+        optional: &[],
+        attrs: &[a("alpha", "1")],
+        run: |x| x.t("input")?.binary(x.t("other")?, crate::ops::BinaryOp::Sub { alpha: x.f("alpha")? }),
+    },
     binary_spec!("mul", mul),
     binary_spec!("div", div),
     binary_spec!("maximum", maximum),
     binary_spec!("minimum", minimum),
-    OpSpec { name: "sum", inputs: &["input"], optional: &[], attrs: &[a("dim", "none"), a("keepdim", "false")], run: |x| x.t("input")?.sum_dims(&x.ints("dim")?, x.b("keepdim")?) },
-    OpSpec { name: "mean", inputs: &["input"], optional: &[], attrs: &[a("dim", "none"), a("keepdim", "false")], run: |x| x.t("input")?.mean_dims(&x.ints("dim")?, x.b("keepdim")?) },
-    OpSpec { name: "amax", inputs: &["input"], optional: &[], attrs: &[a("dim", "none"), a("keepdim", "false")], run: |x| x.t("input")?.max_dims(&x.ints("dim")?, x.b("keepdim")?) },
+    OpSpec {
+        name: "sum",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[a("dim", "none"), a("keepdim", "false")],
+        run: |x| x.t("input")?.sum_dims(&x.ints("dim")?, x.b("keepdim")?),
+    },
+    OpSpec {
+        name: "mean",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[a("dim", "none"), a("keepdim", "false")],
+        run: |x| x.t("input")?.mean_dims(&x.ints("dim")?, x.b("keepdim")?),
+    },
+    OpSpec {
+        name: "amax",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[a("dim", "none"), a("keepdim", "false")],
+        run: |x| x.t("input")?.max_dims(&x.ints("dim")?, x.b("keepdim")?),
+    },
     OpSpec { name: "softmax", inputs: &["input"], optional: &[], attrs: &[req("dim")], run: |x| x.t("input")?.softmax(x.i("dim")?) },
-    OpSpec { name: "log_softmax", inputs: &["input"], optional: &[], attrs: &[req("dim")], run: |x| x.t("input")?.log_softmax(x.i("dim")?) },
+    OpSpec {
+        name: "log_softmax",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("dim")],
+        run: |x| x.t("input")?.log_softmax(x.i("dim")?),
+    },
     binary_spec!("matmul", matmul),
-    OpSpec { name: "linear", inputs: &["input", "weight"], optional: &["bias"], attrs: &[], run: |x| x.t("input")?.linear(x.t("weight")?, x.opt("bias")) },
+    OpSpec {
+        name: "linear",
+        inputs: &["input", "weight"],
+        optional: &["bias"],
+        attrs: &[],
+        run: |x| x.t("input")?.linear(x.t("weight")?, x.opt("bias")),
+    },
     OpSpec { name: "permute", inputs: &["input"], optional: &[], attrs: &[req("dims")], run: |x| x.t("input")?.permute(&x.ints("dims")?) },
     OpSpec { name: "flip", inputs: &["input"], optional: &[], attrs: &[req("dims")], run: |x| x.t("input")?.flip(&x.ints("dims")?) },
-    OpSpec { name: "transpose", inputs: &["input"], optional: &[], attrs: &[req("dim0"), req("dim1")], run: |x| x.t("input")?.transpose(x.i("dim0")?, x.i("dim1")?) },
-    OpSpec { name: "reshape", inputs: &["input"], optional: &[], attrs: &[req("shape")], run: |x| x.t("input")?.reshape_infer(&x.ints("shape")?) },
-    OpSpec { name: "expand", inputs: &["input"], optional: &[], attrs: &[req("size")], run: |x| x.t("input")?.expand(&usizes("expand", x.ints("size")?)?) },
-    OpSpec { name: "cat", inputs: &["tensors*"], optional: &[], attrs: &[a("dim", "0")], run: |x| Tensor::cat(&x.list("tensors"), x.i("dim")?) },
+    OpSpec {
+        name: "transpose",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("dim0"), req("dim1")],
+        run: |x| x.t("input")?.transpose(x.i("dim0")?, x.i("dim1")?),
+    },
+    OpSpec {
+        name: "reshape",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("shape")],
+        run: |x| x.t("input")?.reshape_infer(&x.ints("shape")?),
+    },
+    OpSpec {
+        name: "expand",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("size")],
+        run: |x| x.t("input")?.expand(&usizes("expand", x.ints("size")?)?),
+    },
+    OpSpec {
+        name: "cat",
+        inputs: &["tensors*"],
+        optional: &[],
+        attrs: &[a("dim", "0")],
+        run: |x| Tensor::cat(&x.list("tensors"), x.i("dim")?),
+    },
     OpSpec {
         name: "slice",
         inputs: &["input"],
@@ -203,6 +293,27 @@ pub static OPS: &[OpSpec] = &[
                 return Err(bad("conv2d", format!("groups must be positive, got {groups}")));
             }
             x.t("input")?.conv2d(x.t("weight")?, x.opt("bias"), x.pair("stride")?, padding, x.pair("dilation")?, groups as usize)
+        },
+    },
+    OpSpec {
+        name: "conv_transpose2d",
+        inputs: &["input", "weight"],
+        optional: &["bias"],
+        attrs: &[a("stride", "1"), a("padding", "0"), a("output_padding", "0"), a("groups", "1"), a("dilation", "1")],
+        run: |x| {
+            let groups = x.i("groups")?;
+            if groups <= 0 {
+                return Err(bad("conv_transpose2d", format!("groups must be positive, got {groups}")));
+            }
+            x.t("input")?.conv_transpose2d(
+                x.t("weight")?,
+                x.opt("bias"),
+                x.pair("stride")?,
+                x.pair("padding")?,
+                x.pair("output_padding")?,
+                groups as usize,
+                x.pair("dilation")?,
+            )
         },
     },
     OpSpec {
@@ -277,11 +388,20 @@ pub fn list() -> String {
     for o in OPS {
         let mut ins: Vec<String> = o.inputs.iter().map(|i| i.replace('*', ".0, .1, ...")).collect();
         ins.extend(o.optional.iter().map(|i| format!("[{i}]")));
-        let attrs: Vec<String> = o.attrs.iter().map(|a| match a.default {
-            Some(d) => format!("{}={d}", a.name),
-            None => format!("{}=<required>", a.name),
-        }).collect();
-        s += &format!("{:<12} inputs: {:<28} attrs: {}   outputs: output\n", o.name, ins.join(", "), if attrs.is_empty() { "-".into() } else { attrs.join(" ") });
+        let attrs: Vec<String> = o
+            .attrs
+            .iter()
+            .map(|a| match a.default {
+                Some(d) => format!("{}={d}", a.name),
+                None => format!("{}=<required>", a.name),
+            })
+            .collect();
+        s += &format!(
+            "{:<12} inputs: {:<28} attrs: {}   outputs: output\n",
+            o.name,
+            ins.join(", "),
+            if attrs.is_empty() { "-".into() } else { attrs.join(" ") }
+        );
     }
     s
 }
@@ -336,7 +456,10 @@ pub fn run_op(
     let mut outs = vec![out.clone()];
     if let Some(g) = grad_output {
         if g.shape != out.shape() {
-            return Err(Error::Shape { op: op.into(), msg: format!("grad output 'output' has shape {:?}, the output has {:?}", g.shape, out.shape()) });
+            return Err(Error::Shape {
+                op: op.into(),
+                msg: format!("grad output 'output' has shape {:?}, the output has {:?}", g.shape, out.shape()),
+            });
         }
         if g.data.iter().any(|v| !v.is_finite()) {
             return Err(Error::NonFinite { what: format!("{op}: grad output 'output'") });
@@ -357,11 +480,7 @@ pub fn run_op(
     }
     let refs: Vec<&Tensor> = outs.iter().collect();
     let vals = dev.read(&refs)?;
-    Ok(names
-        .into_iter()
-        .zip(outs.iter().zip(vals))
-        .map(|(n, (t, data))| (n, HostTensor { shape: t.shape().to_vec(), data }))
-        .collect())
+    Ok(names.into_iter().zip(outs.iter().zip(vals)).map(|(n, (t, data))| (n, HostTensor { shape: t.shape().to_vec(), data })).collect())
 }
 
 /// Checks attribute names against the spec and fills in the defaults.
@@ -371,7 +490,10 @@ pub fn resolve_attrs(spec: &OpSpec, attrs: &BTreeMap<String, String>) -> Result<
     for (k, v) in attrs {
         if !spec.attrs.iter().any(|a| a.name == k) {
             let names: Vec<&str> = spec.attrs.iter().map(|a| a.name).collect();
-            return Err(bad(op, format!("unknown attribute '{k}' (expected {})", if names.is_empty() { "none".into() } else { names.join(", ") })));
+            return Err(bad(
+                op,
+                format!("unknown attribute '{k}' (expected {})", if names.is_empty() { "none".into() } else { names.join(", ") }),
+            ));
         }
         full.insert(k.clone(), v.clone());
     }
@@ -387,4 +509,3 @@ pub fn resolve_attrs(spec: &OpSpec, attrs: &BTreeMap<String, String>) -> Result<
     }
     Ok(Attrs { op: spec.name, values: full })
 }
-

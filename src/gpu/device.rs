@@ -60,9 +60,7 @@ fn backends_from_env() -> Result<wgpu::Backends> {
             "dx12" => Ok(wgpu::Backends::DX12),
             "gl" => Ok(wgpu::Backends::GL),
             "all" => Ok(wgpu::Backends::all()),
-            other => Err(Error::Device(format!(
-                "GEOSTEREO_BACKEND={other} is not one of vulkan, metal, dx12, gl, all"
-            ))),
+            other => Err(Error::Device(format!("GEOSTEREO_BACKEND={other} is not one of vulkan, metal, dx12, gl, all"))),
         },
         // Explicit per platform so that nothing silently falls back to GL.
         Err(_) => Ok(if cfg!(target_os = "macos") {
@@ -104,10 +102,7 @@ impl Device {
             let names: Vec<String> = adapters.iter().map(|a| a.get_info().name).collect();
             adapters.retain(|a| a.get_info().name.to_ascii_lowercase().contains(&w));
             if adapters.is_empty() {
-                return Err(Error::Device(format!(
-                    "GEOSTEREO_ADAPTER={want} matches none of the adapters: {}",
-                    names.join(", ")
-                )));
+                return Err(Error::Device(format!("GEOSTEREO_ADAPTER={want} matches none of the adapters: {}", names.join(", "))));
             }
         }
         adapters.sort_by_key(|a| type_rank(a.get_info().device_type));
@@ -269,10 +264,7 @@ impl Device {
 
     /// Blocks until all submitted work has finished.
     pub fn wait(&self) -> Result<()> {
-        self.inner
-            .device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| Error::Device(format!("poll: {e}")))?;
+        self.inner.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| Error::Device(format!("poll: {e}")))?;
         self.inner.check_errors()
     }
 }

@@ -5,9 +5,9 @@ mod pool;
 mod profiler;
 pub mod shaders;
 
-pub use device::{AdapterReport, Device};
 pub(crate) use device::DeviceInner;
+pub use device::{AdapterReport, Device};
+pub(crate) use pipeline::PipelineKey;
 pub use pool::MemStats;
 pub(crate) use pool::{BufKind, PooledBuffer};
-pub(crate) use pipeline::PipelineKey;
 pub use profiler::{KernelTiming, Profile};

@@ -53,10 +53,8 @@ impl PipelineCache {
                         count: None,
                     });
                 }
-                let bgl = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                    label: Some("geostereo-bgl"),
-                    entries: &entries,
-                });
+                let bgl =
+                    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("geostereo-bgl"), entries: &entries });
                 let pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                     label: Some("geostereo-pl"),
                     bind_group_layouts: &[Some(&bgl)],
@@ -74,8 +72,7 @@ impl PipelineCache {
         let module = match self.modules.get(key.shader) {
             Some(m) => m.clone(),
             None => {
-                let src = shaders::source(key.shader)
-                    .ok_or_else(|| Error::Device(format!("no shader named {}", key.shader)))?;
+                let src = shaders::source(key.shader).ok_or_else(|| Error::Device(format!("no shader named {}", key.shader)))?;
                 let m = Rc::new(device.create_shader_module(wgpu::ShaderModuleDescriptor {
                     label: Some(key.shader),
                     source: wgpu::ShaderSource::Wgsl(src.into()),
@@ -91,16 +88,12 @@ impl PipelineCache {
             layout: Some(&layout),
             module: &module,
             entry_point: Some(key.entry),
-            compilation_options: wgpu::PipelineCompilationOptions {
-                constants: &constants,
-                zero_initialize_workgroup_memory: false,
-            },
+            compilation_options: wgpu::PipelineCompilationOptions { constants: &constants, zero_initialize_workgroup_memory: false },
             cache: None,
         }));
         self.pipelines.insert(key.clone(), p.clone());
         Ok(p)
     }
-
 
     pub(crate) fn len(&self) -> usize {
         self.pipelines.len()

@@ -34,11 +34,8 @@ impl Profiler {
     }
 
     pub(crate) fn take(&mut self) -> Profile {
-        let mut kernels: Vec<KernelTiming> = self
-            .acc
-            .drain()
-            .map(|(label, (calls, total_ms))| KernelTiming { label, calls, total_ms })
-            .collect();
+        let mut kernels: Vec<KernelTiming> =
+            self.acc.drain().map(|(label, (calls, total_ms))| KernelTiming { label, calls, total_ms }).collect();
         kernels.sort_by(|a, b| b.total_ms.partial_cmp(&a.total_ms).unwrap());
         Profile { kernels }
     }

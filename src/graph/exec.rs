@@ -59,9 +59,7 @@ pub(crate) fn execute(dev: &Device, roots: &[&Tensor], reads: &[&Tensor]) -> Res
         };
         let result = (|| {
             if node.kernel.is_alias() {
-                return node.inputs[0]
-                    .buffer()
-                    .ok_or_else(|| Error::Device("internal: alias input not computed".into()));
+                return node.inputs[0].buffer().ok_or_else(|| Error::Device("internal: alias input not computed".into()));
             }
             let ins = node.inputs.iter().map(view).collect::<Result<Vec<_>>>()?;
             let out = Rc::new(PooledBuffer::new(inner, t.nbytes(), BufKind::Storage));
@@ -126,11 +124,7 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
                     }),
                 });
             }
-            groups.push(device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some(d.label),
-                layout: &bgl,
-                entries: &entries,
-            }));
+            groups.push(device.create_bind_group(&wgpu::BindGroupDescriptor { label: Some(d.label), layout: &bgl, entries: &entries }));
             pipes.push(pipe);
         }
     }
@@ -203,9 +197,7 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
     if let Some((_, _, st, n)) = &query {
         st.buffer.map_async(wgpu::MapMode::Read, 0..*n as u64 * 8, |_| {});
     }
-    device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| Error::Device(format!("poll: {e}")))?;
+    device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| Error::Device(format!("poll: {e}")))?;
     inner.check_errors()?;
     if let Some((_, _, st, n)) = query {
         let period = inner.queue.get_timestamp_period() as f64;

@@ -79,12 +79,7 @@ impl EncodeCtx {
         let max = self.max_binding();
         for b in buffers {
             if b.size > max {
-                return Err(Error::Limit {
-                    op: label.into(),
-                    limit: "max_storage_buffer_binding_size",
-                    requested: b.size,
-                    max,
-                });
+                return Err(Error::Limit { op: label.into(), limit: "max_storage_buffer_binding_size", requested: b.size, max });
             }
         }
         if groups.contains(&0) {

@@ -5,5 +5,5 @@ pub mod autodiff;
 pub(crate) mod exec;
 mod kernel;
 
-pub use kernel::{grid, BufView, EncodeCtx, Kernel};
 pub(crate) use kernel::Alias;
+pub use kernel::{grid, BufView, EncodeCtx, Kernel};

@@ -45,8 +45,10 @@ fn read_typed(path: impl AsRef<Path>) -> Result<(Typed, BTreeMap<String, String>
     let p = path.as_ref();
     let ps = p.display().to_string();
     let bytes = std::fs::read(p).map_err(|e| Error::Io { path: ps.clone(), msg: e.to_string() })?;
-    let (_, meta) = SafeTensors::read_metadata(&bytes).map_err(|e| Error::Format { path: ps.clone(), msg: format!("not a valid safetensors file: {e}") })?;
-    let st = SafeTensors::deserialize(&bytes).map_err(|e| Error::Format { path: ps.clone(), msg: format!("not a valid safetensors file: {e}") })?;
+    let (_, meta) = SafeTensors::read_metadata(&bytes)
+        .map_err(|e| Error::Format { path: ps.clone(), msg: format!("not a valid safetensors file: {e}") })?;
+    let st = SafeTensors::deserialize(&bytes)
+        .map_err(|e| Error::Format { path: ps.clone(), msg: format!("not a valid safetensors file: {e}") })?;
     let mut out = BTreeMap::new();
     for (name, view) in st.tensors() {
         let data = to_f32(&ps, &name, view.dtype(), view.data())?;
@@ -77,10 +79,8 @@ pub fn load_with(dev: &Device, path: impl AsRef<Path>, keep_f16: bool) -> Result
 pub fn write(path: impl AsRef<Path>, tensors: &BTreeMap<String, HostTensor>, metadata: Option<BTreeMap<String, String>>) -> Result<()> {
     let p = path.as_ref();
     let ps = p.display().to_string();
-    let bytes: Vec<(String, Vec<u8>, Vec<usize>)> = tensors
-        .iter()
-        .map(|(k, t)| (k.clone(), bytemuck::cast_slice(&t.data).to_vec(), t.shape.clone()))
-        .collect();
+    let bytes: Vec<(String, Vec<u8>, Vec<usize>)> =
+        tensors.iter().map(|(k, t)| (k.clone(), bytemuck::cast_slice(&t.data).to_vec(), t.shape.clone())).collect();
     let views = bytes
         .iter()
         .map(|(k, b, s)| {
@@ -101,11 +101,7 @@ pub fn save(path: impl AsRef<Path>, tensors: &[(&str, &Tensor)]) -> Result<()> {
     };
     let refs: Vec<&Tensor> = tensors.iter().map(|(_, t)| *t).collect();
     let vals = first.device().read(&refs)?;
-    let map = tensors
-        .iter()
-        .zip(vals)
-        .map(|((n, t), data)| (n.to_string(), HostTensor { shape: t.shape().to_vec(), data }))
-        .collect();
+    let map = tensors.iter().zip(vals).map(|((n, t), data)| (n.to_string(), HostTensor { shape: t.shape().to_vec(), data })).collect();
     write(path, &map, None)
 }
 

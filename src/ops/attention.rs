@@ -46,7 +46,17 @@ impl Geo {
             }
             None => [0; 4],
         };
-        Params { b: self.b as u32, h: self.h as u32, l: self.l as u32, s: self.s as u32, d: self.d as u32, dv: self.dv as u32, scale: self.scale, pad: 0, ms }
+        Params {
+            b: self.b as u32,
+            h: self.h as u32,
+            l: self.l as u32,
+            s: self.s as u32,
+            d: self.d as u32,
+            dv: self.dv as u32,
+            scale: self.scale,
+            pad: 0,
+            ms,
+        }
     }
     fn consts(&self) -> [(&'static str, f64); 2] {
         [("CAUSAL", self.causal as u32 as f64), ("HAS_MASK", self.mask.is_some() as u32 as f64)]
@@ -80,7 +90,11 @@ impl Kernel for Sdpa {
         let nk = g.b * g.h * g.s;
         let need_q = inputs[0].requires_grad();
         let need_kv = inputs[1].requires_grad() || inputs[2].requires_grad();
-        let gq = if need_q { Some(Tensor::record(Rc::new(SdpaBackward { g: g.clone(), kv: false }), ins.clone(), inputs[0].shape().to_vec())?) } else { None };
+        let gq = if need_q {
+            Some(Tensor::record(Rc::new(SdpaBackward { g: g.clone(), kv: false }), ins.clone(), inputs[0].shape().to_vec())?)
+        } else {
+            None
+        };
         let (mut gk, mut gv) = (None, None);
         if need_kv {
             let both = Tensor::record(Rc::new(SdpaBackward { g: g.clone(), kv: true }), ins, vec![nk * (g.d + g.dv)])?;
@@ -131,7 +145,14 @@ impl Kernel for SdpaBackward {
 impl Tensor {
     /// torch.nn.functional.scaled_dot_product_attention(query, key, value, attn_mask, dropout_p=0,
     /// is_causal, scale) for 4-D (B, H, L, D) operands; `attn_mask` is additive (float).
-    pub fn scaled_dot_product_attention(&self, key: &Tensor, value: &Tensor, attn_mask: Option<&Tensor>, is_causal: bool, scale: Option<f32>) -> Result<Tensor> {
+    pub fn scaled_dot_product_attention(
+        &self,
+        key: &Tensor,
+        value: &Tensor,
+        attn_mask: Option<&Tensor>,
+        is_causal: bool,
+        scale: Option<f32>,
+    ) -> Result<Tensor> {
         let op = "scaled_dot_product_attention";
         let (q, k, v) = (self.shape(), key.shape(), value.shape());
         if q.len() != 4 || k.len() != 4 || v.len() != 4 {

@@ -9,9 +9,13 @@ use std::rc::Rc;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum BinaryOp {
     /// input + alpha * other
-    Add { alpha: f32 },
+    Add {
+        alpha: f32,
+    },
     /// input - alpha * other
-    Sub { alpha: f32 },
+    Sub {
+        alpha: f32,
+    },
     Mul,
     Div,
     Pow,
@@ -142,7 +146,15 @@ impl Kernel for Binary {
             for (s, len) in super::unary::windows(ctx, n as u64) {
                 let p = self.params(len as usize, 0, &self.out);
                 let (o, b) = (s * 4, (len * 4).max(4));
-                ctx.dispatch(self.name(), "binary", "forward", &c, &[&ins[0].window(o, b), &ins[1].window(o, b), &out.window(o, b)], &p, grid(len, 256))?;
+                ctx.dispatch(
+                    self.name(),
+                    "binary",
+                    "forward",
+                    &c,
+                    &[&ins[0].window(o, b), &ins[1].window(o, b), &out.window(o, b)],
+                    &p,
+                    grid(len, 256),
+                )?;
             }
             return Ok(());
         }
@@ -173,7 +185,16 @@ impl Kernel for Binary {
                 tb.insert(0, 0);
             }
             if shape[0] <= 65535 && shape[1] <= 65535 && shape[2] <= 65535 * 64 {
-                let p = Params { n: n as u32, rank: 3, which: 0, alpha: self.op.code().1, shape: pack8(&shape), sa: pack8(&ta), sb: pack8(&tb), tshape: [0; 8] };
+                let p = Params {
+                    n: n as u32,
+                    rank: 3,
+                    which: 0,
+                    alpha: self.op.code().1,
+                    shape: pack8(&shape),
+                    sa: pack8(&ta),
+                    sb: pack8(&tb),
+                    tshape: [0; 8],
+                };
                 let groups = [(shape[2] as u32).div_ceil(64), shape[1] as u32, shape[0] as u32];
                 return ctx.dispatch(self.name(), "binary", "forward3", &c, &[&ins[0], &ins[1], out], &p, groups);
             }
@@ -191,10 +212,8 @@ impl Kernel for Binary {
                 out.push(None);
                 continue;
             }
-            let k = Rc::new(BinaryBackward {
-                fwd: Binary { op: self.op, a: self.a.clone(), b: self.b.clone(), out: self.out.clone() },
-                which,
-            });
+            let k =
+                Rc::new(BinaryBackward { fwd: Binary { op: self.op, a: self.a.clone(), b: self.b.clone(), out: self.out.clone() }, which });
             let shape = inputs[which as usize].shape().to_vec();
             out.push(Some(Tensor::record(k, vec![inputs[0].clone(), inputs[1].clone(), grad.clone()], shape)?));
         }

@@ -99,7 +99,12 @@ impl Kernel for Conv2d {
             return shape_err("conv2d", format!("batch x output rows = {z} is over 65535"));
         }
         let dummy;
-        let bias = if self.bias { &ins[2] } else { dummy = ctx.temp(16); &dummy };
+        let bias = if self.bias {
+            &ins[2]
+        } else {
+            dummy = ctx.temp(16);
+            &dummy
+        };
         let c = [("COB", cob as f64), ("HAS_BIAS", if self.bias { 1.0 } else { 0.0 })];
         let kdim = g.wt[1] * g.wt[2] * g.wt[3];
         let npix = g.out[2] * g.out[3];
@@ -121,30 +126,7 @@ impl Kernel for Conv2d {
         } else {
             Some(Tensor::record(Rc::new(ConvBackwardData { geo: g.clone() }), vec![grad.clone(), inputs[1].clone()], g.x.to_vec())?)
         };
-        let gw = if inputs[1].requires_grad() {
-            let wn: usize = g.wt.iter().product();
-            let npix = g.out[2] * g.out[3];
-            let kd = g.wt[1] * g.wt[2] * g.wt[3];
-            let fast = ConvBackwardWeight::use_sg(g, self.simd);
-            let (chunk, nchunks) = if fast {
-                // GEMM tiles of 32 x 64; split the (sample, pixel / 4) range so that >= 16 workgroups run.
-                let tiles = (g.wt[0] / g.spec.groups).div_ceil(32) * kd.div_ceil(64) * g.spec.groups;
-                let total = g.out[0] * npix / 4;
-                let want = 16usize.div_ceil(tiles).clamp(1, total.max(1));
-                let chunk = total.div_ceil(want).max(1);
-                (chunk, total.div_ceil(chunk).max(1))
-            } else {
-                let rows = g.out[0] * g.out[2];
-                let nchunks = 4096usize.div_ceil(wn.max(1)).clamp(1, rows.max(1));
-                let chunk = rows.div_ceil(nchunks);
-                (chunk, rows.div_ceil(chunk.max(1)).max(1))
-            };
-            let k = ConvBackwardWeight { geo: g.clone(), chunk, nchunks, fast };
-            let partial = Tensor::record(Rc::new(k), vec![grad.clone(), inputs[0].clone()], vec![nchunks, wn])?;
-            Some(partial.sum_dims(&[0], false)?.reshape(&g.wt)?)
-        } else {
-            None
-        };
+        let gw = if inputs[1].requires_grad() { Some(weight_grad(g, self.simd, grad, &inputs[0])?) } else { None };
         let mut out = vec![gx, gw];
         if self.bias {
             out.push(if inputs[2].requires_grad() { Some(grad.sum_dims(&[0, 2, 3], false)?) } else { None });
@@ -164,17 +146,39 @@ fn backward_data_as_conv(g: &Geo, grad: &Tensor, weight: &Tensor) -> Result<Opti
         return Ok(None);
     }
     let (gr, cout_g, cin_g) = (s.groups, g.wt[0] / s.groups, g.wt[1]);
-    let wt = weight
-        .reshape(&[gr, cout_g, cin_g, kh, kw])?
-        .permute(&[0, 2, 1, 3, 4])?
-        .flip(&[3, 4])?
-        .reshape(&[gr * cin_g, cout_g, kh, kw])?;
+    let wt =
+        weight.reshape(&[gr, cout_g, cin_g, kh, kw])?.permute(&[0, 2, 1, 3, 4])?.flip(&[3, 4])?.reshape(&[gr * cin_g, cout_g, kh, kw])?;
     let pad = Padding::Explicit([reach[0] - s.padding[0], reach[1] - s.padding[1]]);
     let gx = grad.conv2d(&wt, None, [1, 1], pad, s.dilation, gr)?;
     if gx.shape() != g.x {
         return Ok(None);
     }
     Ok(Some(gx))
+}
+
+/// The weight gradient of the conv2d `g` from its output gradient and input: the chunked
+/// backward-weight kernel, then an ordered sum over the chunks.
+fn weight_grad(g: &Geo, simd: bool, grad: &Tensor, input: &Tensor) -> Result<Tensor> {
+    let wn: usize = g.wt.iter().product();
+    let npix = g.out[2] * g.out[3];
+    let kd = g.wt[1] * g.wt[2] * g.wt[3];
+    let fast = ConvBackwardWeight::use_sg(g, simd);
+    let (chunk, nchunks) = if fast {
+        // GEMM tiles of 32 x 64; split the (sample, pixel / 4) range so that >= 16 workgroups run.
+        let tiles = (g.wt[0] / g.spec.groups).div_ceil(32) * kd.div_ceil(64) * g.spec.groups;
+        let total = g.out[0] * npix / 4;
+        let want = 16usize.div_ceil(tiles).clamp(1, total.max(1));
+        let chunk = total.div_ceil(want).max(1);
+        (chunk, total.div_ceil(chunk).max(1))
+    } else {
+        let rows = g.out[0] * g.out[2];
+        let nchunks = 4096usize.div_ceil(wn.max(1)).clamp(1, rows.max(1));
+        let chunk = rows.div_ceil(nchunks);
+        (chunk, rows.div_ceil(chunk.max(1)).max(1))
+    };
+    let k = ConvBackwardWeight { geo: g.clone(), chunk, nchunks, fast };
+    let partial = Tensor::record(Rc::new(k), vec![grad.clone(), input.clone()], vec![nchunks, wn])?;
+    partial.sum_dims(&[0], false)?.reshape(&g.wt)
 }
 
 struct ConvBackwardData {
@@ -223,12 +227,71 @@ impl Kernel for ConvBackwardWeight {
             let gv = ins[0].window(0, ins[0].size.div_ceil(16) * 16);
             let groups = [(g.wt[0] / g.spec.groups).div_ceil(32) as u32, kd.div_ceil(64) as u32, (g.spec.groups * self.nchunks) as u32];
             let bufs = [&ins[1], &dummy, &dummy, out, &dummy, &gv];
-            return ctx.dispatch(self.name(), "conv2d+subgroups", "backward_weight_sg", &[("COB", 1.0), ("HAS_BIAS", 0.0)], &bufs, &p, groups);
+            return ctx.dispatch(
+                self.name(),
+                "conv2d+subgroups",
+                "backward_weight_sg",
+                &[("COB", 1.0), ("HAS_BIAS", 0.0)],
+                &bufs,
+                &p,
+                groups,
+            );
         }
-        ctx.dispatch(self.name(), "conv2d", "backward_weight", &[], &[&ins[0], &ins[1], &dummy, out], &p, grid((wn * self.nchunks) as u64, 64))
+        ctx.dispatch(
+            self.name(),
+            "conv2d",
+            "backward_weight",
+            &[],
+            &[&ins[0], &ins[1], &dummy, out],
+            &p,
+            grid((wn * self.nchunks) as u64, 64),
+        )
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
         arg_err(self.name(), "second-order gradients are not supported")
+    }
+}
+
+/// conv_transpose2d's forward is conv2d's input gradient; its backward reuses conv2d's forward
+/// (for the input) and weight-gradient kernel (with the roles of input and gradient swapped).
+struct ConvTranspose2d {
+    /// The geometry of the conv2d whose input gradient this is: its `x` is our output.
+    geo: Geo,
+    bias: bool,
+    simd: bool,
+}
+
+impl Kernel for ConvTranspose2d {
+    fn name(&self) -> &'static str {
+        "conv_transpose2d"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        ConvBackwardData { geo: self.geo.clone() }.encode(ctx, &ins[..2], out)?;
+        if self.bias {
+            // Bias along channels, in place after the data pass (same command stream, ordered).
+            let g = &self.geo;
+            let p = Params { ..g.params() };
+            let dummy = ctx.temp(16);
+            let n = g.x.iter().product::<usize>();
+            ctx.dispatch("conv_transpose2d", "conv2d", "add_channel_bias", &[], &[out, &dummy, &ins[2], &dummy], &p, grid(n as u64, 64))?;
+        }
+        Ok(())
+    }
+    fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        let g = &self.geo;
+        let s = g.spec;
+        let gx = if inputs[0].requires_grad() {
+            Some(grad.conv2d(&inputs[1], None, s.stride, Padding::Explicit(s.padding), s.dilation, s.groups)?)
+        } else {
+            None
+        };
+        // conv2d's weight gradient with (output gradient, input) = (our input, our output gradient).
+        let gw = if inputs[1].requires_grad() { Some(weight_grad(g, self.simd, &inputs[0], grad)?) } else { None };
+        let mut out = vec![gx, gw];
+        if self.bias {
+            out.push(if inputs[2].requires_grad() { Some(grad.sum_dims(&[0, 2, 3], false)?) } else { None });
+        }
+        Ok(out)
     }
 }
 
@@ -241,8 +304,86 @@ pub enum Padding {
 }
 
 impl Tensor {
+    /// torch.nn.functional.conv_transpose2d(input, weight, bias, stride, padding, output_padding,
+    /// groups, dilation); weight is (Cin, Cout / groups, KH, KW).
+    #[allow(clippy::too_many_arguments)]
+    pub fn conv_transpose2d(
+        &self,
+        weight: &Tensor,
+        bias: Option<&Tensor>,
+        stride: [usize; 2],
+        padding: [usize; 2],
+        output_padding: [usize; 2],
+        groups: usize,
+        dilation: [usize; 2],
+    ) -> Result<Tensor> {
+        let op = "conv_transpose2d";
+        let (x, w) = (self.shape(), weight.shape());
+        if x.len() != 4 || w.len() != 4 {
+            return shape_err(op, format!("input and weight must be 4-D, got {x:?} and {w:?}"));
+        }
+        if groups == 0 || x[1] % groups != 0 || w[0] != x[1] {
+            return shape_err(
+                op,
+                format!("weight {w:?} must be (in_channels={}, out_channels / groups, KH, KW) with groups={groups} dividing it", x[1]),
+            );
+        }
+        if stride.contains(&0) || dilation.contains(&0) {
+            return arg_err(op, "stride and dilation must be positive");
+        }
+        for i in 0..2 {
+            if output_padding[i] >= stride[i] && output_padding[i] >= dilation[i] {
+                return arg_err(op, format!("output_padding {output_padding:?} must be smaller than stride or dilation"));
+            }
+        }
+        let cout = w[1] * groups;
+        if let Some(b) = bias {
+            if b.shape() != [cout] {
+                return shape_err(op, format!("bias {:?} for {cout} output channels", b.shape()));
+            }
+        }
+        let size = |i: usize| {
+            (x[2 + i] as i64 - 1) * stride[i] as i64 - 2 * padding[i] as i64
+                + (dilation[i] * (w[2 + i] - 1)) as i64
+                + output_padding[i] as i64
+                + 1
+        };
+        let (oh, ow) = (size(0), size(1));
+        if oh <= 0 || ow <= 0 {
+            return shape_err(op, format!("output size ({oh}, {ow}) is not positive"));
+        }
+        let out = [x[0], cout, oh as usize, ow as usize];
+        // The conv2d that maps `out`-shaped tensors to `x`-shaped ones.
+        let geo = Geo {
+            x: out,
+            wt: [w[0], w[1], w[2], w[3]],
+            out: [x[0], x[1], x[2], x[3]],
+            spec: Conv2dSpec { stride, padding, dilation, groups },
+        };
+        super::check_rank(op, &out)?;
+        // Stride 1: a convolution with the flipped weight, on the fast forward kernel.
+        if let Some(y) = backward_data_as_conv(&geo, self, weight)? {
+            return match bias {
+                Some(b) => y.add(&b.reshape(&[cout, 1, 1])?),
+                None => Ok(y),
+            };
+        }
+        let mut inputs = vec![self.clone(), weight.clone()];
+        inputs.extend(bias.cloned());
+        let simd = self.device().simd_subgroups();
+        Tensor::record(Rc::new(ConvTranspose2d { geo, bias: bias.is_some(), simd }), inputs, out.to_vec())
+    }
+
     /// torch.nn.functional.conv2d(input, weight, bias, stride, padding, dilation, groups)
-    pub fn conv2d(&self, weight: &Tensor, bias: Option<&Tensor>, stride: [usize; 2], padding: Padding, dilation: [usize; 2], groups: usize) -> Result<Tensor> {
+    pub fn conv2d(
+        &self,
+        weight: &Tensor,
+        bias: Option<&Tensor>,
+        stride: [usize; 2],
+        padding: Padding,
+        dilation: [usize; 2],
+        groups: usize,
+    ) -> Result<Tensor> {
         let op = "conv2d";
         let (x, w) = (self.shape(), weight.shape());
         if x.len() != 4 {
@@ -255,7 +396,10 @@ impl Tensor {
             return arg_err(op, format!("groups={groups} must divide in_channels={} and out_channels={}", x[1], w[0]));
         }
         if w[1] * groups != x[1] {
-            return shape_err(op, format!("weight {w:?} expects {} input channels with groups={groups}, input has {}", w[1] * groups, x[1]));
+            return shape_err(
+                op,
+                format!("weight {w:?} expects {} input channels with groups={groups}, input has {}", w[1] * groups, x[1]),
+            );
         }
         if stride.contains(&0) || dilation.contains(&0) {
             return arg_err(op, "stride and dilation must be positive");
@@ -288,7 +432,12 @@ impl Tensor {
             return shape_err(op, format!("kernel {:?} (dilation {dilation:?}) is larger than the padded input {:?}", &w[2..], &xs[2..]));
         }
         let out = [xs[0], w[0], sh as usize / stride[0] + 1, sw as usize / stride[1] + 1];
-        let geo = Geo { x: [xs[0], xs[1], xs[2], xs[3]], wt: [w[0], w[1], w[2], w[3]], out, spec: Conv2dSpec { stride, padding: pad, dilation, groups } };
+        let geo = Geo {
+            x: [xs[0], xs[1], xs[2], xs[3]],
+            wt: [w[0], w[1], w[2], w[3]],
+            out,
+            spec: Conv2dSpec { stride, padding: pad, dilation, groups },
+        };
         // A pointwise conv is a batched matmul: (Cout, Cin) @ (N, Cin, H W), on the tuned matmul.
         if w[2] == 1 && w[3] == 1 && stride == [1, 1] && pad == [0, 0] && groups == 1 {
             let y = weight.reshape(&[w[0], w[1]])?.matmul(&input.reshape(&[xs[0], xs[1], xs[2] * xs[3]])?)?;

@@ -64,7 +64,15 @@ fn dispatch_oli(ctx: &mut EncodeCtx, label: &'static str, entry: &'static str, p
 }
 
 /// out[i] = in[base + sum_k coord_k(i) * istrides[k]] over `out_shape`.
-fn encode_gather(ctx: &mut EncodeCtx, label: &'static str, out_shape: &[usize], istrides: &[usize], base: usize, src: &BufView, dst: &BufView) -> Result<()> {
+fn encode_gather(
+    ctx: &mut EncodeCtx,
+    label: &'static str,
+    out_shape: &[usize],
+    istrides: &[usize],
+    base: usize,
+    src: &BufView,
+    dst: &BufView,
+) -> Result<()> {
     let n = numel(out_shape);
     let (mut s, mut t) = coalesce_strided(out_shape, istrides);
     if s.len() <= 3 {
@@ -140,7 +148,14 @@ impl Kernel for Flip {
             })
             .collect();
         let n = numel(&self.in_shape);
-        let p = Params { n: n as u32, rank: s.len() as u32, base: base as u32, s0: pack8(&self.in_shape), s1: pack8(&ist), ..Default::default() };
+        let p = Params {
+            n: n as u32,
+            rank: s.len() as u32,
+            base: base as u32,
+            s0: pack8(&self.in_shape),
+            s1: pack8(&ist),
+            ..Default::default()
+        };
         ctx.dispatch("flip", "layout", "gather", &[], &[&ins[0], out], &p, grid(n as u64, 256))
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
@@ -257,7 +272,15 @@ impl Kernel for Concat {
         for (s, b) in self.shapes.iter().zip(ins) {
             let (outer, len, inner) = around(s, self.dim);
             let n = outer * len * inner;
-            let p = Params { n: n as u32, outer: outer as u32, len_in: len as u32, len_out: total as u32, inner: inner as u32, offset: off as i32, ..Default::default() };
+            let p = Params {
+                n: n as u32,
+                outer: outer as u32,
+                len_in: len as u32,
+                len_out: total as u32,
+                inner: inner as u32,
+                offset: off as i32,
+                ..Default::default()
+            };
             dispatch_oli(ctx, "cat", "copy_into", &p, len as u32, &[b, out])?;
             off += len;
         }
@@ -366,7 +389,17 @@ impl Tensor {
         }
         let s: Vec<usize> = shape
             .iter()
-            .map(|&d| if d == -1 { if known == 0 { 0 } else { self.numel() / known as usize } } else { d as usize })
+            .map(|&d| {
+                if d == -1 {
+                    if known == 0 {
+                        0
+                    } else {
+                        self.numel() / known as usize
+                    }
+                } else {
+                    d as usize
+                }
+            })
             .collect();
         self.reshape(&s)
     }

@@ -41,7 +41,11 @@ fn vec4_view(v: &BufView) -> BufView {
 
 impl Kernel for Matmul {
     fn name(&self) -> &'static str {
-        if self.bias { "linear" } else { "matmul" }
+        if self.bias {
+            "linear"
+        } else {
+            "matmul"
+        }
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let (m, n, k) = self.mnk();
@@ -49,9 +53,22 @@ impl Kernel for Matmul {
         let mat = |s: &[usize]| s[..s.len() - 2].to_vec();
         let sa: Vec<usize> = broadcast_strides(&mat(&self.a), &self.batch).iter().map(|s| s * m * k).collect();
         let sb: Vec<usize> = broadcast_strides(&mat(&self.b), &self.batch).iter().map(|s| s * k * n).collect();
-        let p = Params { m: m as u32, n: n as u32, k: k as u32, rank_b: self.batch.len() as u32, bshape: pack8(&self.batch), sa: pack8(&sa), sb: pack8(&sb) };
+        let p = Params {
+            m: m as u32,
+            n: n as u32,
+            k: k as u32,
+            rank_b: self.batch.len() as u32,
+            bshape: pack8(&self.batch),
+            sa: pack8(&sa),
+            sb: pack8(&sb),
+        };
         let dummy;
-        let bias = if self.bias { vec4_view(&ins[2]) } else { dummy = ctx.temp(16); dummy };
+        let bias = if self.bias {
+            vec4_view(&ins[2])
+        } else {
+            dummy = ctx.temp(16);
+            dummy
+        };
         let c = [("HAS_BIAS", if self.bias { 1.0 } else { 0.0 })];
         let bufs = [&vec4_view(&ins[0]), &vec4_view(&ins[1]), &vec4_view(out), &bias];
         if k % 4 == 0 && n % 4 == 0 && ctx.simd_subgroups() {

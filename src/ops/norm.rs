@@ -144,7 +144,15 @@ impl Kernel for NormBackward {
         let partial = ctx.temp(p.rows as u64 * p.nchunks as u64 * 8);
         let n = p.rows as u64 * p.nchunks as u64;
         ctx.dispatch("norm_backward", "norm", "backward_stats", &c, &[&ins[0], &stats, w, gy, &partial], &p, crate::graph::grid(n, 64))?;
-        ctx.dispatch("norm_backward", "norm", "backward_combine", &c, &[&partial, &d, &d, &d, &stats], &p, crate::graph::grid(p.rows as u64, 64))?;
+        ctx.dispatch(
+            "norm_backward",
+            "norm",
+            "backward_combine",
+            &c,
+            &[&partial, &d, &d, &d, &stats],
+            &p,
+            crate::graph::grid(p.rows as u64, 64),
+        )?;
         ctx.dispatch("norm_backward", "norm", "backward", &c, &[&ins[0], &stats, w, gy, out], &p, l.elementwise_groups())
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
@@ -165,14 +173,29 @@ impl Kernel for NormAffineBackward {
         let stats = l.encode_stats(ctx, "norm_affine_backward", &ins[0])?;
         let d = ctx.temp(16);
         let np = l.g * (l.m / l.s);
-        ctx.dispatch("norm_affine_backward", "norm", "backward_affine", &l.consts(), &[&ins[0], &stats, &d, &ins[1], out], &l.params(), crate::graph::grid(np as u64, 64))
+        ctx.dispatch(
+            "norm_affine_backward",
+            "norm",
+            "backward_affine",
+            &l.consts(),
+            &[&ins[0], &stats, &d, &ins[1], out],
+            &l.params(),
+            crate::graph::grid(np as u64, 64),
+        )
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
         arg_err("norm_affine_backward", "second-order gradients are not supported")
     }
 }
 
-fn record_norm(name: &'static str, x: &Tensor, l: Layout, weight: Option<&Tensor>, bias: Option<&Tensor>, affine_shape: &[usize]) -> Result<Tensor> {
+fn record_norm(
+    name: &'static str,
+    x: &Tensor,
+    l: Layout,
+    weight: Option<&Tensor>,
+    bias: Option<&Tensor>,
+    affine_shape: &[usize],
+) -> Result<Tensor> {
     if !(l.eps.is_finite() && l.eps >= 0.0) {
         return arg_err(name, format!("eps must be a non-negative number, got {}", l.eps));
     }

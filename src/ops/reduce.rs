@@ -74,7 +74,8 @@ impl Kernel for Reduce {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let st = strides(&self.in_shape);
-        let kept: Vec<(usize, usize)> = (0..self.in_shape.len()).filter(|i| !self.dims.contains(i)).map(|i| (self.in_shape[i], st[i])).collect();
+        let kept: Vec<(usize, usize)> =
+            (0..self.in_shape.len()).filter(|i| !self.dims.contains(i)).map(|i| (self.in_shape[i], st[i])).collect();
         let red: Vec<(usize, usize)> = self.dims.iter().map(|&i| (self.in_shape[i], st[i])).collect();
         let (kept, red) = (coalesce(&kept), coalesce(&red));
         let n_out: usize = kept.iter().map(|x| x.0).product();
@@ -124,7 +125,13 @@ impl Kernel for Reduce {
         let x = &inputs[0];
         let g = grad.expand(&self.in_shape)?;
         Ok(vec![Some(match self.op {
-            RedOp::Sum => if self.scale == 1.0 { g } else { g.mul_scalar(self.scale)? },
+            RedOp::Sum => {
+                if self.scale == 1.0 {
+                    g
+                } else {
+                    g.mul_scalar(self.scale)?
+                }
+            }
             RedOp::Max => {
                 let mask = x.eq_mask(&output.expand(&self.in_shape)?)?;
                 let count = mask.sum_dims(&self.dims.iter().map(|&d| d as i64).collect::<Vec<_>>(), true)?;

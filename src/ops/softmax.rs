@@ -33,7 +33,11 @@ impl Softmax {
 
 impl Kernel for Softmax {
     fn name(&self) -> &'static str {
-        if self.log { "log_softmax" } else { "softmax" }
+        if self.log {
+            "log_softmax"
+        } else {
+            "softmax"
+        }
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let p = self.params();

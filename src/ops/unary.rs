@@ -10,7 +10,9 @@ pub enum UnaryOp {
     Neg,
     Relu,
     Relu6,
-    LeakyRelu { negative_slope: f32 },
+    LeakyRelu {
+        negative_slope: f32,
+    },
     /// GELU with the exact erf form (`approximate='none'`).
     Gelu,
     /// GELU with the tanh approximation (`approximate='tanh'`).
@@ -21,11 +23,19 @@ pub enum UnaryOp {
     Exp,
     Log,
     Sqrt,
-    Pow { exponent: f32 },
-    Clamp { min: f32, max: f32 },
+    Pow {
+        exponent: f32,
+    },
+    Clamp {
+        min: f32,
+        max: f32,
+    },
     Abs,
     /// alpha * x + beta (scalar multiply and add).
-    Affine { alpha: f32, beta: f32 },
+    Affine {
+        alpha: f32,
+        beta: f32,
+    },
 }
 
 impl UnaryOp {
@@ -113,7 +123,15 @@ impl Kernel for Unary {
         for (s, len) in windows(ctx, self.n as u64) {
             let p = Params { n: len as u32, alpha, beta, pad: 0 };
             let (o, b) = (s * 4, (len * 4).max(4));
-            ctx.dispatch(self.name(), "unary", "forward", &[("OP", code as f64)], &[&ins[0].window(o, b), &out.window(o, b)], &p, grid(len, 256))?;
+            ctx.dispatch(
+                self.name(),
+                "unary",
+                "forward",
+                &[("OP", code as f64)],
+                &[&ins[0].window(o, b), &out.window(o, b)],
+                &p,
+                grid(len, 256),
+            )?;
         }
         Ok(())
     }

@@ -64,9 +64,17 @@ pub fn load_fixtures() -> Vec<Fixture> {
         .map(|p| {
             let (mut t, meta) = st::read(&p).unwrap();
             let list = |s: &str| -> Vec<String> {
-                parse_attrs(&format!("{{{}}}", s.trim_start_matches('[').trim_end_matches(']').split(',').map(|x| format!("{0}: {0}", x.trim())).collect::<Vec<_>>().join(", ")))
-                    .into_keys()
-                    .collect()
+                parse_attrs(&format!(
+                    "{{{}}}",
+                    s.trim_start_matches('[')
+                        .trim_end_matches(']')
+                        .split(',')
+                        .map(|x| format!("{0}: {0}", x.trim()))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ))
+                .into_keys()
+                .collect()
             };
             let names = list(&meta["inputs"]);
             let nograd = meta.get("nograd").map(|s| list(s)).unwrap_or_default();

@@ -54,7 +54,8 @@ pub fn erf(x: f64) -> f64 {
         sum * 2.0 / std::f64::consts::PI.sqrt()
     } else {
         let x2 = z * z;
-        1.0 - (-x2).exp() / (z * std::f64::consts::PI.sqrt()) * (1.0 - 1.0 / (2.0 * x2) + 3.0 / (4.0 * x2 * x2) - 15.0 / (8.0 * x2 * x2 * x2))
+        1.0 - (-x2).exp() / (z * std::f64::consts::PI.sqrt())
+            * (1.0 - 1.0 / (2.0 * x2) + 3.0 / (4.0 * x2 * x2) - 15.0 / (8.0 * x2 * x2 * x2))
     };
     r.copysign(x)
 }
@@ -81,7 +82,8 @@ fn broadcast(a: &RefTensor, b: &RefTensor, f: impl Fn(f64, f64) -> f64) -> Resul
 
 fn reduce(x: &RefTensor, dims: &[i64], keepdim: bool, init: f64, f: impl Fn(f64, f64) -> f64, mean: bool) -> Result<RefTensor> {
     let r = x.shape.len();
-    let mut ds: Vec<usize> = if dims.is_empty() { (0..r).collect() } else { dims.iter().map(|&d| norm("reduce", d, r)).collect::<Result<_>>()? };
+    let mut ds: Vec<usize> =
+        if dims.is_empty() { (0..r).collect() } else { dims.iter().map(|&d| norm("reduce", d, r)).collect::<Result<_>>()? };
     ds.sort();
     let keep: Vec<usize> = (0..r).map(|i| if ds.contains(&i) { 1 } else { x.shape[i] }).collect();
     let mut out = vec![init; numel(&keep)];
@@ -242,7 +244,8 @@ fn conv2d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Res
                                 let iy = (y * s[0] + ky * d[0]) as i64 - pt as i64;
                                 let ix = (xo * s[1] + kx * d[1]) as i64 - pl as i64;
                                 if iy >= 0 && iy < h as i64 && ix >= 0 && ix < wd as i64 {
-                                    acc += w.data[((co * cig + cl) * kh + ky) * kw + kx] * x.data[((ni * cin + ci) * h + iy as usize) * wd + ix as usize];
+                                    acc += w.data[((co * cig + cl) * kh + ky) * kw + kx]
+                                        * x.data[((ni * cin + ci) * h + iy as usize) * wd + ix as usize];
                                 }
                             }
                         }
@@ -255,9 +258,63 @@ fn conv2d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Res
     Ok(RefTensor::new(vec![n, cout, oh, ow], out))
 }
 
+/// conv_transpose2d as the scatter it is: every input element adds w x to the outputs it reaches.
+fn conv_transpose2d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Result<RefTensor> {
+    let pair = |n: &str| -> Result<[usize; 2]> {
+        let v = a.ints(n)?;
+        Ok(if v.len() == 1 { [v[0] as usize; 2] } else { [v[0] as usize, v[1] as usize] })
+    };
+    let (s, p, op, d, g) = (pair("stride")?, pair("padding")?, pair("output_padding")?, pair("dilation")?, a.i("groups")? as usize);
+    let (n, cin, h, wd) = (x.shape[0], x.shape[1], x.shape[2], x.shape[3]);
+    let (cog, kh, kw) = (w.shape[1], w.shape[2], w.shape[3]);
+    let cout = cog * g;
+    let oh = (h - 1) * s[0] + d[0] * (kh - 1) + op[0] + 1 - 2 * p[0];
+    let ow = (wd - 1) * s[1] + d[1] * (kw - 1) + op[1] + 1 - 2 * p[1];
+    let cig = cin / g;
+    let mut out = vec![0.0; n * cout * oh * ow];
+    for ni in 0..n {
+        for ci in 0..cin {
+            let gi = ci / cig;
+            for y in 0..h {
+                for xx in 0..wd {
+                    let v = x.data[((ni * cin + ci) * h + y) * wd + xx];
+                    for cl in 0..cog {
+                        let co = gi * cog + cl;
+                        for ky in 0..kh {
+                            for kx in 0..kw {
+                                let oy = (y * s[0] + ky * d[0]) as i64 - p[0] as i64;
+                                let ox = (xx * s[1] + kx * d[1]) as i64 - p[1] as i64;
+                                if oy >= 0 && (oy as usize) < oh && ox >= 0 && (ox as usize) < ow {
+                                    out[((ni * cout + co) * oh + oy as usize) * ow + ox as usize] +=
+                                        v * w.data[((ci * cog + cl) * kh + ky) * kw + kx];
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    if let Some(b) = b {
+        for (i, o) in out.iter_mut().enumerate() {
+            *o += b.data[(i / (oh * ow)) % cout];
+        }
+    }
+    Ok(RefTensor::new(vec![n, cout, oh, ow], out))
+}
+
 /// Normalization over rows of m elements; affine index (r % g) * (m / s) + j / s.
 #[allow(clippy::too_many_arguments)]
-fn norm_rows(x: &RefTensor, rows: usize, m: usize, s: usize, g: usize, w: Option<&RefTensor>, b: Option<&RefTensor>, eps: f64) -> RefTensor {
+fn norm_rows(
+    x: &RefTensor,
+    rows: usize,
+    m: usize,
+    s: usize,
+    g: usize,
+    w: Option<&RefTensor>,
+    b: Option<&RefTensor>,
+    eps: f64,
+) -> RefTensor {
     let mut out = x.data.clone();
     for r in 0..rows {
         let row = &x.data[r * m..(r + 1) * m];
@@ -372,7 +429,10 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         "matmul" => matmul(input()?, t("other")?)?,
         "linear" => {
             let w = t("weight")?;
-            let wt = RefTensor::new(vec![w.shape[1], w.shape[0]], (0..w.data.len()).map(|i| w.data[(i % w.shape[0]) * w.shape[1] + i / w.shape[0]]).collect());
+            let wt = RefTensor::new(
+                vec![w.shape[1], w.shape[0]],
+                (0..w.data.len()).map(|i| w.data[(i % w.shape[0]) * w.shape[1] + i / w.shape[0]]).collect(),
+            );
             let y = matmul(input()?, &wt)?;
             match x.get("bias") {
                 Some(b) => broadcast(&y, b, |p, q| p + q)?,
@@ -390,13 +450,18 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
                 d
             };
             let out: Vec<usize> = dims.iter().map(|&d| i.shape[d]).collect();
-            gather(i, out, |c| {
-                let mut s = vec![0; r];
-                for (k, &d) in dims.iter().enumerate() {
-                    s[d] = c[k];
-                }
-                Some(s)
-            }, 0.0)
+            gather(
+                i,
+                out,
+                |c| {
+                    let mut s = vec![0; r];
+                    for (k, &d) in dims.iter().enumerate() {
+                        s[d] = c[k];
+                    }
+                    Some(s)
+                },
+                0.0,
+            )
         }
         "flip" => {
             let i = input()?;
@@ -446,12 +511,18 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
             let len = if e > s { ((e - s) as usize).div_ceil(st) } else { 0 };
             let mut out = i.shape.clone();
             out[d] = len;
-            gather(i, out, |c| {
-                let mut c = c.to_vec();
-                c[d] = s as usize + c[d] * st;
-                Some(c)
-            }, 0.0)
+            gather(
+                i,
+                out,
+                |c| {
+                    let mut c = c.to_vec();
+                    c[d] = s as usize + c[d] * st;
+                    Some(c)
+                },
+                0.0,
+            )
         }
+        "conv_transpose2d" => conv_transpose2d(input()?, t("weight")?, x.get("bias"), a)?,
         "conv2d" => conv2d(input()?, t("weight")?, x.get("bias"), a)?,
         "group_norm" | "instance_norm" => {
             let i = input()?;
@@ -465,7 +536,9 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
             let m: usize = a.ints("normalized_shape")?.iter().map(|&d| d as usize).product();
             norm_rows(i, i.data.len() / m, m, 1, 1, x.get("weight"), x.get("bias"), a.f("eps")? as f64)
         }
-        "scaled_dot_product_attention" => sdpa(t("query")?, t("key")?, t("value")?, x.get("attn_mask"), a.b("is_causal")?, a.opt_f("scale")?.map(|v| v as f64)),
+        "scaled_dot_product_attention" => {
+            sdpa(t("query")?, t("key")?, t("value")?, x.get("attn_mask"), a.b("is_causal")?, a.opt_f("scale")?.map(|v| v as f64))
+        }
         "to" => match a.s("dtype")?.as_str() {
             "float16" | "torch.float16" | "half" => input()?.map(|v| half::f16::from_f64(v).to_f64()),
             _ => input()?.clone(),
