@@ -96,6 +96,11 @@ impl Attrs {
             })
             .collect()
     }
+    /// A comma-separated tuple of numbers.
+    pub fn floats(&self, name: &str) -> Result<Vec<f64>> {
+        let s = self.s(name)?;
+        s.split(',').map(|x| x.trim().parse::<f64>().map_err(|_| bad(self.op, format!("attribute {name}={s} is not a list of numbers")))).collect()
+    }
     /// An int or a pair of non-negative ints ("1" or "1,2"), as PyTorch's _pair.
     pub fn pair(&self, name: &str) -> Result<[usize; 2]> {
         let v = self.ints(name)?;
@@ -353,6 +358,18 @@ pub static OPS: &[OpSpec] = &[
                 return Err(bad("scaled_dot_product_attention", "dropout_p must be 0 (no dropout in this engine)".into()));
             }
             x.t("query")?.scaled_dot_product_attention(x.t("key")?, x.t("value")?, x.opt("attn_mask"), x.b("is_causal")?, x.opt_f("scale")?)
+        },
+    },
+    OpSpec {
+        name: "interpolate",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[a("size", "none"), a("scale_factor", "none"), a("mode", "nearest"), a("align_corners", "none")],
+        run: |x| {
+            let size = if x.is_none("size") { None } else { Some(usizes("interpolate", x.ints("size")?)?) };
+            let sf = if x.is_none("scale_factor") { None } else { Some(x.floats("scale_factor")?) };
+            let ac = if x.is_none("align_corners") { None } else { Some(x.b("align_corners")?) };
+            x.t("input")?.interpolate(size.as_deref(), sf.as_deref(), &x.s("mode")?, ac)
         },
     },
     OpSpec {

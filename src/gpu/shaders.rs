@@ -16,6 +16,7 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ("matmul", include_str!("../../shaders/matmul.wgsl")),
     ("norm", include_str!("../../shaders/norm.wgsl")),
     ("layout", include_str!("../../shaders/layout.wgsl")),
+    ("resample", include_str!("../../shaders/resample.wgsl")),
     ("peak", include_str!("../../shaders/peak.wgsl")),
 ];
 

@@ -10,6 +10,7 @@ pub mod norm;
 pub mod peak;
 pub mod reduce;
 pub mod reference;
+pub mod resample;
 pub mod softmax;
 pub mod unary;
 

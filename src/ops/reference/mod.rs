@@ -303,6 +303,50 @@ fn conv_transpose2d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Att
     Ok(RefTensor::new(vec![n, cout, oh, ow], out))
 }
 
+/// One separable interpolate pass along `dim` in f64, with PyTorch's coordinate rules.
+fn resample_dim(x: &RefTensor, dim: usize, lout: usize, mode: &str, align: bool, factor: Option<f64>) -> RefTensor {
+    let lin = x.shape[dim];
+    let scale = if align && mode != "nearest" {
+        if lout > 1 { (lin - 1) as f64 / (lout - 1) as f64 } else { 0.0 }
+    } else {
+        factor.map_or(lin as f64 / lout as f64, |f| 1.0 / f)
+    };
+    let n = lin as i64;
+    let taps = |j: usize| -> Vec<(usize, f64)> {
+        if mode == "nearest" {
+            return vec![(((j as f64 * scale).floor() as usize).min(lin - 1), 1.0)];
+        }
+        let mut src = if align { scale * j as f64 } else { scale * (j as f64 + 0.5) - 0.5 };
+        if mode == "bicubic" {
+            let f = src.floor();
+            let t = src - f;
+            let a = -0.75;
+            let c1 = |x: f64| ((a + 2.0) * x - (a + 3.0)) * x * x + 1.0;
+            let c2 = |x: f64| ((a * x - 5.0 * a) * x + 8.0 * a) * x - 4.0 * a;
+            let w = [c2(t + 1.0), c1(t), c1(1.0 - t), c2(2.0 - t)];
+            return (0..4).map(|k| ((f as i64 - 1 + k as i64).clamp(0, n - 1) as usize, w[k])).collect();
+        }
+        src = src.max(0.0);
+        let i0 = (src.floor() as usize).min(lin - 1);
+        let l = src - i0 as f64;
+        vec![(i0, 1.0 - l), ((i0 + 1).min(lin - 1), l)]
+    };
+    let mut shape = x.shape.clone();
+    shape[dim] = lout;
+    let (outer, inner) = (numel(&x.shape[..dim]), numel(&x.shape[dim + 1..]));
+    let mut out = vec![0.0; outer * lout * inner];
+    for o in 0..outer {
+        for j in 0..lout {
+            for (t, w) in taps(j) {
+                for i in 0..inner {
+                    out[(o * lout + j) * inner + i] += w * x.data[(o * lin + t) * inner + i];
+                }
+            }
+        }
+    }
+    RefTensor::new(shape, out)
+}
+
 /// Normalization over rows of m elements; affine index (r % g) * (m / s) + j / s.
 #[allow(clippy::too_many_arguments)]
 fn norm_rows(
@@ -521,6 +565,29 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
                 },
                 0.0,
             )
+        }
+        "interpolate" => {
+            let mut cur = input()?.clone();
+            let sp = cur.shape.len() - 2;
+            let mode = a.s("mode")?;
+            let align = !a.is_none("align_corners") && a.b("align_corners")?;
+            let factors: Option<Vec<f64>> = if a.is_none("scale_factor") {
+                None
+            } else {
+                let f = a.floats("scale_factor")?;
+                Some(if f.len() == 1 { vec![f[0]; sp] } else { f })
+            };
+            let sizes: Vec<usize> = match &factors {
+                Some(f) => (0..sp).map(|d| (cur.shape[2 + d] as f64 * f[d]).floor() as usize).collect(),
+                None => {
+                    let s = a.ints("size")?;
+                    (0..sp).map(|d| if s.len() == 1 { s[0] as usize } else { s[d] as usize }).collect()
+                }
+            };
+            for d in 0..sp {
+                cur = resample_dim(&cur, 2 + d, sizes[d], &mode, align, factors.as_ref().map(|f| f[d]));
+            }
+            cur
         }
         "conv_transpose2d" => conv_transpose2d(input()?, t("weight")?, x.get("bias"), a)?,
         "conv2d" => conv2d(input()?, t("weight")?, x.get("bias"), a)?,
