@@ -99,7 +99,9 @@ impl Attrs {
     /// A comma-separated tuple of numbers.
     pub fn floats(&self, name: &str) -> Result<Vec<f64>> {
         let s = self.s(name)?;
-        s.split(',').map(|x| x.trim().parse::<f64>().map_err(|_| bad(self.op, format!("attribute {name}={s} is not a list of numbers")))).collect()
+        s.split(',')
+            .map(|x| x.trim().parse::<f64>().map_err(|_| bad(self.op, format!("attribute {name}={s} is not a list of numbers"))))
+            .collect()
     }
     /// An int or a pair of non-negative ints ("1" or "1,2"), as PyTorch's _pair.
     pub fn pair(&self, name: &str) -> Result<[usize; 2]> {
@@ -371,6 +373,62 @@ pub static OPS: &[OpSpec] = &[
             let ac = if x.is_none("align_corners") { None } else { Some(x.b("align_corners")?) };
             x.t("input")?.interpolate(size.as_deref(), sf.as_deref(), &x.s("mode")?, ac)
         },
+    },
+    OpSpec {
+        name: "avg_pool2d",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[
+            req("kernel_size"),
+            a("stride", "none"),
+            a("padding", "0"),
+            a("ceil_mode", "false"),
+            a("count_include_pad", "true"),
+            a("divisor_override", "none"),
+        ],
+        run: |x| {
+            let stride = if x.is_none("stride") { None } else { Some(x.pair("stride")?) };
+            let div = if x.is_none("divisor_override") { None } else { Some(x.i("divisor_override")?.max(0) as usize) };
+            x.t("input")?.avg_pool2d(x.pair("kernel_size")?, stride, x.pair("padding")?, x.b("ceil_mode")?, x.b("count_include_pad")?, div)
+        },
+    },
+    OpSpec {
+        name: "max_pool2d",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("kernel_size"), a("stride", "none"), a("padding", "0"), a("dilation", "1"), a("ceil_mode", "false")],
+        run: |x| {
+            let stride = if x.is_none("stride") { None } else { Some(x.pair("stride")?) };
+            x.t("input")?.max_pool2d(x.pair("kernel_size")?, stride, x.pair("padding")?, x.pair("dilation")?, x.b("ceil_mode")?)
+        },
+    },
+    OpSpec {
+        name: "adaptive_avg_pool2d",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("output_size")],
+        run: |x| x.t("input")?.adaptive_avg_pool2d(x.pair("output_size")?),
+    },
+    OpSpec {
+        name: "unfold",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("kernel_size"), a("dilation", "1"), a("padding", "0"), a("stride", "1")],
+        run: |x| x.t("input")?.unfold(x.pair("kernel_size")?, x.pair("dilation")?, x.pair("padding")?, x.pair("stride")?),
+    },
+    OpSpec {
+        name: "pixel_shuffle",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("upscale_factor")],
+        run: |x| x.t("input")?.pixel_shuffle(x.i("upscale_factor")?.max(0) as usize),
+    },
+    OpSpec {
+        name: "pixel_unshuffle",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("downscale_factor")],
+        run: |x| x.t("input")?.pixel_unshuffle(x.i("downscale_factor")?.max(0) as usize),
     },
     OpSpec {
         name: "to",

@@ -17,6 +17,7 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ("norm", include_str!("../../shaders/norm.wgsl")),
     ("layout", include_str!("../../shaders/layout.wgsl")),
     ("resample", include_str!("../../shaders/resample.wgsl")),
+    ("window", include_str!("../../shaders/window.wgsl")),
     ("peak", include_str!("../../shaders/peak.wgsl")),
 ];
 

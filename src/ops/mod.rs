@@ -13,6 +13,7 @@ pub mod reference;
 pub mod resample;
 pub mod softmax;
 pub mod unary;
+pub mod window;
 
 pub use binary::BinaryOp;
 pub use layout::PadMode;

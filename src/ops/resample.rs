@@ -84,7 +84,13 @@ impl Kernel for Resample1dBackward {
 impl Tensor {
     /// torch.nn.functional.interpolate(input, size, scale_factor, mode, align_corners) for modes
     /// nearest, linear, bilinear, bicubic, trilinear (recompute_scale_factor=None, antialias=False).
-    pub fn interpolate(&self, size: Option<&[usize]>, scale_factor: Option<&[f64]>, mode: &str, align_corners: Option<bool>) -> Result<Tensor> {
+    pub fn interpolate(
+        &self,
+        size: Option<&[usize]>,
+        scale_factor: Option<&[f64]>,
+        mode: &str,
+        align_corners: Option<bool>,
+    ) -> Result<Tensor> {
         let op = "interpolate";
         let sp = self.rank().saturating_sub(2);
         let (m, want) = match mode {
@@ -128,7 +134,11 @@ impl Tensor {
         for d in 0..sp {
             let (lin, lout) = (ins[d], outs[d]);
             let scale = if align && m != Mode::Nearest {
-                if lout > 1 { (lin - 1) as f32 / (lout - 1) as f32 } else { 0.0 }
+                if lout > 1 {
+                    (lin - 1) as f32 / (lout - 1) as f32
+                } else {
+                    0.0
+                }
             } else {
                 match &factors {
                     Some(f) => (1.0 / f[d]) as f32,

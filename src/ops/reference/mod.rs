@@ -307,7 +307,11 @@ fn conv_transpose2d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Att
 fn resample_dim(x: &RefTensor, dim: usize, lout: usize, mode: &str, align: bool, factor: Option<f64>) -> RefTensor {
     let lin = x.shape[dim];
     let scale = if align && mode != "nearest" {
-        if lout > 1 { (lin - 1) as f64 / (lout - 1) as f64 } else { 0.0 }
+        if lout > 1 {
+            (lin - 1) as f64 / (lout - 1) as f64
+        } else {
+            0.0
+        }
     } else {
         factor.map_or(lin as f64 / lout as f64, |f| 1.0 / f)
     };
@@ -345,6 +349,112 @@ fn resample_dim(x: &RefTensor, dim: usize, lout: usize, mode: &str, align: bool,
         }
     }
     RefTensor::new(shape, out)
+}
+
+fn out_len(n: usize, k: usize, s: usize, p: usize, d: usize, ceil: bool) -> usize {
+    let span = n as i64 + 2 * p as i64 - (d * (k - 1)) as i64 - 1;
+    let mut o = (span + if ceil { s as i64 - 1 } else { 0 }) / s as i64 + 1;
+    if ceil && (o - 1) * s as i64 >= (n + p) as i64 {
+        o -= 1;
+    }
+    o as usize
+}
+
+/// avg_pool2d, max_pool2d, adaptive_avg_pool2d and unfold in f64 by their definitions.
+fn window_op(op: &str, x: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+    let pair = |n: &str| -> Result<[usize; 2]> {
+        let v = a.ints(n)?;
+        Ok(if v.len() == 1 { [v[0] as usize; 2] } else { [v[0] as usize, v[1] as usize] })
+    };
+    let (n, c, h, w) = (x.shape[0], x.shape[1], x.shape[2], x.shape[3]);
+    let at = |nc: usize, y: i64, xx: i64| -> Option<f64> {
+        (y >= 0 && y < h as i64 && xx >= 0 && xx < w as i64).then(|| x.data[(nc * h + y as usize) * w + xx as usize])
+    };
+    if op == "adaptive_avg_pool2d" {
+        let o = pair("output_size")?;
+        let mut out = vec![0.0; n * c * o[0] * o[1]];
+        for nc in 0..n * c {
+            for oy in 0..o[0] {
+                for ox in 0..o[1] {
+                    let (y0, y1) = (oy * h / o[0], ((oy + 1) * h).div_ceil(o[0]));
+                    let (x0, x1) = (ox * w / o[1], ((ox + 1) * w).div_ceil(o[1]));
+                    let mut acc = 0.0;
+                    for y in y0..y1 {
+                        for xx in x0..x1 {
+                            acc += x.data[(nc * h + y) * w + xx];
+                        }
+                    }
+                    out[(nc * o[0] + oy) * o[1] + ox] = acc / ((y1 - y0) * (x1 - x0)) as f64;
+                }
+            }
+        }
+        return Ok(RefTensor::new(vec![n, c, o[0], o[1]], out));
+    }
+    let k = pair("kernel_size")?;
+    let s = if a.is_none("stride") { k } else { pair("stride")? };
+    let p = pair("padding")?;
+    let d = if op == "avg_pool2d" { [1, 1] } else { pair("dilation")? };
+    let ceil = op != "unfold" && a.b("ceil_mode")?;
+    let (oh, ow) = (out_len(h, k[0], s[0], p[0], d[0], ceil), out_len(w, k[1], s[1], p[1], d[1], ceil));
+    if op == "unfold" {
+        let mut out = vec![0.0; n * c * k[0] * k[1] * oh * ow];
+        for nc in 0..n * c {
+            for ky in 0..k[0] {
+                for kx in 0..k[1] {
+                    for oy in 0..oh {
+                        for ox in 0..ow {
+                            let y = (oy * s[0] + ky * d[0]) as i64 - p[0] as i64;
+                            let xx = (ox * s[1] + kx * d[1]) as i64 - p[1] as i64;
+                            out[((nc * k[0] + ky) * k[1] + kx) * oh * ow + oy * ow + ox] = at(nc, y, xx).unwrap_or(0.0);
+                        }
+                    }
+                }
+            }
+        }
+        return Ok(RefTensor::new(vec![n, c * k[0] * k[1], oh * ow], out));
+    }
+    let mut out = vec![0.0; n * c * oh * ow];
+    for nc in 0..n * c {
+        for oy in 0..oh {
+            for ox in 0..ow {
+                let (hs, ws) = ((oy * s[0]) as i64 - p[0] as i64, (ox * s[1]) as i64 - p[1] as i64);
+                let v = if op == "max_pool2d" {
+                    let mut m = f64::NEG_INFINITY;
+                    for ky in 0..k[0] {
+                        for kx in 0..k[1] {
+                            if let Some(v) = at(nc, hs + (ky * d[0]) as i64, ws + (kx * d[1]) as i64) {
+                                m = m.max(v);
+                            }
+                        }
+                    }
+                    m
+                } else {
+                    let mut acc = 0.0;
+                    let mut cnt = 0usize;
+                    for ky in 0..k[0] as i64 {
+                        for kx in 0..k[1] as i64 {
+                            if let Some(v) = at(nc, hs + ky, ws + kx) {
+                                acc += v;
+                                cnt += 1;
+                            }
+                        }
+                    }
+                    let he = (hs + k[0] as i64).min((h + p[0]) as i64);
+                    let we = (ws + k[1] as i64).min((w + p[1]) as i64);
+                    let div = if !a.is_none("divisor_override") {
+                        a.i("divisor_override")? as f64
+                    } else if a.b("count_include_pad")? {
+                        ((he - hs) * (we - ws)) as f64
+                    } else {
+                        cnt as f64
+                    };
+                    acc / div
+                };
+                out[(nc * oh + oy) * ow + ox] = v;
+            }
+        }
+    }
+    Ok(RefTensor::new(vec![n, c, oh, ow], out))
 }
 
 /// Normalization over rows of m elements; affine index (r % g) * (m / s) + j / s.
@@ -565,6 +675,29 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
                 },
                 0.0,
             )
+        }
+        "avg_pool2d" | "max_pool2d" | "adaptive_avg_pool2d" | "unfold" => window_op(op, input()?, a)?,
+        "pixel_shuffle" | "pixel_unshuffle" => {
+            let i = input()?;
+            let (n, c, h, w) = (i.shape[0], i.shape[1], i.shape[2], i.shape[3]);
+            if op == "pixel_shuffle" {
+                let r = a.i("upscale_factor")? as usize;
+                let co = c / (r * r);
+                gather(
+                    i,
+                    vec![n, co, h * r, w * r],
+                    |q| Some(vec![q[0], q[1] * r * r + (q[2] % r) * r + q[3] % r, q[2] / r, q[3] / r]),
+                    0.0,
+                )
+            } else {
+                let r = a.i("downscale_factor")? as usize;
+                gather(
+                    i,
+                    vec![n, c * r * r, h / r, w / r],
+                    |q| Some(vec![q[0], q[1] / (r * r), q[2] * r + (q[1] % (r * r)) / r, q[3] * r + q[1] % r]),
+                    0.0,
+                )
+            }
         }
         "interpolate" => {
             let mut cur = input()?.clone();
