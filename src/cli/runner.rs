@@ -431,6 +431,13 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.pixel_unshuffle(x.i("downscale_factor")?.max(0) as usize),
     },
     OpSpec {
+        name: "grid_sample",
+        inputs: &["input", "grid"],
+        optional: &[],
+        attrs: &[a("mode", "bilinear"), a("padding_mode", "zeros"), a("align_corners", "false")],
+        run: |x| x.t("input")?.grid_sample(x.t("grid")?, &x.s("mode")?, &x.s("padding_mode")?, x.b("align_corners")?),
+    },
+    OpSpec {
         name: "to",
         inputs: &["input"],
         optional: &[],

@@ -15,6 +15,7 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ("softmax", include_str!("../../shaders/softmax.wgsl")),
     ("matmul", include_str!("../../shaders/matmul.wgsl")),
     ("norm", include_str!("../../shaders/norm.wgsl")),
+    ("grid_sample", include_str!("../../shaders/grid_sample.wgsl")),
     ("layout", include_str!("../../shaders/layout.wgsl")),
     ("resample", include_str!("../../shaders/resample.wgsl")),
     ("window", include_str!("../../shaders/window.wgsl")),

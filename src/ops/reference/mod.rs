@@ -457,6 +457,49 @@ fn window_op(op: &str, x: &RefTensor, a: &Attrs) -> Result<RefTensor> {
     Ok(RefTensor::new(vec![n, c, oh, ow], out))
 }
 
+fn grid_sample(x: &RefTensor, g: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+    let (n, c, h, w) = (x.shape[0], x.shape[1], x.shape[2], x.shape[3]);
+    let (ho, wo) = (g.shape[1], g.shape[2]);
+    let (nearest, border, align) = (a.s("mode")? == "nearest", a.s("padding_mode")? == "border", a.b("align_corners")?);
+    let un = |v: f64, size: usize| {
+        let s = size as f64;
+        let c = if align { (v + 1.0) / 2.0 * (s - 1.0) } else { ((v + 1.0) * s - 1.0) / 2.0 };
+        if border {
+            c.clamp(0.0, s - 1.0)
+        } else {
+            c
+        }
+    };
+    let mut out = vec![0.0; n * c * ho * wo];
+    for ni in 0..n {
+        for pix in 0..ho * wo {
+            let gi = (ni * ho * wo + pix) * 2;
+            let (ix, iy) = (un(g.data[gi], w), un(g.data[gi + 1], h));
+            for ci in 0..c {
+                let at = |y: i64, xx: i64| {
+                    if y < 0 || y >= h as i64 || xx < 0 || xx >= w as i64 {
+                        0.0
+                    } else {
+                        x.data[((ni * c + ci) * h + y as usize) * w + xx as usize]
+                    }
+                };
+                out[(ni * c + ci) * ho * wo + pix] = if nearest {
+                    at(iy.round_ties_even() as i64, ix.round_ties_even() as i64)
+                } else {
+                    let (x0, y0) = (ix.floor(), iy.floor());
+                    let (fx, fy) = (ix - x0, iy - y0);
+                    let (xi, yi) = (x0 as i64, y0 as i64);
+                    at(yi, xi) * (1.0 - fx) * (1.0 - fy)
+                        + at(yi, xi + 1) * fx * (1.0 - fy)
+                        + at(yi + 1, xi) * (1.0 - fx) * fy
+                        + at(yi + 1, xi + 1) * fx * fy
+                };
+            }
+        }
+    }
+    Ok(RefTensor::new(vec![n, c, ho, wo], out))
+}
+
 /// Normalization over rows of m elements; affine index (r % g) * (m / s) + j / s.
 #[allow(clippy::too_many_arguments)]
 fn norm_rows(
@@ -699,6 +742,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
                 )
             }
         }
+        "grid_sample" => grid_sample(input()?, t("grid")?, a)?,
         "interpolate" => {
             let mut cur = input()?.clone();
             let sp = cur.shape.len() - 2;
