@@ -31,6 +31,16 @@ fn every_op_matches_pytorch_forward_and_backward() {
         if let Some((i, ex, g)) = worst(&out.data, &fx.output.data, ABS, REL) {
             failures.push(format!("{}: output[{i}] = {g}, torch {} (excess {ex:e})", fx.name, fx.output.data[i]));
         }
+        for (n, want) in &fx.expected {
+            match got.get(n) {
+                Some(g) if g.shape == want.shape => {
+                    if let Some((i, ex, v)) = worst(&g.data, &want.data, ABS, REL) {
+                        failures.push(format!("{}: {n}[{i}] = {v}, torch {} (excess {ex:e})", fx.name, want.data[i]));
+                    }
+                }
+                _ => failures.push(format!("{}: result {n} missing or mis-shaped", fx.name)),
+            }
+        }
         for (n, want) in &fx.grads {
             let g = &got[&format!("grad_{n}")];
             assert_eq!(g.shape, want.shape, "{}: grad_{n} shape", fx.name);

@@ -15,11 +15,33 @@ pub struct Attr {
 
 pub struct OpSpec {
     pub name: &'static str,
+    /// Results besides `output` (e.g. batch_norm's updated running statistics), listed by `--list`.
+    pub extra_outputs: &'static [&'static str],
     /// Required tensor inputs. A name ending in `*` takes `name.0`, `name.1`, ... (lists, e.g. cat).
     pub inputs: &'static [&'static str],
     pub optional: &'static [&'static str],
     pub attrs: &'static [Attr],
     pub run: fn(&Args) -> Result<Tensor>,
+}
+
+/// Ops whose extra results `run_op` computes (with the names in `extra_outputs`).
+fn extras(op: &str, args: &Args) -> Result<Vec<(String, Tensor)>> {
+    match op {
+        "batch_norm" => {
+            let (_, rm, rv) = batch_norm_call(args)?;
+            Ok([("running_mean", rm), ("running_var", rv)].into_iter().filter_map(|(n, t)| t.map(|t| (n.to_string(), t))).collect())
+        }
+        _ => Ok(Vec::new()),
+    }
+}
+
+type BnOut = (Tensor, Option<Tensor>, Option<Tensor>);
+
+fn batch_norm_call(x: &Args) -> Result<BnOut> {
+    // Running statistics are state, not differentiable inputs: use their values only.
+    let rm = x.opt("running_mean").map(|t| t.detach());
+    let rv = x.opt("running_var").map(|t| t.detach());
+    x.t("input")?.batch_norm(rm.as_ref(), rv.as_ref(), x.opt("weight"), x.opt("bias"), x.b("training")?, x.f("momentum")?, x.f("eps")?)
 }
 
 /// The inputs and (defaulted) attributes of one call.
@@ -131,12 +153,19 @@ const fn req(name: &'static str) -> Attr {
 
 macro_rules! unary_spec {
     ($name:literal, $method:ident) => {
-        OpSpec { name: $name, inputs: &["input"], optional: &[], attrs: &[], run: |x| x.t("input")?.$method() }
+        OpSpec { extra_outputs: &[], name: $name, inputs: &["input"], optional: &[], attrs: &[], run: |x| x.t("input")?.$method() }
     };
 }
 macro_rules! binary_spec {
     ($name:literal, $method:ident) => {
-        OpSpec { name: $name, inputs: &["input", "other"], optional: &[], attrs: &[], run: |x| x.t("input")?.$method(x.t("other")?) }
+        OpSpec {
+            extra_outputs: &[],
+            name: $name,
+            inputs: &["input", "other"],
+            optional: &[],
+            attrs: &[],
+            run: |x| x.t("input")?.$method(x.t("other")?),
+        }
     };
 }
 
@@ -149,6 +178,7 @@ pub static OPS: &[OpSpec] = &[
     unary_spec!("relu", relu),
     unary_spec!("relu6", relu6),
     OpSpec {
+        extra_outputs: &[],
         name: "leaky_relu",
         inputs: &["input"],
         optional: &[],
@@ -156,6 +186,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.leaky_relu(x.f("negative_slope")?),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "gelu",
         inputs: &["input"],
         optional: &[],
@@ -170,6 +201,7 @@ pub static OPS: &[OpSpec] = &[
     unary_spec!("sqrt", sqrt),
     unary_spec!("abs", abs),
     OpSpec {
+        extra_outputs: &[],
         name: "clamp",
         inputs: &["input"],
         optional: &[],
@@ -177,6 +209,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.clamp(x.opt_f("min")?, x.opt_f("max")?),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "pow",
         inputs: &["input"],
         optional: &["exponent"],
@@ -187,6 +220,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
+        extra_outputs: &[],
         name: "add",
         inputs: &["input", "other"],
         optional: &[],
@@ -194,6 +228,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.binary(x.t("other")?, crate::ops::BinaryOp::Add { alpha: x.f("alpha")? }),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "sub",
         inputs: &["input", "other"],
         optional: &[],
@@ -205,6 +240,7 @@ pub static OPS: &[OpSpec] = &[
     binary_spec!("maximum", maximum),
     binary_spec!("minimum", minimum),
     OpSpec {
+        extra_outputs: &[],
         name: "sum",
         inputs: &["input"],
         optional: &[],
@@ -212,6 +248,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.sum_dims(&x.ints("dim")?, x.b("keepdim")?),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "mean",
         inputs: &["input"],
         optional: &[],
@@ -219,14 +256,23 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.mean_dims(&x.ints("dim")?, x.b("keepdim")?),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "amax",
         inputs: &["input"],
         optional: &[],
         attrs: &[a("dim", "none"), a("keepdim", "false")],
         run: |x| x.t("input")?.max_dims(&x.ints("dim")?, x.b("keepdim")?),
     },
-    OpSpec { name: "softmax", inputs: &["input"], optional: &[], attrs: &[req("dim")], run: |x| x.t("input")?.softmax(x.i("dim")?) },
     OpSpec {
+        extra_outputs: &[],
+        name: "softmax",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("dim")],
+        run: |x| x.t("input")?.softmax(x.i("dim")?),
+    },
+    OpSpec {
+        extra_outputs: &[],
         name: "log_softmax",
         inputs: &["input"],
         optional: &[],
@@ -235,15 +281,31 @@ pub static OPS: &[OpSpec] = &[
     },
     binary_spec!("matmul", matmul),
     OpSpec {
+        extra_outputs: &[],
         name: "linear",
         inputs: &["input", "weight"],
         optional: &["bias"],
         attrs: &[],
         run: |x| x.t("input")?.linear(x.t("weight")?, x.opt("bias")),
     },
-    OpSpec { name: "permute", inputs: &["input"], optional: &[], attrs: &[req("dims")], run: |x| x.t("input")?.permute(&x.ints("dims")?) },
-    OpSpec { name: "flip", inputs: &["input"], optional: &[], attrs: &[req("dims")], run: |x| x.t("input")?.flip(&x.ints("dims")?) },
     OpSpec {
+        extra_outputs: &[],
+        name: "permute",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("dims")],
+        run: |x| x.t("input")?.permute(&x.ints("dims")?),
+    },
+    OpSpec {
+        extra_outputs: &[],
+        name: "flip",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("dims")],
+        run: |x| x.t("input")?.flip(&x.ints("dims")?),
+    },
+    OpSpec {
+        extra_outputs: &[],
         name: "transpose",
         inputs: &["input"],
         optional: &[],
@@ -251,6 +313,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.transpose(x.i("dim0")?, x.i("dim1")?),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "reshape",
         inputs: &["input"],
         optional: &[],
@@ -258,6 +321,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.reshape_infer(&x.ints("shape")?),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "expand",
         inputs: &["input"],
         optional: &[],
@@ -265,6 +329,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.expand(&usizes("expand", x.ints("size")?)?),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "cat",
         inputs: &["tensors*"],
         optional: &[],
@@ -272,6 +337,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| Tensor::cat(&x.list("tensors"), x.i("dim")?),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "slice",
         inputs: &["input"],
         optional: &[],
@@ -285,6 +351,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
+        extra_outputs: &[],
         name: "conv2d",
         inputs: &["input", "weight"],
         optional: &["bias"],
@@ -303,6 +370,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
+        extra_outputs: &[],
         name: "conv_transpose2d",
         inputs: &["input", "weight"],
         optional: &["bias"],
@@ -324,6 +392,15 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
+        extra_outputs: &["running_mean", "running_var"],
+        name: "batch_norm",
+        inputs: &["input"],
+        optional: &["running_mean", "running_var", "weight", "bias"],
+        attrs: &[a("training", "false"), a("momentum", "0.1"), a("eps", "1e-05")],
+        run: |x| Ok(batch_norm_call(x)?.0),
+    },
+    OpSpec {
+        extra_outputs: &[],
         name: "group_norm",
         inputs: &["input"],
         optional: &["weight", "bias"],
@@ -337,6 +414,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
+        extra_outputs: &[],
         name: "layer_norm",
         inputs: &["input"],
         optional: &["weight", "bias"],
@@ -344,6 +422,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.layer_norm(&usizes("layer_norm", x.ints("normalized_shape")?)?, x.opt("weight"), x.opt("bias"), x.f("eps")?),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "instance_norm",
         inputs: &["input"],
         optional: &["weight", "bias"],
@@ -351,6 +430,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.instance_norm(x.opt("weight"), x.opt("bias"), x.f("eps")?),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "scaled_dot_product_attention",
         inputs: &["query", "key", "value"],
         optional: &["attn_mask"],
@@ -363,6 +443,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
+        extra_outputs: &[],
         name: "interpolate",
         inputs: &["input"],
         optional: &[],
@@ -375,6 +456,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
+        extra_outputs: &[],
         name: "avg_pool2d",
         inputs: &["input"],
         optional: &[],
@@ -393,6 +475,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
+        extra_outputs: &[],
         name: "max_pool2d",
         inputs: &["input"],
         optional: &[],
@@ -403,6 +486,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
+        extra_outputs: &[],
         name: "adaptive_avg_pool2d",
         inputs: &["input"],
         optional: &[],
@@ -410,6 +494,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.adaptive_avg_pool2d(x.pair("output_size")?),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "unfold",
         inputs: &["input"],
         optional: &[],
@@ -417,6 +502,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.unfold(x.pair("kernel_size")?, x.pair("dilation")?, x.pair("padding")?, x.pair("stride")?),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "pixel_shuffle",
         inputs: &["input"],
         optional: &[],
@@ -424,6 +510,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.pixel_shuffle(x.i("upscale_factor")?.max(0) as usize),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "pixel_unshuffle",
         inputs: &["input"],
         optional: &[],
@@ -431,6 +518,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.pixel_unshuffle(x.i("downscale_factor")?.max(0) as usize),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "grid_sample",
         inputs: &["input", "grid"],
         optional: &[],
@@ -438,6 +526,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.grid_sample(x.t("grid")?, &x.s("mode")?, &x.s("padding_mode")?, x.b("align_corners")?),
     },
     OpSpec {
+        extra_outputs: &[],
         name: "to",
         inputs: &["input"],
         optional: &[],
@@ -452,6 +541,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
+        extra_outputs: &[],
         name: "pad",
         inputs: &["input"],
         optional: &[],
@@ -536,6 +626,10 @@ pub fn run_op(
     let out = (spec.run)(&args)?;
     let mut names = vec!["output".to_string()];
     let mut outs = vec![out.clone()];
+    for (n, t) in extras(spec.name, &args)? {
+        names.push(n);
+        outs.push(t);
+    }
     if let Some(g) = grad_output {
         if g.shape != out.shape() {
             return Err(Error::Shape {

@@ -73,7 +73,7 @@ impl Layout {
 }
 
 fn check_elementwise(op: &str, l: &Layout) -> Result<()> {
-    if l.s > 1 && (l.rows > 65535 || l.m / l.s > 65535) {
+    if l.s > 1 && (l.rows > 65535 || l.m / l.s > 65535 || l.s > 65535 * 64) {
         return shape_err(op, format!("{} rows of {} channels is over the 65535 grid limit", l.rows, l.m / l.s));
     }
     Ok(())
@@ -257,5 +257,80 @@ impl Tensor {
         }
         let l = Layout { rows: self.numel() / m, m, s: 1, g: 1, eps, has_w: false, has_b: false };
         record_norm("layer_norm", self, l, weight, bias, normalized_shape)
+    }
+}
+
+impl Tensor {
+    /// torch.nn.functional.batch_norm(input, running_mean, running_var, weight, bias, training,
+    /// momentum, eps) over (N, C, *). Returns the output and, in training mode, the updated running
+    /// statistics (PyTorch updates them in place: mean with the batch mean, var with the unbiased
+    /// batch variance, both by `momentum`); in eval mode they are returned unchanged.
+    #[allow(clippy::too_many_arguments)]
+    pub fn batch_norm(
+        &self,
+        running_mean: Option<&Tensor>,
+        running_var: Option<&Tensor>,
+        weight: Option<&Tensor>,
+        bias: Option<&Tensor>,
+        training: bool,
+        momentum: f32,
+        eps: f32,
+    ) -> Result<(Tensor, Option<Tensor>, Option<Tensor>)> {
+        let op = "batch_norm";
+        let x = self.shape().to_vec();
+        if x.len() < 2 {
+            return shape_err(op, format!("input must be (N, C, *), got {x:?}"));
+        }
+        let c = x[1];
+        for (what, t) in [("running_mean", running_mean), ("running_var", running_var), ("weight", weight), ("bias", bias)] {
+            if let Some(t) = t {
+                if t.shape() != [c] {
+                    return shape_err(op, format!("{what} has shape {:?}, expected [{c}]", t.shape()));
+                }
+            }
+        }
+        let per_channel = |t: &Tensor| -> Result<Tensor> {
+            let mut s = vec![1; x.len()];
+            s[1] = c;
+            t.reshape(&s)
+        };
+        if !training {
+            let (Some(rm), Some(rv)) = (running_mean, running_var) else {
+                return arg_err(op, "eval mode needs running_mean and running_var");
+            };
+            let mut y = self.sub(&per_channel(rm)?)?.div(&per_channel(rv)?.add_scalar(eps)?.sqrt()?)?;
+            if let Some(w) = weight {
+                y = y.mul(&per_channel(w)?)?;
+            }
+            if let Some(b) = bias {
+                y = y.add(&per_channel(b)?)?;
+            }
+            return Ok((y, running_mean.cloned(), running_var.cloned()));
+        }
+        let count = self.numel() / c.max(1);
+        if count <= 1 {
+            return shape_err(op, format!("expected more than 1 value per channel when training, got input {x:?}"));
+        }
+        // Channels first, so that each channel is one contiguous row of the norm kernels.
+        let xt = self.transpose(0, 1)?.reshape(&[c, count])?;
+        let l = Layout { rows: c, m: count, s: count, g: c, eps, has_w: false, has_b: false };
+        let yt = record_norm(op, &xt, l, weight, bias, &[c])?;
+        let mut tshape = x.clone();
+        tshape.swap(0, 1);
+        let y = yt.reshape(&tshape)?.transpose(0, 1)?;
+        let (mut rm, mut rv) = (None, None);
+        if running_mean.is_some() || running_var.is_some() {
+            let stats = self.device().no_grad(|| -> Result<(Tensor, Tensor)> {
+                let mean = xt.mean_dims(&[1], false)?;
+                let var = xt.sub(&mean.reshape(&[c, 1])?)?.pow_scalar(2.0)?.sum_dims(&[1], false)?.mul_scalar(1.0 / (count - 1) as f32)?;
+                Ok((mean, var))
+            })?;
+            let upd = |old: &Tensor, new: &Tensor| -> Result<Tensor> {
+                self.device().no_grad(|| old.mul_scalar(1.0 - momentum)?.add(&new.mul_scalar(momentum)?))
+            };
+            rm = running_mean.map(|t| upd(t, &stats.0)).transpose()?;
+            rv = running_var.map(|t| upd(t, &stats.1)).transpose()?;
+        }
+        Ok((y, rm, rv))
     }
 }

@@ -20,6 +20,8 @@ pub struct Fixture {
     pub grads: BTreeMap<String, HostTensor>,
     /// Inputs PyTorch did not differentiate (e.g. an attention mask): their gradient is zero.
     pub nograd: Vec<String>,
+    /// Extra results (`expected.<name>`), e.g. batch_norm's updated running statistics.
+    pub expected: BTreeMap<String, HostTensor>,
 }
 
 pub fn fixtures_dir() -> PathBuf {
@@ -80,6 +82,16 @@ pub fn load_fixtures() -> Vec<Fixture> {
             let nograd = meta.get("nograd").map(|s| list(s)).unwrap_or_default();
             let inputs = names.iter().map(|n| (n.clone(), t.remove(n).unwrap())).collect();
             let grads = names.iter().map(|n| (n.clone(), t.remove(&format!("grad_{n}")).unwrap())).collect();
+            let expected: BTreeMap<String, HostTensor> = t
+                .keys()
+                .filter_map(|k| k.strip_prefix("expected.").map(|n| n.to_string()))
+                .collect::<Vec<_>>()
+                .into_iter()
+                .map(|n| {
+                    let v = t.remove(&format!("expected.{n}")).unwrap();
+                    (n, v)
+                })
+                .collect();
             Fixture {
                 name: p.file_stem().unwrap().to_string_lossy().into_owned(),
                 op: meta["op"].clone(),
@@ -89,6 +101,7 @@ pub fn load_fixtures() -> Vec<Fixture> {
                 grad_output: t.remove("grad_output").unwrap(),
                 grads,
                 nograd,
+                expected,
             }
         })
         .collect()

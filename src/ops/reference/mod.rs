@@ -768,6 +768,38 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         }
         "conv_transpose2d" => conv_transpose2d(input()?, t("weight")?, x.get("bias"), a)?,
         "conv2d" => conv2d(input()?, t("weight")?, x.get("bias"), a)?,
+        "batch_norm" => {
+            let i = input()?;
+            let c = i.shape[1];
+            let sp: usize = i.shape[2..].iter().product();
+            let n = i.shape[0];
+            let (mean, var): (Vec<f64>, Vec<f64>) = if a.b("training")? {
+                (0..c)
+                    .map(|ch| {
+                        let vals: Vec<f64> =
+                            (0..n).flat_map(|b| (0..sp).map(move |q| (b, q))).map(|(b, q)| i.data[(b * c + ch) * sp + q]).collect();
+                        let m = vals.iter().sum::<f64>() / vals.len() as f64;
+                        (m, vals.iter().map(|v| (v - m) * (v - m)).sum::<f64>() / vals.len() as f64)
+                    })
+                    .unzip()
+            } else {
+                (t("running_mean")?.data.clone(), t("running_var")?.data.clone())
+            };
+            let eps = a.f("eps")? as f64;
+            let mut out = i.data.clone();
+            for (k, o) in out.iter_mut().enumerate() {
+                let ch = (k / sp) % c;
+                let mut v = (*o - mean[ch]) / (var[ch] + eps).sqrt();
+                if let Some(w) = x.get("weight") {
+                    v *= w.data[ch];
+                }
+                if let Some(b) = x.get("bias") {
+                    v += b.data[ch];
+                }
+                *o = v;
+            }
+            RefTensor::new(i.shape.clone(), out)
+        }
         "group_norm" | "instance_norm" => {
             let i = input()?;
             let c = i.shape[1];
