@@ -141,6 +141,15 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
             }),
         });
     }
+    let (c3, d3, h3, w3) = (q(32, 8), q(48, 6), q(60, 8), q(80, 8));
+    v.push(Case {
+        name: "conv3d_3x3x3",
+        shape: format!("(1,{c3},{d3},{h3},{w3})->{c3}"),
+        flops: 2.0 * (c3 * c3 * 27 * d3 * h3 * w3) as f64,
+        bytes: 4.0 * (2 * c3 * d3 * h3 * w3) as f64,
+        inputs: vec![rand(dev, &[1, c3, d3, h3, w3], 52, false), rand(dev, &[c3, c3, 3, 3, 3], 53, false)],
+        run: Box::new(|x| Ok(vec![x[0].conv3d(&x[1], None, [1, 1, 1], [1, 1, 1], [1, 1, 1], 1)?])),
+    });
     let (c1, hw1) = (q(320, 16), q(64, 8));
     v.push(Case {
         name: "conv2d_1x1",

@@ -118,6 +118,16 @@ impl Attrs {
             })
             .collect()
     }
+    /// An int or a triple of non-negative ints, as PyTorch's _triple.
+    pub fn triple(&self, name: &str) -> Result<[usize; 3]> {
+        let v = self.ints(name)?;
+        let ok = |x: i64| usize::try_from(x).map_err(|_| bad(self.op, format!("attribute {name} must not be negative")));
+        match v.as_slice() {
+            [a] => Ok([ok(*a)?; 3]),
+            [a, b, c] => Ok([ok(*a)?, ok(*b)?, ok(*c)?]),
+            _ => Err(bad(self.op, format!("attribute {name} takes one or three integers"))),
+        }
+    }
     /// A comma-separated tuple of numbers.
     pub fn floats(&self, name: &str) -> Result<Vec<f64>> {
         let s = self.s(name)?;
@@ -367,6 +377,20 @@ pub static OPS: &[OpSpec] = &[
                 return Err(bad("conv2d", format!("groups must be positive, got {groups}")));
             }
             x.t("input")?.conv2d(x.t("weight")?, x.opt("bias"), x.pair("stride")?, padding, x.pair("dilation")?, groups as usize)
+        },
+    },
+    OpSpec {
+        extra_outputs: &[],
+        name: "conv3d",
+        inputs: &["input", "weight"],
+        optional: &["bias"],
+        attrs: &[a("stride", "1"), a("padding", "0"), a("dilation", "1"), a("groups", "1")],
+        run: |x| {
+            let groups = x.i("groups")?;
+            if groups <= 0 {
+                return Err(bad("conv3d", format!("groups must be positive, got {groups}")));
+            }
+            x.t("input")?.conv3d(x.t("weight")?, x.opt("bias"), x.triple("stride")?, x.triple("padding")?, x.triple("dilation")?, groups as usize)
         },
     },
     OpSpec {

@@ -4,6 +4,7 @@ pub mod attention;
 pub mod binary;
 pub mod cast;
 pub mod conv;
+pub mod conv3d;
 pub mod grid_sample;
 pub mod layout;
 pub mod matmul;

@@ -258,6 +258,52 @@ fn conv2d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Res
     Ok(RefTensor::new(vec![n, cout, oh, ow], out))
 }
 
+fn conv3d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Result<RefTensor> {
+    let tri = |n: &str| -> Result<[usize; 3]> {
+        let v = a.ints(n)?;
+        Ok(if v.len() == 1 { [v[0] as usize; 3] } else { [v[0] as usize, v[1] as usize, v[2] as usize] })
+    };
+    let (s, p, d, g) = (tri("stride")?, tri("padding")?, tri("dilation")?, a.i("groups")? as usize);
+    let (n, cin) = (x.shape[0], x.shape[1]);
+    let xin = [x.shape[2], x.shape[3], x.shape[4]];
+    let (cout, cig) = (w.shape[0], w.shape[1]);
+    let k = [w.shape[2], w.shape[3], w.shape[4]];
+    let o: Vec<usize> = (0..3).map(|i| (xin[i] + 2 * p[i] - d[i] * (k[i] - 1) - 1) / s[i] + 1).collect();
+    let cog = cout / g;
+    let mut out = vec![0.0; n * cout * o[0] * o[1] * o[2]];
+    for ni in 0..n {
+        for co in 0..cout {
+            for oz in 0..o[0] {
+                for oy in 0..o[1] {
+                    for ox in 0..o[2] {
+                        let mut acc = b.map_or(0.0, |b| b.data[co]);
+                        for cl in 0..cig {
+                            let ci = (co / cog) * cig + cl;
+                            for kz in 0..k[0] {
+                                for ky in 0..k[1] {
+                                    for kx in 0..k[2] {
+                                        let iz = (oz * s[0] + kz * d[0]) as i64 - p[0] as i64;
+                                        let iy = (oy * s[1] + ky * d[1]) as i64 - p[1] as i64;
+                                        let ix = (ox * s[2] + kx * d[2]) as i64 - p[2] as i64;
+                                        if iz < 0 || iy < 0 || ix < 0 || iz >= xin[0] as i64 || iy >= xin[1] as i64 || ix >= xin[2] as i64 {
+                                            continue;
+                                        }
+                                        let xi = (((ni * cin + ci) * xin[0] + iz as usize) * xin[1] + iy as usize) * xin[2] + ix as usize;
+                                        let wi = (((co * cig + cl) * k[0] + kz) * k[1] + ky) * k[2] + kx;
+                                        acc += x.data[xi] * w.data[wi];
+                                    }
+                                }
+                            }
+                        }
+                        out[(((ni * cout + co) * o[0] + oz) * o[1] + oy) * o[2] + ox] = acc;
+                    }
+                }
+            }
+        }
+    }
+    Ok(RefTensor::new(vec![n, cout, o[0], o[1], o[2]], out))
+}
+
 /// conv_transpose2d as the scatter it is: every input element adds w x to the outputs it reaches.
 fn conv_transpose2d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Result<RefTensor> {
     let pair = |n: &str| -> Result<[usize; 2]> {
@@ -766,6 +812,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
             }
             cur
         }
+        "conv3d" => conv3d(input()?, t("weight")?, x.get("bias"), a)?,
         "conv_transpose2d" => conv_transpose2d(input()?, t("weight")?, x.get("bias"), a)?,
         "conv2d" => conv2d(input()?, t("weight")?, x.get("bias"), a)?,
         "batch_norm" => {
