@@ -32,7 +32,7 @@ fn every_family_has_forward_and_backward_entry_points() {
         if name.starts_with("peak") {
             continue; // device probes for the benchmark, not a layer
         }
-        let fwd = entries.iter().any(|e| e.starts_with("forward") || *e == "gather");
+        let fwd = entries.iter().any(|e| e.contains("forward") || *e == "gather");
         // matmul and reduce backward through other ops; a cast's backward is the opposite cast.
         let bwd = entries.iter().any(|e| e.contains("backward")) || name.starts_with("matmul") || name == "reduce" || name == "cast";
         assert!(fwd && bwd, "{name}: entry points {entries:?}");

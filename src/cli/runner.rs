@@ -390,7 +390,14 @@ pub static OPS: &[OpSpec] = &[
             if groups <= 0 {
                 return Err(bad("conv3d", format!("groups must be positive, got {groups}")));
             }
-            x.t("input")?.conv3d(x.t("weight")?, x.opt("bias"), x.triple("stride")?, x.triple("padding")?, x.triple("dilation")?, groups as usize)
+            x.t("input")?.conv3d(
+                x.t("weight")?,
+                x.opt("bias"),
+                x.triple("stride")?,
+                x.triple("padding")?,
+                x.triple("dilation")?,
+                groups as usize,
+            )
         },
     },
     OpSpec {

@@ -80,6 +80,29 @@ impl Kernel for Sdpa {
         let g = &self.g;
         let d = ctx.temp(16);
         let b = bufs(ins, g.mask.is_some(), [Some(out), None, None], &d);
+        if g.mask.is_none() && g.d % 4 == 0 && g.dv % 4 == 0 && g.d <= 64 && g.dv <= 64 && g.l.div_ceil(8) <= 65535 {
+            let v4 = |v: &BufView| v.window(0, v.size.div_ceil(16) * 16);
+            let (q4, k4, vv4) = (v4(&ins[0]), v4(&ins[1]), v4(&ins[2]));
+            let o4 = v4(out);
+            let all = [b[0], b[1], b[2], b[3], b[4], b[5], b[6], &q4, &k4, &vv4, &o4];
+            let bh = g.b * g.h;
+            let groups = [g.l.div_ceil(8) as u32, bh.min(65535) as u32, bh.div_ceil(65535) as u32];
+            // Unrolled kernels for common head dims (shaders/gen/attention_lanes.py).
+            let unrolled = match (g.d == g.dv).then_some(g.d / 4) {
+                Some(2) => Some("forward_lanes_2"),
+                Some(4) => Some("forward_lanes_4"),
+                Some(8) => Some("forward_lanes_8"),
+                Some(10) => Some("forward_lanes_10"),
+                Some(16) => Some("forward_lanes_16"),
+                _ => None,
+            };
+            if let Some(entry) = unrolled {
+                let c = [g.consts()[0], g.consts()[1], ("D4", (g.d / 4) as f64), ("DV4", (g.dv / 4) as f64)];
+                return ctx.dispatch(self.name(), "attention", entry, &c, &all, &g.params(), groups);
+            }
+            let c = [g.consts()[0], g.consts()[1], ("D4", (g.d / 4) as f64), ("DV4", (g.dv / 4) as f64)];
+            return ctx.dispatch(self.name(), "attention", "forward_lanes", &c, &all, &g.params(), groups);
+        }
         ctx.dispatch(self.name(), "attention", "forward", &g.consts(), &b, &g.params(), grid((g.b * g.h * g.l) as u64, 64))
     }
     fn backward(&self, inputs: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
