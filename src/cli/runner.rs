@@ -402,6 +402,28 @@ pub static OPS: &[OpSpec] = &[
     },
     OpSpec {
         extra_outputs: &[],
+        name: "conv_transpose3d",
+        inputs: &["input", "weight"],
+        optional: &["bias"],
+        attrs: &[a("stride", "1"), a("padding", "0"), a("output_padding", "0"), a("groups", "1"), a("dilation", "1")],
+        run: |x| {
+            let groups = x.i("groups")?;
+            if groups <= 0 {
+                return Err(bad("conv_transpose3d", format!("groups must be positive, got {groups}")));
+            }
+            x.t("input")?.conv_transpose3d(
+                x.t("weight")?,
+                x.opt("bias"),
+                x.triple("stride")?,
+                x.triple("padding")?,
+                x.triple("output_padding")?,
+                groups as usize,
+                x.triple("dilation")?,
+            )
+        },
+    },
+    OpSpec {
+        extra_outputs: &[],
         name: "conv_transpose2d",
         inputs: &["input", "weight"],
         optional: &["bias"],

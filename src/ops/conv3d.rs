@@ -64,3 +64,86 @@ impl Tensor {
         y.reshape(&[n, od, w[0], oh, ow])?.permute(&[0, 2, 1, 3, 4])
     }
 }
+
+impl Tensor {
+    /// torch.nn.functional.conv_transpose3d(input, weight, bias, stride, padding, output_padding,
+    /// groups, dilation) with weight (Cin, Cout / groups, KD, KH, KW), composed from
+    /// conv_transpose2d: depth tap kz of input depth i lands at output depth i s - p + kz d, so
+    /// each tap's 2-D result is spread by zero insertion (s - 1 zeros), shifted and cropped, and
+    /// the taps are summed.
+    #[allow(clippy::too_many_arguments)]
+    pub fn conv_transpose3d(
+        &self,
+        weight: &Tensor,
+        bias: Option<&Tensor>,
+        stride: [usize; 3],
+        padding: [usize; 3],
+        output_padding: [usize; 3],
+        groups: usize,
+        dilation: [usize; 3],
+    ) -> Result<Tensor> {
+        let op = "conv_transpose3d";
+        let (x, w) = (self.shape().to_vec(), weight.shape().to_vec());
+        if x.len() != 5 || w.len() != 5 {
+            return shape_err(op, format!("input must be (N, C, D, H, W) and weight (Cin, Cout/groups, KD, KH, KW); got {x:?} and {w:?}"));
+        }
+        if stride.contains(&0) || dilation.contains(&0) {
+            return arg_err(op, "stride and dilation must be positive");
+        }
+        if groups == 0 || w[0] != x[1] || x[1] % groups != 0 {
+            return shape_err(op, format!("weight {w:?} with groups={groups} does not fit {} input channels", x[1]));
+        }
+        if output_padding[0] >= stride[0] && output_padding[0] >= dilation[0] {
+            return arg_err(op, format!("output_padding {output_padding:?} must be smaller than stride or dilation"));
+        }
+        let (n, id, h, wd) = (x[0], x[2], x[3], x[4]);
+        let od =
+            (id as i64 - 1) * stride[0] as i64 - 2 * padding[0] as i64 + (dilation[0] * (w[2] - 1)) as i64 + output_padding[0] as i64 + 1;
+        if od <= 0 {
+            return shape_err(op, format!("output depth {od} is not positive"));
+        }
+        let od = od as usize;
+        // (N, Cin, D, H, W) -> (N D, Cin, H, W)
+        let x2 = self.permute(&[0, 2, 1, 3, 4])?.reshape(&[n * id, x[1], h, wd])?;
+        let mut acc: Option<Tensor> = None;
+        for kz in 0..w[2] {
+            let wk = weight.slice(2, kz as i64, kz as i64 + 1, 1)?.reshape(&[w[0], w[1], w[3], w[4]])?;
+            let y = x2.conv_transpose2d(
+                &wk,
+                None,
+                [stride[1], stride[2]],
+                [padding[1], padding[2]],
+                [output_padding[1], output_padding[2]],
+                groups,
+                [dilation[1], dilation[2]],
+            )?;
+            let (co, oh, ow) = (y.shape()[1], y.shape()[2], y.shape()[3]);
+            // (N, D, Cout, OH, OW) with depth spread to stride s: insert s - 1 zero slices after each.
+            let y = y.reshape(&[n, id, 1, co, oh, ow])?;
+            let spread = if stride[0] > 1 {
+                let z = Tensor::zeros(self.device(), &[n, id, stride[0] - 1, co, oh, ow])?;
+                Tensor::cat(&[y, z], 2)?.reshape(&[n, id * stride[0], co, oh, ow])?
+            } else {
+                y.reshape(&[n, id, co, oh, ow])?
+            };
+            // Place input depth 0 at kz d - p and crop to [0, od): a constant pad with negative sides crops.
+            let lo = (kz * dilation[0]) as i64 - padding[0] as i64;
+            let hi = od as i64 - lo - (id * stride[0]) as i64;
+            let placed = spread.pad(&[0, 0, 0, 0, 0, 0, lo, hi], super::PadMode::Constant, 0.0)?;
+            acc = Some(match acc {
+                Some(a) => a.add(&placed)?,
+                None => placed,
+            });
+        }
+        let y = acc.expect("kernel depth >= 1").permute(&[0, 2, 1, 3, 4])?;
+        match bias {
+            Some(b) => {
+                if b.shape() != [y.shape()[1]] {
+                    return shape_err(op, format!("bias {:?} for {} output channels", b.shape(), y.shape()[1]));
+                }
+                y.add(&b.reshape(&[y.shape()[1], 1, 1, 1])?)
+            }
+            None => Ok(y),
+        }
+    }
+}

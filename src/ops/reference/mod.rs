@@ -304,6 +304,57 @@ fn conv3d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Res
     Ok(RefTensor::new(vec![n, cout, o[0], o[1], o[2]], out))
 }
 
+/// conv_transpose3d as a scatter, like conv_transpose2d below.
+fn conv_transpose3d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Result<RefTensor> {
+    let tri = |n: &str| -> Result<[usize; 3]> {
+        let v = a.ints(n)?;
+        Ok(if v.len() == 1 { [v[0] as usize; 3] } else { [v[0] as usize, v[1] as usize, v[2] as usize] })
+    };
+    let (s, p, op, d, g) = (tri("stride")?, tri("padding")?, tri("output_padding")?, tri("dilation")?, a.i("groups")? as usize);
+    let (n, cin) = (x.shape[0], x.shape[1]);
+    let xi = [x.shape[2], x.shape[3], x.shape[4]];
+    let (cog, k) = (w.shape[1], [w.shape[2], w.shape[3], w.shape[4]]);
+    let cout = cog * g;
+    let o: Vec<usize> = (0..3).map(|i| (xi[i] - 1) * s[i] + d[i] * (k[i] - 1) + op[i] + 1 - 2 * p[i]).collect();
+    let cig = cin / g;
+    let mut out = vec![0.0; n * cout * o[0] * o[1] * o[2]];
+    for ni in 0..n {
+        for ci in 0..cin {
+            for z in 0..xi[0] {
+                for y in 0..xi[1] {
+                    for xx in 0..xi[2] {
+                        let v = x.data[(((ni * cin + ci) * xi[0] + z) * xi[1] + y) * xi[2] + xx];
+                        for cl in 0..cog {
+                            let co = (ci / cig) * cog + cl;
+                            for kz in 0..k[0] {
+                                for ky in 0..k[1] {
+                                    for kx in 0..k[2] {
+                                        let oz = (z * s[0] + kz * d[0]) as i64 - p[0] as i64;
+                                        let oy = (y * s[1] + ky * d[1]) as i64 - p[1] as i64;
+                                        let ox = (xx * s[2] + kx * d[2]) as i64 - p[2] as i64;
+                                        if oz < 0 || oy < 0 || ox < 0 || oz >= o[0] as i64 || oy >= o[1] as i64 || ox >= o[2] as i64 {
+                                            continue;
+                                        }
+                                        let oi = (((ni * cout + co) * o[0] + oz as usize) * o[1] + oy as usize) * o[2] + ox as usize;
+                                        out[oi] += v * w.data[(((ci * cog + cl) * k[0] + kz) * k[1] + ky) * k[2] + kx];
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    if let Some(b) = b {
+        let sp = o[0] * o[1] * o[2];
+        for (i, v) in out.iter_mut().enumerate() {
+            *v += b.data[(i / sp) % cout];
+        }
+    }
+    Ok(RefTensor::new(vec![n, cout, o[0], o[1], o[2]], out))
+}
+
 /// conv_transpose2d as the scatter it is: every input element adds w x to the outputs it reaches.
 fn conv_transpose2d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Result<RefTensor> {
     let pair = |n: &str| -> Result<[usize; 2]> {
@@ -812,6 +863,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
             }
             cur
         }
+        "conv_transpose3d" => conv_transpose3d(input()?, t("weight")?, x.get("bias"), a)?,
         "conv3d" => conv3d(input()?, t("weight")?, x.get("bias"), a)?,
         "conv_transpose2d" => conv_transpose2d(input()?, t("weight")?, x.get("bias"), a)?,
         "conv2d" => conv2d(input()?, t("weight")?, x.get("bias"), a)?,
