@@ -2,7 +2,9 @@
 //! them, else wall clock around submit + wait) and prints ms, GFLOP/s or GB/s, and the share of
 //! the device's measured peak (an FMA probe and a copy probe run first).
 //!
-//!   geostereo-bench [--json] [--filter SUBSTR] [--iters N] [--quick]
+//!   geostereo-bench [--json] [--filter SUBSTR] [--iters N] [--quick] [--profile]
+//!
+//! `--profile` prints each case's per-kernel breakdown (GPU timestamps per dispatch).
 use geostereo::ops::{peak, PadMode};
 use geostereo::{Device, Result, Tensor};
 use std::time::Instant;
@@ -37,6 +39,31 @@ fn rand(dev: &Device, shape: &[usize], seed: u64, grad: bool) -> Tensor {
         })
         .collect();
     Tensor::from_slice(dev, &v, shape).unwrap().requires_grad_(grad)
+}
+
+/// Best time of `iters` iterations in ms: GPU timestamps if available, else wall clock. Also
+/// returns the per-kernel profile of the best iteration (empty without timestamps).
+fn time_profiled(dev: &Device, c: &Case, iters: usize) -> Result<(f64, geostereo::gpu::Profile)> {
+    let run = || -> Result<()> {
+        let outs = (c.run)(&c.inputs)?;
+        dev.run(&outs.iter().collect::<Vec<_>>())?;
+        dev.wait()
+    };
+    run()?;
+    let mut best = (f64::INFINITY, geostereo::gpu::Profile::default());
+    if !dev.has_timestamps() {
+        return Ok((time(dev, c, iters)?, best.1));
+    }
+    for _ in 0..iters {
+        dev.set_profiling(true)?;
+        run()?;
+        let p = dev.take_profile();
+        dev.set_profiling(false)?;
+        if p.total_ms() < best.0 {
+            best = (p.total_ms(), p);
+        }
+    }
+    Ok(best)
 }
 
 /// Best time of `iters` iterations in ms: GPU timestamps if available, else wall clock.
@@ -310,6 +337,7 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let json = args.iter().any(|a| a == "--json");
+    let profile = args.iter().any(|a| a == "--profile");
     let quick = args.iter().any(|a| a == "--quick");
     let flag = |name: &str| args.iter().position(|a| a == name).and_then(|i| args.get(i + 1)).cloned();
     let filter = flag("--filter");
@@ -365,7 +393,13 @@ fn main() {
         if filter.as_ref().is_some_and(|f| !c.name.contains(f.as_str())) {
             continue;
         }
-        let ms = time(&dev, &c, iters).unwrap_or_else(|e| fail(e));
+        let (ms, prof) = if profile { time_profiled(&dev, &c, iters).unwrap_or_else(|e| fail(e)) } else { (time(&dev, &c, iters).unwrap_or_else(|e| fail(e)), Default::default()) };
+        if profile && !json {
+            println!("{} {}:", c.name, c.shape);
+            for k in &prof.kernels {
+                println!("    {:<28} {:>5} calls {:>10.3} ms", k.label, k.calls, k.total_ms);
+            }
+        }
         let gflops = c.flops / ms / 1e6;
         let gbs = c.bytes / ms / 1e6;
         let pct = if c.flops > 0.0 { 100.0 * gflops / peak_gflops } else { 100.0 * gbs / peak_gbs };

@@ -21,7 +21,9 @@ fn aff(r: u32, c: u32) -> u32 {
     return (r % p.g) * (p.m / p.s) + c;
 }
 
-// b1 = x, b5 = partial (rows * nchunks, 3) = (count, mean, M2). Chunks are whole S-blocks.
+// b1 = x, b5 = partial (rows * nchunks, 3) = (count, mean, M2). Chunks are whole S-blocks. Sums
+// are shifted by the chunk's first value (no per-element division, and no cancellation for data
+// far from zero); chunks are combined with Chan's formula below.
 @compute @workgroup_size(64)
 fn stats(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let i = lin_id(gid, nwg, 64u);
@@ -29,19 +31,20 @@ fn stats(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups)
     let r = i / p.nchunks;
     let j0 = (i % p.nchunks) * p.chunk;
     let j1 = min(j0 + p.chunk, p.m);
-    var cnt = 0.0;
-    var mean = 0.0;
-    var m2 = 0.0;
+    let base = r * p.m;
+    let shift = b1[base + min(j0, p.m - 1u)];
+    var s1 = 0.0;
+    var s2 = 0.0;
     for (var j = j0; j < j1; j++) {
-        let v = b1[r * p.m + j];
-        cnt += 1.0;
-        let d = v - mean;
-        mean += d / cnt;
-        m2 += d * (v - mean);
+        let d = b1[base + j] - shift;
+        s1 += d;
+        s2 = fma(d, d, s2);
     }
+    let cnt = f32(j1 - j0);
+    let dm = s1 / max(cnt, 1.0);
     b5[3u * i] = cnt;
-    b5[3u * i + 1u] = mean;
-    b5[3u * i + 2u] = m2;
+    b5[3u * i + 1u] = shift + dm;
+    b5[3u * i + 2u] = max(s2 - cnt * dm * dm, 0.0);
 }
 
 // b1 = partial from `stats`, b5 = (rows, 2) = (mean, rstd), Chan's combination in chunk order.
@@ -69,10 +72,12 @@ fn stats_combine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_wor
 // b1 = x, b2 = stats (rows, 2), b3 = weight, b4 = bias, b5 = y. Grid: x = s, y = channel in row,
 // z = row (S > 1), or x = element, y = row (S == 1).
 @compute @workgroup_size(64)
-fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    // Row and channel come from the workgroup id, so the compiler knows they are the same for all
+    // lanes: their divisions and the statistics loads are done once, not per lane.
     var r: u32; var c: u32; var s: u32;
-    if (p.s == 1u) { r = gid.y + gid.z * nwg.y; c = gid.x; s = 0u; if (c >= p.m || r >= p.rows) { return; } }
-    else { r = gid.z; c = gid.y; s = gid.x; if (s >= p.s) { return; } }
+    if (p.s == 1u) { r = wid.y + wid.z * nwg.y; c = gid.x; s = 0u; if (c >= p.m || r >= p.rows) { return; } }
+    else { r = wid.z; c = wid.y; s = gid.x; if (s >= p.s) { return; } }
     let i = r * p.m + c * p.s + s;
     var v = (b1[i] - b2[2u * r]) * b2[2u * r + 1u];
     let a = aff(r, c);
@@ -127,10 +132,10 @@ fn backward_combine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_
 // b1 = x, b2 = stats (with the backward row means), b3 = weight, b4 = grad y, b5 = grad x:
 // gx = rstd * (gxhat - mean(gxhat) - xhat * mean(gxhat * xhat)).
 @compute @workgroup_size(64)
-fn backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+fn backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     var r: u32; var c: u32; var s: u32;
-    if (p.s == 1u) { r = gid.y + gid.z * nwg.y; c = gid.x; s = 0u; if (c >= p.m || r >= p.rows) { return; } }
-    else { r = gid.z; c = gid.y; s = gid.x; if (s >= p.s) { return; } }
+    if (p.s == 1u) { r = wid.y + wid.z * nwg.y; c = gid.x; s = 0u; if (c >= p.m || r >= p.rows) { return; } }
+    else { r = wid.z; c = wid.y; s = gid.x; if (s >= p.s) { return; } }
     let i = r * p.m + c * p.s + s;
     let rstd = b2[2u * r + 1u];
     let xhat = (b1[i] - b2[2u * r]) * rstd;

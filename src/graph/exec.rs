@@ -209,7 +209,7 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
                 for (i, d) in ctx.dispatches.iter().enumerate() {
                     if 2 * i + 1 < n as usize {
                         let dt = ts[2 * i + 1].saturating_sub(ts[2 * i]) as f64 * period / 1e6;
-                        p.add(d.label, dt);
+                        p.add(&format!("{}:{}", d.label, d.key.entry), dt);
                     }
                 }
             }

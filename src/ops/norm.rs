@@ -33,7 +33,7 @@ struct Layout {
 impl Layout {
     fn params(&self) -> Params {
         // Few rows: split each into chunks of whole S-blocks so that enough invocations run.
-        let chunk = if self.rows < 256 { (self.s * 4096usize.div_ceil(self.s)).min(self.m) } else { self.m };
+        let chunk = if self.rows < 1024 { (self.s * 1024usize.div_ceil(self.s)).min(self.m) } else { self.m };
         let chunk = chunk.max(1);
         Params {
             rows: self.rows as u32,
