@@ -106,6 +106,17 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         inputs: vec![rand(dev, &[mm, mm], 1, false), rand(dev, &[mm, mm], 2, false)],
         run: Box::new(|x| Ok(vec![x[0].matmul(&x[1])?])),
     });
+    v.push(Case {
+        name: "matmul_f16",
+        shape: format!("{mm}x{mm}x{mm} f16 storage"),
+        flops: 2.0 * (mm * mm * mm) as f64,
+        bytes: 8.0 * (mm * mm) as f64,
+        inputs: vec![
+            rand(dev, &[mm, mm], 1, false).to_dtype(geostereo::DType::F16).unwrap(),
+            rand(dev, &[mm, mm], 2, false).to_dtype(geostereo::DType::F16).unwrap(),
+        ],
+        run: Box::new(|x| Ok(vec![x[0].matmul(&x[1])?])),
+    });
     let (b, s) = (8, q(256, 32));
     v.push(Case {
         name: "matmul_batched",
@@ -393,7 +404,11 @@ fn main() {
         if filter.as_ref().is_some_and(|f| !c.name.contains(f.as_str())) {
             continue;
         }
-        let (ms, prof) = if profile { time_profiled(&dev, &c, iters).unwrap_or_else(|e| fail(e)) } else { (time(&dev, &c, iters).unwrap_or_else(|e| fail(e)), Default::default()) };
+        let (ms, prof) = if profile {
+            time_profiled(&dev, &c, iters).unwrap_or_else(|e| fail(e))
+        } else {
+            (time(&dev, &c, iters).unwrap_or_else(|e| fail(e)), Default::default())
+        };
         if profile && !json {
             println!("{} {}:", c.name, c.shape);
             for k in &prof.kernels {

@@ -199,30 +199,30 @@ fn forward_sg(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_i
         let b21 = b[cb1 + bi + 2u * n4];
         let b31 = b[cb1 + bi + 3u * n4];
         let av0 = a[arow0 + kk];
-        let r0 = subgroupBroadcast(av0, 0u);
-        let r1 = subgroupBroadcast(av0, 1u);
-        let r2 = subgroupBroadcast(av0, 2u);
-        let r3 = subgroupBroadcast(av0, 3u);
-        let r4 = subgroupBroadcast(av0, 4u);
-        let r5 = subgroupBroadcast(av0, 5u);
-        let r6 = subgroupBroadcast(av0, 6u);
-        let r7 = subgroupBroadcast(av0, 7u);
-        acc0_0_0 = mac(acc0_0_0, r0, b00, b10, b20, b30);
-        acc0_0_1 = mac(acc0_0_1, r0, b01, b11, b21, b31);
-        acc0_1_0 = mac(acc0_1_0, r1, b00, b10, b20, b30);
-        acc0_1_1 = mac(acc0_1_1, r1, b01, b11, b21, b31);
-        acc0_2_0 = mac(acc0_2_0, r2, b00, b10, b20, b30);
-        acc0_2_1 = mac(acc0_2_1, r2, b01, b11, b21, b31);
-        acc0_3_0 = mac(acc0_3_0, r3, b00, b10, b20, b30);
-        acc0_3_1 = mac(acc0_3_1, r3, b01, b11, b21, b31);
-        acc0_4_0 = mac(acc0_4_0, r4, b00, b10, b20, b30);
-        acc0_4_1 = mac(acc0_4_1, r4, b01, b11, b21, b31);
-        acc0_5_0 = mac(acc0_5_0, r5, b00, b10, b20, b30);
-        acc0_5_1 = mac(acc0_5_1, r5, b01, b11, b21, b31);
-        acc0_6_0 = mac(acc0_6_0, r6, b00, b10, b20, b30);
-        acc0_6_1 = mac(acc0_6_1, r6, b01, b11, b21, b31);
-        acc0_7_0 = mac(acc0_7_0, r7, b00, b10, b20, b30);
-        acc0_7_1 = mac(acc0_7_1, r7, b01, b11, b21, b31);
+        let r0_0 = subgroupBroadcast(av0, 0u);
+        let r1_0 = subgroupBroadcast(av0, 1u);
+        let r2_0 = subgroupBroadcast(av0, 2u);
+        let r3_0 = subgroupBroadcast(av0, 3u);
+        let r4_0 = subgroupBroadcast(av0, 4u);
+        let r5_0 = subgroupBroadcast(av0, 5u);
+        let r6_0 = subgroupBroadcast(av0, 6u);
+        let r7_0 = subgroupBroadcast(av0, 7u);
+        acc0_0_0 = mac(acc0_0_0, r0_0, b00, b10, b20, b30);
+        acc0_0_1 = mac(acc0_0_1, r0_0, b01, b11, b21, b31);
+        acc0_1_0 = mac(acc0_1_0, r1_0, b00, b10, b20, b30);
+        acc0_1_1 = mac(acc0_1_1, r1_0, b01, b11, b21, b31);
+        acc0_2_0 = mac(acc0_2_0, r2_0, b00, b10, b20, b30);
+        acc0_2_1 = mac(acc0_2_1, r2_0, b01, b11, b21, b31);
+        acc0_3_0 = mac(acc0_3_0, r3_0, b00, b10, b20, b30);
+        acc0_3_1 = mac(acc0_3_1, r3_0, b01, b11, b21, b31);
+        acc0_4_0 = mac(acc0_4_0, r4_0, b00, b10, b20, b30);
+        acc0_4_1 = mac(acc0_4_1, r4_0, b01, b11, b21, b31);
+        acc0_5_0 = mac(acc0_5_0, r5_0, b00, b10, b20, b30);
+        acc0_5_1 = mac(acc0_5_1, r5_0, b01, b11, b21, b31);
+        acc0_6_0 = mac(acc0_6_0, r6_0, b00, b10, b20, b30);
+        acc0_6_1 = mac(acc0_6_1, r6_0, b01, b11, b21, b31);
+        acc0_7_0 = mac(acc0_7_0, r7_0, b00, b10, b20, b30);
+        acc0_7_1 = mac(acc0_7_1, r7_0, b01, b11, b21, b31);
         let av1 = a[arow1 + kk];
         let r0_1 = subgroupBroadcast(av1, 0u);
         let r1_1 = subgroupBroadcast(av1, 1u);
@@ -274,6 +274,248 @@ fn forward_sg(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_i
         acc2_7_0 = mac(acc2_7_0, r7_2, b00, b10, b20, b30);
         acc2_7_1 = mac(acc2_7_1, r7_2, b01, b11, b21, b31);
         let av3 = a[arow3 + kk];
+        let r0_3 = subgroupBroadcast(av3, 0u);
+        let r1_3 = subgroupBroadcast(av3, 1u);
+        let r2_3 = subgroupBroadcast(av3, 2u);
+        let r3_3 = subgroupBroadcast(av3, 3u);
+        let r4_3 = subgroupBroadcast(av3, 4u);
+        let r5_3 = subgroupBroadcast(av3, 5u);
+        let r6_3 = subgroupBroadcast(av3, 6u);
+        let r7_3 = subgroupBroadcast(av3, 7u);
+        acc3_0_0 = mac(acc3_0_0, r0_3, b00, b10, b20, b30);
+        acc3_0_1 = mac(acc3_0_1, r0_3, b01, b11, b21, b31);
+        acc3_1_0 = mac(acc3_1_0, r1_3, b00, b10, b20, b30);
+        acc3_1_1 = mac(acc3_1_1, r1_3, b01, b11, b21, b31);
+        acc3_2_0 = mac(acc3_2_0, r2_3, b00, b10, b20, b30);
+        acc3_2_1 = mac(acc3_2_1, r2_3, b01, b11, b21, b31);
+        acc3_3_0 = mac(acc3_3_0, r3_3, b00, b10, b20, b30);
+        acc3_3_1 = mac(acc3_3_1, r3_3, b01, b11, b21, b31);
+        acc3_4_0 = mac(acc3_4_0, r4_3, b00, b10, b20, b30);
+        acc3_4_1 = mac(acc3_4_1, r4_3, b01, b11, b21, b31);
+        acc3_5_0 = mac(acc3_5_0, r5_3, b00, b10, b20, b30);
+        acc3_5_1 = mac(acc3_5_1, r5_3, b01, b11, b21, b31);
+        acc3_6_0 = mac(acc3_6_0, r6_3, b00, b10, b20, b30);
+        acc3_6_1 = mac(acc3_6_1, r6_3, b01, b11, b21, b31);
+        acc3_7_0 = mac(acc3_7_0, r7_3, b00, b10, b20, b30);
+        acc3_7_1 = mac(acc3_7_1, r7_3, b01, b11, b21, b31);
+    }
+    let cbase = (z * p.m * p.n) / 4u + n0 / 4u;
+    if (n0 + 0u < p.n) {
+        var bv = vec4<f32>(0.0);
+        if (HAS_BIAS == 1u) { bv = bias[n0 / 4u + 0u]; }
+        if (m0 + 0u < p.m) { c[cbase + (m0 + 0u) * n4 + 0u] = acc0_0_0 + bv; }
+        if (m0 + 1u < p.m) { c[cbase + (m0 + 1u) * n4 + 0u] = acc0_1_0 + bv; }
+        if (m0 + 2u < p.m) { c[cbase + (m0 + 2u) * n4 + 0u] = acc0_2_0 + bv; }
+        if (m0 + 3u < p.m) { c[cbase + (m0 + 3u) * n4 + 0u] = acc0_3_0 + bv; }
+        if (m0 + 4u < p.m) { c[cbase + (m0 + 4u) * n4 + 0u] = acc0_4_0 + bv; }
+        if (m0 + 5u < p.m) { c[cbase + (m0 + 5u) * n4 + 0u] = acc0_5_0 + bv; }
+        if (m0 + 6u < p.m) { c[cbase + (m0 + 6u) * n4 + 0u] = acc0_6_0 + bv; }
+        if (m0 + 7u < p.m) { c[cbase + (m0 + 7u) * n4 + 0u] = acc0_7_0 + bv; }
+        if (m0 + 8u < p.m) { c[cbase + (m0 + 8u) * n4 + 0u] = acc1_0_0 + bv; }
+        if (m0 + 9u < p.m) { c[cbase + (m0 + 9u) * n4 + 0u] = acc1_1_0 + bv; }
+        if (m0 + 10u < p.m) { c[cbase + (m0 + 10u) * n4 + 0u] = acc1_2_0 + bv; }
+        if (m0 + 11u < p.m) { c[cbase + (m0 + 11u) * n4 + 0u] = acc1_3_0 + bv; }
+        if (m0 + 12u < p.m) { c[cbase + (m0 + 12u) * n4 + 0u] = acc1_4_0 + bv; }
+        if (m0 + 13u < p.m) { c[cbase + (m0 + 13u) * n4 + 0u] = acc1_5_0 + bv; }
+        if (m0 + 14u < p.m) { c[cbase + (m0 + 14u) * n4 + 0u] = acc1_6_0 + bv; }
+        if (m0 + 15u < p.m) { c[cbase + (m0 + 15u) * n4 + 0u] = acc1_7_0 + bv; }
+        if (m0 + 16u < p.m) { c[cbase + (m0 + 16u) * n4 + 0u] = acc2_0_0 + bv; }
+        if (m0 + 17u < p.m) { c[cbase + (m0 + 17u) * n4 + 0u] = acc2_1_0 + bv; }
+        if (m0 + 18u < p.m) { c[cbase + (m0 + 18u) * n4 + 0u] = acc2_2_0 + bv; }
+        if (m0 + 19u < p.m) { c[cbase + (m0 + 19u) * n4 + 0u] = acc2_3_0 + bv; }
+        if (m0 + 20u < p.m) { c[cbase + (m0 + 20u) * n4 + 0u] = acc2_4_0 + bv; }
+        if (m0 + 21u < p.m) { c[cbase + (m0 + 21u) * n4 + 0u] = acc2_5_0 + bv; }
+        if (m0 + 22u < p.m) { c[cbase + (m0 + 22u) * n4 + 0u] = acc2_6_0 + bv; }
+        if (m0 + 23u < p.m) { c[cbase + (m0 + 23u) * n4 + 0u] = acc2_7_0 + bv; }
+        if (m0 + 24u < p.m) { c[cbase + (m0 + 24u) * n4 + 0u] = acc3_0_0 + bv; }
+        if (m0 + 25u < p.m) { c[cbase + (m0 + 25u) * n4 + 0u] = acc3_1_0 + bv; }
+        if (m0 + 26u < p.m) { c[cbase + (m0 + 26u) * n4 + 0u] = acc3_2_0 + bv; }
+        if (m0 + 27u < p.m) { c[cbase + (m0 + 27u) * n4 + 0u] = acc3_3_0 + bv; }
+        if (m0 + 28u < p.m) { c[cbase + (m0 + 28u) * n4 + 0u] = acc3_4_0 + bv; }
+        if (m0 + 29u < p.m) { c[cbase + (m0 + 29u) * n4 + 0u] = acc3_5_0 + bv; }
+        if (m0 + 30u < p.m) { c[cbase + (m0 + 30u) * n4 + 0u] = acc3_6_0 + bv; }
+        if (m0 + 31u < p.m) { c[cbase + (m0 + 31u) * n4 + 0u] = acc3_7_0 + bv; }
+    }
+    if (n0 + 4u < p.n) {
+        var bv = vec4<f32>(0.0);
+        if (HAS_BIAS == 1u) { bv = bias[n0 / 4u + 1u]; }
+        if (m0 + 0u < p.m) { c[cbase + (m0 + 0u) * n4 + 1u] = acc0_0_1 + bv; }
+        if (m0 + 1u < p.m) { c[cbase + (m0 + 1u) * n4 + 1u] = acc0_1_1 + bv; }
+        if (m0 + 2u < p.m) { c[cbase + (m0 + 2u) * n4 + 1u] = acc0_2_1 + bv; }
+        if (m0 + 3u < p.m) { c[cbase + (m0 + 3u) * n4 + 1u] = acc0_3_1 + bv; }
+        if (m0 + 4u < p.m) { c[cbase + (m0 + 4u) * n4 + 1u] = acc0_4_1 + bv; }
+        if (m0 + 5u < p.m) { c[cbase + (m0 + 5u) * n4 + 1u] = acc0_5_1 + bv; }
+        if (m0 + 6u < p.m) { c[cbase + (m0 + 6u) * n4 + 1u] = acc0_6_1 + bv; }
+        if (m0 + 7u < p.m) { c[cbase + (m0 + 7u) * n4 + 1u] = acc0_7_1 + bv; }
+        if (m0 + 8u < p.m) { c[cbase + (m0 + 8u) * n4 + 1u] = acc1_0_1 + bv; }
+        if (m0 + 9u < p.m) { c[cbase + (m0 + 9u) * n4 + 1u] = acc1_1_1 + bv; }
+        if (m0 + 10u < p.m) { c[cbase + (m0 + 10u) * n4 + 1u] = acc1_2_1 + bv; }
+        if (m0 + 11u < p.m) { c[cbase + (m0 + 11u) * n4 + 1u] = acc1_3_1 + bv; }
+        if (m0 + 12u < p.m) { c[cbase + (m0 + 12u) * n4 + 1u] = acc1_4_1 + bv; }
+        if (m0 + 13u < p.m) { c[cbase + (m0 + 13u) * n4 + 1u] = acc1_5_1 + bv; }
+        if (m0 + 14u < p.m) { c[cbase + (m0 + 14u) * n4 + 1u] = acc1_6_1 + bv; }
+        if (m0 + 15u < p.m) { c[cbase + (m0 + 15u) * n4 + 1u] = acc1_7_1 + bv; }
+        if (m0 + 16u < p.m) { c[cbase + (m0 + 16u) * n4 + 1u] = acc2_0_1 + bv; }
+        if (m0 + 17u < p.m) { c[cbase + (m0 + 17u) * n4 + 1u] = acc2_1_1 + bv; }
+        if (m0 + 18u < p.m) { c[cbase + (m0 + 18u) * n4 + 1u] = acc2_2_1 + bv; }
+        if (m0 + 19u < p.m) { c[cbase + (m0 + 19u) * n4 + 1u] = acc2_3_1 + bv; }
+        if (m0 + 20u < p.m) { c[cbase + (m0 + 20u) * n4 + 1u] = acc2_4_1 + bv; }
+        if (m0 + 21u < p.m) { c[cbase + (m0 + 21u) * n4 + 1u] = acc2_5_1 + bv; }
+        if (m0 + 22u < p.m) { c[cbase + (m0 + 22u) * n4 + 1u] = acc2_6_1 + bv; }
+        if (m0 + 23u < p.m) { c[cbase + (m0 + 23u) * n4 + 1u] = acc2_7_1 + bv; }
+        if (m0 + 24u < p.m) { c[cbase + (m0 + 24u) * n4 + 1u] = acc3_0_1 + bv; }
+        if (m0 + 25u < p.m) { c[cbase + (m0 + 25u) * n4 + 1u] = acc3_1_1 + bv; }
+        if (m0 + 26u < p.m) { c[cbase + (m0 + 26u) * n4 + 1u] = acc3_2_1 + bv; }
+        if (m0 + 27u < p.m) { c[cbase + (m0 + 27u) * n4 + 1u] = acc3_3_1 + bv; }
+        if (m0 + 28u < p.m) { c[cbase + (m0 + 28u) * n4 + 1u] = acc3_4_1 + bv; }
+        if (m0 + 29u < p.m) { c[cbase + (m0 + 29u) * n4 + 1u] = acc3_5_1 + bv; }
+        if (m0 + 30u < p.m) { c[cbase + (m0 + 30u) * n4 + 1u] = acc3_6_1 + bv; }
+        if (m0 + 31u < p.m) { c[cbase + (m0 + 31u) * n4 + 1u] = acc3_7_1 + bv; }
+    }
+}
+
+// forward_sg_f16: the same tile with A and B in f16 storage (4 halves per vec2<u32>), unpacked
+// to f32 on load; products and sums are f32, and so is C.
+@group(0) @binding(5) var<storage, read_write> ah: array<vec2<u32>>;
+@group(0) @binding(6) var<storage, read_write> bh: array<vec2<u32>>;
+
+fn unpack4(v: vec2<u32>) -> vec4<f32> {
+    return vec4<f32>(unpack2x16float(v.x), unpack2x16float(v.y));
+}
+
+@compute @workgroup_size(8)
+fn forward_sg_f16(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let lane = lid.x;
+    let m0 = wid.x * 32u;
+    let n0 = (wid.y * 8u + lane) * 8u;
+    let z = wid.z;
+    let off = batch_offsets(z);
+    let n4 = p.n / 4u;
+    let k4 = p.k / 4u;
+    let arow0 = off.x / 4u + min(m0 + 0u + lane, p.m - 1u) * k4;
+    let arow1 = off.x / 4u + min(m0 + 8u + lane, p.m - 1u) * k4;
+    let arow2 = off.x / 4u + min(m0 + 16u + lane, p.m - 1u) * k4;
+    let arow3 = off.x / 4u + min(m0 + 24u + lane, p.m - 1u) * k4;
+    let cb0 = off.y / 4u + min(n0 / 4u + 0u, n4 - 1u);
+    let cb1 = off.y / 4u + min(n0 / 4u + 1u, n4 - 1u);
+    var acc0_0_0 = vec4<f32>(0.0); var acc0_0_1 = vec4<f32>(0.0);
+    var acc0_1_0 = vec4<f32>(0.0); var acc0_1_1 = vec4<f32>(0.0);
+    var acc0_2_0 = vec4<f32>(0.0); var acc0_2_1 = vec4<f32>(0.0);
+    var acc0_3_0 = vec4<f32>(0.0); var acc0_3_1 = vec4<f32>(0.0);
+    var acc0_4_0 = vec4<f32>(0.0); var acc0_4_1 = vec4<f32>(0.0);
+    var acc0_5_0 = vec4<f32>(0.0); var acc0_5_1 = vec4<f32>(0.0);
+    var acc0_6_0 = vec4<f32>(0.0); var acc0_6_1 = vec4<f32>(0.0);
+    var acc0_7_0 = vec4<f32>(0.0); var acc0_7_1 = vec4<f32>(0.0);
+    var acc1_0_0 = vec4<f32>(0.0); var acc1_0_1 = vec4<f32>(0.0);
+    var acc1_1_0 = vec4<f32>(0.0); var acc1_1_1 = vec4<f32>(0.0);
+    var acc1_2_0 = vec4<f32>(0.0); var acc1_2_1 = vec4<f32>(0.0);
+    var acc1_3_0 = vec4<f32>(0.0); var acc1_3_1 = vec4<f32>(0.0);
+    var acc1_4_0 = vec4<f32>(0.0); var acc1_4_1 = vec4<f32>(0.0);
+    var acc1_5_0 = vec4<f32>(0.0); var acc1_5_1 = vec4<f32>(0.0);
+    var acc1_6_0 = vec4<f32>(0.0); var acc1_6_1 = vec4<f32>(0.0);
+    var acc1_7_0 = vec4<f32>(0.0); var acc1_7_1 = vec4<f32>(0.0);
+    var acc2_0_0 = vec4<f32>(0.0); var acc2_0_1 = vec4<f32>(0.0);
+    var acc2_1_0 = vec4<f32>(0.0); var acc2_1_1 = vec4<f32>(0.0);
+    var acc2_2_0 = vec4<f32>(0.0); var acc2_2_1 = vec4<f32>(0.0);
+    var acc2_3_0 = vec4<f32>(0.0); var acc2_3_1 = vec4<f32>(0.0);
+    var acc2_4_0 = vec4<f32>(0.0); var acc2_4_1 = vec4<f32>(0.0);
+    var acc2_5_0 = vec4<f32>(0.0); var acc2_5_1 = vec4<f32>(0.0);
+    var acc2_6_0 = vec4<f32>(0.0); var acc2_6_1 = vec4<f32>(0.0);
+    var acc2_7_0 = vec4<f32>(0.0); var acc2_7_1 = vec4<f32>(0.0);
+    var acc3_0_0 = vec4<f32>(0.0); var acc3_0_1 = vec4<f32>(0.0);
+    var acc3_1_0 = vec4<f32>(0.0); var acc3_1_1 = vec4<f32>(0.0);
+    var acc3_2_0 = vec4<f32>(0.0); var acc3_2_1 = vec4<f32>(0.0);
+    var acc3_3_0 = vec4<f32>(0.0); var acc3_3_1 = vec4<f32>(0.0);
+    var acc3_4_0 = vec4<f32>(0.0); var acc3_4_1 = vec4<f32>(0.0);
+    var acc3_5_0 = vec4<f32>(0.0); var acc3_5_1 = vec4<f32>(0.0);
+    var acc3_6_0 = vec4<f32>(0.0); var acc3_6_1 = vec4<f32>(0.0);
+    var acc3_7_0 = vec4<f32>(0.0); var acc3_7_1 = vec4<f32>(0.0);
+    for (var kk = 0u; kk < k4; kk++) {
+        let bi = kk * 4u * n4;
+        let b00 = unpack4(bh[cb0 + bi + 0u * n4]);
+        let b10 = unpack4(bh[cb0 + bi + 1u * n4]);
+        let b20 = unpack4(bh[cb0 + bi + 2u * n4]);
+        let b30 = unpack4(bh[cb0 + bi + 3u * n4]);
+        let b01 = unpack4(bh[cb1 + bi + 0u * n4]);
+        let b11 = unpack4(bh[cb1 + bi + 1u * n4]);
+        let b21 = unpack4(bh[cb1 + bi + 2u * n4]);
+        let b31 = unpack4(bh[cb1 + bi + 3u * n4]);
+        let av0 = unpack4(ah[arow0 + kk]);
+        let r0_0 = subgroupBroadcast(av0, 0u);
+        let r1_0 = subgroupBroadcast(av0, 1u);
+        let r2_0 = subgroupBroadcast(av0, 2u);
+        let r3_0 = subgroupBroadcast(av0, 3u);
+        let r4_0 = subgroupBroadcast(av0, 4u);
+        let r5_0 = subgroupBroadcast(av0, 5u);
+        let r6_0 = subgroupBroadcast(av0, 6u);
+        let r7_0 = subgroupBroadcast(av0, 7u);
+        acc0_0_0 = mac(acc0_0_0, r0_0, b00, b10, b20, b30);
+        acc0_0_1 = mac(acc0_0_1, r0_0, b01, b11, b21, b31);
+        acc0_1_0 = mac(acc0_1_0, r1_0, b00, b10, b20, b30);
+        acc0_1_1 = mac(acc0_1_1, r1_0, b01, b11, b21, b31);
+        acc0_2_0 = mac(acc0_2_0, r2_0, b00, b10, b20, b30);
+        acc0_2_1 = mac(acc0_2_1, r2_0, b01, b11, b21, b31);
+        acc0_3_0 = mac(acc0_3_0, r3_0, b00, b10, b20, b30);
+        acc0_3_1 = mac(acc0_3_1, r3_0, b01, b11, b21, b31);
+        acc0_4_0 = mac(acc0_4_0, r4_0, b00, b10, b20, b30);
+        acc0_4_1 = mac(acc0_4_1, r4_0, b01, b11, b21, b31);
+        acc0_5_0 = mac(acc0_5_0, r5_0, b00, b10, b20, b30);
+        acc0_5_1 = mac(acc0_5_1, r5_0, b01, b11, b21, b31);
+        acc0_6_0 = mac(acc0_6_0, r6_0, b00, b10, b20, b30);
+        acc0_6_1 = mac(acc0_6_1, r6_0, b01, b11, b21, b31);
+        acc0_7_0 = mac(acc0_7_0, r7_0, b00, b10, b20, b30);
+        acc0_7_1 = mac(acc0_7_1, r7_0, b01, b11, b21, b31);
+        let av1 = unpack4(ah[arow1 + kk]);
+        let r0_1 = subgroupBroadcast(av1, 0u);
+        let r1_1 = subgroupBroadcast(av1, 1u);
+        let r2_1 = subgroupBroadcast(av1, 2u);
+        let r3_1 = subgroupBroadcast(av1, 3u);
+        let r4_1 = subgroupBroadcast(av1, 4u);
+        let r5_1 = subgroupBroadcast(av1, 5u);
+        let r6_1 = subgroupBroadcast(av1, 6u);
+        let r7_1 = subgroupBroadcast(av1, 7u);
+        acc1_0_0 = mac(acc1_0_0, r0_1, b00, b10, b20, b30);
+        acc1_0_1 = mac(acc1_0_1, r0_1, b01, b11, b21, b31);
+        acc1_1_0 = mac(acc1_1_0, r1_1, b00, b10, b20, b30);
+        acc1_1_1 = mac(acc1_1_1, r1_1, b01, b11, b21, b31);
+        acc1_2_0 = mac(acc1_2_0, r2_1, b00, b10, b20, b30);
+        acc1_2_1 = mac(acc1_2_1, r2_1, b01, b11, b21, b31);
+        acc1_3_0 = mac(acc1_3_0, r3_1, b00, b10, b20, b30);
+        acc1_3_1 = mac(acc1_3_1, r3_1, b01, b11, b21, b31);
+        acc1_4_0 = mac(acc1_4_0, r4_1, b00, b10, b20, b30);
+        acc1_4_1 = mac(acc1_4_1, r4_1, b01, b11, b21, b31);
+        acc1_5_0 = mac(acc1_5_0, r5_1, b00, b10, b20, b30);
+        acc1_5_1 = mac(acc1_5_1, r5_1, b01, b11, b21, b31);
+        acc1_6_0 = mac(acc1_6_0, r6_1, b00, b10, b20, b30);
+        acc1_6_1 = mac(acc1_6_1, r6_1, b01, b11, b21, b31);
+        acc1_7_0 = mac(acc1_7_0, r7_1, b00, b10, b20, b30);
+        acc1_7_1 = mac(acc1_7_1, r7_1, b01, b11, b21, b31);
+        let av2 = unpack4(ah[arow2 + kk]);
+        let r0_2 = subgroupBroadcast(av2, 0u);
+        let r1_2 = subgroupBroadcast(av2, 1u);
+        let r2_2 = subgroupBroadcast(av2, 2u);
+        let r3_2 = subgroupBroadcast(av2, 3u);
+        let r4_2 = subgroupBroadcast(av2, 4u);
+        let r5_2 = subgroupBroadcast(av2, 5u);
+        let r6_2 = subgroupBroadcast(av2, 6u);
+        let r7_2 = subgroupBroadcast(av2, 7u);
+        acc2_0_0 = mac(acc2_0_0, r0_2, b00, b10, b20, b30);
+        acc2_0_1 = mac(acc2_0_1, r0_2, b01, b11, b21, b31);
+        acc2_1_0 = mac(acc2_1_0, r1_2, b00, b10, b20, b30);
+        acc2_1_1 = mac(acc2_1_1, r1_2, b01, b11, b21, b31);
+        acc2_2_0 = mac(acc2_2_0, r2_2, b00, b10, b20, b30);
+        acc2_2_1 = mac(acc2_2_1, r2_2, b01, b11, b21, b31);
+        acc2_3_0 = mac(acc2_3_0, r3_2, b00, b10, b20, b30);
+        acc2_3_1 = mac(acc2_3_1, r3_2, b01, b11, b21, b31);
+        acc2_4_0 = mac(acc2_4_0, r4_2, b00, b10, b20, b30);
+        acc2_4_1 = mac(acc2_4_1, r4_2, b01, b11, b21, b31);
+        acc2_5_0 = mac(acc2_5_0, r5_2, b00, b10, b20, b30);
+        acc2_5_1 = mac(acc2_5_1, r5_2, b01, b11, b21, b31);
+        acc2_6_0 = mac(acc2_6_0, r6_2, b00, b10, b20, b30);
+        acc2_6_1 = mac(acc2_6_1, r6_2, b01, b11, b21, b31);
+        acc2_7_0 = mac(acc2_7_0, r7_2, b00, b10, b20, b30);
+        acc2_7_1 = mac(acc2_7_1, r7_2, b01, b11, b21, b31);
+        let av3 = unpack4(ah[arow3 + kk]);
         let r0_3 = subgroupBroadcast(av3, 0u);
         let r1_3 = subgroupBroadcast(av3, 1u);
         let r2_3 = subgroupBroadcast(av3, 2u);

@@ -207,3 +207,35 @@ fn safetensors_f16_weights_can_stay_f16_on_the_device() {
     let f = geostereo::io::safetensors::load(&dev, &path).unwrap();
     assert_eq!(f["w"].dtype(), geostereo::DType::F32);
 }
+
+/// f16 storage with f32 accumulation: the products of two halves are exact in f32, so the result
+/// matches an f64 product of the rounded inputs to f32 accumulation accuracy (rel 1e-4, abs 1e-5).
+#[test]
+fn f16_matmul_accumulates_in_f32() {
+    let dev = device();
+    let mut seed = 11;
+    let (m, k, n) = (37, 44, 72);
+    let av: Vec<f32> = (0..m * k).map(|_| lcg(&mut seed)).collect();
+    let bv: Vec<f32> = (0..k * n).map(|_| lcg(&mut seed)).collect();
+    let r = |v: &[f32]| v.iter().map(|&x| half::f16::from_f32(x).to_f32() as f64).collect::<Vec<f64>>();
+    let (ar, br) = (r(&av), r(&bv));
+    let a = Tensor::from_slice_as(&dev, &av, &[m, k], geostereo::DType::F16).unwrap().requires_grad_(true);
+    let b = Tensor::from_slice_as(&dev, &bv, &[k, n], geostereo::DType::F16).unwrap();
+    let c = a.matmul(&b).unwrap();
+    assert_eq!(c.dtype(), geostereo::DType::F32);
+    let got = c.to_vec().unwrap();
+    for i in 0..m {
+        for j in 0..n {
+            let want: f64 = (0..k).map(|t| ar[i * k + t] * br[t * n + j]).sum();
+            let g = got[i * n + j] as f64;
+            assert!((g - want).abs() <= 1e-5 + 1e-4 * want.abs(), "({i}, {j}): {g} vs {want}");
+        }
+    }
+    // The gradient to an f16 operand is f32 and equals grad @ B^T.
+    c.sum().unwrap().backward().unwrap();
+    let ga = a.grad().unwrap().to_vec().unwrap();
+    for i in [0, m * k / 2, m * k - 1] {
+        let row_sum: f64 = (0..n).map(|j| br[(i % k) * n + j]).sum();
+        assert!((ga[i] as f64 - row_sum).abs() <= 1e-4 * (1.0 + row_sum.abs()), "{} vs {row_sum}", ga[i]);
+    }
+}

@@ -5,7 +5,7 @@ use super::binary::{aligned_shape, broadcast_shape, broadcast_strides};
 use super::{check_rank, pack8};
 use crate::error::{shape_err, Result};
 use crate::graph::{BufView, EncodeCtx, Kernel};
-use crate::tensor::{numel, Tensor};
+use crate::tensor::{numel, DType, Tensor};
 use std::rc::Rc;
 
 #[repr(C)]
@@ -25,6 +25,8 @@ struct Matmul {
     b: Vec<usize>,
     batch: Vec<usize>,
     bias: bool,
+    /// Both operands in f16 storage (only with the subgroup kernel; see `matmul_bias`).
+    f16: bool,
 }
 
 impl Matmul {
@@ -71,6 +73,11 @@ impl Kernel for Matmul {
         };
         let c = [("HAS_BIAS", if self.bias { 1.0 } else { 0.0 })];
         let bufs = [&vec4_view(&ins[0]), &vec4_view(&ins[1]), &vec4_view(out), &bias];
+        if self.f16 {
+            let bufs = [&vec4_view(&ins[0]), &vec4_view(&ins[1]), &vec4_view(out), &bias, &vec4_view(&ins[0]), &vec4_view(&ins[1])];
+            let groups = [m.div_ceil(32) as u32, n.div_ceil(64) as u32, nb as u32];
+            return ctx.dispatch(self.name(), "matmul+subgroups", "forward_sg_f16", &c, &bufs, &p, groups);
+        }
         if k % 4 == 0 && n % 4 == 0 && ctx.simd_subgroups() {
             // The tile of forward_sg (shaders/gen/matmul_sg.py): 32 rows x 64 columns; rows vary fastest.
             let groups = [m.div_ceil(32) as u32, n.div_ceil(64) as u32, nb as u32];
@@ -83,10 +90,14 @@ impl Kernel for Matmul {
             ctx.dispatch(self.name(), "matmul", "forward", &c, &bufs, &p, groups)
         }
     }
+    fn accepts_f16(&self) -> bool {
+        self.f16
+    }
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        let (a, b) = (&inputs[0], &inputs[1]);
-        let ga = if a.requires_grad() { Some(grad.matmul(&b.transpose(-1, -2)?)?.sum_to_shape(a.shape())?) } else { None };
-        let gb = if b.requires_grad() { Some(a.transpose(-1, -2)?.matmul(grad)?.sum_to_shape(b.shape())?) } else { None };
+        // Gradients are f32; f16 operands are widened for the transposes.
+        let (a, b) = (&inputs[0].to_dtype(DType::F32)?, &inputs[1].to_dtype(DType::F32)?);
+        let ga = if inputs[0].requires_grad() { Some(grad.matmul(&b.transpose(-1, -2)?)?.sum_to_shape(a.shape())?) } else { None };
+        let gb = if inputs[1].requires_grad() { Some(a.transpose(-1, -2)?.matmul(grad)?.sum_to_shape(b.shape())?) } else { None };
         let mut out = vec![ga, gb];
         if self.bias {
             let g = &inputs[2];
@@ -122,6 +133,13 @@ impl Tensor {
         check_rank(op, self.shape())?;
         check_rank(op, other.shape())?;
         let (a, b) = (self.shape(), other.shape());
+        // f16 storage runs on its own kernel when both operands are f16 and the subgroup tile
+        // applies; otherwise f16 operands are widened to f32 first.
+        let (k0, n0) = (a[a.len() - 1], b[b.len() - 1]);
+        let f16 = self.dtype() == DType::F16 && other.dtype() == DType::F16 && self.device().simd_subgroups() && k0 % 4 == 0 && n0 % 4 == 0;
+        if !f16 && (self.dtype() != DType::F32 || other.dtype() != DType::F32) {
+            return self.to_dtype(DType::F32)?.matmul_bias(&other.to_dtype(DType::F32)?, bias, op);
+        }
         let (m, k) = (a[a.len() - 2], a[a.len() - 1]);
         let (k2, n) = (b[b.len() - 2], b[b.len() - 1]);
         if k != k2 {
@@ -140,7 +158,7 @@ impl Tensor {
             }
             inputs.push(bias.clone());
         }
-        let kern = Matmul { a: a_full, b: b_full, batch, bias: bias.is_some() };
+        let kern = Matmul { a: a_full, b: b_full, batch, bias: bias.is_some(), f16 };
         Tensor::record(Rc::new(kern), inputs, out)
     }
 
@@ -152,6 +170,8 @@ impl Tensor {
         if self.rank() == 0 || self.shape()[self.rank() - 1] != weight.shape()[1] {
             return shape_err("linear", format!("input {:?} does not end in in_features = {}", self.shape(), weight.shape()[1]));
         }
+        // Transposes move 32-bit elements: an f16 weight is widened first.
+        let weight = &weight.to_dtype(DType::F32)?;
         let lead = &self.shape()[..self.rank() - 1];
         let x2 = self.reshape(&[numel(lead), weight.shape()[1]])?;
         let y = x2.matmul_bias(&weight.transpose(0, 1)?, bias, "linear")?;
