@@ -529,6 +529,17 @@ pub static OPS: &[OpSpec] = &[
     },
     OpSpec {
         extra_outputs: &[],
+        name: "avg_pool3d",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("kernel_size"), a("stride", "none"), a("padding", "0")],
+        run: |x| {
+            let stride = if x.is_none("stride") { None } else { Some(x.triple("stride")?) };
+            x.t("input")?.avg_pool3d(x.triple("kernel_size")?, stride, x.triple("padding")?)
+        },
+    },
+    OpSpec {
+        extra_outputs: &[],
         name: "max_pool2d",
         inputs: &["input"],
         optional: &[],

@@ -147,3 +147,26 @@ impl Tensor {
         }
     }
 }
+
+impl Tensor {
+    /// torch.nn.functional.avg_pool3d(input, kernel_size, stride=kernel_size, padding) with the
+    /// defaults ceil_mode=False, count_include_pad=True: then every window's divisor is kd kh kw,
+    /// so the op is a depthwise conv3d with a constant kernel (whose backward gives the gradient).
+    pub fn avg_pool3d(&self, kernel_size: [usize; 3], stride: Option<[usize; 3]>, padding: [usize; 3]) -> Result<Tensor> {
+        let op = "avg_pool3d";
+        let x = self.shape().to_vec();
+        if x.len() != 5 {
+            return shape_err(op, format!("input must be (N, C, D, H, W), got {x:?}"));
+        }
+        if kernel_size.contains(&0) {
+            return arg_err(op, "kernel_size must be positive");
+        }
+        if (0..3).any(|i| padding[i] * 2 > kernel_size[i]) {
+            return arg_err(op, format!("padding {padding:?} should be at most half of kernel_size {kernel_size:?}"));
+        }
+        let c = x[1];
+        let kn: usize = kernel_size.iter().product();
+        let w = Tensor::full(self.device(), &[c, 1, kernel_size[0], kernel_size[1], kernel_size[2]], 1.0 / kn as f32)?;
+        self.conv3d(&w, None, stride.unwrap_or(kernel_size), padding, [1, 1, 1], c)
+    }
+}

@@ -304,6 +304,45 @@ fn conv3d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Res
     Ok(RefTensor::new(vec![n, cout, o[0], o[1], o[2]], out))
 }
 
+/// avg_pool3d (count_include_pad, floor mode) by its definition.
+fn avg_pool3d(x: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+    let tri = |n: &str| -> Result<[usize; 3]> {
+        let v = a.ints(n)?;
+        Ok(if v.len() == 1 { [v[0] as usize; 3] } else { [v[0] as usize, v[1] as usize, v[2] as usize] })
+    };
+    let k = tri("kernel_size")?;
+    let s = if a.is_none("stride") { k } else { tri("stride")? };
+    let p = tri("padding")?;
+    let (nc, xi) = (x.shape[0] * x.shape[1], [x.shape[2], x.shape[3], x.shape[4]]);
+    let o: Vec<usize> = (0..3).map(|i| (xi[i] + 2 * p[i] - k[i]) / s[i] + 1).collect();
+    let mut out = vec![0.0; nc * o[0] * o[1] * o[2]];
+    for q in 0..nc {
+        for oz in 0..o[0] {
+            for oy in 0..o[1] {
+                for ox in 0..o[2] {
+                    let mut acc = 0.0;
+                    for kz in 0..k[0] {
+                        for ky in 0..k[1] {
+                            for kx in 0..k[2] {
+                                let (z, y, xx) = (
+                                    (oz * s[0] + kz) as i64 - p[0] as i64,
+                                    (oy * s[1] + ky) as i64 - p[1] as i64,
+                                    (ox * s[2] + kx) as i64 - p[2] as i64,
+                                );
+                                if z >= 0 && y >= 0 && xx >= 0 && z < xi[0] as i64 && y < xi[1] as i64 && xx < xi[2] as i64 {
+                                    acc += x.data[((q * xi[0] + z as usize) * xi[1] + y as usize) * xi[2] + xx as usize];
+                                }
+                            }
+                        }
+                    }
+                    out[((q * o[0] + oz) * o[1] + oy) * o[2] + ox] = acc / (k[0] * k[1] * k[2]) as f64;
+                }
+            }
+        }
+    }
+    Ok(RefTensor::new(vec![x.shape[0], x.shape[1], o[0], o[1], o[2]], out))
+}
+
 /// conv_transpose3d as a scatter, like conv_transpose2d below.
 fn conv_transpose3d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Result<RefTensor> {
     let tri = |n: &str| -> Result<[usize; 3]> {
@@ -864,6 +903,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
             cur
         }
         "conv_transpose3d" => conv_transpose3d(input()?, t("weight")?, x.get("bias"), a)?,
+        "avg_pool3d" => avg_pool3d(input()?, a)?,
         "conv3d" => conv3d(input()?, t("weight")?, x.get("bias"), a)?,
         "conv_transpose2d" => conv_transpose2d(input()?, t("weight")?, x.get("bias"), a)?,
         "conv2d" => conv2d(input()?, t("weight")?, x.get("bias"), a)?,
