@@ -55,7 +55,133 @@ def kernel(d4):
     return "\n".join(o)
 
 
-body = "// #generated lanes (shaders/gen/attention_lanes.py; edit that, not this)\n" + "\n\n".join(kernel(d) for d in DIMS) + "\n// #end generated\n"
+def head(w, name, d4, rows):
+    """Lane = one row (query rows for rows == 'l', key rows for 's') of head bh = wid.y (+ z)."""
+    w("@compute @workgroup_size(8)")
+    w(f"fn {name}_{d4}(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {{")
+    w("    let bh = wid.y + wid.z * 65535u;")
+    w("    if (bh >= p.b * p.h) { return; }")
+    w("    let nrow = " + ("p.l" if rows == "l" else "p.s") + ";")
+    w("    let row = wid.x * 8u + lid.x;")
+    w("    let rc = min(row, nrow - 1u);")
+
+
+def score_lines(w, d4, qname, kname, indent="        "):
+    w(indent + "var dv = vec4<f32>(0.0);")
+    for j in range(d4):
+        w(indent + f"dv = fma({qname(j)}, {kname(j)}, dv);")
+    w(indent + "var sc = (dv.x + dv.y + dv.z + dv.w) * p.scale;")
+
+
+def row_stats(d4):
+    # lse and sum_j dO_j O_j per query row; O sits in the `v4` slot, dO in `o4` (see attention.rs).
+    o = []
+    w = o.append
+    head(w, "row_stats_lanes", d4, "l")
+    w("    let qi = bh * p.l + rc;")
+    for j in range(d4):
+        w(f"    let qq{j} = q4[qi * {d4}u + {j}u];")
+    w("    var m = NEG_INF;")
+    w("    var sum = 0.0;")
+    w("    var send = p.s;")
+    w("    if (CAUSAL == 1u) { send = min(p.s, wid.x * 8u + 8u); }")
+    w("    for (var s = 0u; s < send; s++) {")
+    w(f"        let kb = (bh * p.s + s) * {d4}u;")
+    score_lines(w, d4, lambda j: f"qq{j}", lambda j: f"k4[kb + {j}u]")
+    w("        if (CAUSAL == 1u && s > rc) { continue; }")
+    w("        let mn = max(m, sc);")
+    w("        sum = sum * exp(m - mn) + exp(sc - mn);")
+    w("        m = mn;")
+    w("    }")
+    w("    var dd = vec4<f32>(0.0);")
+    for j in range(d4):
+        w(f"    dd = fma(o4[qi * {d4}u + {j}u], v4[qi * {d4}u + {j}u], dd);")
+    w("    if (row < p.l) {")
+    w("        b6[2u * qi] = m + log(sum);")
+    w("        b6[2u * qi + 1u] = dd.x + dd.y + dd.z + dd.w;")
+    w("    }")
+    w("}")
+    return "\n".join(o)
+
+
+def backward_q(d4):
+    # dQ_i = sum_s P_is (dO_i . V_s - D_i) K_s scale; dO in `o4`, stats in b6, dQ to b7 as scalars.
+    o = []
+    w = o.append
+    head(w, "backward_q_lanes", d4, "l")
+    w("    let qi = bh * p.l + rc;")
+    w("    let lse = b6[2u * qi];")
+    w("    let dd = b6[2u * qi + 1u];")
+    for j in range(d4):
+        w(f"    let qq{j} = q4[qi * {d4}u + {j}u];")
+        w(f"    let go{j} = o4[qi * {d4}u + {j}u];")
+        w(f"    var g{j} = vec4<f32>(0.0);")
+    w("    var send = p.s;")
+    w("    if (CAUSAL == 1u) { send = min(p.s, wid.x * 8u + 8u); }")
+    w("    for (var s = 0u; s < send; s++) {")
+    w(f"        let kb = (bh * p.s + s) * {d4}u;")
+    score_lines(w, d4, lambda j: f"qq{j}", lambda j: f"k4[kb + {j}u]")
+    w("        var pr = exp(sc - lse);")
+    w("        if (CAUSAL == 1u && s > rc) { pr = 0.0; }")
+    w("        var dp = vec4<f32>(0.0);")
+    for j in range(d4):
+        w(f"        dp = fma(go{j}, v4[kb + {j}u], dp);")
+    w("        let ds = vec4<f32>(pr * (dp.x + dp.y + dp.z + dp.w - dd) * p.scale);")
+    for j in range(d4):
+        w(f"        g{j} = fma(ds, k4[kb + {j}u], g{j});")
+    w("    }")
+    w("    if (row < p.l) {")
+    for j in range(d4):
+        for c in range(4):
+            w(f"        b7[qi * {4 * d4}u + {4 * j + c}u] = g{j}[{c}];")
+    w("    }")
+    w("}")
+    return "\n".join(o)
+
+
+def backward_kv(d4):
+    # Lane = key row s: dK_s = sum_i P_is (dO_i . V_s - D_i) Q_i scale, dV_s = sum_i P_is dO_i.
+    o = []
+    w = o.append
+    head(w, "backward_kv_lanes", d4, "s")
+    w("    let ki = bh * p.s + rc;")
+    for j in range(d4):
+        w(f"    let kk{j} = k4[ki * {d4}u + {j}u];")
+        w(f"    let vv{j} = v4[ki * {d4}u + {j}u];")
+        w(f"    var dk{j} = vec4<f32>(0.0);")
+        w(f"    var dv{j} = vec4<f32>(0.0);")
+    w("    var l0 = 0u;")
+    w("    if (CAUSAL == 1u) { l0 = wid.x * 8u; }")
+    w("    for (var l = l0; l < p.l; l++) {")
+    w("        let qi = bh * p.l + l;")
+    w(f"        let qb = qi * {d4}u;")
+    score_lines(w, d4, lambda j: f"q4[qb + {j}u]", lambda j: f"kk{j}")
+    w("        var pr = exp(sc - b6[2u * qi]);")
+    w("        if (CAUSAL == 1u && rc > l) { pr = 0.0; }")
+    w("        var dp = vec4<f32>(0.0);")
+    for j in range(d4):
+        w(f"        dp = fma(o4[qb + {j}u], vv{j}, dp);")
+    w("        let ds = vec4<f32>(pr * (dp.x + dp.y + dp.z + dp.w - b6[2u * qi + 1u]) * p.scale);")
+    w("        let pv = vec4<f32>(pr);")
+    for j in range(d4):
+        w(f"        dk{j} = fma(ds, q4[qb + {j}u], dk{j});")
+        w(f"        dv{j} = fma(pv, o4[qb + {j}u], dv{j});")
+    w("    }")
+    w("    if (row < p.s) {")
+    w(f"        let vo = p.b * p.h * p.s * {4 * d4}u;")
+    for j in range(d4):
+        for c in range(4):
+            w(f"        b7[ki * {4 * d4}u + {4 * j + c}u] = dk{j}[{c}];")
+            w(f"        b7[vo + ki * {4 * d4}u + {4 * j + c}u] = dv{j}[{c}];")
+    w("    }")
+    w("}")
+    return "\n".join(o)
+
+
+parts = []
+for d in DIMS:
+    parts += [kernel(d), row_stats(d), backward_q(d), backward_kv(d)]
+body = "// #generated lanes (shaders/gen/attention_lanes.py; edit that, not this)\n" + "\n\n".join(parts) + "\n// #end generated\n"
 src = open(PATH).read()
 if "// #generated lanes" in src:
     a = src.index("// #generated lanes")

@@ -72,6 +72,17 @@ struct Sdpa {
     g: Geo,
 }
 
+/// D / 4 when the unrolled lanes kernels apply (no mask, D == Dv in 8, 16, 32, 40, 64).
+fn lanes_dim(g: &Geo) -> Option<usize> {
+    let ok = g.mask.is_none()
+        && g.d == g.dv
+        && g.d % 4 == 0
+        && [2, 4, 8, 10, 16].contains(&(g.d / 4))
+        && g.l.div_ceil(8) <= 65535
+        && g.s.div_ceil(8) <= 65535;
+    ok.then_some(g.d / 4)
+}
+
 impl Kernel for Sdpa {
     fn name(&self) -> &'static str {
         "scaled_dot_product_attention"
@@ -150,6 +161,42 @@ impl Kernel for SdpaBackward {
         let nq = (g.b * g.h * g.l) as u64;
         let stats = ctx.temp(nq * 8);
         let (p, c) = (g.params(), g.consts());
+        if let Some(d4) = lanes_dim(g) {
+            // Unrolled lanes kernels (shaders/gen/attention_lanes.py): lanes own rows, the other
+            // operand's rows are uniform loads.
+            let v4 = |v: &BufView| v.window(0, v.size.div_ceil(16) * 16);
+            let (q4, k4, vv4, o4, go4) = (v4(&ins[0]), v4(&ins[1]), v4(&ins[2]), v4(o), v4(go));
+            let bh = g.b * g.h;
+            let grid_rows = |rows: usize| [rows.div_ceil(8) as u32, bh.min(65535) as u32, bh.div_ceil(65535) as u32];
+            let cc = [c[0], c[1], ("D4", d4 as f64), ("DV4", d4 as f64)];
+            let entry = |base: &str| -> &'static str {
+                match (base, d4) {
+                    ("row_stats_lanes", 2) => "row_stats_lanes_2",
+                    ("row_stats_lanes", 4) => "row_stats_lanes_4",
+                    ("row_stats_lanes", 8) => "row_stats_lanes_8",
+                    ("row_stats_lanes", 10) => "row_stats_lanes_10",
+                    ("row_stats_lanes", _) => "row_stats_lanes_16",
+                    ("backward_q_lanes", 2) => "backward_q_lanes_2",
+                    ("backward_q_lanes", 4) => "backward_q_lanes_4",
+                    ("backward_q_lanes", 8) => "backward_q_lanes_8",
+                    ("backward_q_lanes", 10) => "backward_q_lanes_10",
+                    ("backward_q_lanes", _) => "backward_q_lanes_16",
+                    (_, 2) => "backward_kv_lanes_2",
+                    (_, 4) => "backward_kv_lanes_4",
+                    (_, 8) => "backward_kv_lanes_8",
+                    (_, 10) => "backward_kv_lanes_10",
+                    _ => "backward_kv_lanes_16",
+                }
+            };
+            let rs = [&ins[0], &ins[1], &ins[2], &d, &d, &stats, &d, &q4, &k4, &o4, &go4];
+            ctx.dispatch("sdpa_backward", "attention", entry("row_stats_lanes"), &cc, &rs, &p, grid_rows(g.l))?;
+            let bw = [&ins[0], &ins[1], &ins[2], &d, &d, &stats, out, &q4, &k4, &vv4, &go4];
+            return if self.kv {
+                ctx.dispatch("sdpa_backward", "attention", entry("backward_kv_lanes"), &cc, &bw, &p, grid_rows(g.s))
+            } else {
+                ctx.dispatch("sdpa_backward", "attention", entry("backward_q_lanes"), &cc, &bw, &p, grid_rows(g.l))
+            };
+        }
         // row_stats reads O through binding 3 (the `v` slot is only for the other entries).
         let b = [&ins[0], &ins[1], o, if m == 1 { &ins[3] } else { &d }, go, &stats, &d];
         ctx.dispatch("sdpa_backward", "attention", "row_stats", &c, &b, &p, grid(nq, 64))?;
