@@ -120,7 +120,8 @@ fn sliding(op: &str, x: [usize; 4], k: [usize; 2], s: [usize; 2], p: [usize; 2],
     if k.contains(&0) || s.contains(&0) || d.contains(&0) {
         return arg_err(op, "kernel_size, stride and dilation must be positive");
     }
-    if p[0] * 2 > k[0] || p[1] * 2 > k[1] {
+    // Pooling pads with the identity of its reduction, so PyTorch caps the padding; unfold does not.
+    if op != "unfold" && (p[0] * 2 > k[0] || p[1] * 2 > k[1]) {
         return arg_err(op, format!("padding {p:?} should be at most half of kernel_size {k:?}"));
     }
     let oh = pooled(op, x[2], k[0], s[0], p[0], d[0], ceil)?;
@@ -205,28 +206,8 @@ impl Tensor {
     /// torch.nn.functional.unfold(input, kernel_size, dilation, padding, stride): (N, C kh kw, L).
     pub fn unfold(&self, kernel_size: [usize; 2], dilation: [usize; 2], padding: [usize; 2], stride: [usize; 2]) -> Result<Tensor> {
         let x = dims4("unfold", self)?;
-        if kernel_size.contains(&0) || stride.contains(&0) || dilation.contains(&0) {
-            return arg_err("unfold", "kernel_size, stride and dilation must be positive");
-        }
-        let oh = pooled("unfold", x[2], kernel_size[0], stride[0], padding[0], dilation[0], false)?;
-        let ow = pooled("unfold", x[3], kernel_size[1], stride[1], padding[1], dilation[1], false)?;
-        let p = Params {
-            nc: (x[0] * x[1]) as u32,
-            h: x[2] as u32,
-            w: x[3] as u32,
-            c: x[1] as u32,
-            oh: oh as u32,
-            ow: ow as u32,
-            kh: kernel_size[0] as u32,
-            kw: kernel_size[1] as u32,
-            sh: stride[0] as u32,
-            sw: stride[1] as u32,
-            ph: padding[0] as u32,
-            pw: padding[1] as u32,
-            dh: dilation[0] as u32,
-            dw: dilation[1] as u32,
-            ..Default::default()
-        };
+        let p = sliding("unfold", x, kernel_size, stride, padding, dilation, false)?;
+        let (oh, ow) = (p.oh as usize, p.ow as usize);
         self.window(Kind::Unfold, x, p, vec![x[0], x[1] * kernel_size[0] * kernel_size[1], oh * ow])
     }
 
