@@ -8,7 +8,7 @@ override HAS_B: u32 = 0u;
 
 struct P {
     rows: u32, m: u32, s: u32, g: u32,
-    chunk: u32, nchunks: u32, eps: f32, pad: u32,
+    chunk: u32, nchunks: u32, eps: f32, cpr: u32,  // cpr = m / s, affine channels per row
 }
 @group(0) @binding(0) var<uniform> p: P;
 @group(0) @binding(1) var<storage, read_write> b1: array<f32>;
@@ -17,8 +17,12 @@ struct P {
 @group(0) @binding(4) var<storage, read_write> b4: array<f32>;
 @group(0) @binding(5) var<storage, read_write> b5: array<f32>;
 
+// r % g without a division when g == 1 (layer_norm) or g == rows (batch_norm's channels-first
+// view): SIMD CPU lanes divide one lane at a time.
 fn aff(r: u32, c: u32) -> u32 {
-    return (r % p.g) * (p.m / p.s) + c;
+    var g = r;
+    if (p.g == 1u) { g = 0u; } else if (p.g != p.rows) { g = r % p.g; }
+    return g * p.cpr + c;
 }
 
 // b1 = x, b5 = partial (rows * nchunks, 3) = (count, mean, M2). Chunks are whole S-blocks. Sums
@@ -71,7 +75,7 @@ fn stats_combine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_wor
 
 // b1 = x, b2 = stats (rows, 2), b3 = weight, b4 = bias, b5 = y. Grid: x = s, y = channel in row,
 // z = row (S > 1), or x = element, y = row (S == 1).
-@compute @workgroup_size(64)
+@compute @workgroup_size(256)
 fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     // Row and channel come from the workgroup id, so the compiler knows they are the same for all
     // lanes: their divisions and the statistics loads are done once, not per lane.
@@ -131,7 +135,7 @@ fn backward_combine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_
 
 // b1 = x, b2 = stats (with the backward row means), b3 = weight, b4 = grad y, b5 = grad x:
 // gx = rstd * (gxhat - mean(gxhat) - xhat * mean(gxhat * xhat)).
-@compute @workgroup_size(64)
+@compute @workgroup_size(256)
 fn backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     var r: u32; var c: u32; var s: u32;
     if (p.s == 1u) { r = wid.y + wid.z * nwg.y; c = gid.x; s = 0u; if (c >= p.m || r >= p.rows) { return; } }

@@ -16,7 +16,7 @@ struct Params {
     chunk: u32,
     nchunks: u32,
     eps: f32,
-    pad: u32,
+    cpr: u32,
 }
 
 #[derive(Clone, Copy)]
@@ -43,7 +43,7 @@ impl Layout {
             chunk: chunk as u32,
             nchunks: self.m.div_ceil(chunk).max(1) as u32,
             eps: self.eps,
-            pad: 0,
+            cpr: (self.m / self.s) as u32,
         }
     }
     fn consts(&self) -> [(&'static str, f64); 2] {
@@ -53,9 +53,9 @@ impl Layout {
     fn elementwise_groups(&self) -> [u32; 3] {
         if self.s == 1 {
             let yz = crate::graph::grid(self.rows as u64, 1);
-            [(self.m as u32).div_ceil(64), yz[0], yz[1]]
+            [(self.m as u32).div_ceil(256), yz[0], yz[1]]
         } else {
-            [(self.s as u32).div_ceil(64), (self.m / self.s) as u32, self.rows as u32]
+            [(self.s as u32).div_ceil(256), (self.m / self.s) as u32, self.rows as u32]
         }
     }
     /// Records the statistics (rows x 4: mean, rstd, and room for the backward's row means).
