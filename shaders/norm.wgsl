@@ -73,21 +73,40 @@ fn stats_combine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_wor
     b5[2u * r + 1u] = 1.0 / sqrt(m2 / max(cnt, 1.0) + p.eps);
 }
 
-// b1 = x, b2 = stats (rows, 2), b3 = weight, b4 = bias, b5 = y. Grid: x = s, y = channel in row,
-// z = row (S > 1), or x = element, y = row (S == 1).
+// b1 = x, b2 = stats (rows, 2), b3 = weight, b4 = bias, b5 = y, for S == 1 (layer_norm).
+// Grid: x = element / 256, y = row (folded with z).
 @compute @workgroup_size(256)
 fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    // Row and channel come from the workgroup id, so the compiler knows they are the same for all
-    // lanes: their divisions and the statistics loads are done once, not per lane.
-    var r: u32; var c: u32; var s: u32;
-    if (p.s == 1u) { r = wid.y + wid.z * nwg.y; c = gid.x; s = 0u; if (c >= p.m || r >= p.rows) { return; } }
-    else { r = wid.z; c = wid.y; s = gid.x; if (s >= p.s) { return; } }
-    let i = r * p.m + c * p.s + s;
+    let r = wid.y + wid.z * nwg.y;
+    let c = gid.x;
+    if (c >= p.m || r >= p.rows) { return; }
+    let i = r * p.m + c;
     var v = (b1[i] - b2[2u * r]) * b2[2u * r + 1u];
     let a = aff(r, c);
     if (HAS_W == 1u) { v *= b3[a]; }
     if (HAS_B == 1u) { v += b4[a]; }
     b5[i] = v;
+}
+
+// The same for S > 1 (group, instance, batch norm): an invocation does 4 elements 256 apart (lanes
+// stay on consecutive elements) with the row's statistics and the channel's affine loaded once and
+// folded into one scale and shift (loads that are the same for every lane still cost a gather on
+// SIMD CPUs: 2x faster at (1, 320, 64, 64)). Grid: x = s / 1024, y = channel in row, z = row.
+@compute @workgroup_size(256)
+fn forward_blocks(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let r = wid.z;
+    let c = wid.y;
+    let rstd = b2[2u * r + 1u];
+    var scale = rstd;
+    var shift = -b2[2u * r] * rstd;
+    let a = aff(r, c);
+    if (HAS_W == 1u) { let w = b3[a]; scale *= w; shift *= w; }
+    if (HAS_B == 1u) { shift += b4[a]; }
+    let base = r * p.m + c * p.s;
+    for (var k = 0u; k < 4u; k++) {
+        let s = wid.x * 1024u + k * 256u + lid.x;
+        if (s < p.s) { b5[base + s] = fma(b1[base + s], scale, shift); }
+    }
 }
 
 // b1 = x, b2 = stats, b3 = weight, b4 = grad y, b5 = partial (rows * nchunks, 2) of

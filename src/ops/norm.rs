@@ -49,7 +49,16 @@ impl Layout {
     fn consts(&self) -> [(&'static str, f64); 2] {
         [("HAS_W", self.has_w as u32 as f64), ("HAS_B", self.has_b as u32 as f64)]
     }
-    /// Grid of the elementwise entry points.
+    /// Grid of `forward` (workgroups of 256; for S > 1 each invocation does 4 elements).
+    fn forward_groups(&self) -> [u32; 3] {
+        if self.s == 1 {
+            let yz = crate::graph::grid(self.rows as u64, 1);
+            [(self.m as u32).div_ceil(256), yz[0], yz[1]]
+        } else {
+            [(self.s as u32).div_ceil(1024), (self.m / self.s) as u32, self.rows as u32]
+        }
+    }
+    /// Grid of the elementwise backward.
     fn elementwise_groups(&self) -> [u32; 3] {
         if self.s == 1 {
             let yz = crate::graph::grid(self.rows as u64, 1);
@@ -94,7 +103,8 @@ impl Kernel for Norm {
         let d = ctx.temp(16);
         let w = if l.has_w { &ins[1] } else { &d };
         let b = if l.has_b { &ins[1 + l.has_w as usize] } else { &d };
-        ctx.dispatch(self.name, "norm", "forward", &l.consts(), &[&ins[0], &stats, w, b, out], &l.params(), l.elementwise_groups())
+        let entry = if l.s == 1 { "forward" } else { "forward_blocks" };
+        ctx.dispatch(self.name, "norm", entry, &l.consts(), &[&ins[0], &stats, w, b, out], &l.params(), l.forward_groups())
     }
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let l = self.l;
