@@ -15,8 +15,8 @@ pub struct Attr {
 
 pub struct OpSpec {
     pub name: &'static str,
-    /// Results besides `output` (e.g. batch_norm's updated running statistics), listed by `--list`.
-    pub extra_outputs: &'static [&'static str],
+    /// Ops with results besides `output` (batch_norm's updated running statistics).
+    pub multi: Option<Multi>,
     /// Required tensor inputs. A name ending in `*` takes `name.0`, `name.1`, ... (lists, e.g. cat).
     pub inputs: &'static [&'static str],
     pub optional: &'static [&'static str],
@@ -24,24 +24,27 @@ pub struct OpSpec {
     pub run: fn(&Args) -> Result<Tensor>,
 }
 
-/// Ops whose extra results `run_op` computes (with the names in `extra_outputs`).
-fn extras(op: &str, args: &Args) -> Result<Vec<(String, Tensor)>> {
-    match op {
-        "batch_norm" => {
-            let (_, rm, rv) = batch_norm_call(args)?;
-            Ok([("running_mean", rm), ("running_var", rv)].into_iter().filter_map(|(n, t)| t.map(|t| (n.to_string(), t))).collect())
-        }
-        _ => Ok(Vec::new()),
-    }
+/// The extra results of an op: their names (for `--list`) and a run that returns the output and
+/// each extra result (None when the call does not produce it), computed once.
+pub struct Multi {
+    pub names: &'static [&'static str],
+    pub run: fn(&Args) -> Result<(Tensor, Vec<Option<Tensor>>)>,
 }
 
-type BnOut = (Tensor, Option<Tensor>, Option<Tensor>);
-
-fn batch_norm_call(x: &Args) -> Result<BnOut> {
+fn batch_norm_call(x: &Args) -> Result<(Tensor, Vec<Option<Tensor>>)> {
     // Running statistics are state, not differentiable inputs: use their values only.
     let rm = x.opt("running_mean").map(|t| t.detach());
     let rv = x.opt("running_var").map(|t| t.detach());
-    x.t("input")?.batch_norm(rm.as_ref(), rv.as_ref(), x.opt("weight"), x.opt("bias"), x.b("training")?, x.f("momentum")?, x.f("eps")?)
+    let (y, rm, rv) = x.t("input")?.batch_norm(
+        rm.as_ref(),
+        rv.as_ref(),
+        x.opt("weight"),
+        x.opt("bias"),
+        x.b("training")?,
+        x.f("momentum")?,
+        x.f("eps")?,
+    )?;
+    Ok((y, vec![rm, rv]))
 }
 
 /// The inputs and (defaulted) attributes of one call.
@@ -163,13 +166,13 @@ const fn req(name: &'static str) -> Attr {
 
 macro_rules! unary_spec {
     ($name:literal, $method:ident) => {
-        OpSpec { extra_outputs: &[], name: $name, inputs: &["input"], optional: &[], attrs: &[], run: |x| x.t("input")?.$method() }
+        OpSpec { multi: None, name: $name, inputs: &["input"], optional: &[], attrs: &[], run: |x| x.t("input")?.$method() }
     };
 }
 macro_rules! binary_spec {
     ($name:literal, $method:ident) => {
         OpSpec {
-            extra_outputs: &[],
+            multi: None,
             name: $name,
             inputs: &["input", "other"],
             optional: &[],
@@ -188,7 +191,7 @@ pub static OPS: &[OpSpec] = &[
     unary_spec!("relu", relu),
     unary_spec!("relu6", relu6),
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "leaky_relu",
         inputs: &["input"],
         optional: &[],
@@ -196,7 +199,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.leaky_relu(x.f("negative_slope")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "gelu",
         inputs: &["input"],
         optional: &[],
@@ -211,7 +214,7 @@ pub static OPS: &[OpSpec] = &[
     unary_spec!("sqrt", sqrt),
     unary_spec!("abs", abs),
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "clamp",
         inputs: &["input"],
         optional: &[],
@@ -219,7 +222,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.clamp(x.opt_f("min")?, x.opt_f("max")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "pow",
         inputs: &["input"],
         optional: &["exponent"],
@@ -230,7 +233,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "add",
         inputs: &["input", "other"],
         optional: &[],
@@ -238,7 +241,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.binary(x.t("other")?, crate::ops::BinaryOp::Add { alpha: x.f("alpha")? }),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "sub",
         inputs: &["input", "other"],
         optional: &[],
@@ -250,7 +253,7 @@ pub static OPS: &[OpSpec] = &[
     binary_spec!("maximum", maximum),
     binary_spec!("minimum", minimum),
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "sum",
         inputs: &["input"],
         optional: &[],
@@ -258,7 +261,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.sum_dims(&x.ints("dim")?, x.b("keepdim")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "mean",
         inputs: &["input"],
         optional: &[],
@@ -266,7 +269,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.mean_dims(&x.ints("dim")?, x.b("keepdim")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "amax",
         inputs: &["input"],
         optional: &[],
@@ -274,7 +277,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.max_dims(&x.ints("dim")?, x.b("keepdim")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "softmax",
         inputs: &["input"],
         optional: &[],
@@ -282,7 +285,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.softmax(x.i("dim")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "log_softmax",
         inputs: &["input"],
         optional: &[],
@@ -291,7 +294,7 @@ pub static OPS: &[OpSpec] = &[
     },
     binary_spec!("matmul", matmul),
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "linear",
         inputs: &["input", "weight"],
         optional: &["bias"],
@@ -299,7 +302,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.linear(x.t("weight")?, x.opt("bias")),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "permute",
         inputs: &["input"],
         optional: &[],
@@ -307,7 +310,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.permute(&x.ints("dims")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "flip",
         inputs: &["input"],
         optional: &[],
@@ -315,7 +318,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.flip(&x.ints("dims")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "transpose",
         inputs: &["input"],
         optional: &[],
@@ -323,7 +326,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.transpose(x.i("dim0")?, x.i("dim1")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "reshape",
         inputs: &["input"],
         optional: &[],
@@ -331,7 +334,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.reshape_infer(&x.ints("shape")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "expand",
         inputs: &["input"],
         optional: &[],
@@ -339,7 +342,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.expand(&usizes("expand", x.ints("size")?)?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "cat",
         inputs: &["tensors*"],
         optional: &[],
@@ -347,7 +350,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| Tensor::cat(&x.list("tensors"), x.i("dim")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "slice",
         inputs: &["input"],
         optional: &[],
@@ -361,7 +364,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "conv2d",
         inputs: &["input", "weight"],
         optional: &["bias"],
@@ -380,7 +383,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "conv3d",
         inputs: &["input", "weight"],
         optional: &["bias"],
@@ -401,7 +404,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "conv_transpose3d",
         inputs: &["input", "weight"],
         optional: &["bias"],
@@ -423,7 +426,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "conv_transpose2d",
         inputs: &["input", "weight"],
         optional: &["bias"],
@@ -445,7 +448,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
-        extra_outputs: &["running_mean", "running_var"],
+        multi: Some(Multi { names: &["running_mean", "running_var"], run: batch_norm_call }),
         name: "batch_norm",
         inputs: &["input"],
         optional: &["running_mean", "running_var", "weight", "bias"],
@@ -453,7 +456,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| Ok(batch_norm_call(x)?.0),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "group_norm",
         inputs: &["input"],
         optional: &["weight", "bias"],
@@ -467,7 +470,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "layer_norm",
         inputs: &["input"],
         optional: &["weight", "bias"],
@@ -475,7 +478,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.layer_norm(&usizes("layer_norm", x.ints("normalized_shape")?)?, x.opt("weight"), x.opt("bias"), x.f("eps")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "instance_norm",
         inputs: &["input"],
         optional: &["weight", "bias"],
@@ -483,7 +486,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.instance_norm(x.opt("weight"), x.opt("bias"), x.f("eps")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "scaled_dot_product_attention",
         inputs: &["query", "key", "value"],
         optional: &["attn_mask"],
@@ -496,7 +499,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "interpolate",
         inputs: &["input"],
         optional: &[],
@@ -509,7 +512,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "avg_pool2d",
         inputs: &["input"],
         optional: &[],
@@ -528,7 +531,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "avg_pool3d",
         inputs: &["input"],
         optional: &[],
@@ -539,7 +542,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "max_pool2d",
         inputs: &["input"],
         optional: &[],
@@ -550,7 +553,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "adaptive_avg_pool2d",
         inputs: &["input"],
         optional: &[],
@@ -558,7 +561,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.adaptive_avg_pool2d(x.pair("output_size")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "unfold",
         inputs: &["input"],
         optional: &[],
@@ -566,7 +569,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.unfold(x.pair("kernel_size")?, x.pair("dilation")?, x.pair("padding")?, x.pair("stride")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "pixel_shuffle",
         inputs: &["input"],
         optional: &[],
@@ -574,7 +577,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.pixel_shuffle(x.i("upscale_factor")?.max(0) as usize),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "pixel_unshuffle",
         inputs: &["input"],
         optional: &[],
@@ -582,7 +585,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.pixel_unshuffle(x.i("downscale_factor")?.max(0) as usize),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "grid_sample",
         inputs: &["input", "grid"],
         optional: &[],
@@ -590,7 +593,7 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("input")?.grid_sample(x.t("grid")?, &x.s("mode")?, &x.s("padding_mode")?, x.b("align_corners")?),
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "to",
         inputs: &["input"],
         optional: &[],
@@ -605,7 +608,7 @@ pub static OPS: &[OpSpec] = &[
         },
     },
     OpSpec {
-        extra_outputs: &[],
+        multi: None,
         name: "pad",
         inputs: &["input"],
         optional: &[],
@@ -687,10 +690,16 @@ pub fn run_op(
         tensors.insert(k.clone(), t);
     }
     let args = Args { tensors, attrs };
-    let out = (spec.run)(&args)?;
+    let (out, extra) = match &spec.multi {
+        Some(m) => {
+            let (y, extra) = (m.run)(&args)?;
+            (y, m.names.iter().zip(extra).filter_map(|(n, t)| t.map(|t| (n.to_string(), t))).collect())
+        }
+        None => ((spec.run)(&args)?, Vec::new()),
+    };
     let mut names = vec!["output".to_string()];
     let mut outs = vec![out.clone()];
-    for (n, t) in extras(spec.name, &args)? {
+    for (n, t) in extra {
         names.push(n);
         outs.push(t);
     }

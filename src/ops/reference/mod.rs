@@ -39,6 +39,16 @@ fn norm(op: &str, d: i64, r: usize) -> Result<usize> {
     crate::tensor::norm_dim(op, d, r)
 }
 
+/// An int or an N-tuple attribute (PyTorch's _pair / _triple).
+fn tuple<const N: usize>(a: &Attrs, name: &str) -> Result<[usize; N]> {
+    let v = a.ints(name)?;
+    let mut out = [0; N];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = if v.len() == 1 { v[0] } else { v[i] } as usize;
+    }
+    Ok(out)
+}
+
 /// erf to ~1e-13: Taylor series below 4, asymptotic erfc above.
 pub fn erf(x: f64) -> f64 {
     let z = x.abs();
@@ -208,10 +218,7 @@ fn pad(x: &RefTensor, pad: &[i64], mode: &str, value: f64) -> Result<RefTensor> 
 }
 
 fn conv2d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Result<RefTensor> {
-    let pair = |n: &str| -> Result<[usize; 2]> {
-        let v = a.ints(n)?;
-        Ok(if v.len() == 1 { [v[0] as usize; 2] } else { [v[0] as usize, v[1] as usize] })
-    };
+    let pair = |n: &str| tuple::<2>(a, n);
     let (s, d, g) = (pair("stride")?, pair("dilation")?, a.i("groups")? as usize);
     let (n, cin, h, wd) = (x.shape[0], x.shape[1], x.shape[2], x.shape[3]);
     let (cout, cig, kh, kw) = (w.shape[0], w.shape[1], w.shape[2], w.shape[3]);
@@ -259,10 +266,7 @@ fn conv2d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Res
 }
 
 fn conv3d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Result<RefTensor> {
-    let tri = |n: &str| -> Result<[usize; 3]> {
-        let v = a.ints(n)?;
-        Ok(if v.len() == 1 { [v[0] as usize; 3] } else { [v[0] as usize, v[1] as usize, v[2] as usize] })
-    };
+    let tri = |n: &str| tuple::<3>(a, n);
     let (s, p, d, g) = (tri("stride")?, tri("padding")?, tri("dilation")?, a.i("groups")? as usize);
     let (n, cin) = (x.shape[0], x.shape[1]);
     let xin = [x.shape[2], x.shape[3], x.shape[4]];
@@ -306,10 +310,7 @@ fn conv3d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Res
 
 /// avg_pool3d (count_include_pad, floor mode) by its definition.
 fn avg_pool3d(x: &RefTensor, a: &Attrs) -> Result<RefTensor> {
-    let tri = |n: &str| -> Result<[usize; 3]> {
-        let v = a.ints(n)?;
-        Ok(if v.len() == 1 { [v[0] as usize; 3] } else { [v[0] as usize, v[1] as usize, v[2] as usize] })
-    };
+    let tri = |n: &str| tuple::<3>(a, n);
     let k = tri("kernel_size")?;
     let s = if a.is_none("stride") { k } else { tri("stride")? };
     let p = tri("padding")?;
@@ -345,10 +346,7 @@ fn avg_pool3d(x: &RefTensor, a: &Attrs) -> Result<RefTensor> {
 
 /// conv_transpose3d as a scatter, like conv_transpose2d below.
 fn conv_transpose3d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Result<RefTensor> {
-    let tri = |n: &str| -> Result<[usize; 3]> {
-        let v = a.ints(n)?;
-        Ok(if v.len() == 1 { [v[0] as usize; 3] } else { [v[0] as usize, v[1] as usize, v[2] as usize] })
-    };
+    let tri = |n: &str| tuple::<3>(a, n);
     let (s, p, op, d, g) = (tri("stride")?, tri("padding")?, tri("output_padding")?, tri("dilation")?, a.i("groups")? as usize);
     let (n, cin) = (x.shape[0], x.shape[1]);
     let xi = [x.shape[2], x.shape[3], x.shape[4]];
@@ -396,10 +394,7 @@ fn conv_transpose3d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Att
 
 /// conv_transpose2d as the scatter it is: every input element adds w x to the outputs it reaches.
 fn conv_transpose2d(x: &RefTensor, w: &RefTensor, b: Option<&RefTensor>, a: &Attrs) -> Result<RefTensor> {
-    let pair = |n: &str| -> Result<[usize; 2]> {
-        let v = a.ints(n)?;
-        Ok(if v.len() == 1 { [v[0] as usize; 2] } else { [v[0] as usize, v[1] as usize] })
-    };
+    let pair = |n: &str| tuple::<2>(a, n);
     let (s, p, op, d, g) = (pair("stride")?, pair("padding")?, pair("output_padding")?, pair("dilation")?, a.i("groups")? as usize);
     let (n, cin, h, wd) = (x.shape[0], x.shape[1], x.shape[2], x.shape[3]);
     let (cog, kh, kw) = (w.shape[1], w.shape[2], w.shape[3]);
@@ -498,10 +493,7 @@ fn out_len(n: usize, k: usize, s: usize, p: usize, d: usize, ceil: bool) -> usiz
 
 /// avg_pool2d, max_pool2d, adaptive_avg_pool2d and unfold in f64 by their definitions.
 fn window_op(op: &str, x: &RefTensor, a: &Attrs) -> Result<RefTensor> {
-    let pair = |n: &str| -> Result<[usize; 2]> {
-        let v = a.ints(n)?;
-        Ok(if v.len() == 1 { [v[0] as usize; 2] } else { [v[0] as usize, v[1] as usize] })
-    };
+    let pair = |n: &str| tuple::<2>(a, n);
     let (n, c, h, w) = (x.shape[0], x.shape[1], x.shape[2], x.shape[3]);
     let at = |nc: usize, y: i64, xx: i64| -> Option<f64> {
         (y >= 0 && y < h as i64 && xx >= 0 && xx < w as i64).then(|| x.data[(nc * h + y as usize) * w + xx as usize])
