@@ -138,6 +138,11 @@ impl Attrs {
             .map(|x| x.trim().parse::<f64>().map_err(|_| bad(self.op, format!("attribute {name}={s} is not a list of numbers"))))
             .collect()
     }
+    /// The `groups` attribute of the convolutions: a positive integer.
+    pub fn groups(&self) -> Result<usize> {
+        let g = self.i("groups")?;
+        usize::try_from(g).ok().filter(|&g| g > 0).ok_or_else(|| bad(self.op, format!("groups must be positive, got {g}")))
+    }
     /// An int or a pair of non-negative ints ("1" or "1,2"), as PyTorch's _pair.
     pub fn pair(&self, name: &str) -> Result<[usize; 2]> {
         let v = self.ints(name)?;
@@ -375,11 +380,8 @@ pub static OPS: &[OpSpec] = &[
                 "valid" => crate::ops::conv::Padding::Valid,
                 _ => crate::ops::conv::Padding::Explicit(x.pair("padding")?),
             };
-            let groups = x.i("groups")?;
-            if groups <= 0 {
-                return Err(bad("conv2d", format!("groups must be positive, got {groups}")));
-            }
-            x.t("input")?.conv2d(x.t("weight")?, x.opt("bias"), x.pair("stride")?, padding, x.pair("dilation")?, groups as usize)
+            let groups = x.groups()?;
+            x.t("input")?.conv2d(x.t("weight")?, x.opt("bias"), x.pair("stride")?, padding, x.pair("dilation")?, groups)
         },
     },
     OpSpec {
@@ -389,18 +391,8 @@ pub static OPS: &[OpSpec] = &[
         optional: &["bias"],
         attrs: &[a("stride", "1"), a("padding", "0"), a("dilation", "1"), a("groups", "1")],
         run: |x| {
-            let groups = x.i("groups")?;
-            if groups <= 0 {
-                return Err(bad("conv3d", format!("groups must be positive, got {groups}")));
-            }
-            x.t("input")?.conv3d(
-                x.t("weight")?,
-                x.opt("bias"),
-                x.triple("stride")?,
-                x.triple("padding")?,
-                x.triple("dilation")?,
-                groups as usize,
-            )
+            let groups = x.groups()?;
+            x.t("input")?.conv3d(x.t("weight")?, x.opt("bias"), x.triple("stride")?, x.triple("padding")?, x.triple("dilation")?, groups)
         },
     },
     OpSpec {
@@ -410,17 +402,14 @@ pub static OPS: &[OpSpec] = &[
         optional: &["bias"],
         attrs: &[a("stride", "1"), a("padding", "0"), a("output_padding", "0"), a("groups", "1"), a("dilation", "1")],
         run: |x| {
-            let groups = x.i("groups")?;
-            if groups <= 0 {
-                return Err(bad("conv_transpose3d", format!("groups must be positive, got {groups}")));
-            }
+            let groups = x.groups()?;
             x.t("input")?.conv_transpose3d(
                 x.t("weight")?,
                 x.opt("bias"),
                 x.triple("stride")?,
                 x.triple("padding")?,
                 x.triple("output_padding")?,
-                groups as usize,
+                groups,
                 x.triple("dilation")?,
             )
         },
@@ -432,17 +421,14 @@ pub static OPS: &[OpSpec] = &[
         optional: &["bias"],
         attrs: &[a("stride", "1"), a("padding", "0"), a("output_padding", "0"), a("groups", "1"), a("dilation", "1")],
         run: |x| {
-            let groups = x.i("groups")?;
-            if groups <= 0 {
-                return Err(bad("conv_transpose2d", format!("groups must be positive, got {groups}")));
-            }
+            let groups = x.groups()?;
             x.t("input")?.conv_transpose2d(
                 x.t("weight")?,
                 x.opt("bias"),
                 x.pair("stride")?,
                 x.pair("padding")?,
                 x.pair("output_padding")?,
-                groups as usize,
+                groups,
                 x.pair("dilation")?,
             )
         },
