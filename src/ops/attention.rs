@@ -72,15 +72,44 @@ struct Sdpa {
     g: Geo,
 }
 
-/// D / 4 when the unrolled lanes kernels apply (no mask, D == Dv in 8, 16, 32, 40, 64).
-fn lanes_dim(g: &Geo) -> Option<usize> {
-    let ok = g.mask.is_none()
-        && g.d == g.dv
-        && g.d % 4 == 0
-        && [2, 4, 8, 10, 16].contains(&(g.d / 4))
-        && g.l.div_ceil(8) <= 65535
-        && g.s.div_ceil(8) <= 65535;
-    ok.then_some(g.d / 4)
+/// Entry points of the unrolled lanes kernels (shaders/gen/attention_lanes.py), per D / 4:
+/// forward, row statistics, query gradient, key/value gradient.
+const LANES: [(usize, [&str; 4]); 5] = [
+    (2, ["forward_lanes_2", "row_stats_lanes_2", "backward_q_lanes_2", "backward_kv_lanes_2"]),
+    (4, ["forward_lanes_4", "row_stats_lanes_4", "backward_q_lanes_4", "backward_kv_lanes_4"]),
+    (8, ["forward_lanes_8", "row_stats_lanes_8", "backward_q_lanes_8", "backward_kv_lanes_8"]),
+    (10, ["forward_lanes_10", "row_stats_lanes_10", "backward_q_lanes_10", "backward_kv_lanes_10"]),
+    (16, ["forward_lanes_16", "row_stats_lanes_16", "backward_q_lanes_16", "backward_kv_lanes_16"]),
+];
+
+/// Whether the lanes kernels apply at all: no mask, head dims multiples of 4 up to 64, grids in range.
+fn lanes_ok(g: &Geo) -> bool {
+    g.mask.is_none() && g.d % 4 == 0 && g.dv % 4 == 0 && g.d <= 64 && g.dv <= 64 && g.l.div_ceil(8) <= 65535 && g.s.div_ceil(8) <= 65535
+}
+
+/// The unrolled entries when D == Dv is one of the generated head dims.
+fn lanes_unrolled(g: &Geo) -> Option<&'static [&'static str; 4]> {
+    if !lanes_ok(g) || g.d != g.dv {
+        return None;
+    }
+    LANES.iter().find(|(d4, _)| *d4 == g.d / 4).map(|(_, e)| e)
+}
+
+impl Geo {
+    /// Lanes grid: 8 rows of one head per workgroup, heads folded over y and z.
+    fn lanes_grid(&self, rows: usize) -> [u32; 3] {
+        let bh = self.b * self.h;
+        [rows.div_ceil(8) as u32, bh.min(65535) as u32, bh.div_ceil(65535) as u32]
+    }
+    fn lanes_consts(&self) -> [(&'static str, f64); 4] {
+        let c = self.consts();
+        [c[0], c[1], ("D4", (self.d / 4) as f64), ("DV4", (self.dv / 4) as f64)]
+    }
+}
+
+/// vec4 bindings must cover whole vec4s; pool buffers are sized in 256-byte steps, so round up.
+fn v4(v: &BufView) -> BufView {
+    v.window(0, v.size.div_ceil(16) * 16)
 }
 
 impl Kernel for Sdpa {
@@ -91,46 +120,32 @@ impl Kernel for Sdpa {
         let g = &self.g;
         let d = ctx.temp(16);
         let b = bufs(ins, g.mask.is_some(), [Some(out), None, None], &d);
-        if g.mask.is_none() && g.d % 4 == 0 && g.dv % 4 == 0 && g.d <= 64 && g.dv <= 64 && g.l.div_ceil(8) <= 65535 {
-            let v4 = |v: &BufView| v.window(0, v.size.div_ceil(16) * 16);
-            let (q4, k4, vv4) = (v4(&ins[0]), v4(&ins[1]), v4(&ins[2]));
-            let o4 = v4(out);
+        if lanes_ok(g) {
+            let (q4, k4, vv4, o4) = (v4(&ins[0]), v4(&ins[1]), v4(&ins[2]), v4(out));
             let all = [b[0], b[1], b[2], b[3], b[4], b[5], b[6], &q4, &k4, &vv4, &o4];
-            let bh = g.b * g.h;
-            let groups = [g.l.div_ceil(8) as u32, bh.min(65535) as u32, bh.div_ceil(65535) as u32];
-            // Unrolled kernels for common head dims (shaders/gen/attention_lanes.py).
-            let unrolled = match (g.d == g.dv).then_some(g.d / 4) {
-                Some(2) => Some("forward_lanes_2"),
-                Some(4) => Some("forward_lanes_4"),
-                Some(8) => Some("forward_lanes_8"),
-                Some(10) => Some("forward_lanes_10"),
-                Some(16) => Some("forward_lanes_16"),
-                _ => None,
-            };
-            if let Some(entry) = unrolled {
-                let c = [g.consts()[0], g.consts()[1], ("D4", (g.d / 4) as f64), ("DV4", (g.dv / 4) as f64)];
-                return ctx.dispatch(self.name(), "attention", entry, &c, &all, &g.params(), groups);
-            }
-            let c = [g.consts()[0], g.consts()[1], ("D4", (g.d / 4) as f64), ("DV4", (g.dv / 4) as f64)];
-            return ctx.dispatch(self.name(), "attention", "forward_lanes", &c, &all, &g.params(), groups);
+            let entry = lanes_unrolled(g).map_or("forward_lanes", |e| e[0]);
+            return ctx.dispatch(self.name(), "attention", entry, &g.lanes_consts(), &all, &g.params(), g.lanes_grid(g.l));
         }
         ctx.dispatch(self.name(), "attention", "forward", &g.consts(), &b, &g.params(), grid((g.b * g.h * g.l) as u64, 64))
     }
     fn backward(&self, inputs: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let g = &self.g;
+        let nk = g.b * g.h * g.s;
+        // The per-row (log-sum-exp, dO . O) are computed once and shared by both gradient kernels.
         let mut ins = inputs.to_vec();
         ins.push(output.clone());
         ins.push(grad.clone());
-        let nk = g.b * g.h * g.s;
-        let need_q = inputs[0].requires_grad();
-        let need_kv = inputs[1].requires_grad() || inputs[2].requires_grad();
-        let gq = if need_q {
+        let stats = Tensor::record(Rc::new(SdpaRowStats { g: g.clone() }), ins, vec![g.b * g.h * g.l, 2])?;
+        let mut ins = inputs.to_vec();
+        ins.push(grad.clone());
+        ins.push(stats);
+        let gq = if inputs[0].requires_grad() {
             Some(Tensor::record(Rc::new(SdpaBackward { g: g.clone(), kv: false }), ins.clone(), inputs[0].shape().to_vec())?)
         } else {
             None
         };
         let (mut gk, mut gv) = (None, None);
-        if need_kv {
+        if inputs[1].requires_grad() || inputs[2].requires_grad() {
             let both = Tensor::record(Rc::new(SdpaBackward { g: g.clone(), kv: true }), ins, vec![nk * (g.d + g.dv)])?;
             gk = Some(both.slice(0, 0, (nk * g.d) as i64, 1)?.reshape(inputs[1].shape())?);
             gv = Some(both.slice(0, (nk * g.d) as i64, (nk * (g.d + g.dv)) as i64, 1)?.reshape(inputs[2].shape())?);
@@ -143,7 +158,35 @@ impl Kernel for Sdpa {
     }
 }
 
-/// Inputs (q, k, v, [mask], output, grad output). kv = false: grad of Q; true: grads of K and V.
+/// Inputs (q, k, v, [mask], output, grad output) -> per query row (log-sum-exp, sum_j dO_j O_j).
+struct SdpaRowStats {
+    g: Geo,
+}
+
+impl Kernel for SdpaRowStats {
+    fn name(&self) -> &'static str {
+        "sdpa_row_stats"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let g = &self.g;
+        let m = g.mask.is_some() as usize;
+        let (o, go) = (&ins[3 + m], &ins[4 + m]);
+        let d = ctx.temp(16);
+        if let Some(e) = lanes_unrolled(g) {
+            // The lanes entry reads O in the `v4` slot and dO in the `o4` slot.
+            let b = [&ins[0], &ins[1], &ins[2], &d, &d, out, &d, &v4(&ins[0]), &v4(&ins[1]), &v4(o), &v4(go)];
+            return ctx.dispatch(self.name(), "attention", e[1], &g.lanes_consts(), &b, &g.params(), g.lanes_grid(g.l));
+        }
+        // The generic entry reads O through binding 3 (the `v` slot).
+        let b = [&ins[0], &ins[1], o, if m == 1 { &ins[3] } else { &d }, go, out, &d];
+        ctx.dispatch(self.name(), "attention", "row_stats", &g.consts(), &b, &g.params(), grid((g.b * g.h * g.l) as u64, 64))
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        arg_err("sdpa_row_stats", "second-order gradients are not supported")
+    }
+}
+
+/// Inputs (q, k, v, [mask], grad output, row stats). kv = false: grad of Q; true: grads of K and V.
 struct SdpaBackward {
     g: Geo,
     kv: bool,
@@ -156,56 +199,18 @@ impl Kernel for SdpaBackward {
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let g = &self.g;
         let m = g.mask.is_some() as usize;
-        let (o, go) = (&ins[3 + m], &ins[4 + m]);
+        let (go, stats) = (&ins[3 + m], &ins[4 + m]);
         let d = ctx.temp(16);
-        let nq = (g.b * g.h * g.l) as u64;
-        let stats = ctx.temp(nq * 8);
-        let (p, c) = (g.params(), g.consts());
-        if let Some(d4) = lanes_dim(g) {
-            // Unrolled lanes kernels (shaders/gen/attention_lanes.py): lanes own rows, the other
-            // operand's rows are uniform loads.
-            let v4 = |v: &BufView| v.window(0, v.size.div_ceil(16) * 16);
-            let (q4, k4, vv4, o4, go4) = (v4(&ins[0]), v4(&ins[1]), v4(&ins[2]), v4(o), v4(go));
-            let bh = g.b * g.h;
-            let grid_rows = |rows: usize| [rows.div_ceil(8) as u32, bh.min(65535) as u32, bh.div_ceil(65535) as u32];
-            let cc = [c[0], c[1], ("D4", d4 as f64), ("DV4", d4 as f64)];
-            let entry = |base: &str| -> &'static str {
-                match (base, d4) {
-                    ("row_stats_lanes", 2) => "row_stats_lanes_2",
-                    ("row_stats_lanes", 4) => "row_stats_lanes_4",
-                    ("row_stats_lanes", 8) => "row_stats_lanes_8",
-                    ("row_stats_lanes", 10) => "row_stats_lanes_10",
-                    ("row_stats_lanes", _) => "row_stats_lanes_16",
-                    ("backward_q_lanes", 2) => "backward_q_lanes_2",
-                    ("backward_q_lanes", 4) => "backward_q_lanes_4",
-                    ("backward_q_lanes", 8) => "backward_q_lanes_8",
-                    ("backward_q_lanes", 10) => "backward_q_lanes_10",
-                    ("backward_q_lanes", _) => "backward_q_lanes_16",
-                    (_, 2) => "backward_kv_lanes_2",
-                    (_, 4) => "backward_kv_lanes_4",
-                    (_, 8) => "backward_kv_lanes_8",
-                    (_, 10) => "backward_kv_lanes_10",
-                    _ => "backward_kv_lanes_16",
-                }
-            };
-            let rs = [&ins[0], &ins[1], &ins[2], &d, &d, &stats, &d, &q4, &k4, &o4, &go4];
-            ctx.dispatch("sdpa_backward", "attention", entry("row_stats_lanes"), &cc, &rs, &p, grid_rows(g.l))?;
-            let bw = [&ins[0], &ins[1], &ins[2], &d, &d, &stats, out, &q4, &k4, &vv4, &go4];
-            return if self.kv {
-                ctx.dispatch("sdpa_backward", "attention", entry("backward_kv_lanes"), &cc, &bw, &p, grid_rows(g.s))
-            } else {
-                ctx.dispatch("sdpa_backward", "attention", entry("backward_q_lanes"), &cc, &bw, &p, grid_rows(g.l))
-            };
+        let rows = if self.kv { g.s } else { g.l };
+        if let Some(e) = lanes_unrolled(g) {
+            // Lanes own rows; the other operand's rows are uniform loads.
+            let b = [&ins[0], &ins[1], &ins[2], &d, &d, stats, out, &v4(&ins[0]), &v4(&ins[1]), &v4(&ins[2]), &v4(go)];
+            let entry = if self.kv { e[3] } else { e[2] };
+            return ctx.dispatch(self.name(), "attention", entry, &g.lanes_consts(), &b, &g.params(), g.lanes_grid(rows));
         }
-        // row_stats reads O through binding 3 (the `v` slot is only for the other entries).
-        let b = [&ins[0], &ins[1], o, if m == 1 { &ins[3] } else { &d }, go, &stats, &d];
-        ctx.dispatch("sdpa_backward", "attention", "row_stats", &c, &b, &p, grid(nq, 64))?;
-        let b = bufs(ins, m == 1, [Some(go), Some(&stats), Some(out)], &d);
-        if self.kv {
-            ctx.dispatch("sdpa_backward", "attention", "backward_kv", &c, &b, &p, grid((g.b * g.h * g.s) as u64, 64))
-        } else {
-            ctx.dispatch("sdpa_backward", "attention", "backward_q", &c, &b, &p, grid(nq, 64))
-        }
+        let b = bufs(ins, m == 1, [Some(go), Some(stats), Some(out)], &d);
+        let entry = if self.kv { "backward_kv" } else { "backward_q" };
+        ctx.dispatch(self.name(), "attention", entry, &g.consts(), &b, &g.params(), grid((g.b * g.h * rows) as u64, 64))
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
         arg_err("sdpa_backward", "second-order gradients are not supported")
