@@ -41,6 +41,15 @@ fn rand(dev: &Device, shape: &[usize], seed: u64, grad: bool) -> Tensor {
     Tensor::from_slice(dev, &v, shape).unwrap().requires_grad_(grad)
 }
 
+/// Backward of `y` with upstream gradient `g`: the gradients of `params`, which are then cleared so
+/// that the next iteration does not accumulate onto them.
+fn grads(y: Tensor, g: &Tensor, params: &[Tensor]) -> Result<Vec<Tensor>> {
+    y.backward_with(g)?;
+    let out = params.iter().map(|p| p.grad().expect("a benchmark parameter got no gradient")).collect();
+    params.iter().for_each(|p| p.zero_grad());
+    Ok(out)
+}
+
 /// Best time of `iters` iterations in ms: GPU timestamps if available, else wall clock. Also
 /// returns the per-kernel profile of the best iteration (empty without timestamps).
 fn time_profiled(dev: &Device, c: &Case, iters: usize) -> Result<(f64, geostereo::gpu::Profile)> {
@@ -143,11 +152,7 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         inputs: vec![rand(dev, &[mm, mm], 8, true), rand(dev, &[mm, mm], 9, true), rand(dev, &[mm, mm], 10, false)],
         run: Box::new(|x| {
             let y = x[0].matmul(&x[1])?;
-            y.backward_with(&x[2])?;
-            let g = vec![x[0].grad().unwrap(), x[1].grad().unwrap()];
-            x[0].zero_grad();
-            x[1].zero_grad();
-            Ok(g)
+            grads(y, &x[2], &x[..2])
         }),
     });
     for (c, hw) in [(q(64, 8), q(128, 16)), (q(320, 16), q(64, 8))] {
@@ -171,11 +176,7 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
             inputs: vec![rand(dev, &[1, c, hw, hw], 33, true), rand(dev, &[c, c, 3, 3], 34, true), rand(dev, &[1, c, hw, hw], 35, false)],
             run: Box::new(|x| {
                 let y = x[0].conv2d(&x[1], None, [1, 1], geostereo::ops::conv::Padding::Explicit([1, 1]), [1, 1], 1)?;
-                y.backward_with(&x[2])?;
-                let g = vec![x[0].grad().unwrap(), x[1].grad().unwrap()];
-                x[0].zero_grad();
-                x[1].zero_grad();
-                Ok(g)
+                grads(y, &x[2], &x[..2])
             }),
         });
     }
@@ -244,12 +245,7 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         ],
         run: Box::new(|x| {
             let y = x[0].scaled_dot_product_attention(&x[1], &x[2], None, false, None)?;
-            y.backward_with(&x[3])?;
-            let g = vec![x[0].grad().unwrap(), x[1].grad().unwrap(), x[2].grad().unwrap()];
-            for t in &x[..3] {
-                t.zero_grad();
-            }
-            Ok(g)
+            grads(y, &x[3], &x[..3])
         }),
     });
     let e = q(16 << 20, 1 << 16);
@@ -267,12 +263,7 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         flops: 0.0,
         bytes: 12.0 * e as f64,
         inputs: vec![rand(dev, &[e], 12, true), rand(dev, &[e], 13, false)],
-        run: Box::new(|x| {
-            x[0].gelu("none")?.backward_with(&x[1])?;
-            let g = x[0].grad().unwrap();
-            x[0].zero_grad();
-            Ok(vec![g])
-        }),
+        run: Box::new(|x| grads(x[0].gelu("none")?, &x[1], &x[..1])),
     });
     v.push(Case {
         name: "add",

@@ -270,7 +270,7 @@ impl Kernel for ConvTranspose2d {
         if self.bias {
             // Bias along channels, in place after the data pass (same command stream, ordered).
             let g = &self.geo;
-            let p = Params { ..g.params() };
+            let p = g.params();
             let dummy = ctx.temp(16);
             let n = g.x.iter().product::<usize>();
             ctx.dispatch("conv_transpose2d", "conv2d", "add_channel_bias", &[], &[out, &dummy, &ins[2], &dummy], &p, grid(n as u64, 64))?;
