@@ -169,6 +169,20 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
             }),
         });
         v.push(Case {
+            name: "conv2d_3x3_f16",
+            shape: format!("(1,{c},{hw},{hw})->{c} f16 storage"),
+            flops,
+            bytes: bytes / 2.0,
+            inputs: vec![
+                rand(dev, &[1, c, hw, hw], 30, false).to_dtype(geostereo::DType::F16).unwrap(),
+                rand(dev, &[c, c, 3, 3], 31, false).to_dtype(geostereo::DType::F16).unwrap(),
+                rand(dev, &[c], 32, false),
+            ],
+            run: Box::new(|x| {
+                Ok(vec![x[0].conv2d(&x[1], Some(&x[2]), [1, 1], geostereo::ops::conv::Padding::Explicit([1, 1]), [1, 1], 1)?])
+            }),
+        });
+        v.push(Case {
             name: "conv2d_3x3_bwd",
             shape: format!("(1,{c},{hw},{hw})->{c}"),
             flops: 2.0 * flops,
@@ -230,6 +244,14 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
             rand(dev, &[1, ah, al, ad], 46, false),
             rand(dev, &[1, ah, al, ad], 47, false),
         ],
+        run: Box::new(|x| Ok(vec![x[0].scaled_dot_product_attention(&x[1], &x[2], None, false, None)?])),
+    });
+    v.push(Case {
+        name: "sdpa_f16",
+        shape: format!("(1,{ah},{al},{ad}) f16 storage"),
+        flops: 4.0 * (ah * al * al * ad) as f64,
+        bytes: 8.0 * (ah * al * ad) as f64,
+        inputs: (45..48).map(|s| rand(dev, &[1, ah, al, ad], s, false).to_dtype(geostereo::DType::F16).unwrap()).collect(),
         run: Box::new(|x| Ok(vec![x[0].scaled_dot_product_attention(&x[1], &x[2], None, false, None)?])),
     });
     v.push(Case {

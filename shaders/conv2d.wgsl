@@ -155,6 +155,10 @@ fn add_channel_bias(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_
 // wid.z = sample x group. b1 = input, b2 = weight (read as vec4 through `wv`), b3 = bias, b4 = out.
 @group(0) @binding(5) var<storage, read_write> wv: array<vec4<f32>>;
 
+fn unpack4(v: vec2<u32>) -> vec4<f32> {
+    return vec4<f32>(unpack2x16float(v.x), unpack2x16float(v.y));
+}
+
 fn mac(acc: vec4<f32>, a: vec4<f32>, b0: vec4<f32>, b1: vec4<f32>, b2: vec4<f32>, b3: vec4<f32>) -> vec4<f32> {
     return fma(vec4<f32>(a.x), b0, fma(vec4<f32>(a.y), b1, fma(vec4<f32>(a.z), b2, fma(vec4<f32>(a.w), b3, acc))));
 }
@@ -335,6 +339,478 @@ fn forward_sg(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_i
         acc2_7_0 = mac(acc2_7_0, r7_2, b00, b10, b20, b30);
         acc2_7_1 = mac(acc2_7_1, r7_2, b01, b11, b21, b31);
         let av3 = wv[arow3 + kk];
+        let r0_3 = subgroupBroadcast(av3, 0u);
+        let r1_3 = subgroupBroadcast(av3, 1u);
+        let r2_3 = subgroupBroadcast(av3, 2u);
+        let r3_3 = subgroupBroadcast(av3, 3u);
+        let r4_3 = subgroupBroadcast(av3, 4u);
+        let r5_3 = subgroupBroadcast(av3, 5u);
+        let r6_3 = subgroupBroadcast(av3, 6u);
+        let r7_3 = subgroupBroadcast(av3, 7u);
+        acc3_0_0 = mac(acc3_0_0, r0_3, b00, b10, b20, b30);
+        acc3_0_1 = mac(acc3_0_1, r0_3, b01, b11, b21, b31);
+        acc3_1_0 = mac(acc3_1_0, r1_3, b00, b10, b20, b30);
+        acc3_1_1 = mac(acc3_1_1, r1_3, b01, b11, b21, b31);
+        acc3_2_0 = mac(acc3_2_0, r2_3, b00, b10, b20, b30);
+        acc3_2_1 = mac(acc3_2_1, r2_3, b01, b11, b21, b31);
+        acc3_3_0 = mac(acc3_3_0, r3_3, b00, b10, b20, b30);
+        acc3_3_1 = mac(acc3_3_1, r3_3, b01, b11, b21, b31);
+        acc3_4_0 = mac(acc3_4_0, r4_3, b00, b10, b20, b30);
+        acc3_4_1 = mac(acc3_4_1, r4_3, b01, b11, b21, b31);
+        acc3_5_0 = mac(acc3_5_0, r5_3, b00, b10, b20, b30);
+        acc3_5_1 = mac(acc3_5_1, r5_3, b01, b11, b21, b31);
+        acc3_6_0 = mac(acc3_6_0, r6_3, b00, b10, b20, b30);
+        acc3_6_1 = mac(acc3_6_1, r6_3, b01, b11, b21, b31);
+        acc3_7_0 = mac(acc3_7_0, r7_3, b00, b10, b20, b30);
+        acc3_7_1 = mac(acc3_7_1, r7_3, b01, b11, b21, b31);
+    }
+    for (var j = 0u; j < 4u; j++) {
+        let px0 = pix0 + 0u + j;
+        let px1 = pix0 + 4u + j;
+        if (c0 + 0u < cout_g) {
+            let co = gi * cout_g + c0 + 0u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_0_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_0_1[j] + bv; }
+        }
+        if (c0 + 1u < cout_g) {
+            let co = gi * cout_g + c0 + 1u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_1_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_1_1[j] + bv; }
+        }
+        if (c0 + 2u < cout_g) {
+            let co = gi * cout_g + c0 + 2u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_2_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_2_1[j] + bv; }
+        }
+        if (c0 + 3u < cout_g) {
+            let co = gi * cout_g + c0 + 3u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_3_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_3_1[j] + bv; }
+        }
+        if (c0 + 4u < cout_g) {
+            let co = gi * cout_g + c0 + 4u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_4_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_4_1[j] + bv; }
+        }
+        if (c0 + 5u < cout_g) {
+            let co = gi * cout_g + c0 + 5u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_5_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_5_1[j] + bv; }
+        }
+        if (c0 + 6u < cout_g) {
+            let co = gi * cout_g + c0 + 6u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_6_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_6_1[j] + bv; }
+        }
+        if (c0 + 7u < cout_g) {
+            let co = gi * cout_g + c0 + 7u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_7_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_7_1[j] + bv; }
+        }
+        if (c0 + 8u < cout_g) {
+            let co = gi * cout_g + c0 + 8u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_0_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_0_1[j] + bv; }
+        }
+        if (c0 + 9u < cout_g) {
+            let co = gi * cout_g + c0 + 9u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_1_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_1_1[j] + bv; }
+        }
+        if (c0 + 10u < cout_g) {
+            let co = gi * cout_g + c0 + 10u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_2_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_2_1[j] + bv; }
+        }
+        if (c0 + 11u < cout_g) {
+            let co = gi * cout_g + c0 + 11u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_3_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_3_1[j] + bv; }
+        }
+        if (c0 + 12u < cout_g) {
+            let co = gi * cout_g + c0 + 12u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_4_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_4_1[j] + bv; }
+        }
+        if (c0 + 13u < cout_g) {
+            let co = gi * cout_g + c0 + 13u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_5_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_5_1[j] + bv; }
+        }
+        if (c0 + 14u < cout_g) {
+            let co = gi * cout_g + c0 + 14u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_6_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_6_1[j] + bv; }
+        }
+        if (c0 + 15u < cout_g) {
+            let co = gi * cout_g + c0 + 15u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_7_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_7_1[j] + bv; }
+        }
+        if (c0 + 16u < cout_g) {
+            let co = gi * cout_g + c0 + 16u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc2_0_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc2_0_1[j] + bv; }
+        }
+        if (c0 + 17u < cout_g) {
+            let co = gi * cout_g + c0 + 17u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc2_1_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc2_1_1[j] + bv; }
+        }
+        if (c0 + 18u < cout_g) {
+            let co = gi * cout_g + c0 + 18u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc2_2_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc2_2_1[j] + bv; }
+        }
+        if (c0 + 19u < cout_g) {
+            let co = gi * cout_g + c0 + 19u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc2_3_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc2_3_1[j] + bv; }
+        }
+        if (c0 + 20u < cout_g) {
+            let co = gi * cout_g + c0 + 20u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc2_4_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc2_4_1[j] + bv; }
+        }
+        if (c0 + 21u < cout_g) {
+            let co = gi * cout_g + c0 + 21u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc2_5_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc2_5_1[j] + bv; }
+        }
+        if (c0 + 22u < cout_g) {
+            let co = gi * cout_g + c0 + 22u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc2_6_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc2_6_1[j] + bv; }
+        }
+        if (c0 + 23u < cout_g) {
+            let co = gi * cout_g + c0 + 23u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc2_7_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc2_7_1[j] + bv; }
+        }
+        if (c0 + 24u < cout_g) {
+            let co = gi * cout_g + c0 + 24u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc3_0_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc3_0_1[j] + bv; }
+        }
+        if (c0 + 25u < cout_g) {
+            let co = gi * cout_g + c0 + 25u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc3_1_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc3_1_1[j] + bv; }
+        }
+        if (c0 + 26u < cout_g) {
+            let co = gi * cout_g + c0 + 26u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc3_2_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc3_2_1[j] + bv; }
+        }
+        if (c0 + 27u < cout_g) {
+            let co = gi * cout_g + c0 + 27u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc3_3_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc3_3_1[j] + bv; }
+        }
+        if (c0 + 28u < cout_g) {
+            let co = gi * cout_g + c0 + 28u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc3_4_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc3_4_1[j] + bv; }
+        }
+        if (c0 + 29u < cout_g) {
+            let co = gi * cout_g + c0 + 29u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc3_5_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc3_5_1[j] + bv; }
+        }
+        if (c0 + 30u < cout_g) {
+            let co = gi * cout_g + c0 + 30u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc3_6_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc3_6_1[j] + bv; }
+        }
+        if (c0 + 31u < cout_g) {
+            let co = gi * cout_g + c0 + 31u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc3_7_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc3_7_1[j] + bv; }
+        }
+    }
+}
+
+// forward_sg_f16: the same tile with the input and weight in f16 storage (xh: two halves per
+// u32, wh: four per vec2<u32>), unpacked to f32 on load; products, sums and the output are f32.
+@group(0) @binding(7) var<storage, read_write> xh: array<u32>;
+@group(0) @binding(8) var<storage, read_write> wh: array<vec2<u32>>;
+
+fn xh_at(i: u32) -> f32 {
+    let v = unpack2x16float(xh[i >> 1u]);
+    return select(v.x, v.y, (i & 1u) == 1u);
+}
+
+fn taps_f16(base: vec4<i32>, ohs: vec4<i32>, ows: vec4<i32>, dy: i32, dx: i32, off: i32) -> vec4<f32> {
+    let ih = ohs + vec4<i32>(dy);
+    let iw = ows + vec4<i32>(dx);
+    let ok = (ih >= vec4<i32>(0)) & (ih < vec4<i32>(i32(p.h))) & (iw >= vec4<i32>(0)) & (iw < vec4<i32>(i32(p.w)));
+    let a = vec4<u32>(select(vec4<i32>(0), base + vec4<i32>(off), ok));
+    return select(vec4<f32>(0.0), vec4<f32>(xh_at(a.x), xh_at(a.y), xh_at(a.z), xh_at(a.w)), ok);
+}
+
+@compute @workgroup_size(8)
+fn forward_sg_f16(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let lane = lid.x;
+    let cin_g = p.cin / p.groups;
+    let cout_g = p.cout / p.groups;
+    let n = wid.z / p.groups;
+    let gi = wid.z % p.groups;
+    let c0 = wid.x * 32u;
+    let pix0 = (wid.y * 8u + lane) * 8u;
+    let npix = p.oh * p.ow;
+    let kk4 = cin_g * p.kh * p.kw / 4u;
+    // weight rows (vec4 index) of this lane's A rows
+    let arow0 = (gi * cout_g + min(c0 + 0u + lane, cout_g - 1u)) * kk4;
+    let arow1 = (gi * cout_g + min(c0 + 8u + lane, cout_g - 1u)) * kk4;
+    let arow2 = (gi * cout_g + min(c0 + 16u + lane, cout_g - 1u)) * kk4;
+    let arow3 = (gi * cout_g + min(c0 + 24u + lane, cout_g - 1u)) * kk4;
+    // per pixel: input offset of the tap (0, 0) and the strided output coordinates
+    let pp0 = vec4<u32>(min(pix0 + 0u, npix - 1u), min(pix0 + 1u, npix - 1u), min(pix0 + 2u, npix - 1u), min(pix0 + 3u, npix - 1u));
+    let ohs0 = vec4<i32>((pp0 / vec4<u32>(p.ow)) * vec4<u32>(p.sh)) - vec4<i32>(i32(p.ph));
+    let ows0 = vec4<i32>((pp0 % vec4<u32>(p.ow)) * vec4<u32>(p.sw)) - vec4<i32>(i32(p.pw));
+    let base0 = ohs0 * vec4<i32>(i32(p.w)) + ows0;
+    let pp1 = vec4<u32>(min(pix0 + 4u, npix - 1u), min(pix0 + 5u, npix - 1u), min(pix0 + 6u, npix - 1u), min(pix0 + 7u, npix - 1u));
+    let ohs1 = vec4<i32>((pp1 / vec4<u32>(p.ow)) * vec4<u32>(p.sh)) - vec4<i32>(i32(p.ph));
+    let ows1 = vec4<i32>((pp1 % vec4<u32>(p.ow)) * vec4<u32>(p.sw)) - vec4<i32>(i32(p.pw));
+    let base1 = ohs1 * vec4<i32>(i32(p.w)) + ows1;
+    var acc0_0_0 = vec4<f32>(0.0); var acc0_0_1 = vec4<f32>(0.0);
+    var acc0_1_0 = vec4<f32>(0.0); var acc0_1_1 = vec4<f32>(0.0);
+    var acc0_2_0 = vec4<f32>(0.0); var acc0_2_1 = vec4<f32>(0.0);
+    var acc0_3_0 = vec4<f32>(0.0); var acc0_3_1 = vec4<f32>(0.0);
+    var acc0_4_0 = vec4<f32>(0.0); var acc0_4_1 = vec4<f32>(0.0);
+    var acc0_5_0 = vec4<f32>(0.0); var acc0_5_1 = vec4<f32>(0.0);
+    var acc0_6_0 = vec4<f32>(0.0); var acc0_6_1 = vec4<f32>(0.0);
+    var acc0_7_0 = vec4<f32>(0.0); var acc0_7_1 = vec4<f32>(0.0);
+    var acc1_0_0 = vec4<f32>(0.0); var acc1_0_1 = vec4<f32>(0.0);
+    var acc1_1_0 = vec4<f32>(0.0); var acc1_1_1 = vec4<f32>(0.0);
+    var acc1_2_0 = vec4<f32>(0.0); var acc1_2_1 = vec4<f32>(0.0);
+    var acc1_3_0 = vec4<f32>(0.0); var acc1_3_1 = vec4<f32>(0.0);
+    var acc1_4_0 = vec4<f32>(0.0); var acc1_4_1 = vec4<f32>(0.0);
+    var acc1_5_0 = vec4<f32>(0.0); var acc1_5_1 = vec4<f32>(0.0);
+    var acc1_6_0 = vec4<f32>(0.0); var acc1_6_1 = vec4<f32>(0.0);
+    var acc1_7_0 = vec4<f32>(0.0); var acc1_7_1 = vec4<f32>(0.0);
+    var acc2_0_0 = vec4<f32>(0.0); var acc2_0_1 = vec4<f32>(0.0);
+    var acc2_1_0 = vec4<f32>(0.0); var acc2_1_1 = vec4<f32>(0.0);
+    var acc2_2_0 = vec4<f32>(0.0); var acc2_2_1 = vec4<f32>(0.0);
+    var acc2_3_0 = vec4<f32>(0.0); var acc2_3_1 = vec4<f32>(0.0);
+    var acc2_4_0 = vec4<f32>(0.0); var acc2_4_1 = vec4<f32>(0.0);
+    var acc2_5_0 = vec4<f32>(0.0); var acc2_5_1 = vec4<f32>(0.0);
+    var acc2_6_0 = vec4<f32>(0.0); var acc2_6_1 = vec4<f32>(0.0);
+    var acc2_7_0 = vec4<f32>(0.0); var acc2_7_1 = vec4<f32>(0.0);
+    var acc3_0_0 = vec4<f32>(0.0); var acc3_0_1 = vec4<f32>(0.0);
+    var acc3_1_0 = vec4<f32>(0.0); var acc3_1_1 = vec4<f32>(0.0);
+    var acc3_2_0 = vec4<f32>(0.0); var acc3_2_1 = vec4<f32>(0.0);
+    var acc3_3_0 = vec4<f32>(0.0); var acc3_3_1 = vec4<f32>(0.0);
+    var acc3_4_0 = vec4<f32>(0.0); var acc3_4_1 = vec4<f32>(0.0);
+    var acc3_5_0 = vec4<f32>(0.0); var acc3_5_1 = vec4<f32>(0.0);
+    var acc3_6_0 = vec4<f32>(0.0); var acc3_6_1 = vec4<f32>(0.0);
+    var acc3_7_0 = vec4<f32>(0.0); var acc3_7_1 = vec4<f32>(0.0);
+    // k = (ci, ky, kx) advanced by counters: no division in the loop
+    var ci = 0u;
+    var ky = 0u;
+    var kx = 0u;
+    let xbase = i32((n * p.cin + gi * cin_g) * p.h * p.w);
+    for (var kk = 0u; kk < kk4; kk++) {
+        let dy0 = i32(ky * p.dh);
+        let dx0 = i32(kx * p.dw);
+        let off0 = xbase + i32(ci * p.h * p.w) + dy0 * i32(p.w) + dx0;
+        let b00 = taps_f16(base0, ohs0, ows0, dy0, dx0, off0);
+        let b01 = taps_f16(base1, ohs1, ows1, dy0, dx0, off0);
+        kx += 1u;
+        if (kx == p.kw) { kx = 0u; ky += 1u; if (ky == p.kh) { ky = 0u; ci += 1u; } }
+        let dy1 = i32(ky * p.dh);
+        let dx1 = i32(kx * p.dw);
+        let off1 = xbase + i32(ci * p.h * p.w) + dy1 * i32(p.w) + dx1;
+        let b10 = taps_f16(base0, ohs0, ows0, dy1, dx1, off1);
+        let b11 = taps_f16(base1, ohs1, ows1, dy1, dx1, off1);
+        kx += 1u;
+        if (kx == p.kw) { kx = 0u; ky += 1u; if (ky == p.kh) { ky = 0u; ci += 1u; } }
+        let dy2 = i32(ky * p.dh);
+        let dx2 = i32(kx * p.dw);
+        let off2 = xbase + i32(ci * p.h * p.w) + dy2 * i32(p.w) + dx2;
+        let b20 = taps_f16(base0, ohs0, ows0, dy2, dx2, off2);
+        let b21 = taps_f16(base1, ohs1, ows1, dy2, dx2, off2);
+        kx += 1u;
+        if (kx == p.kw) { kx = 0u; ky += 1u; if (ky == p.kh) { ky = 0u; ci += 1u; } }
+        let dy3 = i32(ky * p.dh);
+        let dx3 = i32(kx * p.dw);
+        let off3 = xbase + i32(ci * p.h * p.w) + dy3 * i32(p.w) + dx3;
+        let b30 = taps_f16(base0, ohs0, ows0, dy3, dx3, off3);
+        let b31 = taps_f16(base1, ohs1, ows1, dy3, dx3, off3);
+        kx += 1u;
+        if (kx == p.kw) { kx = 0u; ky += 1u; if (ky == p.kh) { ky = 0u; ci += 1u; } }
+        let av0 = unpack4(wh[arow0 + kk]);
+        let r0_0 = subgroupBroadcast(av0, 0u);
+        let r1_0 = subgroupBroadcast(av0, 1u);
+        let r2_0 = subgroupBroadcast(av0, 2u);
+        let r3_0 = subgroupBroadcast(av0, 3u);
+        let r4_0 = subgroupBroadcast(av0, 4u);
+        let r5_0 = subgroupBroadcast(av0, 5u);
+        let r6_0 = subgroupBroadcast(av0, 6u);
+        let r7_0 = subgroupBroadcast(av0, 7u);
+        acc0_0_0 = mac(acc0_0_0, r0_0, b00, b10, b20, b30);
+        acc0_0_1 = mac(acc0_0_1, r0_0, b01, b11, b21, b31);
+        acc0_1_0 = mac(acc0_1_0, r1_0, b00, b10, b20, b30);
+        acc0_1_1 = mac(acc0_1_1, r1_0, b01, b11, b21, b31);
+        acc0_2_0 = mac(acc0_2_0, r2_0, b00, b10, b20, b30);
+        acc0_2_1 = mac(acc0_2_1, r2_0, b01, b11, b21, b31);
+        acc0_3_0 = mac(acc0_3_0, r3_0, b00, b10, b20, b30);
+        acc0_3_1 = mac(acc0_3_1, r3_0, b01, b11, b21, b31);
+        acc0_4_0 = mac(acc0_4_0, r4_0, b00, b10, b20, b30);
+        acc0_4_1 = mac(acc0_4_1, r4_0, b01, b11, b21, b31);
+        acc0_5_0 = mac(acc0_5_0, r5_0, b00, b10, b20, b30);
+        acc0_5_1 = mac(acc0_5_1, r5_0, b01, b11, b21, b31);
+        acc0_6_0 = mac(acc0_6_0, r6_0, b00, b10, b20, b30);
+        acc0_6_1 = mac(acc0_6_1, r6_0, b01, b11, b21, b31);
+        acc0_7_0 = mac(acc0_7_0, r7_0, b00, b10, b20, b30);
+        acc0_7_1 = mac(acc0_7_1, r7_0, b01, b11, b21, b31);
+        let av1 = unpack4(wh[arow1 + kk]);
+        let r0_1 = subgroupBroadcast(av1, 0u);
+        let r1_1 = subgroupBroadcast(av1, 1u);
+        let r2_1 = subgroupBroadcast(av1, 2u);
+        let r3_1 = subgroupBroadcast(av1, 3u);
+        let r4_1 = subgroupBroadcast(av1, 4u);
+        let r5_1 = subgroupBroadcast(av1, 5u);
+        let r6_1 = subgroupBroadcast(av1, 6u);
+        let r7_1 = subgroupBroadcast(av1, 7u);
+        acc1_0_0 = mac(acc1_0_0, r0_1, b00, b10, b20, b30);
+        acc1_0_1 = mac(acc1_0_1, r0_1, b01, b11, b21, b31);
+        acc1_1_0 = mac(acc1_1_0, r1_1, b00, b10, b20, b30);
+        acc1_1_1 = mac(acc1_1_1, r1_1, b01, b11, b21, b31);
+        acc1_2_0 = mac(acc1_2_0, r2_1, b00, b10, b20, b30);
+        acc1_2_1 = mac(acc1_2_1, r2_1, b01, b11, b21, b31);
+        acc1_3_0 = mac(acc1_3_0, r3_1, b00, b10, b20, b30);
+        acc1_3_1 = mac(acc1_3_1, r3_1, b01, b11, b21, b31);
+        acc1_4_0 = mac(acc1_4_0, r4_1, b00, b10, b20, b30);
+        acc1_4_1 = mac(acc1_4_1, r4_1, b01, b11, b21, b31);
+        acc1_5_0 = mac(acc1_5_0, r5_1, b00, b10, b20, b30);
+        acc1_5_1 = mac(acc1_5_1, r5_1, b01, b11, b21, b31);
+        acc1_6_0 = mac(acc1_6_0, r6_1, b00, b10, b20, b30);
+        acc1_6_1 = mac(acc1_6_1, r6_1, b01, b11, b21, b31);
+        acc1_7_0 = mac(acc1_7_0, r7_1, b00, b10, b20, b30);
+        acc1_7_1 = mac(acc1_7_1, r7_1, b01, b11, b21, b31);
+        let av2 = unpack4(wh[arow2 + kk]);
+        let r0_2 = subgroupBroadcast(av2, 0u);
+        let r1_2 = subgroupBroadcast(av2, 1u);
+        let r2_2 = subgroupBroadcast(av2, 2u);
+        let r3_2 = subgroupBroadcast(av2, 3u);
+        let r4_2 = subgroupBroadcast(av2, 4u);
+        let r5_2 = subgroupBroadcast(av2, 5u);
+        let r6_2 = subgroupBroadcast(av2, 6u);
+        let r7_2 = subgroupBroadcast(av2, 7u);
+        acc2_0_0 = mac(acc2_0_0, r0_2, b00, b10, b20, b30);
+        acc2_0_1 = mac(acc2_0_1, r0_2, b01, b11, b21, b31);
+        acc2_1_0 = mac(acc2_1_0, r1_2, b00, b10, b20, b30);
+        acc2_1_1 = mac(acc2_1_1, r1_2, b01, b11, b21, b31);
+        acc2_2_0 = mac(acc2_2_0, r2_2, b00, b10, b20, b30);
+        acc2_2_1 = mac(acc2_2_1, r2_2, b01, b11, b21, b31);
+        acc2_3_0 = mac(acc2_3_0, r3_2, b00, b10, b20, b30);
+        acc2_3_1 = mac(acc2_3_1, r3_2, b01, b11, b21, b31);
+        acc2_4_0 = mac(acc2_4_0, r4_2, b00, b10, b20, b30);
+        acc2_4_1 = mac(acc2_4_1, r4_2, b01, b11, b21, b31);
+        acc2_5_0 = mac(acc2_5_0, r5_2, b00, b10, b20, b30);
+        acc2_5_1 = mac(acc2_5_1, r5_2, b01, b11, b21, b31);
+        acc2_6_0 = mac(acc2_6_0, r6_2, b00, b10, b20, b30);
+        acc2_6_1 = mac(acc2_6_1, r6_2, b01, b11, b21, b31);
+        acc2_7_0 = mac(acc2_7_0, r7_2, b00, b10, b20, b30);
+        acc2_7_1 = mac(acc2_7_1, r7_2, b01, b11, b21, b31);
+        let av3 = unpack4(wh[arow3 + kk]);
         let r0_3 = subgroupBroadcast(av3, 0u);
         let r1_3 = subgroupBroadcast(av3, 1u);
         let r2_3 = subgroupBroadcast(av3, 2u);

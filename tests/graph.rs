@@ -208,6 +208,59 @@ fn safetensors_f16_weights_can_stay_f16_on_the_device() {
     assert_eq!(f["w"].dtype(), geostereo::DType::F32);
 }
 
+/// f16 storage for conv2d and attention: the inputs are rounded to f16 (relative error <= 2^-11
+/// each), everything after the load is f32. So the f16 kernels must match the f32 kernels run on
+/// the f16-rounded inputs to f32 accuracy (rel 1e-4, abs 1e-5), and the f32 kernels on the
+/// unrounded inputs to the rounding error those inputs carry: a conv output sums K = 108 products
+/// each off by up to 2^-10 relative (abs 1e-2 for |x|, |w| < 1); an attention output is a convex
+/// combination of rounded values with rounded weights (abs 2e-3).
+#[test]
+fn f16_conv2d_and_attention_match_f32_on_rounded_inputs() {
+    let dev = device();
+    if !dev.simd_subgroups() {
+        return; // the f16 kernels are the subgroup ones; other devices widen f16 to f32 first
+    }
+    let mut seed = 5;
+    let mut vals = |n: usize| (0..n).map(|_| lcg(&mut seed)).collect::<Vec<f32>>();
+    let round = |v: &[f32]| v.iter().map(|&x| half::f16::from_f32(x).to_f32()).collect::<Vec<f32>>();
+    let f16 = geostereo::DType::F16;
+    let check = |got: &[f32], want: &[f32], abs: f32, rel: f32, what: &str| {
+        assert_eq!(got.len(), want.len());
+        for (i, (g, w)) in got.iter().zip(want).enumerate() {
+            assert!((g - w).abs() <= abs + rel * w.abs(), "{what}[{i}]: {g} vs {w}");
+        }
+    };
+    // conv2d: odd spatial size, 12 input channels (K = 108), a partial output-channel tile.
+    let (xs, ws) = ([2, 12, 9, 7], [20, 12, 3, 3]);
+    let (xv, wv) = (vals(xs.iter().product()), vals(ws.iter().product()));
+    let conv = |x: &Tensor, w: &Tensor| {
+        x.conv2d(w, None, [1, 1], geostereo::ops::conv::Padding::Explicit([1, 1]), [1, 1], 1).unwrap().to_vec().unwrap()
+    };
+    let got = conv(&Tensor::from_slice_as(&dev, &xv, &xs, f16).unwrap(), &Tensor::from_slice_as(&dev, &wv, &ws, f16).unwrap());
+    let rounded = conv(&Tensor::from_slice(&dev, &round(&xv), &xs).unwrap(), &Tensor::from_slice(&dev, &round(&wv), &ws).unwrap());
+    let exact = conv(&Tensor::from_slice(&dev, &xv, &xs).unwrap(), &Tensor::from_slice(&dev, &wv, &ws).unwrap());
+    check(&got, &rounded, 1e-5, 1e-4, "conv2d f16 vs rounded");
+    check(&got, &exact, 1e-2, 1e-2, "conv2d f16 vs f32");
+    // attention: L and S not multiples of the 32-row / 8-key blocks, head dim 40.
+    let (qs, ks) = ([1, 2, 37, 40], [1, 2, 45, 40]);
+    let (qv, kv, vv) = (vals(qs.iter().product()), vals(ks.iter().product()), vals(ks.iter().product()));
+    let sdpa = |dt: Option<geostereo::DType>, r: bool| {
+        let t = |v: &[f32], s: &[usize]| {
+            let v = if r { round(v) } else { v.to_vec() };
+            match dt {
+                Some(d) => Tensor::from_slice_as(&dev, &v, s, d).unwrap(),
+                None => Tensor::from_slice(&dev, &v, s).unwrap(),
+            }
+        };
+        let y = t(&qv, &qs).scaled_dot_product_attention(&t(&kv, &ks), &t(&vv, &ks), None, false, None).unwrap();
+        assert_eq!(y.dtype(), geostereo::DType::F32);
+        y.to_vec().unwrap()
+    };
+    let got = sdpa(Some(f16), false);
+    check(&got, &sdpa(None, true), 1e-5, 1e-4, "sdpa f16 vs rounded");
+    check(&got, &sdpa(None, false), 2e-3, 1e-2, "sdpa f16 vs f32");
+}
+
 /// f16 storage with f32 accumulation: the products of two halves are exact in f32, so the result
 /// matches an f64 product of the rounded inputs to f32 accumulation accuracy (rel 1e-4, abs 1e-5).
 #[test]

@@ -25,6 +25,10 @@ def kernel():
     w("// wid.z = sample x group. b1 = input, b2 = weight (read as vec4 through `wv`), b3 = bias, b4 = out.")
     w("@group(0) @binding(5) var<storage, read_write> wv: array<vec4<f32>>;")
     w("")
+    w("fn unpack4(v: vec2<u32>) -> vec4<f32> {")
+    w("    return vec4<f32>(unpack2x16float(v.x), unpack2x16float(v.y));")
+    w("}")
+    w("")
     w("fn mac(acc: vec4<f32>, a: vec4<f32>, b0: vec4<f32>, b1: vec4<f32>, b2: vec4<f32>, b3: vec4<f32>) -> vec4<f32> {")
     w("    return fma(vec4<f32>(a.x), b0, fma(vec4<f32>(a.y), b1, fma(vec4<f32>(a.z), b2, fma(vec4<f32>(a.w), b3, acc))));")
     w("}")
@@ -38,8 +42,36 @@ def kernel():
     w("    return select(vec4<f32>(0.0), vec4<f32>(b1[a.x], b1[a.y], b1[a.z], b1[a.w]), ok);")
     w("}")
     w("")
+    forward(w, False)
+    w("")
+    w("// forward_sg_f16: the same tile with the input and weight in f16 storage (xh: two halves per")
+    w("// u32, wh: four per vec2<u32>), unpacked to f32 on load; products, sums and the output are f32.")
+    w("@group(0) @binding(7) var<storage, read_write> xh: array<u32>;")
+    w("@group(0) @binding(8) var<storage, read_write> wh: array<vec2<u32>>;")
+    w("")
+    w("fn xh_at(i: u32) -> f32 {")
+    w("    let v = unpack2x16float(xh[i >> 1u]);")
+    w("    return select(v.x, v.y, (i & 1u) == 1u);")
+    w("}")
+    w("")
+    w("fn taps_f16(base: vec4<i32>, ohs: vec4<i32>, ows: vec4<i32>, dy: i32, dx: i32, off: i32) -> vec4<f32> {")
+    w("    let ih = ohs + vec4<i32>(dy);")
+    w("    let iw = ows + vec4<i32>(dx);")
+    w("    let ok = (ih >= vec4<i32>(0)) & (ih < vec4<i32>(i32(p.h))) & (iw >= vec4<i32>(0)) & (iw < vec4<i32>(i32(p.w)));")
+    w("    let a = vec4<u32>(select(vec4<i32>(0), base + vec4<i32>(off), ok));")
+    w("    return select(vec4<f32>(0.0), vec4<f32>(xh_at(a.x), xh_at(a.y), xh_at(a.z), xh_at(a.w)), ok);")
+    w("}")
+    w("")
+    forward(w, True)
+    backward_weight(w)
+    w("// #endif")
+    return "\n".join(o) + "\n"
+
+
+def forward(w, f16):
+    name, taps, wload = ("forward_sg_f16", "taps_f16", "unpack4(wh[{}])") if f16 else ("forward_sg", "taps", "wv[{}]")
     w("@compute @workgroup_size(8)")
-    w("fn forward_sg(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {")
+    w(f"fn {name}(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {{")
     w("    let lane = lid.x;")
     w("    let cin_g = p.cin / p.groups;")
     w("    let cout_g = p.cout / p.groups;")
@@ -73,11 +105,11 @@ def kernel():
         w(f"        let dx{j} = i32(kx * p.dw);")
         w(f"        let off{j} = xbase + i32(ci * p.h * p.w) + dy{j} * i32(p.w) + dx{j};")
         for c in range(BNV):
-            w(f"        let b{j}{c} = taps(base{c}, ohs{c}, ows{c}, dy{j}, dx{j}, off{j});")
+            w(f"        let b{j}{c} = {taps}(base{c}, ohs{c}, ows{c}, dy{j}, dx{j}, off{j});")
         w("        kx += 1u;")
         w("        if (kx == p.kw) { kx = 0u; ky += 1u; if (ky == p.kh) { ky = 0u; ci += 1u; } }")
     for q in range(RB):
-        w(f"        let av{q} = wv[arow{q} + kk];")
+        w(f"        let av{q} = {wload.format(f'arow{q} + kk')};")
         for r in range(8):
             w(f"        let r{r}_{q} = subgroupBroadcast(av{q}, {r}u);")
         for r in range(8):
@@ -100,9 +132,6 @@ def kernel():
             w("        }")
     w("    }")
     w("}")
-    backward_weight(w)
-    w("// #endif")
-    return "\n".join(o) + "\n"
 
 
 def backward_weight(w):

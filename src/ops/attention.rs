@@ -4,7 +4,7 @@
 use super::binary::broadcast_strides;
 use crate::error::{arg_err, shape_err, Result};
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
-use crate::tensor::Tensor;
+use crate::tensor::{DType, Tensor};
 use std::rc::Rc;
 
 /// The shader keeps one row of D (and Dv) accumulators per invocation.
@@ -70,17 +70,36 @@ fn bufs<'a>(ins: &'a [BufView], has_mask: bool, rest: [Option<&'a BufView>; 3], 
 
 struct Sdpa {
     g: Geo,
+    /// q, k and v are f16 storage (forward_sg_f16_<D4>); accumulation stays f32.
+    f16: bool,
 }
 
-/// Entry points of the unrolled lanes kernels (shaders/gen/attention_lanes.py), per D / 4:
-/// forward, row statistics, query gradient, key/value gradient.
-const LANES: [(usize, [&str; 4]); 5] = [
-    (2, ["forward_lanes_2", "row_stats_lanes_2", "backward_q_lanes_2", "backward_kv_lanes_2"]),
-    (4, ["forward_lanes_4", "row_stats_lanes_4", "backward_q_lanes_4", "backward_kv_lanes_4"]),
-    (8, ["forward_lanes_8", "row_stats_lanes_8", "backward_q_lanes_8", "backward_kv_lanes_8"]),
-    (10, ["forward_lanes_10", "row_stats_lanes_10", "backward_q_lanes_10", "backward_kv_lanes_10"]),
-    (16, ["forward_lanes_16", "row_stats_lanes_16", "backward_q_lanes_16", "backward_kv_lanes_16"]),
-];
+/// Entry points of the kernels unrolled for one head dim D = Dv = 4 * d4: `lanes` (forward, row
+/// statistics, query gradient, key/value gradient; shaders/gen/attention_lanes.py) and `sg`, the
+/// subgroup versions (forward in f32 and f16 storage, row statistics, query gradient, key/value
+/// gradient; shaders/gen/attention_sg.py).
+struct Unrolled {
+    d4: usize,
+    lanes: [&'static str; 4],
+    sg: [&'static str; 5],
+}
+
+macro_rules! unrolled {
+    ($($d:literal),*) => {
+        [$(Unrolled {
+            d4: $d,
+            lanes: [concat!("forward_lanes_", $d), concat!("row_stats_lanes_", $d), concat!("backward_q_lanes_", $d), concat!("backward_kv_lanes_", $d)],
+            sg: [concat!("forward_sg_", $d), concat!("forward_sg_f16_", $d), concat!("row_stats_sg_", $d), concat!("backward_q_sg_", $d), concat!("backward_kv_sg_", $d)],
+        }),*]
+    };
+}
+
+const UNROLLED: [Unrolled; 5] = unrolled!(2, 4, 8, 10, 16);
+
+/// Rows per workgroup of the subgroup kernels (8 lanes x RB, RB_BWD in shaders/gen/attention_sg.py):
+/// forward and row statistics, then the two gradient kernels.
+const SG_ROWS: usize = 32;
+const SG_ROWS_BWD: usize = 16;
 
 /// Whether the lanes kernels apply at all: no mask, head dims multiples of 4 up to 64, grids in range.
 fn lanes_ok(g: &Geo) -> bool {
@@ -88,18 +107,18 @@ fn lanes_ok(g: &Geo) -> bool {
 }
 
 /// The unrolled entries when D == Dv is one of the generated head dims.
-fn lanes_unrolled(g: &Geo) -> Option<&'static [&'static str; 4]> {
+fn lanes_unrolled(g: &Geo) -> Option<&'static Unrolled> {
     if !lanes_ok(g) || g.d != g.dv {
         return None;
     }
-    LANES.iter().find(|(d4, _)| *d4 == g.d / 4).map(|(_, e)| e)
+    UNROLLED.iter().find(|u| u.d4 == g.d / 4)
 }
 
 impl Geo {
     /// Lanes grid: 8 rows of one head per workgroup, heads folded over y and z.
-    fn lanes_grid(&self, rows: usize) -> [u32; 3] {
+    fn lanes_grid(&self, rows: usize, per_group: usize) -> [u32; 3] {
         let bh = self.b * self.h;
-        [rows.div_ceil(8) as u32, bh.min(65535) as u32, bh.div_ceil(65535) as u32]
+        [rows.div_ceil(per_group) as u32, bh.min(65535) as u32, bh.div_ceil(65535) as u32]
     }
     fn lanes_consts(&self) -> [(&'static str, f64); 4] {
         let c = self.consts();
@@ -122,15 +141,33 @@ impl Kernel for Sdpa {
         let b = bufs(ins, g.mask.is_some(), [Some(out), None, None], &d);
         if lanes_ok(g) {
             let (q4, k4, vv4, o4) = (v4(&ins[0]), v4(&ins[1]), v4(&ins[2]), v4(out));
+            if let Some(u) = lanes_unrolled(g).filter(|_| ctx.simd_subgroups()) {
+                let all = [b[0], b[1], b[2], b[3], b[4], b[5], b[6], &q4, &k4, &vv4, &o4, &q4, &k4, &vv4];
+                let entry = if self.f16 { u.sg[1] } else { u.sg[0] };
+                return ctx.dispatch(
+                    self.name(),
+                    "attention+subgroups",
+                    entry,
+                    &g.lanes_consts(),
+                    &all,
+                    &g.params(),
+                    g.lanes_grid(g.l, SG_ROWS),
+                );
+            }
             let all = [b[0], b[1], b[2], b[3], b[4], b[5], b[6], &q4, &k4, &vv4, &o4];
-            let entry = lanes_unrolled(g).map_or("forward_lanes", |e| e[0]);
-            return ctx.dispatch(self.name(), "attention", entry, &g.lanes_consts(), &all, &g.params(), g.lanes_grid(g.l));
+            let entry = lanes_unrolled(g).map_or("forward_lanes", |u| u.lanes[0]);
+            return ctx.dispatch(self.name(), "attention", entry, &g.lanes_consts(), &all, &g.params(), g.lanes_grid(g.l, 8));
         }
         ctx.dispatch(self.name(), "attention", "forward", &g.consts(), &b, &g.params(), grid((g.b * g.h * g.l) as u64, 64))
+    }
+    fn accepts_f16(&self) -> bool {
+        self.f16
     }
     fn backward(&self, inputs: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let g = &self.g;
         let nk = g.b * g.h * g.s;
+        // Gradients are f32; f16 operands are widened for the backward kernels.
+        let inputs = &super::cast::widen_all(inputs)?;
         // The per-row (log-sum-exp, dO . O) are computed once and shared by both gradient kernels.
         let mut ins = inputs.to_vec();
         ins.push(output.clone());
@@ -172,10 +209,21 @@ impl Kernel for SdpaRowStats {
         let m = g.mask.is_some() as usize;
         let (o, go) = (&ins[3 + m], &ins[4 + m]);
         let d = ctx.temp(16);
-        if let Some(e) = lanes_unrolled(g) {
-            // The lanes entry reads O in the `v4` slot and dO in the `o4` slot.
-            let b = [&ins[0], &ins[1], &ins[2], &d, &d, out, &d, &v4(&ins[0]), &v4(&ins[1]), &v4(o), &v4(go)];
-            return ctx.dispatch(self.name(), "attention", e[1], &g.lanes_consts(), &b, &g.params(), g.lanes_grid(g.l));
+        if let Some(u) = lanes_unrolled(g) {
+            // The unrolled entries read O in the `v4` slot and dO in the `o4` slot.
+            let b = [&ins[0], &ins[1], &ins[2], &d, &d, out, &d, &v4(&ins[0]), &v4(&ins[1]), &v4(o), &v4(go), &d, &d, &d, &d];
+            if ctx.simd_subgroups() {
+                return ctx.dispatch(
+                    self.name(),
+                    "attention+subgroups",
+                    u.sg[2],
+                    &g.lanes_consts(),
+                    &b,
+                    &g.params(),
+                    g.lanes_grid(g.l, SG_ROWS),
+                );
+            }
+            return ctx.dispatch(self.name(), "attention", u.lanes[1], &g.lanes_consts(), &b[..11], &g.params(), g.lanes_grid(g.l, 8));
         }
         // The generic entry reads O through binding 3 (the `v` slot).
         let b = [&ins[0], &ins[1], o, if m == 1 { &ins[3] } else { &d }, go, out, &d];
@@ -202,11 +250,24 @@ impl Kernel for SdpaBackward {
         let (go, stats) = (&ins[3 + m], &ins[4 + m]);
         let d = ctx.temp(16);
         let rows = if self.kv { g.s } else { g.l };
-        if let Some(e) = lanes_unrolled(g) {
-            // Lanes own rows; the other operand's rows are uniform loads.
-            let b = [&ins[0], &ins[1], &ins[2], &d, &d, stats, out, &v4(&ins[0]), &v4(&ins[1]), &v4(&ins[2]), &v4(go)];
-            let entry = if self.kv { e[3] } else { e[2] };
-            return ctx.dispatch(self.name(), "attention", entry, &g.lanes_consts(), &b, &g.params(), g.lanes_grid(rows));
+        if let Some(u) = lanes_unrolled(g) {
+            // Lanes own rows (query rows for dQ, key rows for dK and dV).
+            let b =
+                [&ins[0], &ins[1], &ins[2], &d, &d, stats, out, &v4(&ins[0]), &v4(&ins[1]), &v4(&ins[2]), &v4(go), &d, &d, &d, &v4(out)];
+            if ctx.simd_subgroups() {
+                let entry = if self.kv { u.sg[4] } else { u.sg[3] };
+                return ctx.dispatch(
+                    self.name(),
+                    "attention+subgroups",
+                    entry,
+                    &g.lanes_consts(),
+                    &b,
+                    &g.params(),
+                    g.lanes_grid(rows, SG_ROWS_BWD),
+                );
+            }
+            let entry = if self.kv { u.lanes[3] } else { u.lanes[2] };
+            return ctx.dispatch(self.name(), "attention", entry, &g.lanes_consts(), &b[..11], &g.params(), g.lanes_grid(rows, 8));
         }
         let b = bufs(ins, m == 1, [Some(go), Some(stats), Some(out)], &d);
         let entry = if self.kv { "backward_kv" } else { "backward_q" };
@@ -260,8 +321,13 @@ impl Tensor {
             causal: is_causal,
             mask: attn_mask.map(|m| m.shape().to_vec()),
         };
-        let mut ins = vec![self.clone(), key.clone(), value.clone()];
-        ins.extend(attn_mask.cloned());
-        Tensor::record(Rc::new(Sdpa { g }), ins, vec![q[0], q[1], q[2], v[3]])
+        // f16 storage runs on its own kernel when q, k and v are all f16 and the subgroup kernel
+        // applies; otherwise f16 operands are widened to f32 first.
+        let all16 = [self, key, value].iter().all(|t| t.dtype() == DType::F16);
+        let f16 = all16 && self.device().simd_subgroups() && lanes_unrolled(&g).is_some();
+        let widen = |t: &Tensor| if f16 { Ok(t.clone()) } else { t.to_dtype(DType::F32) };
+        let mut ins = vec![widen(self)?, widen(key)?, widen(value)?];
+        ins.extend(attn_mask.map(|m| m.to_dtype(DType::F32)).transpose()?);
+        Tensor::record(Rc::new(Sdpa { g, f16 }), ins, vec![q[0], q[1], q[2], v[3]])
     }
 }

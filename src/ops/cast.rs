@@ -46,3 +46,8 @@ impl Tensor {
         Tensor::record_as(Rc::new(Cast { to: dtype, n: self.numel() }), vec![self.clone()], self.shape().to_vec(), dtype)
     }
 }
+
+/// The tensors with every f16 one widened to f32 (for the backward of ops that read f16 storage).
+pub(crate) fn widen_all(ts: &[Tensor]) -> Result<Vec<Tensor>> {
+    ts.iter().map(|t| t.to_dtype(DType::F32)).collect()
+}

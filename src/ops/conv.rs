@@ -3,7 +3,7 @@
 //! backward-weight; the bias gradient is a reduction of the output gradient.
 use crate::error::{arg_err, shape_err, Result};
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
-use crate::tensor::Tensor;
+use crate::tensor::{DType, Tensor};
 use std::rc::Rc;
 
 #[repr(C)]
@@ -84,6 +84,8 @@ struct Conv2d {
     bias: bool,
     /// Whether the device runs the subgroup kernels (decides the backward's chunking).
     simd: bool,
+    /// Input and weight are f16 storage (forward_sg_f16); accumulation and output are f32.
+    f16: bool,
 }
 
 impl Kernel for Conv2d {
@@ -112,13 +114,24 @@ impl Kernel for Conv2d {
             // Implicit GEMM (shaders/gen/conv2d_sg.py): 32 output channels x 64 pixels per workgroup.
             let wv = ins[1].window(0, ins[1].size.div_ceil(16) * 16);
             let groups = [cout_g.div_ceil(32) as u32, npix.div_ceil(64) as u32, (g.out[0] * g.spec.groups) as u32];
+            if self.f16 {
+                // Bindings 7 and 8 are the f16 views of input and weight; 6 belongs to backward_weight_sg.
+                let d = ctx.temp(16);
+                let b = [&ins[0], &ins[1], bias, out, &wv, &d, &ins[0], &wv];
+                return ctx.dispatch("conv2d", "conv2d+subgroups", "forward_sg_f16", &c, &b, &g.params(), groups);
+            }
             return ctx.dispatch("conv2d", "conv2d+subgroups", "forward_sg", &c, &[&ins[0], &ins[1], bias, out, &wv], &g.params(), groups);
         }
         let groups = [(g.out[3].div_ceil(4) as u32).div_ceil(8), (g.wt[0] / cob) as u32, z as u32];
         ctx.dispatch("conv2d", "conv2d", "forward", &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups)
     }
+    fn accepts_f16(&self) -> bool {
+        self.f16
+    }
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let g = &self.geo;
+        // Gradients are f32; f16 operands are widened for the backward kernels.
+        let inputs = &super::cast::widen_all(inputs)?;
         let gx = if !inputs[0].requires_grad() {
             None
         } else if let Some(gx) = backward_data_as_conv(g, grad, &inputs[1])? {
@@ -409,6 +422,10 @@ impl Tensor {
                 return shape_err(op, format!("bias {:?} for {} output channels", b.shape(), w[0]));
             }
         }
+        // f16 storage runs on forward_sg_f16 when input and weight are both f16 and the subgroup
+        // kernel applies (a pointwise conv goes to matmul's f16 kernel); otherwise they are widened.
+        let simd = self.device().simd_subgroups();
+        let f16 = self.dtype() == DType::F16 && weight.dtype() == DType::F16 && simd && (w[1] * w[2] * w[3]) % 4 == 0;
         let mut input = self.clone();
         let pad = match padding {
             Padding::Explicit(p) => p,
@@ -420,7 +437,11 @@ impl Tensor {
                 // Total d (k - 1); an odd total puts the extra row/column at the end, as PyTorch does.
                 let tot = [dilation[0] * (w[2] - 1), dilation[1] * (w[3] - 1)];
                 if tot[0] % 2 == 1 || tot[1] % 2 == 1 {
-                    input = input.pad(&[0, (tot[1] % 2) as i64, 0, (tot[0] % 2) as i64], super::PadMode::Constant, 0.0)?;
+                    input = input.to_dtype(DType::F32)?.pad(
+                        &[0, (tot[1] % 2) as i64, 0, (tot[0] % 2) as i64],
+                        super::PadMode::Constant,
+                        0.0,
+                    )?;
                 }
                 [tot[0] / 2, tot[1] / 2]
             }
@@ -452,7 +473,11 @@ impl Tensor {
             inputs.push(b.clone());
         }
         super::check_rank(op, &out)?;
-        let simd = self.device().simd_subgroups();
-        Tensor::record(Rc::new(Conv2d { geo, bias: bias.is_some(), simd }), inputs, out.to_vec())
+        let f16 = f16 && inputs[0].dtype() == DType::F16 && xs[0] * groups <= 65535;
+        if !f16 {
+            inputs[0] = inputs[0].to_dtype(DType::F32)?;
+            inputs[1] = inputs[1].to_dtype(DType::F32)?;
+        }
+        Tensor::record(Rc::new(Conv2d { geo, bias: bias.is_some(), simd, f16 }), inputs, out.to_vec())
     }
 }
