@@ -44,12 +44,15 @@ impl Tensor {
         } else {
             self.clone()
         };
+        // Depth moves next to the batch once, (N, Cin, Dp, H, W) -> (N, Dp, Cin, H, W), so that each
+        // tap's input is one slice along it (a contiguous block when N = 1 and stride 1).
+        let xp = xp.permute(&[0, 2, 1, 3, 4])?;
         let mut acc: Option<Tensor> = None;
         for kz in 0..w[2] {
             let start = kz * dilation[0];
             let end = start + (od - 1) * stride[0] + 1;
-            // (N, Cin, OD, H, W) -> (N OD, Cin, H, W)
-            let xs = xp.slice(2, start as i64, end as i64, stride[0])?.permute(&[0, 2, 1, 3, 4])?.reshape(&[n * od, cin, h, wd])?;
+            // (N, OD, Cin, H, W) -> (N OD, Cin, H, W)
+            let xs = xp.slice(1, start as i64, end as i64, stride[0])?.reshape(&[n * od, cin, h, wd])?;
             let wk = weight.slice(2, kz as i64, kz as i64 + 1, 1)?.reshape(&[w[0], w[1], w[3], w[4]])?;
             let b = if kz == 0 { bias } else { None };
             let y =

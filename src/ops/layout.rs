@@ -75,6 +75,21 @@ fn encode_gather(
 ) -> Result<()> {
     let n = numel(out_shape);
     let (mut s, mut t) = coalesce_strided(out_shape, istrides);
+    // A run too long for one grid dim (a contiguous copy, say) is split in two by a divisor, so
+    // that it still gets the 3-D kernels: the folded 1-D one pays a division per dim per element.
+    if s.len() < 3 && s.last().is_some_and(|&l| l > 65535 * 64) {
+        let (l, st) = (s.pop().unwrap_or(1), t.pop().unwrap_or(1));
+        match (l.div_ceil(65535 * 64)..=65535).find(|r| l % r == 0) {
+            Some(r) => {
+                s.extend([r, l / r]);
+                t.extend([st * (l / r), st]);
+            }
+            None => {
+                s.push(l);
+                t.push(st);
+            }
+        }
+    }
     if s.len() <= 3 {
         while s.len() < 3 {
             s.insert(0, 1);
