@@ -29,3 +29,26 @@ fn powf_(x: f32, e: f32) -> f32 {
     }
     return pow(x, e);
 }
+
+// tanh without overflow for large |x|.
+fn tanh_(x: f32) -> f32 {
+    let t = exp(-2.0 * abs(x));
+    return sign(x) * (1.0 - t) / (1.0 + t);
+}
+
+fn sigmoid_(x: f32) -> f32 {
+    if (x >= 0.0) {
+        return 1.0 / (1.0 + exp(-x));
+    }
+    let e = exp(x);
+    return e / (1.0 + e);
+}
+
+// Parameters of the stereo families (cost_volume, disparity, geometry): one layout, the fields
+// each kernel reads documented at its entry point (src/ops/stereo/mod.rs mirrors it).
+struct StereoP {
+    b: u32, c: u32, h: u32, w: u32,
+    d: u32, g: u32, h2: u32, w2: u32,
+    r: u32, s: u32, k: u32, flag: u32,
+    f0: f32, f1: f32, pad0: u32, pad1: u32,
+}

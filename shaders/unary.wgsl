@@ -22,20 +22,6 @@ fn erf_(x: f32) -> f32 {
     return select(r - 1.0, 1.0 - r, x >= 0.0);
 }
 
-// tanh without overflow for large |x|.
-fn tanh_(x: f32) -> f32 {
-    let t = exp(-2.0 * abs(x));
-    return sign(x) * (1.0 - t) / (1.0 + t);
-}
-
-fn sigmoid_(x: f32) -> f32 {
-    if (x >= 0.0) {
-        return 1.0 / (1.0 + exp(-x));
-    }
-    let e = exp(x);
-    return e / (1.0 + e);
-}
-
 fn f(x: f32) -> f32 {
     switch OP {
         case 0u: { return -x; }

@@ -31,6 +31,11 @@ pub struct Multi {
     pub run: fn(&Args) -> Result<(Tensor, Vec<Option<Tensor>>)>,
 }
 
+fn warp_call(x: &Args) -> Result<(Tensor, Vec<Option<Tensor>>)> {
+    let (y, mask) = x.t("image")?.warp_right_to_left(x.t("disparity")?)?;
+    Ok((y, vec![Some(mask)]))
+}
+
 fn batch_norm_call(x: &Args) -> Result<(Tensor, Vec<Option<Tensor>>)> {
     // Running statistics are state, not differentiable inputs: use their values only.
     let rm = x.opt("running_mean").map(|t| t.detach());
@@ -140,8 +145,17 @@ impl Attrs {
     }
     /// The `groups` attribute of the convolutions: a positive integer.
     pub fn groups(&self) -> Result<usize> {
-        let g = self.i("groups")?;
-        usize::try_from(g).ok().filter(|&g| g > 0).ok_or_else(|| bad(self.op, format!("groups must be positive, got {g}")))
+        self.positive("groups")
+    }
+    /// A positive integer attribute.
+    pub fn positive(&self, name: &str) -> Result<usize> {
+        let g = self.i(name)?;
+        usize::try_from(g).ok().filter(|&g| g > 0).ok_or_else(|| bad(self.op, format!("{name} must be positive, got {g}")))
+    }
+    /// A non-negative integer attribute.
+    pub fn count(&self, name: &str) -> Result<usize> {
+        let g = self.i(name)?;
+        usize::try_from(g).map_err(|_| bad(self.op, format!("{name} must not be negative, got {g}")))
     }
     /// An int or a pair of non-negative ints ("1" or "1,2"), as PyTorch's _pair.
     pub fn pair(&self, name: &str) -> Result<[usize; 2]> {
@@ -600,6 +614,64 @@ pub static OPS: &[OpSpec] = &[
         optional: &[],
         attrs: &[req("pad"), a("mode", "constant"), a("value", "0")],
         run: |x| x.t("input")?.pad(&x.ints("pad")?, PadMode::parse(&x.s("mode")?)?, x.f("value")?),
+    },
+    // ---- stereo branch and geometry couplings (src/ops/stereo)
+    OpSpec {
+        multi: None,
+        name: "group_corr",
+        inputs: &["left", "right"],
+        optional: &[],
+        attrs: &[req("groups"), req("max_disp"), a("normalize", "false")],
+        run: |x| x.t("left")?.group_corr(x.t("right")?, x.positive("groups")?, x.positive("max_disp")?, x.b("normalize")?),
+    },
+    OpSpec {
+        multi: None,
+        name: "concat_volume",
+        inputs: &["left", "right"],
+        optional: &[],
+        attrs: &[req("max_disp")],
+        run: |x| x.t("left")?.concat_volume(x.t("right")?, x.positive("max_disp")?),
+    },
+    OpSpec {
+        multi: None,
+        name: "corr_lookup",
+        inputs: &["volume", "coords"],
+        optional: &[],
+        attrs: &[req("radius")],
+        run: |x| x.t("volume")?.corr_lookup(x.t("coords")?, x.count("radius")?),
+    },
+    OpSpec { multi: None, name: "soft_argmin", inputs: &["input"], optional: &[], attrs: &[], run: |x| x.t("input")?.soft_argmin() },
+    OpSpec {
+        multi: None,
+        name: "conv_gru",
+        inputs: &["h", "z", "q"],
+        optional: &[],
+        attrs: &[],
+        run: |x| x.t("h")?.conv_gru(x.t("z")?, x.t("q")?),
+    },
+    OpSpec {
+        multi: None,
+        name: "context_upsample",
+        inputs: &["disparity", "mask"],
+        optional: &[],
+        attrs: &[],
+        run: |x| x.t("disparity")?.context_upsample(x.t("mask")?),
+    },
+    OpSpec {
+        multi: None,
+        name: "d2n",
+        inputs: &["disparity"],
+        optional: &[],
+        attrs: &[req("max_disp"), a("eps", "0.001"), a("kernel_size", "3")],
+        run: |x| x.t("disparity")?.d2n(x.f("max_disp")?, x.f("eps")?, x.positive("kernel_size")?),
+    },
+    OpSpec {
+        multi: Some(Multi { names: &["mask"], run: warp_call }),
+        name: "warp_right_to_left",
+        inputs: &["image", "disparity"],
+        optional: &[],
+        attrs: &[],
+        run: |x| Ok(warp_call(x)?.0),
     },
 ];
 

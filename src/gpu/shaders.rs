@@ -18,6 +18,10 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ("grid_sample", include_str!("../../shaders/grid_sample.wgsl")),
     ("layout", include_str!("../../shaders/layout.wgsl")),
     ("resample", include_str!("../../shaders/resample.wgsl")),
+    ("cost_volume", include_str!("../../shaders/cost_volume.wgsl")),
+    ("disparity", include_str!("../../shaders/disparity.wgsl")),
+    ("gru", include_str!("../../shaders/gru.wgsl")),
+    ("geometry", include_str!("../../shaders/geometry.wgsl")),
     ("window", include_str!("../../shaders/window.wgsl")),
     ("peak", include_str!("../../shaders/peak.wgsl")),
 ];

@@ -14,6 +14,7 @@ pub mod reduce;
 pub mod reference;
 pub mod resample;
 pub mod softmax;
+pub mod stereo;
 pub mod unary;
 pub mod window;
 

@@ -6,6 +6,8 @@ use crate::error::{arg_err, Result};
 use crate::tensor::numel;
 use std::collections::BTreeMap;
 
+mod stereo;
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct RefTensor {
     pub shape: Vec<usize>,
@@ -951,6 +953,14 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
             _ => input()?.clone(),
         },
         "pad" => pad(input()?, &a.ints("pad")?, &a.s("mode")?, a.f("value")? as f64)?,
+        "group_corr" => stereo::group_corr(t("left")?, t("right")?, a)?,
+        "concat_volume" => stereo::concat_volume(t("left")?, t("right")?, a)?,
+        "corr_lookup" => stereo::corr_lookup(t("volume")?, t("coords")?, a)?,
+        "soft_argmin" => stereo::soft_argmin(input()?),
+        "conv_gru" => stereo::conv_gru(t("h")?, t("z")?, t("q")?),
+        "context_upsample" => stereo::context_upsample(t("disparity")?, t("mask")?),
+        "d2n" => stereo::d2n(t("disparity")?, a)?,
+        "warp_right_to_left" => stereo::warp(t("image")?, t("disparity")?),
         other => return arg_err(other, "no f64 reference for this op"),
     })
 }

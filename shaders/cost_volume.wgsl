@@ -1,0 +1,234 @@
+// Cost volumes of the stereo branch. left / right features (B, C, H, W); disparity d pairs left
+// pixel w with right pixel w - d. Every backward is a gather over the outputs that read an input
+// element (no atomics): a left element is read by its own pixel's D disparities, a right element
+// at w' by the left pixels w' + d.
+//   group_corr (B, G, D, H, W): mean over the C / G channels of a group of left * right, or with
+//     NORMALIZE the cosine of the two group vectors (F.normalize, eps 1e-12); 0 where w < d.
+//   concat_volume (B, 2C, D, H, W): left in the first C channels, right shifted by d in the
+//     others (0 where w < d).
+//   corr_lookup (B, 2r + 1, H, W): a row volume (B, H, W, W2) sampled linearly at coords + k - r
+//     (k = 0 .. 2r) along its last axis, zero outside [0, W2 - 1] (RAFT-Stereo's lookup).
+override NORMALIZE: u32 = 0u;
+
+@group(0) @binding(0) var<uniform> p: StereoP;
+@group(0) @binding(1) var<storage, read_write> b1: array<f32>;
+@group(0) @binding(2) var<storage, read_write> b2: array<f32>;
+@group(0) @binding(3) var<storage, read_write> b3: array<f32>;
+@group(0) @binding(4) var<storage, read_write> b4: array<f32>;
+@group(0) @binding(5) var<storage, read_write> b5: array<f32>;
+
+fn feat(bb: u32, ch: u32, hh: u32, ww: u32) -> u32 {
+    return ((bb * p.c + ch) * p.h + hh) * p.w + ww;
+}
+
+// 1 / max(|v|, 1e-12) of the group vector at (hh, ww), left (b1) or right (b2).
+fn inv_norm_l(bb: u32, gi: u32, hh: u32, ww: u32) -> f32 {
+    let cpg = p.c / p.g;
+    var s = 0.0;
+    for (var j = 0u; j < cpg; j++) { let v = b1[feat(bb, gi * cpg + j, hh, ww)]; s = fma(v, v, s); }
+    return 1.0 / max(sqrt(s), 1e-12);
+}
+fn inv_norm_r(bb: u32, gi: u32, hh: u32, ww: u32) -> f32 {
+    let cpg = p.c / p.g;
+    var s = 0.0;
+    for (var j = 0u; j < cpg; j++) { let v = b2[feat(bb, gi * cpg + j, hh, ww)]; s = fma(v, v, s); }
+    return 1.0 / max(sqrt(s), 1e-12);
+}
+
+// b1 = left, b2 = right, b3 = out (B, G, D, H, W)
+@compute @workgroup_size(64)
+fn group_corr_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * p.g * p.d * p.h * p.w) { return; }
+    let ww = e % p.w;
+    let hh = (e / p.w) % p.h;
+    let dd = (e / (p.w * p.h)) % p.d;
+    let gi = (e / (p.w * p.h * p.d)) % p.g;
+    let bb = e / (p.w * p.h * p.d * p.g);
+    if (dd > ww) { b3[e] = 0.0; return; }
+    let cpg = p.c / p.g;
+    var acc = 0.0;
+    for (var j = 0u; j < cpg; j++) {
+        let ch = gi * cpg + j;
+        acc = fma(b1[feat(bb, ch, hh, ww)], b2[feat(bb, ch, hh, ww - dd)], acc);
+    }
+    if (NORMALIZE == 1u) {
+        b3[e] = acc * inv_norm_l(bb, gi, hh, ww) * inv_norm_r(bb, gi, hh, ww - dd);
+    } else {
+        b3[e] = acc / f32(cpg);
+    }
+}
+
+// b1 = left, b2 = right, b3 = grad output, b4 = forward output; b5 = grad left (B, C, H, W).
+@compute @workgroup_size(64)
+fn group_corr_backward_left(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * p.c * p.h * p.w) { return; }
+    let ww = e % p.w;
+    let hh = (e / p.w) % p.h;
+    let ch = (e / (p.w * p.h)) % p.c;
+    let bb = e / (p.w * p.h * p.c);
+    let cpg = p.c / p.g;
+    let gi = ch / cpg;
+    let dn = min(p.d, ww + 1u);
+    var acc = 0.0;
+    if (NORMALIZE == 1u) {
+        let il = inv_norm_l(bb, gi, hh, ww);
+        let l = b1[e] * il;
+        for (var dd = 0u; dd < dn; dd++) {
+            let o = (((bb * p.g + gi) * p.d + dd) * p.h + hh) * p.w + ww;
+            let r = b2[feat(bb, ch, hh, ww - dd)] * inv_norm_r(bb, gi, hh, ww - dd);
+            acc = fma(b3[o], (r - b4[o] * l) * il, acc);
+        }
+    } else {
+        for (var dd = 0u; dd < dn; dd++) {
+            let o = (((bb * p.g + gi) * p.d + dd) * p.h + hh) * p.w + ww;
+            acc = fma(b3[o], b2[feat(bb, ch, hh, ww - dd)], acc);
+        }
+        acc = acc / f32(cpg);
+    }
+    b5[e] = acc;
+}
+
+// As above; b5 = grad right. Right pixel w' is read by left pixels w' + d < W.
+@compute @workgroup_size(64)
+fn group_corr_backward_right(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * p.c * p.h * p.w) { return; }
+    let ww = e % p.w;
+    let hh = (e / p.w) % p.h;
+    let ch = (e / (p.w * p.h)) % p.c;
+    let bb = e / (p.w * p.h * p.c);
+    let cpg = p.c / p.g;
+    let gi = ch / cpg;
+    let dn = min(p.d, p.w - ww);
+    var acc = 0.0;
+    if (NORMALIZE == 1u) {
+        let ir = inv_norm_r(bb, gi, hh, ww);
+        let r = b2[e] * ir;
+        for (var dd = 0u; dd < dn; dd++) {
+            let o = (((bb * p.g + gi) * p.d + dd) * p.h + hh) * p.w + ww + dd;
+            let l = b1[feat(bb, ch, hh, ww + dd)] * inv_norm_l(bb, gi, hh, ww + dd);
+            acc = fma(b3[o], (l - b4[o] * r) * ir, acc);
+        }
+    } else {
+        for (var dd = 0u; dd < dn; dd++) {
+            let o = (((bb * p.g + gi) * p.d + dd) * p.h + hh) * p.w + ww + dd;
+            acc = fma(b3[o], b1[feat(bb, ch, hh, ww + dd)], acc);
+        }
+        acc = acc / f32(cpg);
+    }
+    b5[e] = acc;
+}
+
+// b1 = left, b2 = right, b3 = out (B, 2C, D, H, W)
+@compute @workgroup_size(64)
+fn concat_volume_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * 2u * p.c * p.d * p.h * p.w) { return; }
+    let ww = e % p.w;
+    let hh = (e / p.w) % p.h;
+    let dd = (e / (p.w * p.h)) % p.d;
+    let ch = (e / (p.w * p.h * p.d)) % (2u * p.c);
+    let bb = e / (p.w * p.h * p.d * 2u * p.c);
+    if (ch < p.c) {
+        b3[e] = b1[feat(bb, ch, hh, ww)];
+    } else if (dd > ww) {
+        b3[e] = 0.0;
+    } else {
+        b3[e] = b2[feat(bb, ch - p.c, hh, ww - dd)];
+    }
+}
+
+// b1 = grad output (B, 2C, D, H, W); b2 = grad left (flag 0) or grad right (flag 1), (B, C, H, W).
+@compute @workgroup_size(64)
+fn concat_volume_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * p.c * p.h * p.w) { return; }
+    let ww = e % p.w;
+    let hh = (e / p.w) % p.h;
+    let ch = (e / (p.w * p.h)) % p.c;
+    let bb = e / (p.w * p.h * p.c);
+    var acc = 0.0;
+    if (p.flag == 0u) {
+        for (var dd = 0u; dd < p.d; dd++) {
+            acc += b1[(((bb * 2u * p.c + ch) * p.d + dd) * p.h + hh) * p.w + ww];
+        }
+    } else {
+        let dn = min(p.d, p.w - ww);
+        for (var dd = 0u; dd < dn; dd++) {
+            acc += b1[(((bb * 2u * p.c + p.c + ch) * p.d + dd) * p.h + hh) * p.w + ww + dd];
+        }
+    }
+    b2[e] = acc;
+}
+
+// Row `row` = (b, h, w) of the volume (B, H, W, W2) at integer position x, zero outside.
+fn vol_at(row: u32, x: i32) -> f32 {
+    if (x < 0 || x >= i32(p.w2)) { return 0.0; }
+    return b1[row * p.w2 + u32(x)];
+}
+
+// The lookup coordinate, kept in a range where floor and i32 are exact.
+fn lookup_coord(bb: u32, hh: u32, ww: u32) -> f32 {
+    return clamp(b2[(bb * p.h + hh) * p.w + ww], -1048576.0, 1048576.0);
+}
+
+// b1 = volume (B, H, W, W2), b2 = coords (B, 1, H, W), b3 = out (B, 2r + 1, H, W)
+@compute @workgroup_size(64)
+fn corr_lookup_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let nk = 2u * p.r + 1u;
+    if (e >= p.b * nk * p.h * p.w) { return; }
+    let ww = e % p.w;
+    let hh = (e / p.w) % p.h;
+    let kk = (e / (p.w * p.h)) % nk;
+    let bb = e / (p.w * p.h * nk);
+    let x = lookup_coord(bb, hh, ww) + f32(kk) - f32(p.r);
+    let x0 = floor(x);
+    let a = x - x0;
+    let row = (bb * p.h + hh) * p.w + ww;
+    b3[e] = vol_at(row, i32(x0)) * (1.0 - a) + vol_at(row, i32(x0) + 1) * a;
+}
+
+// b1 = volume, b2 = coords, b3 = grad output; b4 = grad volume (B, H, W, W2). Every tap of a pixel
+// has the same fraction a, so element x2 is tap x2 - floor(c) + r (weight 1 - a) and the tap before.
+@compute @workgroup_size(64)
+fn corr_lookup_backward_volume(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * p.h * p.w * p.w2) { return; }
+    let x2 = i32(e % p.w2);
+    let row = e / p.w2;
+    let ww = row % p.w;
+    let hh = (row / p.w) % p.h;
+    let bb = row / (p.w * p.h);
+    let c = lookup_coord(bb, hh, ww);
+    let f = floor(c);
+    let a = c - f;
+    let k1 = x2 - i32(f) + i32(p.r);
+    let nk = i32(2u * p.r + 1u);
+    var acc = 0.0;
+    let g0 = (bb * u32(nk) * p.h + hh) * p.w + ww;
+    if (k1 >= 0 && k1 < nk) { acc += b3[g0 + u32(k1) * p.h * p.w] * (1.0 - a); }
+    if (k1 - 1 >= 0 && k1 - 1 < nk) { acc += b3[g0 + u32(k1 - 1) * p.h * p.w] * a; }
+    b4[e] = acc;
+}
+
+// b1 = volume, b2 = coords, b3 = grad output; b4 = grad coords (B, 1, H, W).
+@compute @workgroup_size(64)
+fn corr_lookup_backward_coords(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * p.h * p.w) { return; }
+    let ww = e % p.w;
+    let hh = (e / p.w) % p.h;
+    let bb = e / (p.w * p.h);
+    let f = i32(floor(lookup_coord(bb, hh, ww)));
+    let nk = 2u * p.r + 1u;
+    var acc = 0.0;
+    for (var kk = 0u; kk < nk; kk++) {
+        let x0 = f + i32(kk) - i32(p.r);
+        let g = b3[((bb * nk + kk) * p.h + hh) * p.w + ww];
+        acc = fma(g, vol_at(e, x0 + 1) - vol_at(e, x0), acc);
+    }
+    b4[e] = acc;
+}

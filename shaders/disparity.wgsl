@@ -1,0 +1,129 @@
+// Disparity heads. soft_argmin: softmax over D of logits (B, D, H, W), then sum_d d p_d -> (B, 1, H, W).
+// context_upsample: disparity (B, 1, h, w) and mask logits (B, 9, H, W), H = s h, W = s w; output
+// s * sum_k softmax(mask)_k n_k, with n_k the 3x3 zero-padded neighbourhood (F.unfold's order,
+// k = 3 ky + kx) of the low-resolution cell (Y / s, X / s). Backwards are gathers.
+@group(0) @binding(0) var<uniform> p: StereoP;
+@group(0) @binding(1) var<storage, read_write> b1: array<f32>;
+@group(0) @binding(2) var<storage, read_write> b2: array<f32>;
+@group(0) @binding(3) var<storage, read_write> b3: array<f32>;
+@group(0) @binding(4) var<storage, read_write> b4: array<f32>;
+
+// (max, 1 / sum exp(x - max)) over D at pixel (bb, q) of the logits in b1.
+fn softmax_stats(bb: u32, q: u32) -> vec2<f32> {
+    let hw = p.h * p.w;
+    var m = b1[bb * p.d * hw + q];
+    for (var dd = 1u; dd < p.d; dd++) { m = max(m, b1[(bb * p.d + dd) * hw + q]); }
+    var s = 0.0;
+    for (var dd = 0u; dd < p.d; dd++) { s += exp(b1[(bb * p.d + dd) * hw + q] - m); }
+    return vec2<f32>(m, 1.0 / s);
+}
+
+// b1 = logits (B, D, H, W), b2 = out (B, 1, H, W)
+@compute @workgroup_size(64)
+fn soft_argmin_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let bb = e / hw;
+    let q = e % hw;
+    let st = softmax_stats(bb, q);
+    var acc = 0.0;
+    for (var dd = 0u; dd < p.d; dd++) { acc = fma(f32(dd), exp(b1[(bb * p.d + dd) * hw + q] - st.x), acc); }
+    b2[e] = acc * st.y;
+}
+
+// b1 = logits, b2 = grad output, b3 = forward output; b4 = grad logits = g p_d (d - out).
+@compute @workgroup_size(64)
+fn soft_argmin_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * p.d * hw) { return; }
+    let q = e % hw;
+    let dd = (e / hw) % p.d;
+    let bb = e / (hw * p.d);
+    let st = softmax_stats(bb, q);
+    let pd = exp(b1[e] - st.x) * st.y;
+    b4[e] = b2[bb * hw + q] * pd * (f32(dd) - b3[bb * hw + q]);
+}
+
+// Low-resolution disparity (b1, (B, 1, h2, w2)) at (y, x), zero outside.
+fn low(bb: u32, y: i32, x: i32) -> f32 {
+    if (y < 0 || y >= i32(p.h2) || x < 0 || x >= i32(p.w2)) { return 0.0; }
+    return b1[(bb * p.h2 + u32(y)) * p.w2 + u32(x)];
+}
+
+// Softmax statistics (max, 1 / sum) of the 9 mask logits (b2, (B, 9, H, W)) at pixel q.
+fn mask_stats(bb: u32, q: u32) -> vec2<f32> {
+    let hw = p.h * p.w;
+    var m = b2[bb * 9u * hw + q];
+    for (var k = 1u; k < 9u; k++) { m = max(m, b2[(bb * 9u + k) * hw + q]); }
+    var s = 0.0;
+    for (var k = 0u; k < 9u; k++) { s += exp(b2[(bb * 9u + k) * hw + q] - m); }
+    return vec2<f32>(m, 1.0 / s);
+}
+
+// b1 = disparity (B, 1, h2, w2), b2 = mask (B, 9, H, W), b3 = out (B, 1, H, W); s = p.s.
+@compute @workgroup_size(64)
+fn context_upsample_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let bb = e / hw;
+    let q = e % hw;
+    let cy = i32((q / p.w) / p.s);
+    let cx = i32((q % p.w) / p.s);
+    let st = mask_stats(bb, q);
+    var acc = 0.0;
+    for (var k = 0u; k < 9u; k++) {
+        let pk = exp(b2[(bb * 9u + k) * hw + q] - st.x) * st.y;
+        acc = fma(pk, low(bb, cy + i32(k / 3u) - 1, cx + i32(k % 3u) - 1), acc);
+    }
+    b3[e] = acc * f32(p.s);
+}
+
+// b1 = disparity, b2 = mask, b3 = grad output; b4 = grad disparity (B, 1, h2, w2). Low-res
+// element (y, x) is neighbour k of the cells (y - ky + 1, x - kx + 1): gather their s x s pixels.
+@compute @workgroup_size(64)
+fn context_upsample_backward_disparity(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * p.h2 * p.w2) { return; }
+    let x = i32(e % p.w2);
+    let y = i32((e / p.w2) % p.h2);
+    let bb = e / (p.w2 * p.h2);
+    let hw = p.h * p.w;
+    var acc = 0.0;
+    for (var k = 0u; k < 9u; k++) {
+        let cy = y - i32(k / 3u) + 1;
+        let cx = x - i32(k % 3u) + 1;
+        if (cy < 0 || cy >= i32(p.h2) || cx < 0 || cx >= i32(p.w2)) { continue; }
+        for (var i = 0u; i < p.s; i++) {
+            for (var j = 0u; j < p.s; j++) {
+                let q = (u32(cy) * p.s + i) * p.w + u32(cx) * p.s + j;
+                let st = mask_stats(bb, q);
+                let pk = exp(b2[(bb * 9u + k) * hw + q] - st.x) * st.y;
+                acc = fma(b3[bb * hw + q], pk, acc);
+            }
+        }
+    }
+    b4[e] = acc * f32(p.s);
+}
+
+// b1 = disparity, b2 = mask, b3 = grad output, b4 = forward output; b5 = grad mask
+// = g p_k (s n_k - out).
+@group(0) @binding(5) var<storage, read_write> b5: array<f32>;
+
+@compute @workgroup_size(64)
+fn context_upsample_backward_mask(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * 9u * hw) { return; }
+    let q = e % hw;
+    let k = (e / hw) % 9u;
+    let bb = e / (hw * 9u);
+    let cy = i32((q / p.w) / p.s);
+    let cx = i32((q % p.w) / p.s);
+    let st = mask_stats(bb, q);
+    let pk = exp(b2[e] - st.x) * st.y;
+    let nk = low(bb, cy + i32(k / 3u) - 1, cx + i32(k % 3u) - 1);
+    b5[e] = b3[bb * hw + q] * pk * (f32(p.s) * nk - b4[bb * hw + q]);
+}

@@ -1,0 +1,207 @@
+//! f64 references of the stereo kernels (src/ops/stereo), plain loops as the rest of reference/.
+use super::RefTensor;
+use crate::cli::runner::Attrs;
+use crate::error::Result;
+
+fn d4(t: &RefTensor) -> [usize; 4] {
+    [t.shape[0], t.shape[1], t.shape[2], t.shape[3]]
+}
+
+pub(super) fn group_corr(l: &RefTensor, r: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+    let [b, c, h, w] = d4(l);
+    let (g, d, norm) = (a.positive("groups")?, a.positive("max_disp")?, a.b("normalize")?);
+    let cpg = c / g;
+    let at = |t: &RefTensor, bb: usize, ch: usize, y: usize, x: usize| t.data[((bb * c + ch) * h + y) * w + x];
+    let gnorm = |t: &RefTensor, bb: usize, gi: usize, y: usize, x: usize| {
+        (0..cpg).map(|j| at(t, bb, gi * cpg + j, y, x).powi(2)).sum::<f64>().sqrt().max(1e-12)
+    };
+    let mut out = vec![0.0; b * g * d * h * w];
+    for bb in 0..b {
+        for gi in 0..g {
+            for dd in 0..d {
+                for y in 0..h {
+                    for x in dd..w {
+                        let dot: f64 = (0..cpg).map(|j| at(l, bb, gi * cpg + j, y, x) * at(r, bb, gi * cpg + j, y, x - dd)).sum();
+                        let v = if norm { dot / (gnorm(l, bb, gi, y, x) * gnorm(r, bb, gi, y, x - dd)) } else { dot / cpg as f64 };
+                        out[(((bb * g + gi) * d + dd) * h + y) * w + x] = v;
+                    }
+                }
+            }
+        }
+    }
+    Ok(RefTensor::new(vec![b, g, d, h, w], out))
+}
+
+pub(super) fn concat_volume(l: &RefTensor, r: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+    let [b, c, h, w] = d4(l);
+    let d = a.positive("max_disp")?;
+    let mut out = vec![0.0; b * 2 * c * d * h * w];
+    for bb in 0..b {
+        for ch in 0..2 * c {
+            for dd in 0..d {
+                for y in 0..h {
+                    for x in 0..w {
+                        let v = if ch < c {
+                            l.data[((bb * c + ch) * h + y) * w + x]
+                        } else if x >= dd {
+                            r.data[((bb * c + ch - c) * h + y) * w + x - dd]
+                        } else {
+                            0.0
+                        };
+                        out[(((bb * 2 * c + ch) * d + dd) * h + y) * w + x] = v;
+                    }
+                }
+            }
+        }
+    }
+    Ok(RefTensor::new(vec![b, 2 * c, d, h, w], out))
+}
+
+/// Linear interpolation of `row` at x, zero outside.
+fn lerp_row(row: &[f64], x: f64) -> f64 {
+    let x0 = x.floor();
+    let a = x - x0;
+    let at = |i: f64| if i >= 0.0 && (i as usize) < row.len() { row[i as usize] } else { 0.0 };
+    at(x0) * (1.0 - a) + at(x0 + 1.0) * a
+}
+
+pub(super) fn corr_lookup(v: &RefTensor, coords: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+    let [b, h, w, w2] = d4(v);
+    let r = a.count("radius")?;
+    let nk = 2 * r + 1;
+    let mut out = vec![0.0; b * nk * h * w];
+    for bb in 0..b {
+        for y in 0..h {
+            for x in 0..w {
+                let row = ((bb * h + y) * w + x) * w2;
+                let c = coords.data[(bb * h + y) * w + x];
+                for k in 0..nk {
+                    out[((bb * nk + k) * h + y) * w + x] = lerp_row(&v.data[row..row + w2], c + k as f64 - r as f64);
+                }
+            }
+        }
+    }
+    Ok(RefTensor::new(vec![b, nk, h, w], out))
+}
+
+pub(super) fn soft_argmin(x: &RefTensor) -> RefTensor {
+    let [b, d, h, w] = d4(x);
+    let hw = h * w;
+    let mut out = vec![0.0; b * hw];
+    for bb in 0..b {
+        for q in 0..hw {
+            let v: Vec<f64> = (0..d).map(|k| x.data[(bb * d + k) * hw + q]).collect();
+            let m = v.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+            let s: f64 = v.iter().map(|&t| (t - m).exp()).sum();
+            out[bb * hw + q] = v.iter().enumerate().map(|(k, &t)| k as f64 * (t - m).exp() / s).sum();
+        }
+    }
+    RefTensor::new(vec![b, 1, h, w], out)
+}
+
+pub(super) fn conv_gru(hh: &RefTensor, z: &RefTensor, q: &RefTensor) -> RefTensor {
+    let data = (0..hh.data.len())
+        .map(|i| {
+            let s = 1.0 / (1.0 + (-z.data[i]).exp());
+            (1.0 - s) * hh.data[i] + s * q.data[i].tanh()
+        })
+        .collect();
+    RefTensor::new(hh.shape.clone(), data)
+}
+
+pub(super) fn context_upsample(disp: &RefTensor, mask: &RefTensor) -> RefTensor {
+    let [b, _, h2, w2] = d4(disp);
+    let [_, _, h, w] = d4(mask);
+    let s = h / h2;
+    let mut out = vec![0.0; b * h * w];
+    for bb in 0..b {
+        for y in 0..h {
+            for x in 0..w {
+                let m: Vec<f64> = (0..9).map(|k| mask.data[((bb * 9 + k) * h + y) * w + x]).collect();
+                let mx = m.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+                let sum: f64 = m.iter().map(|&t| (t - mx).exp()).sum();
+                let (cy, cx) = ((y / s) as i64, (x / s) as i64);
+                let mut acc = 0.0;
+                for (k, &mk) in m.iter().enumerate() {
+                    let (ny, nx) = (cy + k as i64 / 3 - 1, cx + k as i64 % 3 - 1);
+                    if ny >= 0 && nx >= 0 && (ny as usize) < h2 && (nx as usize) < w2 {
+                        acc += (mk - mx).exp() / sum * disp.data[(bb * h2 + ny as usize) * w2 + nx as usize];
+                    }
+                }
+                out[(bb * h + y) * w + x] = acc * s as f64;
+            }
+        }
+    }
+    RefTensor::new(vec![b, 1, h, w], out)
+}
+
+pub(super) fn d2n(disp: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+    let [b, _, h, w] = d4(disp);
+    let (md, eps, k) = (a.f("max_disp")? as f64, a.f("eps")? as f64, a.positive("kernel_size")?);
+    let z0: Vec<f64> = disp.data.iter().map(|&v| -(v / md).clamp(eps, 1.0).ln()).collect();
+    let r = (k / 2) as i64;
+    let at = |bb: usize, y: i64, x: i64| z0[(bb * h + y.clamp(0, h as i64 - 1) as usize) * w + x.clamp(0, w as i64 - 1) as usize];
+    let mut z = vec![0.0; b * h * w];
+    for bb in 0..b {
+        for y in 0..h as i64 {
+            for x in 0..w as i64 {
+                let mut s = 0.0;
+                for dy in -r..=r {
+                    for dx in -r..=r {
+                        s += at(bb, y + dy, x + dx);
+                    }
+                }
+                z[(bb * h + y as usize) * w + x as usize] = s / (k * k) as f64;
+            }
+        }
+    }
+    let nc = |i: usize, n: usize| if n < 2 { 0.0 } else { 2.0 * i as f64 / (n - 1) as f64 - 1.0 };
+    let pt = |bb: usize, y: usize, x: usize| {
+        let zz = z[(bb * h + y) * w + x];
+        [nc(x, w) * zz, nc(y, h) * zz, zz]
+    };
+    let sub = |p: [f64; 3], q: [f64; 3], f: f64| [(p[0] - q[0]) * f, (p[1] - q[1]) * f, (p[2] - q[2]) * f];
+    let mut out = vec![0.0; b * 3 * h * w];
+    for bb in 0..b {
+        for y in 0..h {
+            for x in 0..w {
+                let tx = match (w, x) {
+                    (1, _) => [0.0; 3],
+                    (_, 0) => sub(pt(bb, y, 1), pt(bb, y, 0), 1.0),
+                    (_, x) if x == w - 1 => sub(pt(bb, y, x), pt(bb, y, x - 1), 1.0),
+                    _ => sub(pt(bb, y, x + 1), pt(bb, y, x - 1), 0.5),
+                };
+                let ty = match (h, y) {
+                    (1, _) => [0.0; 3],
+                    (_, 0) => sub(pt(bb, 1, x), pt(bb, 0, x), 1.0),
+                    (_, y) if y == h - 1 => sub(pt(bb, y, x), pt(bb, y - 1, x), 1.0),
+                    _ => sub(pt(bb, y + 1, x), pt(bb, y - 1, x), 0.5),
+                };
+                let n = [tx[1] * ty[2] - tx[2] * ty[1], tx[2] * ty[0] - tx[0] * ty[2], tx[0] * ty[1] - tx[1] * ty[0]];
+                let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt().max(1e-12);
+                let s = if n[2] > 0.0 { -1.0 } else { 1.0 };
+                for (ci, v) in n.iter().enumerate() {
+                    out[((bb * 3 + ci) * h + y) * w + x] = s * v / len;
+                }
+            }
+        }
+    }
+    Ok(RefTensor::new(vec![b, 3, h, w], out))
+}
+
+pub(super) fn warp(img: &RefTensor, disp: &RefTensor) -> RefTensor {
+    let [b, c, h, w] = d4(img);
+    let mut out = vec![0.0; b * c * h * w];
+    for bb in 0..b {
+        for ch in 0..c {
+            for y in 0..h {
+                let row = ((bb * c + ch) * h + y) * w;
+                for x in 0..w {
+                    let sx = x as f64 - disp.data[(bb * h + y) * w + x];
+                    out[row + x] = lerp_row(&img.data[row..row + w], sx);
+                }
+            }
+        }
+    }
+    RefTensor::new(vec![b, c, h, w], out)
+}

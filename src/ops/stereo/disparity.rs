@@ -1,0 +1,60 @@
+//! Disparity heads (shaders/disparity.wgsl): soft-argmin over a disparity axis and the convex
+//! 3x3 context upsampling of FoundationStereo / LightStereo.
+use super::{dims4, if_grad, Launch, Params};
+use crate::error::{shape_err, Result};
+use crate::tensor::Tensor;
+
+fn soft_argmin_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    let gi = if_grad(&ins[0], || {
+        k.sibling("soft_argmin_backward", ins[0].numel()).record(vec![ins[0].clone(), g.clone(), out.clone()], ins[0].shape().to_vec())
+    })?;
+    Ok(vec![gi])
+}
+
+fn context_upsample_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    let (d, m) = (&ins[0], &ins[1]);
+    let gd = if_grad(d, || {
+        k.sibling("context_upsample_backward_disparity", d.numel()).record(vec![d.clone(), m.clone(), g.clone()], d.shape().to_vec())
+    })?;
+    let gm = if_grad(m, || {
+        k.sibling("context_upsample_backward_mask", m.numel())
+            .record(vec![d.clone(), m.clone(), g.clone(), out.clone()], m.shape().to_vec())
+    })?;
+    Ok(vec![gd, gm])
+}
+
+impl Tensor {
+    /// Soft-argmin over dim 1 of logits (B, D, H, W): softmax over D, then sum_d d p_d -> (B, 1, H, W).
+    pub fn soft_argmin(&self) -> Result<Tensor> {
+        let [b, d, h, w] = dims4("soft_argmin", "input", self)?;
+        if d == 0 {
+            return shape_err("soft_argmin", "the disparity axis (dim 1) is empty");
+        }
+        let p = Params { b: b as u32, d: d as u32, h: h as u32, w: w as u32, ..Default::default() };
+        Launch::new("soft_argmin", "disparity", "soft_argmin_forward", p, b * h * w)
+            .with_backward(soft_argmin_backward)
+            .record(vec![self.clone()], vec![b, 1, h, w])
+    }
+
+    /// Context upsampling of a low-resolution disparity (self, (B, 1, h, w)) with mask logits
+    /// (B, 9, H, W), H = s h and W = s w: s * sum_k softmax(mask)_k n_k, with n_k the zero-padded 3x3
+    /// neighbourhood (F.unfold's order) of the pixel's low-resolution cell. Output (B, 1, H, W).
+    pub fn context_upsample(&self, mask: &Tensor) -> Result<Tensor> {
+        let op = "context_upsample";
+        let [b, one, h2, w2] = dims4(op, "disparity", self)?;
+        let [bm, nine, h, w] = dims4(op, "mask", mask)?;
+        if one != 1 || nine != 9 || bm != b {
+            return shape_err(
+                op,
+                format!("disparity must be (B, 1, h, w) and mask (B, 9, H, W); got {:?} and {:?}", self.shape(), mask.shape()),
+            );
+        }
+        if h2 == 0 || w2 == 0 || h % h2 != 0 || w % w2 != 0 || h / h2 != w / w2 || h < h2 {
+            return shape_err(op, format!("mask size {h}x{w} must be the disparity size {h2}x{w2} times one integer factor"));
+        }
+        let p = Params { b: b as u32, h: h as u32, w: w as u32, h2: h2 as u32, w2: w2 as u32, s: (h / h2) as u32, ..Default::default() };
+        Launch::new(op, "disparity", "context_upsample_forward", p, b * h * w)
+            .with_backward(context_upsample_backward)
+            .record(vec![self.clone(), mask.clone()], vec![b, 1, h, w])
+    }
+}
