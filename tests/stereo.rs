@@ -1,0 +1,189 @@
+//! Geometry tests of the stereo couplings on analytic inputs: D2N on planes and spheres rendered
+//! into disparity, the warp on a synthetic pair with known disparity, and the gradient of a loss
+//! on N_init and I_{r->l} reaching the disparity (finite differences of the f64 references).
+mod common;
+use common::device;
+use geostereo::cli::runner::{self, resolve_attrs};
+use geostereo::ops::reference::{eval, RefTensor};
+use geostereo::Tensor;
+use std::collections::BTreeMap;
+
+const MAX_DISP: f32 = 64.0;
+
+fn ncoord(i: usize, n: usize) -> f64 {
+    2.0 * i as f64 / (n - 1) as f64 - 1.0
+}
+
+/// Disparity whose pseudo-depth Z = -log(D / max_disp) is `z(x, y)` (the inverse of D2N's first step).
+fn render(h: usize, w: usize, z: impl Fn(f64, f64) -> f64) -> Vec<f32> {
+    let mut d = Vec::with_capacity(h * w);
+    for v in 0..h {
+        for u in 0..w {
+            d.push((MAX_DISP as f64 * (-z(ncoord(u, w), ncoord(v, h))).exp()) as f32);
+        }
+    }
+    d
+}
+
+/// Angle in radians between the predicted normal at pixel q and `want`.
+fn angle(n: &[f32], hw: usize, q: usize, want: [f64; 3]) -> f64 {
+    let g = [n[q] as f64, n[hw + q] as f64, n[2 * hw + q] as f64];
+    let cross = [g[1] * want[2] - g[2] * want[1], g[2] * want[0] - g[0] * want[2], g[0] * want[1] - g[1] * want[0]];
+    let c = (cross[0].powi(2) + cross[1].powi(2) + cross[2].powi(2)).sqrt();
+    c.atan2(g[0] * want[0] + g[1] * want[1] + g[2] * want[2])
+}
+
+fn normalize(v: [f64; 3]) -> [f64; 3] {
+    let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    [v[0] / l, v[1] / l, v[2] / l]
+}
+
+/// A plane n . P = c in D2N's pseudo-3-D space: P = Z (x, y, 1), so Z = c / (n . (x, y, 1)).
+/// Both difference points of every tangent lie on the plane, so the recovered normal is exact up
+/// to rounding, with or without the box filter in the interior.
+#[test]
+fn d2n_recovers_plane_normals() {
+    let dev = device();
+    let (h, w) = (97, 129);
+    for (n, k) in [(normalize([0.3, -0.2, -1.0]), 1), (normalize([-0.25, 0.35, -1.0]), 3), (normalize([0.0, 0.0, -1.0]), 5)] {
+        let disp = render(h, w, |x, y| -2.0 / (n[0] * x + n[1] * y + n[2]));
+        let d = Tensor::from_slice(&dev, &disp, &[1, 1, h, w]).unwrap();
+        let out = d.d2n(MAX_DISP, 1e-3, k).unwrap().to_vec().unwrap();
+        let mut worst: f64 = 0.0;
+        let m = k / 2 + 1;
+        for v in m..h - m {
+            for u in m..w - m {
+                worst = worst.max(angle(&out, h * w, v * w + u, n));
+            }
+        }
+        assert!(worst < 1e-3, "plane {n:?}, kernel {k}: worst interior error {worst} rad");
+    }
+}
+
+/// A sphere |P - (0, 0, z0)| = R seen from the origin: Z is the near root of
+/// Z^2 (x^2 + y^2 + 1) - 2 Z z0 + z0^2 - R^2 = 0 and the true normal (P - C) / R faces the camera.
+#[test]
+fn d2n_recovers_sphere_normals() {
+    let dev = device();
+    let (h, w, z0, r) = (257, 257, 6.0f64, 3.0f64);
+    let depth = |x: f64, y: f64| {
+        let a = x * x + y * y + 1.0;
+        let disc = (z0 * z0 - a * (z0 * z0 - r * r)).max(0.0);
+        (z0 - disc.sqrt()) / a
+    };
+    let disp = render(h, w, depth);
+    let d = Tensor::from_slice(&dev, &disp, &[1, 1, h, w]).unwrap();
+    for k in [1, 3] {
+        let out = d.d2n(MAX_DISP, 1e-3, k).unwrap().to_vec().unwrap();
+        let mut worst: f64 = 0.0;
+        let mut n_checked = 0;
+        for v in 0..h {
+            for u in 0..w {
+                let (x, y) = (ncoord(u, w), ncoord(v, h));
+                if x * x + y * y > 0.1 {
+                    continue; // keep away from the silhouette, where the surface turns edge-on
+                }
+                let z = depth(x, y);
+                let want = [x * z / r, y * z / r, (z - z0) / r];
+                worst = worst.max(angle(&out, h * w, v * w + u, want));
+                n_checked += 1;
+            }
+        }
+        assert!(n_checked > 1000);
+        assert!(worst < 1e-3, "sphere, kernel {k}: worst interior error {worst} rad");
+    }
+}
+
+/// Right image sampled from a smooth texture t(x, v); the left image is t(u - D(u, v), v) for a
+/// slanted disparity. The warp must reproduce the left image where the sample is visible (the
+/// residual is linear interpolation's, |t''| / 8 per pixel), and the mask must be exact.
+#[test]
+fn warp_reproduces_the_left_image_where_visible() {
+    let dev = device();
+    let (c, h, w) = (2, 9, 64);
+    let tex = |ch: usize, x: f64, v: usize| (0.21 * x + 0.5 * v as f64 + ch as f64).sin() + 0.3 * (0.07 * x).cos();
+    let disp_at = |u: usize, v: usize| 4.3 + 0.09 * u as f64 + 0.2 * v as f64;
+    let mut right = Vec::new();
+    let mut left = Vec::new();
+    for ch in 0..c {
+        for v in 0..h {
+            for x in 0..w {
+                right.push(tex(ch, x as f64, v) as f32);
+                left.push(tex(ch, x as f64 - disp_at(x, v), v) as f32);
+            }
+        }
+    }
+    let disp: Vec<f32> = (0..h * w).map(|q| disp_at(q % w, q / w) as f32).collect();
+    let img = Tensor::from_slice(&dev, &right, &[1, c, h, w]).unwrap();
+    let d = Tensor::from_slice(&dev, &disp, &[1, 1, h, w]).unwrap();
+    let (out, mask) = img.warp_right_to_left(&d).unwrap();
+    let (out, mask) = (out.to_vec().unwrap(), mask.to_vec().unwrap());
+    let mut visible = 0;
+    for q in 0..h * w {
+        let sx = (q % w) as f64 - disp[q] as f64;
+        let inside = (0.0..=(w - 1) as f64).contains(&sx);
+        assert_eq!(mask[q], if inside { 1.0 } else { 0.0 }, "mask at {q}");
+        if !inside {
+            continue;
+        }
+        visible += 1;
+        for ch in 0..c {
+            let i = ch * h * w + q;
+            assert!((out[i] - left[i]).abs() < 0.01, "pixel {q} channel {ch}: {} vs {}", out[i], left[i]);
+        }
+    }
+    assert!(visible > h * w / 2);
+}
+
+/// L = sum(A * d2n(D)) + sum(B * warp(I, D)): the gradient that reaches D through both couplings
+/// (GPU, f32) against central differences of the f64 references.
+#[test]
+fn losses_on_n_init_and_the_warp_reach_the_disparity() {
+    let dev = device();
+    let (c, h, w) = (3, 6, 9);
+    let mut seed = 7u64;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 40) as f64 / (1u64 << 24) as f64
+    };
+    // Smooth disparity with off-integer sample positions (the warp's kinks are at integers).
+    let disp: Vec<f64> = (0..h * w).map(|q| 3.0 + 0.4 * (q % w) as f64 + 0.3 * (q / w) as f64 + 0.1 + 0.5 * rnd()).collect();
+    let disp: Vec<f64> = disp.iter().enumerate().map(|(q, d)| (q % w) as f64 - (((q % w) as f64 - d).floor() + 0.2 + 0.6 * rnd())).collect();
+    let img: Vec<f64> = (0..c * h * w).map(|_| rnd() * 2.0 - 1.0).collect();
+    let wa: Vec<f64> = (0..3 * h * w).map(|_| rnd() * 2.0 - 1.0).collect();
+    let wb: Vec<f64> = (0..c * h * w).map(|_| rnd() * 2.0 - 1.0).collect();
+    let f32s = |v: &[f64]| v.iter().map(|&x| x as f32).collect::<Vec<f32>>();
+
+    let d = Tensor::from_slice(&dev, &f32s(&disp), &[1, 1, h, w]).unwrap().requires_grad_(true);
+    let i = Tensor::from_slice(&dev, &f32s(&img), &[1, c, h, w]).unwrap();
+    let a = Tensor::from_slice(&dev, &f32s(&wa), &[1, 3, h, w]).unwrap();
+    let b = Tensor::from_slice(&dev, &f32s(&wb), &[1, c, h, w]).unwrap();
+    let n = d.d2n(24.0, 1e-3, 3).unwrap();
+    let (warped, _) = i.warp_right_to_left(&d).unwrap();
+    let loss = n.mul(&a).unwrap().sum().unwrap().add(&warped.mul(&b).unwrap().sum().unwrap()).unwrap();
+    loss.backward().unwrap();
+    let got = d.grad().unwrap().to_vec().unwrap();
+
+    let attrs = |op: &str, kv: &[(&str, &str)]| {
+        let m: BTreeMap<String, String> = kv.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect();
+        resolve_attrs(runner::find(op).unwrap(), &m).unwrap()
+    };
+    let (ad, aw) = (attrs("d2n", &[("max_disp", "24"), ("kernel_size", "3")]), attrs("warp_right_to_left", &[]));
+    let f = |dv: &[f64]| -> f64 {
+        let dt = RefTensor::new(vec![1, 1, h, w], dv.to_vec());
+        let nd = eval("d2n", &BTreeMap::from([("disparity".to_string(), dt.clone())]), &ad).unwrap();
+        let ins = BTreeMap::from([("image".to_string(), RefTensor::new(vec![1, c, h, w], img.clone())), ("disparity".to_string(), dt)]);
+        let wp = eval("warp_right_to_left", &ins, &aw).unwrap();
+        nd.data.iter().zip(&wa).map(|(x, y)| x * y).sum::<f64>() + wp.data.iter().zip(&wb).map(|(x, y)| x * y).sum::<f64>()
+    };
+    let eps = 1e-5;
+    for q in 0..h * w {
+        let mut p = disp.clone();
+        p[q] += eps;
+        let lp = f(&p);
+        p[q] -= 2.0 * eps;
+        let fd = (lp - f(&p)) / (2.0 * eps);
+        assert!((got[q] as f64 - fd).abs() <= 1e-3 * (1.0 + fd.abs()), "d L / d D[{q}]: {} vs finite difference {fd}", got[q]);
+    }
+    assert!(got.iter().any(|g| g.abs() > 1e-3), "the gradient is zero everywhere");
+}
