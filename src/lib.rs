@@ -22,6 +22,7 @@
 //! ```
 pub mod cli;
 pub mod error;
+pub mod geometry;
 pub mod gpu;
 pub mod graph;
 pub mod io;
