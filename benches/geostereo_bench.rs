@@ -270,6 +270,90 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
             grads(y, &x[3], &x[..3])
         }),
     });
+    // Stereo kernels at the 1/4 resolution of a 640x480 pair (FoundationStereo's sizes: 8 groups
+    // of 28 channels, 48 disparities at 1/4 = 192 px), and the couplings at full resolution.
+    let (sc, sh, sw, sd) = (q(224, 32), q(120, 24), q(160, 32), q(48, 12));
+    let (fh, fw) = (q(480, 96), q(640, 128));
+    let feat = |seed| rand(dev, &[1, sc, sh, sw], seed, false);
+    let featg = |seed| rand(dev, &[1, sc, sh, sw], seed, true);
+    let vol = (8 * sd * sh * sw) as f64;
+    v.push(Case {
+        name: "group_corr",
+        shape: format!("(1,{sc},{sh},{sw}) G=8 D={sd}"),
+        flops: 2.0 * vol * (sc / 8) as f64,
+        bytes: 4.0 * vol + 8.0 * (sc * sh * sw) as f64,
+        inputs: vec![feat(60), feat(61)],
+        run: Box::new(move |x| Ok(vec![x[0].group_corr(&x[1], 8, sd, true)?])),
+    });
+    v.push(Case {
+        name: "group_corr_bwd",
+        shape: format!("(1,{sc},{sh},{sw}) G=8 D={sd}"),
+        flops: 4.0 * vol * (sc / 8) as f64,
+        bytes: 8.0 * vol + 16.0 * (sc * sh * sw) as f64,
+        inputs: vec![featg(62), featg(63), rand(dev, &[1, 8, sd, sh, sw], 64, false)],
+        run: Box::new(move |x| grads(x[0].group_corr(&x[1], 8, sd, true)?, &x[2], &x[..2])),
+    });
+    let cc = q(12, 4);
+    v.push(Case {
+        name: "concat_volume",
+        shape: format!("(1,{cc},{sh},{sw}) D={sd}"),
+        flops: 0.0,
+        bytes: 4.0 * (2 * cc * sd * sh * sw) as f64,
+        inputs: vec![rand(dev, &[1, cc, sh, sw], 65, false), rand(dev, &[1, cc, sh, sw], 66, false)],
+        run: Box::new(move |x| Ok(vec![x[0].concat_volume(&x[1], sd)?])),
+    });
+    v.push(Case {
+        name: "soft_argmin",
+        shape: format!("(1,{sd},{sh},{sw})"),
+        flops: 0.0,
+        bytes: 4.0 * (sd * sh * sw + sh * sw) as f64,
+        inputs: vec![rand(dev, &[1, sd, sh, sw], 67, false)],
+        run: Box::new(|x| Ok(vec![x[0].soft_argmin()?])),
+    });
+    v.push(Case {
+        name: "corr_lookup",
+        shape: format!("(1,{sh},{sw},{sw}) r=4"),
+        flops: 0.0,
+        bytes: 4.0 * (9 * 2 + 1) as f64 * (sh * sw) as f64,
+        inputs: vec![rand(dev, &[1, sh, sw, sw], 68, false), rand(dev, &[1, 1, sh, sw], 69, false)],
+        run: Box::new(|x| Ok(vec![x[0].corr_lookup(&x[1].mul_scalar(40.0)?, 4)?])),
+    });
+    let gc = q(128, 16);
+    v.push(Case {
+        name: "conv_gru",
+        shape: format!("(1,{gc},{sh},{sw})"),
+        flops: 0.0,
+        bytes: 16.0 * (gc * sh * sw) as f64,
+        inputs: (70..73).map(|s| rand(dev, &[1, gc, sh, sw], s, false)).collect(),
+        run: Box::new(|x| Ok(vec![x[0].conv_gru(&x[1], &x[2])?])),
+    });
+    v.push(Case {
+        name: "context_upsample",
+        shape: format!("(1,1,{sh},{sw}) x4"),
+        flops: 0.0,
+        bytes: 4.0 * (10 * fh * fw) as f64,
+        inputs: vec![rand(dev, &[1, 1, sh, sw], 73, false), rand(dev, &[1, 9, sh * 4, sw * 4], 74, false)],
+        run: Box::new(|x| Ok(vec![x[0].context_upsample(&x[1])?])),
+    });
+    v.push(Case {
+        name: "d2n",
+        shape: format!("(1,1,{fh},{fw}) k=3"),
+        flops: 0.0,
+        bytes: 4.0 * (4 * fh * fw) as f64,
+        inputs: vec![rand(dev, &[1, 1, fh, fw], 75, false)],
+        run: Box::new(|x| Ok(vec![x[0].add_scalar(1.0)?.mul_scalar(40.0)?.d2n(192.0, 1e-3, 3)?])),
+    });
+    v.push(Case {
+        name: "warp_right_to_left",
+        shape: format!("(1,3,{fh},{fw})"),
+        flops: 0.0,
+        bytes: 4.0 * (7 * fh * fw) as f64,
+        inputs: vec![rand(dev, &[1, 3, fh, fw], 76, false), rand(dev, &[1, 1, fh, fw], 77, false)],
+        run: Box::new(|x| {
+            let (y, m) = x[0].warp_right_to_left(&x[1].mul_scalar(80.0)?)?;
+            Ok(vec![y, m])
+        }),
+    });
     let e = q(16 << 20, 1 << 16);
     v.push(Case {
         name: "gelu",

@@ -2,37 +2,20 @@
 // pixel w with right pixel w - d. Every backward is a gather over the outputs that read an input
 // element (no atomics): a left element is read by its own pixel's D disparities, a right element
 // at w' by the left pixels w' + d.
-//   group_corr (B, G, D, H, W): mean over the C / G channels of a group of left * right, or with
-//     NORMALIZE the cosine of the two group vectors (F.normalize, eps 1e-12); 0 where w < d.
+//   group_corr (B, G, D, H, W): mean over the C / G channels of a group of left * right; 0 where
+//     w < d. (The cosine variant normalizes the group vectors with ordinary ops first.)
 //   concat_volume (B, 2C, D, H, W): left in the first C channels, right shifted by d in the
 //     others (0 where w < d).
 //   corr_lookup (B, 2r + 1, H, W): a row volume (B, H, W, W2) sampled linearly at coords + k - r
 //     (k = 0 .. 2r) along its last axis, zero outside [0, W2 - 1] (RAFT-Stereo's lookup).
-override NORMALIZE: u32 = 0u;
-
 @group(0) @binding(0) var<uniform> p: StereoP;
 @group(0) @binding(1) var<storage, read_write> b1: array<f32>;
 @group(0) @binding(2) var<storage, read_write> b2: array<f32>;
 @group(0) @binding(3) var<storage, read_write> b3: array<f32>;
 @group(0) @binding(4) var<storage, read_write> b4: array<f32>;
-@group(0) @binding(5) var<storage, read_write> b5: array<f32>;
 
 fn feat(bb: u32, ch: u32, hh: u32, ww: u32) -> u32 {
     return ((bb * p.c + ch) * p.h + hh) * p.w + ww;
-}
-
-// 1 / max(|v|, 1e-12) of the group vector at (hh, ww), left (b1) or right (b2).
-fn inv_norm_l(bb: u32, gi: u32, hh: u32, ww: u32) -> f32 {
-    let cpg = p.c / p.g;
-    var s = 0.0;
-    for (var j = 0u; j < cpg; j++) { let v = b1[feat(bb, gi * cpg + j, hh, ww)]; s = fma(v, v, s); }
-    return 1.0 / max(sqrt(s), 1e-12);
-}
-fn inv_norm_r(bb: u32, gi: u32, hh: u32, ww: u32) -> f32 {
-    let cpg = p.c / p.g;
-    var s = 0.0;
-    for (var j = 0u; j < cpg; j++) { let v = b2[feat(bb, gi * cpg + j, hh, ww)]; s = fma(v, v, s); }
-    return 1.0 / max(sqrt(s), 1e-12);
 }
 
 // b1 = left, b2 = right, b3 = out (B, G, D, H, W)
@@ -52,14 +35,10 @@ fn group_corr_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(nu
         let ch = gi * cpg + j;
         acc = fma(b1[feat(bb, ch, hh, ww)], b2[feat(bb, ch, hh, ww - dd)], acc);
     }
-    if (NORMALIZE == 1u) {
-        b3[e] = acc * inv_norm_l(bb, gi, hh, ww) * inv_norm_r(bb, gi, hh, ww - dd);
-    } else {
-        b3[e] = acc / f32(cpg);
-    }
+    b3[e] = acc / f32(cpg);
 }
 
-// b1 = left, b2 = right, b3 = grad output, b4 = forward output; b5 = grad left (B, C, H, W).
+// b1 = left, b2 = right, b3 = grad output; b4 = grad left (B, C, H, W).
 @compute @workgroup_size(64)
 fn group_corr_backward_left(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
@@ -72,25 +51,14 @@ fn group_corr_backward_left(@builtin(global_invocation_id) gid: vec3<u32>, @buil
     let gi = ch / cpg;
     let dn = min(p.d, ww + 1u);
     var acc = 0.0;
-    if (NORMALIZE == 1u) {
-        let il = inv_norm_l(bb, gi, hh, ww);
-        let l = b1[e] * il;
-        for (var dd = 0u; dd < dn; dd++) {
-            let o = (((bb * p.g + gi) * p.d + dd) * p.h + hh) * p.w + ww;
-            let r = b2[feat(bb, ch, hh, ww - dd)] * inv_norm_r(bb, gi, hh, ww - dd);
-            acc = fma(b3[o], (r - b4[o] * l) * il, acc);
-        }
-    } else {
-        for (var dd = 0u; dd < dn; dd++) {
-            let o = (((bb * p.g + gi) * p.d + dd) * p.h + hh) * p.w + ww;
-            acc = fma(b3[o], b2[feat(bb, ch, hh, ww - dd)], acc);
-        }
-        acc = acc / f32(cpg);
+    for (var dd = 0u; dd < dn; dd++) {
+        let o = (((bb * p.g + gi) * p.d + dd) * p.h + hh) * p.w + ww;
+        acc = fma(b3[o], b2[feat(bb, ch, hh, ww - dd)], acc);
     }
-    b5[e] = acc;
+    b4[e] = acc / f32(cpg);
 }
 
-// As above; b5 = grad right. Right pixel w' is read by left pixels w' + d < W.
+// As above; b4 = grad right. Right pixel w' is read by left pixels w' + d < W.
 @compute @workgroup_size(64)
 fn group_corr_backward_right(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
@@ -103,22 +71,11 @@ fn group_corr_backward_right(@builtin(global_invocation_id) gid: vec3<u32>, @bui
     let gi = ch / cpg;
     let dn = min(p.d, p.w - ww);
     var acc = 0.0;
-    if (NORMALIZE == 1u) {
-        let ir = inv_norm_r(bb, gi, hh, ww);
-        let r = b2[e] * ir;
-        for (var dd = 0u; dd < dn; dd++) {
-            let o = (((bb * p.g + gi) * p.d + dd) * p.h + hh) * p.w + ww + dd;
-            let l = b1[feat(bb, ch, hh, ww + dd)] * inv_norm_l(bb, gi, hh, ww + dd);
-            acc = fma(b3[o], (l - b4[o] * r) * ir, acc);
-        }
-    } else {
-        for (var dd = 0u; dd < dn; dd++) {
-            let o = (((bb * p.g + gi) * p.d + dd) * p.h + hh) * p.w + ww + dd;
-            acc = fma(b3[o], b1[feat(bb, ch, hh, ww + dd)], acc);
-        }
-        acc = acc / f32(cpg);
+    for (var dd = 0u; dd < dn; dd++) {
+        let o = (((bb * p.g + gi) * p.d + dd) * p.h + hh) * p.w + ww + dd;
+        acc = fma(b3[o], b1[feat(bb, ch, hh, ww + dd)], acc);
     }
-    b5[e] = acc;
+    b4[e] = acc / f32(cpg);
 }
 
 // b1 = left, b2 = right, b3 = out (B, 2C, D, H, W)

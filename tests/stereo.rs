@@ -148,7 +148,8 @@ fn losses_on_n_init_and_the_warp_reach_the_disparity() {
     };
     // Smooth disparity with off-integer sample positions (the warp's kinks are at integers).
     let disp: Vec<f64> = (0..h * w).map(|q| 3.0 + 0.4 * (q % w) as f64 + 0.3 * (q / w) as f64 + 0.1 + 0.5 * rnd()).collect();
-    let disp: Vec<f64> = disp.iter().enumerate().map(|(q, d)| (q % w) as f64 - (((q % w) as f64 - d).floor() + 0.2 + 0.6 * rnd())).collect();
+    let disp: Vec<f64> =
+        disp.iter().enumerate().map(|(q, d)| (q % w) as f64 - (((q % w) as f64 - d).floor() + 0.2 + 0.6 * rnd())).collect();
     let img: Vec<f64> = (0..c * h * w).map(|_| rnd() * 2.0 - 1.0).collect();
     let wa: Vec<f64> = (0..3 * h * w).map(|_| rnd() * 2.0 - 1.0).collect();
     let wb: Vec<f64> = (0..c * h * w).map(|_| rnd() * 2.0 - 1.0).collect();

@@ -13,9 +13,9 @@ fn pair_dims(op: &str, left: &Tensor, right: &Tensor) -> Result<[usize; 4]> {
     Ok(l)
 }
 
-fn group_corr_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+fn group_corr_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
     let n = ins[0].numel();
-    let all = vec![ins[0].clone(), ins[1].clone(), g.clone(), out.clone()];
+    let all = vec![ins[0].clone(), ins[1].clone(), g.clone()];
     let gl = if_grad(&ins[0], || k.sibling("group_corr_backward_left", n).record(all.clone(), ins[0].shape().to_vec()))?;
     let gr = if_grad(&ins[1], || k.sibling("group_corr_backward_right", n).record(all.clone(), ins[1].shape().to_vec()))?;
     Ok(vec![gl, gr])
@@ -52,10 +52,19 @@ impl Tensor {
         if max_disp == 0 {
             return arg_err(op, "max_disp must be positive");
         }
+        if normalize {
+            // The cosine: unit group vectors (F.normalize), then the sum over the group = cpg x mean.
+            let cpg = c / groups;
+            let unit = |t: &Tensor| -> Result<Tensor> {
+                let t5 = t.reshape(&[b, groups, cpg, h, w])?;
+                let n = t5.mul(&t5)?.sum_dims(&[2], true)?.sqrt()?.clamp(Some(1e-12), None)?;
+                t5.div(&n)?.reshape(&[b, c, h, w])
+            };
+            return unit(self)?.group_corr(&unit(right)?, groups, max_disp, false)?.mul_scalar(cpg as f32);
+        }
         let p = Params { b: b as u32, c: c as u32, h: h as u32, w: w as u32, d: max_disp as u32, g: groups as u32, ..Default::default() };
         let shape = vec![b, groups, max_disp, h, w];
         Launch::new(op, "cost_volume", "group_corr_forward", p, shape.iter().product())
-            .with_consts(&[("NORMALIZE", normalize as u32 as f64)])
             .with_backward(group_corr_backward)
             .record(vec![self.clone(), right.clone()], shape)
     }

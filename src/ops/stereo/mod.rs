@@ -43,7 +43,6 @@ pub(crate) struct Launch {
     pub name: &'static str,
     pub shader: &'static str,
     pub entry: &'static str,
-    pub consts: Vec<(&'static str, f64)>,
     pub p: Params,
     pub n: usize,
     /// None: a gradient kernel itself (no second-order gradients) or a non-differentiable result.
@@ -52,17 +51,13 @@ pub(crate) struct Launch {
 
 impl Launch {
     pub fn new(name: &'static str, shader: &'static str, entry: &'static str, p: Params, n: usize) -> Launch {
-        Launch { name, shader, entry, consts: Vec::new(), p, n, backward: None }
+        Launch { name, shader, entry, p, n, backward: None }
     }
     pub fn with_backward(mut self, f: Backward) -> Launch {
         self.backward = Some(f);
         self
     }
-    pub fn with_consts(mut self, c: &[(&'static str, f64)]) -> Launch {
-        self.consts = c.to_vec();
-        self
-    }
-    /// The same kernel family's entry `entry` over `n` invocations, parameters and constants kept.
+    /// The same kernel family's entry `entry` over `n` invocations, parameters kept.
     pub fn sibling(&self, entry: &'static str, n: usize) -> Launch {
         Launch { entry, n, backward: None, ..self.clone() }
     }
@@ -78,7 +73,7 @@ impl Kernel for Launch {
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let mut bufs: Vec<&BufView> = ins.iter().collect();
         bufs.push(out);
-        ctx.dispatch(self.name, self.shader, self.entry, &self.consts, &bufs, &self.p, grid(self.n.max(1) as u64, 64))
+        ctx.dispatch(self.name, self.shader, self.entry, &[], &bufs, &self.p, grid(self.n.max(1) as u64, 64))
     }
     fn backward(&self, inputs: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         match self.backward {
