@@ -18,6 +18,11 @@ fn feat(bb: u32, ch: u32, hh: u32, ww: u32) -> u32 {
     return ((bb * p.c + ch) * p.h + hh) * p.w + ww;
 }
 
+// (b, c, h, w) of element e of a (B, C, H, W) feature map.
+fn bchw(e: u32) -> vec4<u32> {
+    return vec4<u32>(e / (p.w * p.h * p.c), (e / (p.w * p.h)) % p.c, (e / p.w) % p.h, e % p.w);
+}
+
 // b1 = left, b2 = right, b3 = out (B, G, D, H, W)
 @compute @workgroup_size(64)
 fn group_corr_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
@@ -43,10 +48,11 @@ fn group_corr_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(nu
 fn group_corr_backward_left(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
     if (e >= p.b * p.c * p.h * p.w) { return; }
-    let ww = e % p.w;
-    let hh = (e / p.w) % p.h;
-    let ch = (e / (p.w * p.h)) % p.c;
-    let bb = e / (p.w * p.h * p.c);
+    let i = bchw(e);
+    let bb = i.x;
+    let ch = i.y;
+    let hh = i.z;
+    let ww = i.w;
     let cpg = p.c / p.g;
     let gi = ch / cpg;
     let dn = min(p.d, ww + 1u);
@@ -63,10 +69,11 @@ fn group_corr_backward_left(@builtin(global_invocation_id) gid: vec3<u32>, @buil
 fn group_corr_backward_right(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
     if (e >= p.b * p.c * p.h * p.w) { return; }
-    let ww = e % p.w;
-    let hh = (e / p.w) % p.h;
-    let ch = (e / (p.w * p.h)) % p.c;
-    let bb = e / (p.w * p.h * p.c);
+    let i = bchw(e);
+    let bb = i.x;
+    let ch = i.y;
+    let hh = i.z;
+    let ww = i.w;
     let cpg = p.c / p.g;
     let gi = ch / cpg;
     let dn = min(p.d, p.w - ww);
@@ -102,10 +109,11 @@ fn concat_volume_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin
 fn concat_volume_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
     if (e >= p.b * p.c * p.h * p.w) { return; }
-    let ww = e % p.w;
-    let hh = (e / p.w) % p.h;
-    let ch = (e / (p.w * p.h)) % p.c;
-    let bb = e / (p.w * p.h * p.c);
+    let i = bchw(e);
+    let bb = i.x;
+    let ch = i.y;
+    let hh = i.z;
+    let ww = i.w;
     var acc = 0.0;
     if (p.flag == 0u) {
         for (var dd = 0u; dd < p.d; dd++) {

@@ -188,3 +188,28 @@ fn losses_on_n_init_and_the_warp_reach_the_disparity() {
     }
     assert!(got.iter().any(|g| g.abs() > 1e-3), "the gradient is zero everywhere");
 }
+
+/// Mis-shaped inputs are typed errors that name the op and the tensor, never a panic.
+#[test]
+fn bad_stereo_inputs_are_errors_that_name_the_op() {
+    let dev = device();
+    let t = |s: &[usize]| Tensor::zeros(&dev, s).unwrap();
+    let cases: Vec<(geostereo::Result<Tensor>, &str)> = vec![
+        (t(&[1, 4, 3, 5]).group_corr(&t(&[1, 4, 3, 6]), 2, 4, false), "group_corr"),
+        (t(&[1, 4, 3, 5]).group_corr(&t(&[1, 4, 3, 5]), 3, 4, false), "group_corr"),
+        (t(&[1, 4, 3, 5]).concat_volume(&t(&[1, 4, 3, 5]), 0), "concat_volume"),
+        (t(&[1, 3, 5, 7]).corr_lookup(&t(&[1, 1, 3, 4]), 2), "corr_lookup"),
+        (t(&[1, 4, 3]).soft_argmin(), "soft_argmin"),
+        (t(&[2, 3]).conv_gru(&t(&[2, 3]), &t(&[3, 2])), "conv_gru"),
+        (t(&[1, 1, 3, 4]).context_upsample(&t(&[1, 9, 7, 16])), "context_upsample"),
+        (t(&[1, 1, 3, 4]).context_upsample(&t(&[1, 8, 6, 8])), "context_upsample"),
+        (t(&[1, 2, 3, 4]).d2n(64.0, 1e-3, 3), "d2n"),
+        (t(&[1, 1, 3, 4]).d2n(64.0, 1e-3, 4), "d2n"),
+        (t(&[1, 1, 3, 4]).d2n(0.0, 1e-3, 3), "d2n"),
+        (t(&[1, 3, 4, 5]).warp_right_to_left(&t(&[1, 1, 4, 6])).map(|r| r.0), "warp_right_to_left"),
+    ];
+    for (i, (r, op)) in cases.into_iter().enumerate() {
+        let e = r.expect_err(&format!("case {i} should fail")).to_string();
+        assert!(e.starts_with(op), "case {i}: '{e}' does not name {op}");
+    }
+}
