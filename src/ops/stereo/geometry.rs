@@ -32,10 +32,10 @@ impl Tensor {
         if one != 1 {
             return shape_err(op, format!("disparity must be (B, 1, H, W), got {:?}", self.shape()));
         }
-        if !(max_disp > 0.0 && max_disp.is_finite()) || !(eps > 0.0 && eps < 1.0) {
+        if !(max_disp > 0.0 && max_disp.is_finite() && eps > 0.0 && eps < 1.0) {
             return arg_err(op, format!("need max_disp > 0 and 0 < eps < 1, got max_disp={max_disp}, eps={eps}"));
         }
-        if kernel_size % 2 == 0 {
+        if kernel_size.is_multiple_of(2) {
             return arg_err(op, format!("kernel_size must be odd (a centred box), got {kernel_size}"));
         }
         let mut z = self.mul_scalar(1.0 / max_disp)?.clamp(Some(eps), Some(1.0))?.log()?.neg()?;
