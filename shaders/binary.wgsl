@@ -134,3 +134,15 @@ fn backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgrou
     }
     b4[j] = acc;
 }
+
+// b3 = grad of output, b4 = grad * d f / d (input `which`) over the output's shape, on forward3's
+// grid; the caller sums it onto the input's shape (deterministic reduce kernels).
+@compute @workgroup_size(64)
+fn backward3(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let d = vec3<u32>(at8(p.shape, 0u), at8(p.shape, 1u), at8(p.shape, 2u));
+    if (gid.x >= d.z || gid.y >= d.y || gid.z >= d.x) { return; }
+    let oa = gid.z * at8(p.sa, 0u) + gid.y * at8(p.sa, 1u) + gid.x * at8(p.sa, 2u);
+    let ob = gid.z * at8(p.sb, 0u) + gid.y * at8(p.sb, 1u) + gid.x * at8(p.sb, 2u);
+    let o = (gid.z * d.y + gid.y) * d.z + gid.x;
+    b4[o] = b3[o] * df(b1[oa], b2[ob], p.which);
+}

@@ -132,6 +132,52 @@ impl Binary {
     fn same(&self) -> bool {
         self.a == self.out && self.b == self.out
     }
+    /// Parameters and workgroups of the 3-D grid entries (forward3, backward3): the output's dims
+    /// that are contiguous for both inputs coalesced, at most 3 of them, coordinates from the grid.
+    /// None when they do not fit.
+    fn grid3(&self, which: u32) -> Option<(Params, [u32; 3])> {
+        let (sa, sb) = (broadcast_strides(&self.a, &self.out), broadcast_strides(&self.b, &self.out));
+        let (mut shape, mut ta, mut tb) = (Vec::new(), Vec::new(), Vec::new());
+        for k in 0..self.out.len() {
+            let d = self.out[k];
+            if d == 1 {
+                continue;
+            }
+            if let Some(last) = shape.len().checked_sub(1) {
+                if ta[last] == sa[k] * d && tb[last] == sb[k] * d {
+                    shape[last] *= d;
+                    ta[last] = sa[k];
+                    tb[last] = sb[k];
+                    continue;
+                }
+            }
+            shape.push(d);
+            ta.push(sa[k]);
+            tb.push(sb[k]);
+        }
+        if shape.len() > 3 {
+            return None;
+        }
+        while shape.len() < 3 {
+            shape.insert(0, 1);
+            ta.insert(0, 0);
+            tb.insert(0, 0);
+        }
+        if shape[0] > 65535 || shape[1] > 65535 || shape[2] > 65535 * 64 {
+            return None;
+        }
+        let p = Params {
+            n: crate::tensor::numel(&self.out) as u32,
+            rank: 3,
+            which,
+            alpha: self.op.code().1,
+            shape: pack8(&shape),
+            sa: pack8(&ta),
+            sb: pack8(&tb),
+            tshape: [0; 8],
+        };
+        Some((p, [(shape[2] as u32).div_ceil(64), shape[1] as u32, shape[0] as u32]))
+    }
 }
 
 impl Kernel for Binary {
@@ -158,46 +204,8 @@ impl Kernel for Binary {
             }
             return Ok(());
         }
-        // Coalesce dims that are contiguous for both inputs; up to 3 dims go on the grid.
-        let (sa, sb) = (broadcast_strides(&self.a, &self.out), broadcast_strides(&self.b, &self.out));
-        let (mut shape, mut ta, mut tb) = (Vec::new(), Vec::new(), Vec::new());
-        for k in 0..self.out.len() {
-            let d = self.out[k];
-            if d == 1 {
-                continue;
-            }
-            if let Some(last) = shape.len().checked_sub(1) {
-                if ta[last] == sa[k] * d && tb[last] == sb[k] * d {
-                    shape[last] *= d;
-                    ta[last] = sa[k];
-                    tb[last] = sb[k];
-                    continue;
-                }
-            }
-            shape.push(d);
-            ta.push(sa[k]);
-            tb.push(sb[k]);
-        }
-        if shape.len() <= 3 {
-            while shape.len() < 3 {
-                shape.insert(0, 1);
-                ta.insert(0, 0);
-                tb.insert(0, 0);
-            }
-            if shape[0] <= 65535 && shape[1] <= 65535 && shape[2] <= 65535 * 64 {
-                let p = Params {
-                    n: n as u32,
-                    rank: 3,
-                    which: 0,
-                    alpha: self.op.code().1,
-                    shape: pack8(&shape),
-                    sa: pack8(&ta),
-                    sb: pack8(&tb),
-                    tshape: [0; 8],
-                };
-                let groups = [(shape[2] as u32).div_ceil(64), shape[1] as u32, shape[0] as u32];
-                return ctx.dispatch(self.name(), "binary", "forward3", &c, &[&ins[0], &ins[1], out], &p, groups);
-            }
+        if let Some((p, groups)) = self.grid3(0) {
+            return ctx.dispatch(self.name(), "binary", "forward3", &c, &[&ins[0], &ins[1], out], &p, groups);
         }
         let p = self.params(n, 0, &self.out);
         ctx.dispatch(self.name(), "binary", "forward", &c, &[&ins[0], &ins[1], out], &p, grid(n as u64, 256))
@@ -212,10 +220,19 @@ impl Kernel for Binary {
                 out.push(None);
                 continue;
             }
-            let k =
-                Rc::new(BinaryBackward { fwd: Binary { op: self.op, a: self.a.clone(), b: self.b.clone(), out: self.out.clone() }, which });
+            let fwd = Binary { op: self.op, a: self.a.clone(), b: self.b.clone(), out: self.out.clone() };
+            // With broadcasting, the gradient is grad * df on the output's grid (fast 3-D
+            // coordinates), then summed onto the input's shape by the reduce kernels; only shapes
+            // that do not coalesce to 3 dims take the per-element kernel that sums in place.
+            let full = !fwd.same() && fwd.grid3(which).is_some();
             let shape = inputs[which as usize].shape().to_vec();
-            out.push(Some(Tensor::record(k, vec![inputs[0].clone(), inputs[1].clone(), grad.clone()], shape)?));
+            let ins = vec![inputs[0].clone(), inputs[1].clone(), grad.clone()];
+            let g = if full {
+                Tensor::record(Rc::new(BinaryBackward { fwd, which, full }), ins, self.out.clone())?.sum_to_shape(&shape)?
+            } else {
+                Tensor::record(Rc::new(BinaryBackward { fwd, which, full }), ins, shape)?
+            };
+            out.push(Some(g));
         }
         Ok(out)
     }
@@ -224,6 +241,8 @@ impl Kernel for Binary {
 struct BinaryBackward {
     fwd: Binary,
     which: u32,
+    /// The result has the output's shape (backward3); else the input's own (backward).
+    full: bool,
 }
 
 impl Kernel for BinaryBackward {
@@ -236,6 +255,9 @@ impl Kernel for BinaryBackward {
         let n = crate::tensor::numel(t);
         let same = f.same();
         let c = [("OP", f.op.code().0 as f64), ("SAME", if same { 1.0 } else { 0.0 })];
+        if let Some((p, groups)) = f.grid3(self.which).filter(|_| self.full) {
+            return ctx.dispatch("binary_backward", "binary", "backward3", &c, &[&ins[0], &ins[1], &ins[2], out], &p, groups);
+        }
         if same {
             for (s, len) in super::unary::windows(ctx, n as u64) {
                 let p = f.params(len as usize, self.which, t);
