@@ -208,57 +208,99 @@ fn safetensors_f16_weights_can_stay_f16_on_the_device() {
     assert_eq!(f["w"].dtype(), geostereo::DType::F32);
 }
 
+/// Gradients are f32 whatever the tensor's dtype: an f16 leaf used through `to_dtype` twice and
+/// over two backward calls accumulates an f32 gradient (before, the cast's backward handed back f16,
+/// which the accumulating add refused).
+#[test]
+fn gradients_of_f16_tensors_are_f32_and_accumulate() {
+    let dev = device();
+    let h = Tensor::from_slice_as(&dev, &[0.5, -1.25, 3.0], &[3], geostereo::DType::F16).unwrap().requires_grad_(true);
+    for _ in 0..2 {
+        let w = h.to_dtype(geostereo::DType::F32).unwrap();
+        w.mul(&w).unwrap().add(&w).unwrap().sum().unwrap().backward().unwrap();
+    }
+    let g = h.grad().unwrap();
+    assert_eq!(g.dtype(), geostereo::DType::F32);
+    assert_eq!(g.to_vec().unwrap(), vec![4.0, -3.0, 14.0]); // 2 (2 x + 1)
+}
+
 /// f16 storage for conv2d and attention: the inputs are rounded to f16 (relative error <= 2^-11
-/// each), everything after the load is f32. So the f16 kernels must match the f32 kernels run on
-/// the f16-rounded inputs to f32 accuracy (rel 1e-4, abs 1e-5), and the f32 kernels on the
-/// unrounded inputs to the rounding error those inputs carry: a conv output sums K = 108 products
-/// each off by up to 2^-10 relative (abs 1e-2 for |x|, |w| < 1); an attention output is a convex
-/// combination of rounded values with rounded weights (abs 2e-3).
+/// each), everything after the load is f32. On the subgroup kernels (f16 read directly) and on the
+/// portable path (f16 widened first) alike, the result must match the f32 kernels run on the
+/// f16-rounded inputs to f32 accuracy (rel 1e-4, abs 1e-5), gradients included; and the f32
+/// kernels on the unrounded inputs within the bound that the input rounding implies: a conv output
+/// moves by at most 2^-10 sum |x| |w| (each product carries two roundings), an attention output by
+/// at most 2^-11 max|v| + 2 max|v| max|ds|, with |ds| <= 2^-10 scale sum_d |q| |k| per score.
 #[test]
 fn f16_conv2d_and_attention_match_f32_on_rounded_inputs() {
     let dev = device();
-    if !dev.simd_subgroups() {
-        return; // the f16 kernels are the subgroup ones; other devices widen f16 to f32 first
+    let modes: &[bool] = if dev.simd_subgroups() { &[true, false] } else { &[false] };
+    for &simd in modes {
+        dev.set_simd_subgroups(simd).unwrap();
+        f16_conv2d_and_attention(&dev);
     }
+    dev.set_simd_subgroups(modes[0]).unwrap();
+}
+
+fn f16_conv2d_and_attention(dev: &geostereo::Device) {
     let mut seed = 5;
     let mut vals = |n: usize| (0..n).map(|_| lcg(&mut seed)).collect::<Vec<f32>>();
     let round = |v: &[f32]| v.iter().map(|&x| half::f16::from_f32(x).to_f32()).collect::<Vec<f32>>();
     let f16 = geostereo::DType::F16;
-    let check = |got: &[f32], want: &[f32], abs: f32, rel: f32, what: &str| {
+    let up = |v: &[f32], s: &[usize], half: bool| {
+        let t = if half { Tensor::from_slice_as(dev, v, s, f16) } else { Tensor::from_slice(dev, v, s) };
+        t.unwrap().requires_grad_(true)
+    };
+    let check = |got: &[f32], want: &[f32], bound: &dyn Fn(usize) -> f32, what: &str| {
         assert_eq!(got.len(), want.len());
         for (i, (g, w)) in got.iter().zip(want).enumerate() {
-            assert!((g - w).abs() <= abs + rel * w.abs(), "{what}[{i}]: {g} vs {w}");
+            assert!((g - w).abs() <= bound(i), "{what}[{i}]: {g} vs {w} (bound {})", bound(i));
         }
+    };
+    let f32_tol = |want: &[f32]| {
+        let w = want.to_vec();
+        move |i: usize| 1e-5 + 1e-4 * w[i].abs()
     };
     // conv2d: odd spatial size, 12 input channels (K = 108), a partial output-channel tile.
     let (xs, ws) = ([2, 12, 9, 7], [20, 12, 3, 3]);
     let (xv, wv) = (vals(xs.iter().product()), vals(ws.iter().product()));
-    let conv = |x: &Tensor, w: &Tensor| {
-        x.conv2d(w, None, [1, 1], geostereo::ops::conv::Padding::Explicit([1, 1]), [1, 1], 1).unwrap().to_vec().unwrap()
+    let conv = |x: &Tensor, w: &Tensor| x.conv2d(w, None, [1, 1], geostereo::ops::conv::Padding::Explicit([1, 1]), [1, 1], 1).unwrap();
+    let run = |x: Tensor, w: Tensor| {
+        let y = conv(&x, &w);
+        y.sum().unwrap().backward().unwrap();
+        (y.to_vec().unwrap(), x.grad().unwrap().to_vec().unwrap())
     };
-    let got = conv(&Tensor::from_slice_as(&dev, &xv, &xs, f16).unwrap(), &Tensor::from_slice_as(&dev, &wv, &ws, f16).unwrap());
-    let rounded = conv(&Tensor::from_slice(&dev, &round(&xv), &xs).unwrap(), &Tensor::from_slice(&dev, &round(&wv), &ws).unwrap());
-    let exact = conv(&Tensor::from_slice(&dev, &xv, &xs).unwrap(), &Tensor::from_slice(&dev, &wv, &ws).unwrap());
-    check(&got, &rounded, 1e-5, 1e-4, "conv2d f16 vs rounded");
-    check(&got, &exact, 1e-2, 1e-2, "conv2d f16 vs f32");
+    let (got, got_gx) = run(up(&xv, &xs, true), up(&wv, &ws, true));
+    let (rounded, rounded_gx) = run(up(&round(&xv), &xs, false), up(&round(&wv), &ws, false));
+    check(&got, &rounded, &f32_tol(&rounded), "conv2d f16 vs rounded");
+    check(&got_gx, &rounded_gx, &f32_tol(&rounded_gx), "conv2d f16 input gradient vs rounded");
+    let exact = conv(&up(&xv, &xs, false), &up(&wv, &ws, false)).to_vec().unwrap();
+    let abs = |v: &[f32], s: &[usize]| Tensor::from_slice(dev, &v.iter().map(|x| x.abs()).collect::<Vec<f32>>(), s).unwrap();
+    let mag = conv(&abs(&xv, &xs), &abs(&wv, &ws)).to_vec().unwrap();
+    check(&got, &exact, &|i| 1e-5 + mag[i] / 1024.0, "conv2d f16 vs f32");
     // attention: L and S not multiples of the 32-row / 8-key blocks, head dim 40.
-    let (qs, ks) = ([1, 2, 37, 40], [1, 2, 45, 40]);
+    let (qs, ks, d) = ([1, 2, 37, 40], [1, 2, 45, 40], 40);
     let (qv, kv, vv) = (vals(qs.iter().product()), vals(ks.iter().product()), vals(ks.iter().product()));
-    let sdpa = |dt: Option<geostereo::DType>, r: bool| {
-        let t = |v: &[f32], s: &[usize]| {
-            let v = if r { round(v) } else { v.to_vec() };
-            match dt {
-                Some(d) => Tensor::from_slice_as(&dev, &v, s, d).unwrap(),
-                None => Tensor::from_slice(&dev, &v, s).unwrap(),
-            }
-        };
+    let sdpa = |half: bool, r: bool| {
+        let t = |v: &[f32], s: &[usize]| up(&if r { round(v) } else { v.to_vec() }, s, half);
         let y = t(&qv, &qs).scaled_dot_product_attention(&t(&kv, &ks), &t(&vv, &ks), None, false, None).unwrap();
         assert_eq!(y.dtype(), geostereo::DType::F32);
         y.to_vec().unwrap()
     };
-    let got = sdpa(Some(f16), false);
-    check(&got, &sdpa(None, true), 1e-5, 1e-4, "sdpa f16 vs rounded");
-    check(&got, &sdpa(None, false), 2e-3, 1e-2, "sdpa f16 vs f32");
+    let got = sdpa(true, false);
+    let rounded = sdpa(false, true);
+    check(&got, &rounded, &f32_tol(&rounded), "sdpa f16 vs rounded");
+    let vmax = vv.iter().fold(0f32, |m, x| m.max(x.abs()));
+    let mut ds: f32 = 0.0;
+    for hq in 0..2 * 37 {
+        for hk in 0..45 {
+            let (h, i) = (hq / 37, hq % 37);
+            let qk: f32 = (0..d).map(|j| (qv[(h * 37 + i) * d + j] * kv[(h * 45 + hk) * d + j]).abs()).sum();
+            ds = ds.max(qk / (d as f32).sqrt() / 1024.0);
+        }
+    }
+    let bound = vmax / 2048.0 + 2.0 * vmax * ds + 1e-5;
+    check(&got, &sdpa(false, false), &|_| bound, "sdpa f16 vs f32");
 }
 
 /// f16 storage with f32 accumulation: the products of two halves are exact in f32, so the result

@@ -50,6 +50,8 @@ impl Tensor {
                 msg: "the tensor does not require grad (no input was marked requires_grad, or it was made under no_grad)".into(),
             });
         }
+        // Gradients are f32 on the device whatever the tensor's dtype (see ops/cast.rs).
+        let grad = &grad.to_dtype(crate::DType::F32)?;
         let dev = self.device().clone();
         dev.no_grad(|| {
             let order = topo(self);

@@ -141,7 +141,8 @@ impl Kernel for Sdpa {
         let b = bufs(ins, g.mask.is_some(), [Some(out), None, None], &d);
         if lanes_ok(g) {
             let (q4, k4, vv4, o4) = (v4(&ins[0]), v4(&ins[1]), v4(&ins[2]), v4(out));
-            if let Some(u) = lanes_unrolled(g).filter(|_| ctx.simd_subgroups()) {
+            // f16 storage was chosen at record time for the subgroup kernel: it must run there.
+            if let Some(u) = lanes_unrolled(g).filter(|_| self.f16 || ctx.simd_subgroups()) {
                 let all = [b[0], b[1], b[2], b[3], b[4], b[5], b[6], &q4, &k4, &vv4, &o4, &q4, &k4, &vv4];
                 let entry = if self.f16 { u.sg[1] } else { u.sg[0] };
                 return ctx.dispatch(
@@ -166,14 +167,15 @@ impl Kernel for Sdpa {
     fn backward(&self, inputs: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let g = &self.g;
         let nk = g.b * g.h * g.s;
-        // Gradients are f32; f16 operands are widened for the backward kernels.
-        let inputs = &super::cast::widen_all(inputs)?;
+        // Gradients are f32; f16 operands are widened for the backward kernels (which inputs need
+        // a gradient is asked of the originals: the widened copies are recorded without autodiff).
+        let wide = super::cast::widen_all(inputs)?;
         // The per-row (log-sum-exp, dO . O) are computed once and shared by both gradient kernels.
-        let mut ins = inputs.to_vec();
+        let mut ins = wide.clone();
         ins.push(output.clone());
         ins.push(grad.clone());
         let stats = Tensor::record(Rc::new(SdpaRowStats { g: g.clone() }), ins, vec![g.b * g.h * g.l, 2])?;
-        let mut ins = inputs.to_vec();
+        let mut ins = wide;
         ins.push(grad.clone());
         ins.push(stats);
         let gq = if inputs[0].requires_grad() {

@@ -1,5 +1,7 @@
 //! dtype conversion (shaders/cast.wgsl): `Tensor::to_dtype`, PyTorch's `Tensor.to(dtype)`.
-//! The backward of a cast is the opposite cast of the gradient.
+//! Gradients on the device are f32 whatever the tensor's dtype (f16 is storage only, and every op
+//! that adds gradients takes f32), so the backward of a cast hands the gradient on as f32; ops
+//! that read f16 directly (matmul, conv2d, attention) give f32 gradients too.
 use crate::error::Result;
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::{DType, Tensor};
@@ -28,8 +30,8 @@ impl Kernel for Cast {
             DType::F32 => ctx.dispatch("to", "cast", "forward_f32", &[], &[&ins[0], out], &p, grid(self.n as u64, 256)),
         }
     }
-    fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        Ok(vec![Some(grad.to_dtype(inputs[0].dtype())?)])
+    fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        Ok(vec![Some(grad.to_dtype(DType::F32)?)])
     }
     fn accepts_f16(&self) -> bool {
         true

@@ -110,7 +110,8 @@ impl Kernel for Conv2d {
         let c = [("COB", cob as f64), ("HAS_BIAS", if self.bias { 1.0 } else { 0.0 })];
         let kdim = g.wt[1] * g.wt[2] * g.wt[3];
         let npix = g.out[2] * g.out[3];
-        if ctx.simd_subgroups() && kdim % 4 == 0 && g.out[0] * g.spec.groups <= 65535 {
+        // f16 storage was chosen at record time for the subgroup kernel: it must run there.
+        if (self.f16 || ctx.simd_subgroups()) && kdim % 4 == 0 && g.out[0] * g.spec.groups <= 65535 {
             // Implicit GEMM (shaders/gen/conv2d_sg.py): 32 output channels x 64 pixels per workgroup.
             let wv = ins[1].window(0, ins[1].size.div_ceil(16) * 16);
             let groups = [cout_g.div_ceil(32) as u32, npix.div_ceil(64) as u32, (g.out[0] * g.spec.groups) as u32];
@@ -130,16 +131,17 @@ impl Kernel for Conv2d {
     }
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let g = &self.geo;
-        // Gradients are f32; f16 operands are widened for the backward kernels.
-        let inputs = &super::cast::widen_all(inputs)?;
+        // Gradients are f32; f16 operands are widened for the backward kernels (which inputs need
+        // a gradient is asked of the originals: the widened copies are recorded without autodiff).
+        let wide = &super::cast::widen_all(inputs)?;
         let gx = if !inputs[0].requires_grad() {
             None
-        } else if let Some(gx) = backward_data_as_conv(g, grad, &inputs[1])? {
+        } else if let Some(gx) = backward_data_as_conv(g, grad, &wide[1])? {
             Some(gx)
         } else {
-            Some(Tensor::record(Rc::new(ConvBackwardData { geo: g.clone() }), vec![grad.clone(), inputs[1].clone()], g.x.to_vec())?)
+            Some(Tensor::record(Rc::new(ConvBackwardData { geo: g.clone() }), vec![grad.clone(), wide[1].clone()], g.x.to_vec())?)
         };
-        let gw = if inputs[1].requires_grad() { Some(weight_grad(g, self.simd, grad, &inputs[0])?) } else { None };
+        let gw = if inputs[1].requires_grad() { Some(weight_grad(g, self.simd, grad, &wide[0])?) } else { None };
         let mut out = vec![gx, gw];
         if self.bias {
             out.push(if inputs[2].requires_grad() { Some(grad.sum_dims(&[0, 2, 3], false)?) } else { None });
@@ -422,10 +424,6 @@ impl Tensor {
                 return shape_err(op, format!("bias {:?} for {} output channels", b.shape(), w[0]));
             }
         }
-        // f16 storage runs on forward_sg_f16 when input and weight are both f16 and the subgroup
-        // kernel applies (a pointwise conv goes to matmul's f16 kernel); otherwise they are widened.
-        let simd = self.device().simd_subgroups();
-        let f16 = self.dtype() == DType::F16 && weight.dtype() == DType::F16 && simd && (w[1] * w[2] * w[3]) % 4 == 0;
         let mut input = self.clone();
         let pad = match padding {
             Padding::Explicit(p) => p,
@@ -473,7 +471,11 @@ impl Tensor {
             inputs.push(b.clone());
         }
         super::check_rank(op, &out)?;
-        let f16 = f16 && inputs[0].dtype() == DType::F16 && xs[0] * groups <= 65535;
+        // f16 storage runs on forward_sg_f16 when input and weight are both f16 and the subgroup
+        // kernel applies (a pointwise conv went to matmul's f16 kernel above); else both are widened.
+        let simd = self.device().simd_subgroups();
+        let halves = inputs[0].dtype() == DType::F16 && inputs[1].dtype() == DType::F16;
+        let f16 = halves && simd && (w[1] * w[2] * w[3]) % 4 == 0 && xs[0] * groups <= 65535;
         if !f16 {
             inputs[0] = inputs[0].to_dtype(DType::F32)?;
             inputs[1] = inputs[1].to_dtype(DType::F32)?;
