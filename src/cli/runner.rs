@@ -634,6 +634,14 @@ pub static OPS: &[OpSpec] = &[
     },
     OpSpec {
         multi: None,
+        name: "corr_volume_1d",
+        inputs: &["left", "right"],
+        optional: &[],
+        attrs: &[],
+        run: |x| x.t("left")?.corr_volume_1d(x.t("right")?),
+    },
+    OpSpec {
+        multi: None,
         name: "corr_lookup",
         inputs: &["volume", "coords"],
         optional: &[],

@@ -42,3 +42,11 @@ pub(crate) fn check_rank(op: &str, shape: &[usize]) -> crate::Result<()> {
     }
     Ok(())
 }
+
+/// The dims of `t`, which must be 4-D (B, C, H, W); the error names the op and the argument.
+pub(crate) fn dims4(op: &str, name: &str, t: &crate::Tensor) -> crate::Result<[usize; 4]> {
+    match t.shape() {
+        [b, c, h, w] => Ok([*b, *c, *h, *w]),
+        s => crate::error::shape_err(op, format!("{name} must be 4-D (B, C, H, W), got {s:?}")),
+    }
+}

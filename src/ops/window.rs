@@ -108,13 +108,6 @@ fn pooled(op: &str, n: usize, k: usize, s: usize, p: usize, d: usize, ceil: bool
     Ok(o as usize)
 }
 
-fn dims4(op: &str, t: &Tensor) -> Result<[usize; 4]> {
-    match t.shape() {
-        [n, c, h, w] => Ok([*n, *c, *h, *w]),
-        s => shape_err(op, format!("input must be 4-D (N, C, H, W), got {s:?}")),
-    }
-}
-
 #[allow(clippy::too_many_arguments)]
 fn sliding(op: &str, x: [usize; 4], k: [usize; 2], s: [usize; 2], p: [usize; 2], d: [usize; 2], ceil: bool) -> Result<Params> {
     if k.contains(&0) || s.contains(&0) || d.contains(&0) {
@@ -161,7 +154,7 @@ impl Tensor {
         count_include_pad: bool,
         divisor_override: Option<usize>,
     ) -> Result<Tensor> {
-        let x = dims4("avg_pool2d", self)?;
+        let x = super::dims4("avg_pool2d", "input", self)?;
         let mut p = sliding("avg_pool2d", x, kernel_size, stride.unwrap_or(kernel_size), padding, [1, 1], ceil_mode)?;
         if divisor_override == Some(0) {
             return arg_err("avg_pool2d", "divisor_override must be non-zero");
@@ -180,14 +173,14 @@ impl Tensor {
         dilation: [usize; 2],
         ceil_mode: bool,
     ) -> Result<Tensor> {
-        let x = dims4("max_pool2d", self)?;
+        let x = super::dims4("max_pool2d", "input", self)?;
         let p = sliding("max_pool2d", x, kernel_size, stride.unwrap_or(kernel_size), padding, dilation, ceil_mode)?;
         self.window(Kind::Max, x, p, vec![x[0], x[1], p.oh as usize, p.ow as usize])
     }
 
     /// torch.nn.functional.adaptive_avg_pool2d(input, output_size)
     pub fn adaptive_avg_pool2d(&self, output_size: [usize; 2]) -> Result<Tensor> {
-        let x = dims4("adaptive_avg_pool2d", self)?;
+        let x = super::dims4("adaptive_avg_pool2d", "input", self)?;
         if output_size.contains(&0) || x[2] == 0 || x[3] == 0 {
             return shape_err("adaptive_avg_pool2d", format!("output_size {output_size:?} for input {x:?}"));
         }
@@ -205,7 +198,7 @@ impl Tensor {
 
     /// torch.nn.functional.unfold(input, kernel_size, dilation, padding, stride): (N, C kh kw, L).
     pub fn unfold(&self, kernel_size: [usize; 2], dilation: [usize; 2], padding: [usize; 2], stride: [usize; 2]) -> Result<Tensor> {
-        let x = dims4("unfold", self)?;
+        let x = super::dims4("unfold", "input", self)?;
         let p = sliding("unfold", x, kernel_size, stride, padding, dilation, false)?;
         let (oh, ow) = (p.oh as usize, p.ow as usize);
         self.window(Kind::Unfold, x, p, vec![x[0], x[1] * kernel_size[0] * kernel_size[1], oh * ow])
@@ -213,7 +206,7 @@ impl Tensor {
 
     /// torch.nn.functional.pixel_shuffle(input, upscale_factor): (N, C r^2, H, W) -> (N, C, H r, W r).
     pub fn pixel_shuffle(&self, upscale_factor: usize) -> Result<Tensor> {
-        let [n, c, h, w] = dims4("pixel_shuffle", self)?;
+        let [n, c, h, w] = super::dims4("pixel_shuffle", "input", self)?;
         let r = upscale_factor;
         if r == 0 || c % (r * r) != 0 {
             return shape_err("pixel_shuffle", format!("{c} channels are not divisible by upscale_factor^2 = {}", r * r));
@@ -223,7 +216,7 @@ impl Tensor {
 
     /// torch.nn.functional.pixel_unshuffle(input, downscale_factor): the inverse of pixel_shuffle.
     pub fn pixel_unshuffle(&self, downscale_factor: usize) -> Result<Tensor> {
-        let [n, c, h, w] = dims4("pixel_unshuffle", self)?;
+        let [n, c, h, w] = super::dims4("pixel_unshuffle", "input", self)?;
         let r = downscale_factor;
         if r == 0 || h % r != 0 || w % r != 0 {
             return shape_err("pixel_unshuffle", format!("spatial size {h}x{w} is not divisible by downscale_factor {r}"));

@@ -955,6 +955,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         "pad" => pad(input()?, &a.ints("pad")?, &a.s("mode")?, a.f("value")? as f64)?,
         "group_corr" => stereo::group_corr(t("left")?, t("right")?, a)?,
         "concat_volume" => stereo::concat_volume(t("left")?, t("right")?, a)?,
+        "corr_volume_1d" => stereo::corr_volume_1d(t("left")?, t("right")?),
         "corr_lookup" => stereo::corr_lookup(t("volume")?, t("coords")?, a)?,
         "soft_argmin" => stereo::soft_argmin(input()?),
         "conv_gru" => stereo::conv_gru(t("h")?, t("z")?, t("q")?),

@@ -57,6 +57,23 @@ pub(super) fn concat_volume(l: &RefTensor, r: &RefTensor, a: &Attrs) -> Result<R
     Ok(RefTensor::new(vec![b, 2 * c, d, h, w], out))
 }
 
+pub(super) fn corr_volume_1d(l: &RefTensor, r: &RefTensor) -> RefTensor {
+    let [b, c, h, w] = d4(l);
+    let mut out = vec![0.0; b * h * w * w];
+    for bb in 0..b {
+        for y in 0..h {
+            for x1 in 0..w {
+                for x2 in 0..w {
+                    let dot: f64 =
+                        (0..c).map(|ch| l.data[((bb * c + ch) * h + y) * w + x1] * r.data[((bb * c + ch) * h + y) * w + x2]).sum();
+                    out[((bb * h + y) * w + x1) * w + x2] = dot / (c as f64).sqrt();
+                }
+            }
+        }
+    }
+    RefTensor::new(vec![b, h, w, w], out)
+}
+
 /// Linear interpolation of `row` at x, zero outside.
 fn lerp_row(row: &[f64], x: f64) -> f64 {
     let x0 = x.floor();

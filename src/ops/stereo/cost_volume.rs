@@ -1,7 +1,8 @@
 //! Cost volumes (shaders/cost_volume.wgsl): group-wise correlation and concatenation volumes over
 //! disparities 0 .. max_disp - 1, and RAFT-Stereo's linear lookup in a row correlation volume.
-use super::{dims4, if_grad, Launch, Params};
+use super::{if_grad, Launch, Params};
 use crate::error::{arg_err, shape_err, Result};
+use crate::ops::dims4;
 use crate::tensor::Tensor;
 
 fn pair_dims(op: &str, left: &Tensor, right: &Tensor) -> Result<[usize; 4]> {

@@ -1,7 +1,8 @@
 //! Disparity heads (shaders/disparity.wgsl): soft-argmin over a disparity axis and the convex
 //! 3x3 context upsampling of FoundationStereo / LightStereo.
-use super::{dims4, if_grad, Launch, Params};
+use super::{if_grad, Launch, Params};
 use crate::error::{shape_err, Result};
+use crate::ops::dims4;
 use crate::tensor::Tensor;
 
 fn soft_argmin_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {

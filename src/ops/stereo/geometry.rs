@@ -1,7 +1,8 @@
 //! The couplings from the stereo branch to the normal branch (shaders/geometry.wgsl), both
 //! differentiable w.r.t. the disparity: D2N (disparity to normals) and the right-to-left warp.
-use super::{dims4, if_grad, Launch, Params};
+use super::{if_grad, Launch, Params};
 use crate::error::{arg_err, shape_err, Result};
+use crate::ops::dims4;
 use crate::ops::PadMode;
 use crate::tensor::Tensor;
 

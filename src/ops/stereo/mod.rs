@@ -91,11 +91,3 @@ pub(crate) fn if_grad(t: &Tensor, f: impl FnOnce() -> Result<Tensor>) -> Result<
         Ok(None)
     }
 }
-
-/// Shape check helper: `t` is 4-D (B, C, H, W); returns its dims.
-pub(crate) fn dims4(op: &str, name: &str, t: &Tensor) -> Result<[usize; 4]> {
-    match t.shape() {
-        [b, c, h, w] => Ok([*b, *c, *h, *w]),
-        s => crate::error::shape_err(op, format!("{name} must be 4-D (B, C, H, W), got {s:?}")),
-    }
-}
