@@ -43,6 +43,14 @@ fn rand(dev: &Device, shape: &[usize], seed: u64, grad: bool) -> Tensor {
 
 /// Backward of `y` with upstream gradient `g`: the gradients of `params`, which are then cleared so
 /// that the next iteration does not accumulate onto them.
+/// `t` (uniform in [-0.5, 0.5)) mapped to [mid - span / 2, mid + span / 2), realized so that the
+/// mapping is not part of the timed run.
+fn scaled(t: Tensor, span: f32, mid: f32) -> Tensor {
+    let s = t.mul_scalar(span).and_then(|s| s.add_scalar(mid)).expect("scaling a benchmark input");
+    s.device().clone().run(&[&s]).expect("realizing a benchmark input");
+    s
+}
+
 fn grads(y: Tensor, g: &Tensor, params: &[Tensor]) -> Result<Vec<Tensor>> {
     y.backward_with(g)?;
     let out = params.iter().map(|p| p.grad().expect("a benchmark parameter got no gradient")).collect();
@@ -50,33 +58,10 @@ fn grads(y: Tensor, g: &Tensor, params: &[Tensor]) -> Result<Vec<Tensor>> {
     Ok(out)
 }
 
-/// Best time of `iters` iterations in ms: GPU timestamps if available, else wall clock. Also
-/// returns the per-kernel profile of the best iteration (empty without timestamps).
-fn time_profiled(dev: &Device, c: &Case, iters: usize) -> Result<(f64, geostereo::gpu::Profile)> {
-    let run = || -> Result<()> {
-        let outs = (c.run)(&c.inputs)?;
-        dev.run(&outs.iter().collect::<Vec<_>>())?;
-        dev.wait()
-    };
-    run()?;
-    let mut best = (f64::INFINITY, geostereo::gpu::Profile::default());
-    if !dev.has_timestamps() {
-        return Ok((time(dev, c, iters)?, best.1));
-    }
-    for _ in 0..iters {
-        dev.set_profiling(true)?;
-        run()?;
-        let p = dev.take_profile();
-        dev.set_profiling(false)?;
-        if p.total_ms() < best.0 {
-            best = (p.total_ms(), p);
-        }
-    }
-    Ok(best)
-}
-
-/// Best time of `iters` iterations in ms: GPU timestamps if available, else wall clock.
-fn time(dev: &Device, c: &Case, iters: usize) -> Result<f64> {
+/// Best time of `iters` iterations in ms (GPU timestamps if available, else wall clock) and the
+/// per-kernel profile of that iteration (empty without timestamps). The best, not the median: on a
+/// shared CPU the median mixes in other tenants' load.
+fn measure(dev: &Device, c: &Case, iters: usize) -> Result<(f64, geostereo::gpu::Profile)> {
     let run = || -> Result<()> {
         let outs = (c.run)(&c.inputs)?;
         dev.run(&outs.iter().collect::<Vec<_>>())?;
@@ -84,23 +69,23 @@ fn time(dev: &Device, c: &Case, iters: usize) -> Result<f64> {
     };
     run()?; // compile + warm up
     run()?;
-    let ts = dev.has_timestamps();
-    let mut samples = Vec::with_capacity(iters);
+    let mut best = (f64::INFINITY, geostereo::gpu::Profile::default());
     for _ in 0..iters {
-        if ts {
+        if dev.has_timestamps() {
             dev.set_profiling(true)?;
             run()?;
-            samples.push(dev.take_profile().total_ms());
+            let p = dev.take_profile();
             dev.set_profiling(false)?;
+            if p.total_ms() < best.0 {
+                best = (p.total_ms(), p);
+            }
         } else {
             let t0 = Instant::now();
             run()?;
-            samples.push(t0.elapsed().as_secs_f64() * 1e3);
+            best.0 = best.0.min(t0.elapsed().as_secs_f64() * 1e3);
         }
     }
-    samples.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    // The best sample: on a shared CPU the median mixes in other tenants' load.
-    Ok(samples[0])
+    Ok(best)
 }
 
 fn cases(dev: &Device, quick: bool) -> Vec<Case> {
@@ -311,12 +296,20 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         run: Box::new(|x| Ok(vec![x[0].soft_argmin()?])),
     });
     v.push(Case {
+        name: "soft_argmin_bwd",
+        shape: format!("(1,{sd},{sh},{sw})"),
+        flops: 0.0,
+        bytes: 4.0 * (2 * sd * sh * sw + 2 * sh * sw) as f64,
+        inputs: vec![rand(dev, &[1, sd, sh, sw], 83, true), rand(dev, &[1, 1, sh, sw], 84, false)],
+        run: Box::new(|x| grads(x[0].soft_argmin()?, &x[1], &x[..1])),
+    });
+    v.push(Case {
         name: "corr_lookup",
         shape: format!("(1,{sh},{sw},{sw}) r=4"),
         flops: 0.0,
         bytes: 4.0 * (9 * 2 + 1) as f64 * (sh * sw) as f64,
-        inputs: vec![rand(dev, &[1, sh, sw, sw], 68, false), rand(dev, &[1, 1, sh, sw], 69, false)],
-        run: Box::new(|x| Ok(vec![x[0].corr_lookup(&x[1].mul_scalar(40.0)?, 4)?])),
+        inputs: vec![rand(dev, &[1, sh, sw, sw], 68, false), scaled(rand(dev, &[1, 1, sh, sw], 69, false), 40.0, 40.0)],
+        run: Box::new(|x| Ok(vec![x[0].corr_lookup(&x[1], 4)?])),
     });
     let gc = q(128, 16);
     v.push(Case {
@@ -336,21 +329,41 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         run: Box::new(|x| Ok(vec![x[0].context_upsample(&x[1])?])),
     });
     v.push(Case {
+        name: "context_upsample_bwd",
+        shape: format!("(1,1,{sh},{sw}) x4"),
+        flops: 0.0,
+        bytes: 4.0 * (20 * fh * fw) as f64,
+        inputs: vec![
+            rand(dev, &[1, 1, sh, sw], 78, true),
+            rand(dev, &[1, 9, sh * 4, sw * 4], 79, true),
+            rand(dev, &[1, 1, sh * 4, sw * 4], 80, false),
+        ],
+        run: Box::new(|x| grads(x[0].context_upsample(&x[1])?, &x[2], &x[..2])),
+    });
+    v.push(Case {
+        name: "d2n_bwd",
+        shape: format!("(1,1,{fh},{fw}) k=3"),
+        flops: 0.0,
+        bytes: 4.0 * (8 * fh * fw) as f64,
+        inputs: vec![scaled(rand(dev, &[1, 1, fh, fw], 81, false), 40.0, 60.0).requires_grad_(true), rand(dev, &[1, 3, fh, fw], 82, false)],
+        run: Box::new(|x| grads(x[0].d2n(192.0, 1e-3, 3)?, &x[1], &x[..1])),
+    });
+    v.push(Case {
         name: "d2n",
         shape: format!("(1,1,{fh},{fw}) k=3"),
         flops: 0.0,
         bytes: 4.0 * (4 * fh * fw) as f64,
-        inputs: vec![rand(dev, &[1, 1, fh, fw], 75, false)],
-        run: Box::new(|x| Ok(vec![x[0].add_scalar(1.0)?.mul_scalar(40.0)?.d2n(192.0, 1e-3, 3)?])),
+        inputs: vec![scaled(rand(dev, &[1, 1, fh, fw], 75, false), 40.0, 60.0)],
+        run: Box::new(|x| Ok(vec![x[0].d2n(192.0, 1e-3, 3)?])),
     });
     v.push(Case {
         name: "warp_right_to_left",
         shape: format!("(1,3,{fh},{fw})"),
         flops: 0.0,
         bytes: 4.0 * (7 * fh * fw) as f64,
-        inputs: vec![rand(dev, &[1, 3, fh, fw], 76, false), rand(dev, &[1, 1, fh, fw], 77, false)],
+        inputs: vec![rand(dev, &[1, 3, fh, fw], 76, false), scaled(rand(dev, &[1, 1, fh, fw], 77, false), 80.0, 40.0)],
         run: Box::new(|x| {
-            let (y, m) = x[0].warp_right_to_left(&x[1].mul_scalar(80.0)?)?;
+            let (y, m) = x[0].warp_right_to_left(&x[1])?;
             Ok(vec![y, m])
         }),
     });
@@ -481,7 +494,7 @@ fn main() {
             inputs: vec![seed.clone()],
             run: Box::new(move |x| Ok(vec![peak::fma_probe(&x[0], inv, 256)?.0])),
         };
-        (time(&dev, &c, iters).unwrap_or_else(|e| fail(e)), f)
+        (measure(&dev, &c, iters).unwrap_or_else(|e| fail(e)).0, f)
     };
     let peak_gflops = flops / fl / 1e6;
     let cn = if quick { 1 << 18 } else { 16 << 20 };
@@ -494,18 +507,14 @@ fn main() {
         inputs: vec![big],
         run: Box::new(|x| Ok(vec![peak::copy_probe(&x[0])?])),
     };
-    let peak_gbs = c.bytes / time(&dev, &c, iters).unwrap_or_else(|e| fail(e)) / 1e6;
+    let peak_gbs = c.bytes / measure(&dev, &c, iters).unwrap_or_else(|e| fail(e)).0 / 1e6;
     drop(c);
     let mut rows = Vec::new();
     for c in cases(&dev, quick) {
         if filter.as_ref().is_some_and(|f| !c.name.contains(f.as_str())) {
             continue;
         }
-        let (ms, prof) = if profile {
-            time_profiled(&dev, &c, iters).unwrap_or_else(|e| fail(e))
-        } else {
-            (time(&dev, &c, iters).unwrap_or_else(|e| fail(e)), Default::default())
-        };
+        let (ms, prof) = measure(&dev, &c, iters).unwrap_or_else(|e| fail(e));
         if profile && !json {
             println!("{} {}:", c.name, c.shape);
             for k in &prof.kernels {
