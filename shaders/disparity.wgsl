@@ -1,7 +1,8 @@
 // Disparity heads. soft_argmin: softmax over D of logits (B, D, H, W), then sum_d d p_d -> (B, 1, H, W).
-// context_upsample: disparity (B, 1, h, w) and mask logits (B, 9, H, W), H = s h, W = s w; output
-// s * sum_k softmax(mask)_k n_k, with n_k the 3x3 zero-padded neighbourhood (F.unfold's order,
-// k = 3 ky + kx) of the low-resolution cell (Y / s, X / s). Backwards are gathers.
+// context_upsample: disparity (B, 1, h, w) and weights (B, 9, H, W) (the op takes the mask's
+// softmax with the softmax op), H = s h, W = s w; output s * sum_k w_k n_k, with n_k the 3x3
+// zero-padded neighbourhood (F.unfold's order, k = 3 ky + kx) of the low-resolution cell
+// (Y / s, X / s). Backwards are gathers.
 @group(0) @binding(0) var<uniform> p: StereoP;
 @group(0) @binding(1) var<storage, read_write> b1: array<f32>;
 @group(0) @binding(2) var<storage, read_write> b2: array<f32>;
@@ -32,18 +33,22 @@ fn soft_argmin_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(n
     b2[e] = acc * st.y;
 }
 
-// b1 = logits, b2 = grad output, b3 = forward output; b4 = grad logits = g p_d (d - out).
+// b1 = logits, b2 = grad output, b3 = forward output; b4 = grad logits = g p_d (d - out). One
+// invocation per pixel: the softmax statistics are computed once for all D gradients.
 @compute @workgroup_size(64)
 fn soft_argmin_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
-    if (e >= p.b * p.d * hw) { return; }
+    if (e >= p.b * hw) { return; }
+    let bb = e / hw;
     let q = e % hw;
-    let dd = (e / hw) % p.d;
-    let bb = e / (hw * p.d);
     let st = softmax_stats(bb, q);
-    let pd = exp(b1[e] - st.x) * st.y;
-    b4[e] = b2[bb * hw + q] * pd * (f32(dd) - b3[bb * hw + q]);
+    let g = b2[e];
+    let out = b3[e];
+    for (var dd = 0u; dd < p.d; dd++) {
+        let i = (bb * p.d + dd) * hw + q;
+        b4[i] = g * exp(b1[i] - st.x) * st.y * (f32(dd) - out);
+    }
 }
 
 // Low-resolution disparity (b1, (B, 1, h2, w2)) at (y, x), zero outside.
@@ -52,17 +57,8 @@ fn low(bb: u32, y: i32, x: i32) -> f32 {
     return b1[(bb * p.h2 + u32(y)) * p.w2 + u32(x)];
 }
 
-// Softmax statistics (max, 1 / sum) of the 9 mask logits (b2, (B, 9, H, W)) at pixel q.
-fn mask_stats(bb: u32, q: u32) -> vec2<f32> {
-    let hw = p.h * p.w;
-    var m = b2[bb * 9u * hw + q];
-    for (var k = 1u; k < 9u; k++) { m = max(m, b2[(bb * 9u + k) * hw + q]); }
-    var s = 0.0;
-    for (var k = 0u; k < 9u; k++) { s += exp(b2[(bb * 9u + k) * hw + q] - m); }
-    return vec2<f32>(m, 1.0 / s);
-}
-
-// b1 = disparity (B, 1, h2, w2), b2 = mask (B, 9, H, W), b3 = out (B, 1, H, W); s = p.s.
+// b1 = disparity (B, 1, h2, w2), b2 = weights (B, 9, H, W) (the mask's softmax), b3 = out
+// (B, 1, H, W); s = p.s.
 @compute @workgroup_size(64)
 fn context_upsample_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
@@ -72,16 +68,14 @@ fn context_upsample_forward(@builtin(global_invocation_id) gid: vec3<u32>, @buil
     let q = e % hw;
     let cy = i32((q / p.w) / p.s);
     let cx = i32((q % p.w) / p.s);
-    let st = mask_stats(bb, q);
     var acc = 0.0;
     for (var k = 0u; k < 9u; k++) {
-        let pk = exp(b2[(bb * 9u + k) * hw + q] - st.x) * st.y;
-        acc = fma(pk, low(bb, cy + i32(k / 3u) - 1, cx + i32(k % 3u) - 1), acc);
+        acc = fma(b2[(bb * 9u + k) * hw + q], low(bb, cy + i32(k / 3u) - 1, cx + i32(k % 3u) - 1), acc);
     }
     b3[e] = acc * f32(p.s);
 }
 
-// b1 = disparity, b2 = mask, b3 = grad output; b4 = grad disparity (B, 1, h2, w2). Low-res
+// b1 = disparity, b2 = weights, b3 = grad output; b4 = grad disparity (B, 1, h2, w2). Low-res
 // element (y, x) is neighbour k of the cells (y - ky + 1, x - kx + 1): gather their s x s pixels.
 @compute @workgroup_size(64)
 fn context_upsample_backward_disparity(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
@@ -99,21 +93,16 @@ fn context_upsample_backward_disparity(@builtin(global_invocation_id) gid: vec3<
         for (var i = 0u; i < p.s; i++) {
             for (var j = 0u; j < p.s; j++) {
                 let q = (u32(cy) * p.s + i) * p.w + u32(cx) * p.s + j;
-                let st = mask_stats(bb, q);
-                let pk = exp(b2[(bb * 9u + k) * hw + q] - st.x) * st.y;
-                acc = fma(b3[bb * hw + q], pk, acc);
+                acc = fma(b3[bb * hw + q], b2[(bb * 9u + k) * hw + q], acc);
             }
         }
     }
     b4[e] = acc * f32(p.s);
 }
 
-// b1 = disparity, b2 = mask, b3 = grad output, b4 = forward output; b5 = grad mask
-// = g p_k (s n_k - out).
-@group(0) @binding(5) var<storage, read_write> b5: array<f32>;
-
+// b1 = disparity, b2 = weights, b3 = grad output; b4 = grad weights = g s n_k.
 @compute @workgroup_size(64)
-fn context_upsample_backward_mask(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+fn context_upsample_backward_weights(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
     if (e >= p.b * 9u * hw) { return; }
@@ -122,8 +111,5 @@ fn context_upsample_backward_mask(@builtin(global_invocation_id) gid: vec3<u32>,
     let bb = e / (hw * 9u);
     let cy = i32((q / p.w) / p.s);
     let cx = i32((q % p.w) / p.s);
-    let st = mask_stats(bb, q);
-    let pk = exp(b2[e] - st.x) * st.y;
-    let nk = low(bb, cy + i32(k / 3u) - 1, cx + i32(k % 3u) - 1);
-    b5[e] = b3[bb * hw + q] * pk * (f32(p.s) * nk - b4[bb * hw + q]);
+    b4[e] = b3[bb * hw + q] * f32(p.s) * low(bb, cy + i32(k / 3u) - 1, cx + i32(k % 3u) - 1);
 }

@@ -7,21 +7,17 @@ use crate::tensor::Tensor;
 
 fn soft_argmin_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
     let gi = if_grad(&ins[0], || {
-        k.sibling("soft_argmin_backward", ins[0].numel()).record(vec![ins[0].clone(), g.clone(), out.clone()], ins[0].shape().to_vec())
+        k.sibling("soft_argmin_backward", out.numel()).record(vec![ins[0].clone(), g.clone(), out.clone()], ins[0].shape().to_vec())
     })?;
     Ok(vec![gi])
 }
 
-fn context_upsample_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
-    let (d, m) = (&ins[0], &ins[1]);
-    let gd = if_grad(d, || {
-        k.sibling("context_upsample_backward_disparity", d.numel()).record(vec![d.clone(), m.clone(), g.clone()], d.shape().to_vec())
-    })?;
-    let gm = if_grad(m, || {
-        k.sibling("context_upsample_backward_mask", m.numel())
-            .record(vec![d.clone(), m.clone(), g.clone(), out.clone()], m.shape().to_vec())
-    })?;
-    Ok(vec![gd, gm])
+fn context_upsample_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    let (d, wt) = (&ins[0], &ins[1]);
+    let all = vec![d.clone(), wt.clone(), g.clone()];
+    let gd = if_grad(d, || k.sibling("context_upsample_backward_disparity", d.numel()).record(all.clone(), d.shape().to_vec()))?;
+    let gw = if_grad(wt, || k.sibling("context_upsample_backward_weights", wt.numel()).record(all.clone(), wt.shape().to_vec()))?;
+    Ok(vec![gd, gw])
 }
 
 impl Tensor {
@@ -32,6 +28,7 @@ impl Tensor {
             return shape_err("soft_argmin", "the disparity axis (dim 1) is empty");
         }
         let p = Params { b: b as u32, d: d as u32, h: h as u32, w: w as u32, ..Default::default() };
+        // One invocation per pixel, forward and backward (the backward writes all D gradients).
         Launch::new("soft_argmin", "disparity", "soft_argmin_forward", p, b * h * w)
             .with_backward(soft_argmin_backward)
             .record(vec![self.clone()], vec![b, 1, h, w])
@@ -54,8 +51,10 @@ impl Tensor {
             return shape_err(op, format!("mask size {h}x{w} must be the disparity size {h2}x{w2} times one integer factor"));
         }
         let p = Params { b: b as u32, h: h as u32, w: w as u32, h2: h2 as u32, w2: w2 as u32, s: (h / h2) as u32, ..Default::default() };
+        // The weights are the softmax op's (its own backward); the kernel is the convex combination.
+        let weights = mask.softmax(1)?;
         Launch::new(op, "disparity", "context_upsample_forward", p, b * h * w)
             .with_backward(context_upsample_backward)
-            .record(vec![self.clone(), mask.clone()], vec![b, 1, h, w])
+            .record(vec![self.clone(), weights], vec![b, 1, h, w])
     }
 }
