@@ -39,8 +39,8 @@ fn normalize(v: [f64; 3]) -> [f64; 3] {
 }
 
 /// A plane n . P = c in D2N's pseudo-3-D space: P = Z (x, y, 1), so Z = c / (n . (x, y, 1)).
-/// Both difference points of every tangent lie on the plane, so the recovered normal is exact up
-/// to rounding, with or without the box filter in the interior.
+/// Without the box filter both difference points of every tangent lie on the plane, so the normal
+/// is exact up to rounding; the box filter bends the surface a little (Z is not linear in u).
 #[test]
 fn d2n_recovers_plane_normals() {
     let dev = device();
@@ -146,10 +146,15 @@ fn losses_on_n_init_and_the_warp_reach_the_disparity() {
         seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         (seed >> 40) as f64 / (1u64 << 24) as f64
     };
-    // Smooth disparity with off-integer sample positions (the warp's kinks are at integers).
-    let disp: Vec<f64> = (0..h * w).map(|q| 3.0 + 0.4 * (q % w) as f64 + 0.3 * (q / w) as f64 + 0.1 + 0.5 * rnd()).collect();
-    let disp: Vec<f64> =
-        disp.iter().enumerate().map(|(q, d)| (q % w) as f64 - (((q % w) as f64 - d).floor() + 0.2 + 0.6 * rnd())).collect();
+    // A slanted disparity whose sample position u - D has its fraction in [0.2, 0.8] (the warp's
+    // kinks are at integer positions): D = u - (floor(u - D0) + fraction).
+    let disp: Vec<f64> = (0..h * w)
+        .map(|q| {
+            let (u, v) = ((q % w) as f64, (q / w) as f64);
+            let d0 = 3.1 + 0.4 * u + 0.3 * v + 0.5 * rnd();
+            u - ((u - d0).floor() + 0.2 + 0.6 * rnd())
+        })
+        .collect();
     let img: Vec<f64> = (0..c * h * w).map(|_| rnd() * 2.0 - 1.0).collect();
     let wa: Vec<f64> = (0..3 * h * w).map(|_| rnd() * 2.0 - 1.0).collect();
     let wb: Vec<f64> = (0..c * h * w).map(|_| rnd() * 2.0 - 1.0).collect();
