@@ -2094,10 +2094,6 @@ fn backward_kv_lanes_16(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(w
 // The gradient kernels write their result through binding 15.
 @group(0) @binding(15) var<storage, read_write> out4: array<vec4<f32>>;
 
-fn unpack4(v: vec2<u32>) -> vec4<f32> {
-    return vec4<f32>(unpack2x16float(v.x), unpack2x16float(v.y));
-}
-
 @compute @workgroup_size(8)
 fn forward_sg_2(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
     let bh = wid.y + wid.z * 65535u;

@@ -155,14 +155,6 @@ fn add_channel_bias(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_
 // wid.z = sample x group. b1 = input, b2 = weight (read as vec4 through `wv`), b3 = bias, b4 = out.
 @group(0) @binding(5) var<storage, read_write> wv: array<vec4<f32>>;
 
-fn unpack4(v: vec2<u32>) -> vec4<f32> {
-    return vec4<f32>(unpack2x16float(v.x), unpack2x16float(v.y));
-}
-
-fn mac(acc: vec4<f32>, a: vec4<f32>, b0: vec4<f32>, b1: vec4<f32>, b2: vec4<f32>, b3: vec4<f32>) -> vec4<f32> {
-    return fma(vec4<f32>(a.x), b0, fma(vec4<f32>(a.y), b1, fma(vec4<f32>(a.z), b2, fma(vec4<f32>(a.w), b3, acc))));
-}
-
 // The 8 input samples of a lane for one k, zero where the tap falls in the padding.
 fn taps(base: vec4<i32>, ohs: vec4<i32>, ows: vec4<i32>, dy: i32, dx: i32, off: i32) -> vec4<f32> {
     let ih = ohs + vec4<i32>(dy);

@@ -137,10 +137,6 @@ fn forward(@builtin(global_invocation_id) gid: vec3<u32>) {
 // 4 k, and every lane receives every row by broadcast; lane l owns the columns
 // n0 = 8 l .. 8 l + 7 (2 vec4 of B per k row). Row blocks vary fastest
 // across workgroups so a column block of B stays in cache. Requires K % 4 == 0, N % 4 == 0.
-fn mac(acc: vec4<f32>, a: vec4<f32>, b0: vec4<f32>, b1: vec4<f32>, b2: vec4<f32>, b3: vec4<f32>) -> vec4<f32> {
-    return fma(vec4<f32>(a.x), b0, fma(vec4<f32>(a.y), b1, fma(vec4<f32>(a.z), b2, fma(vec4<f32>(a.w), b3, acc))));
-}
-
 @compute @workgroup_size(8)
 fn forward_sg(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
     let lane = lid.x;
@@ -378,10 +374,6 @@ fn forward_sg(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_i
 // to f32 on load; products and sums are f32, and so is C.
 @group(0) @binding(5) var<storage, read_write> ah: array<vec2<u32>>;
 @group(0) @binding(6) var<storage, read_write> bh: array<vec2<u32>>;
-
-fn unpack4(v: vec2<u32>) -> vec4<f32> {
-    return vec4<f32>(unpack2x16float(v.x), unpack2x16float(v.y));
-}
 
 @compute @workgroup_size(8)
 fn forward_sg_f16(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {

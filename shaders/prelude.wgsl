@@ -52,3 +52,13 @@ struct StereoP {
     r: u32, s: u32, k: u32, flag: u32,
     f0: f32, f1: f32, pad0: u32, pad1: u32,
 }
+
+// Four halves of f16 storage (packed two per u32) as a vec4.
+fn unpack4(v: vec2<u32>) -> vec4<f32> {
+    return vec4<f32>(unpack2x16float(v.x), unpack2x16float(v.y));
+}
+
+// acc + a.x b0 + a.y b1 + a.z b2 + a.w b3: one k-step of four of the register-tiled GEMMs.
+fn mac(acc: vec4<f32>, a: vec4<f32>, b0: vec4<f32>, b1: vec4<f32>, b2: vec4<f32>, b3: vec4<f32>) -> vec4<f32> {
+    return fma(vec4<f32>(a.x), b0, fma(vec4<f32>(a.y), b1, fma(vec4<f32>(a.z), b2, fma(vec4<f32>(a.w), b3, acc))));
+}

@@ -276,10 +276,6 @@ parts = [
     "// The gradient kernels write their result through binding 15.",
     "@group(0) @binding(15) var<storage, read_write> out4: array<vec4<f32>>;",
     "",
-    "fn unpack4(v: vec2<u32>) -> vec4<f32> {",
-    "    return vec4<f32>(unpack2x16float(v.x), unpack2x16float(v.y));",
-    "}",
-    "",
 ]
 for d in DIMS:
     parts += [kernel(d, False), "", kernel(d, True), "", row_stats(d), "", backward_q(d, RB_BWD), "", backward_kv(d, RB_BWD), ""]
