@@ -6,6 +6,10 @@ the same reason (lavapipe keeps loop-indexed accumulator arrays in memory).
     python3 shaders/gen/conv2d_sg.py
 """
 import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sg_tile import declare_accumulators, k_step  # noqa: E402
 
 RB, BNV = 4, 2  # 32 output channels x 64 output pixels per workgroup of 8 lanes
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -83,9 +87,7 @@ def forward(w, f16):
         w(f"    let ohs{c} = vec4<i32>((pp{c} / vec4<u32>(p.ow)) * vec4<u32>(p.sh)) - vec4<i32>(i32(p.ph));")
         w(f"    let ows{c} = vec4<i32>((pp{c} % vec4<u32>(p.ow)) * vec4<u32>(p.sw)) - vec4<i32>(i32(p.pw));")
         w(f"    let base{c} = ohs{c} * vec4<i32>(i32(p.w)) + ows{c};")
-    for q in range(RB):
-        for r in range(8):
-            w("    " + " ".join(f"var acc{q}_{r}_{c} = vec4<f32>(0.0);" for c in range(BNV)))
+    declare_accumulators(w, RB, BNV)
     w("    // k = (ci, ky, kx) advanced by counters: no division in the loop")
     w("    var ci = 0u;")
     w("    var ky = 0u;")
@@ -100,14 +102,7 @@ def forward(w, f16):
             w(f"        let b{j}{c} = {taps}(base{c}, ohs{c}, ows{c}, dy{j}, dx{j}, off{j});")
         w("        kx += 1u;")
         w("        if (kx == p.kw) { kx = 0u; ky += 1u; if (ky == p.kh) { ky = 0u; ci += 1u; } }")
-    for q in range(RB):
-        w(f"        let av{q} = {wload.format(f'arow{q} + kk')};")
-        for r in range(8):
-            w(f"        let r{r}_{q} = subgroupBroadcast(av{q}, {r}u);")
-        for r in range(8):
-            for c in range(BNV):
-                a = f"acc{q}_{r}_{c}"
-                w(f"        {a} = mac({a}, r{r}_{q}, b0{c}, b1{c}, b2{c}, b3{c});")
+    k_step(w, RB, BNV, lambda q: wload.format(f"arow{q} + kk"))
     w("    }")
     w("    for (var j = 0u; j < 4u; j++) {")
     for c in range(BNV):
@@ -171,9 +166,7 @@ def backward_weight(w):
         w(f"    let chan{c} = vec4<i32>((civ{c} + vec4<u32>(gi * cin_g)) * vec4<u32>(p.h * p.w));")
         w(f"    let dy{c} = vec4<i32>(kyv{c} * vec4<u32>(p.dh)) - vec4<i32>(i32(p.ph));")
         w(f"    let dx{c} = vec4<i32>(kxv{c} * vec4<u32>(p.dw)) - vec4<i32>(i32(p.pw));")
-    for q in range(RB):
-        for r in range(8):
-            w("    " + " ".join(f"var acc{q}_{r}_{c} = vec4<f32>(0.0);" for c in range(BNV)))
+    declare_accumulators(w, RB, BNV)
     w("    for (var qq = q0; qq < q1; qq++) {")
     w("        let n = qq / np4;")
     w("        let pq = (qq % np4) * 4u;")
@@ -183,14 +176,7 @@ def backward_weight(w):
         w(f"        let ox{t} = i32(((pq + {t}u) % p.ow) * p.sw);")
         for c in range(BNV):
             w(f"        let b{t}{c} = taps_k(chan{c}, dy{c}, dx{c}, oy{t}, ox{t}, xb);")
-    for q in range(RB):
-        w(f"        let av{q} = gv[((n * p.cout + crow{q}) * npix + pq) / 4u];")
-        for r in range(8):
-            w(f"        let r{r}_{q} = subgroupBroadcast(av{q}, {r}u);")
-        for r in range(8):
-            for c in range(BNV):
-                a = f"acc{q}_{r}_{c}"
-                w(f"        {a} = mac({a}, r{r}_{q}, b0{c}, b1{c}, b2{c}, b3{c});")
+    k_step(w, RB, BNV, lambda q: f"gv[((n * p.cout + crow{q}) * npix + pq) / 4u]")
     w("    }")
     w("    let wn = p.cout * kd;")
     w("    for (var j = 0u; j < 4u; j++) {")

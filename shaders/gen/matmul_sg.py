@@ -9,6 +9,9 @@ slots when every accumulator is its own `var` (45 GFLOP/s at 1024^3 on the 2-cor
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sg_tile import declare_accumulators, k_step  # noqa: E402
+
 RB, BNV = (int(sys.argv[1]), int(sys.argv[2])) if len(sys.argv) == 3 else (4, 2)
 HERE = os.path.dirname(os.path.abspath(__file__))
 PATH = os.path.join(HERE, "..", "matmul.wgsl")
@@ -26,22 +29,13 @@ def body(w, lda, ldb):
         w(f"    let arow{q} = off.x / 4u + min(m0 + {8 * q}u + lane, p.m - 1u) * k4;")
     for c in range(BNV):
         w(f"    let cb{c} = off.y / 4u + min(n0 / 4u + {c}u, n4 - 1u);")
-    for q in range(RB):
-        for r in range(8):
-            w("    " + " ".join(f"var acc{q}_{r}_{c} = vec4<f32>(0.0);" for c in range(BNV)))
+    declare_accumulators(w, RB, BNV)
     w("    for (var kk = 0u; kk < k4; kk++) {")
     w("        let bi = kk * 4u * n4;")
     for c in range(BNV):
         for j in range(4):
             w(f"        let b{j}{c} = {ldb(f'cb{c} + bi + {j}u * n4')};")
-    for q in range(RB):
-        w(f"        let av{q} = {lda(f'arow{q} + kk')};")
-        for r in range(8):
-            w(f"        let r{r}_{q} = subgroupBroadcast(av{q}, {r}u);")
-        for r in range(8):
-            for c in range(BNV):
-                a = f"acc{q}_{r}_{c}"
-                w(f"        {a} = mac({a}, r{r}_{q}, b0{c}, b1{c}, b2{c}, b3{c});")
+    k_step(w, RB, BNV, lambda q: lda(f"arow{q} + kk"))
     w("    }")
     w("    let cbase = (z * p.m * p.n) / 4u + n0 / 4u;")
     for c in range(BNV):
