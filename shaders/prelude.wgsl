@@ -44,7 +44,7 @@ fn sigmoid_(x: f32) -> f32 {
     return e / (1.0 + e);
 }
 
-// Parameters of the stereo families (cost_volume, disparity, geometry): one layout, the fields
+// Parameters of the stereo families (cost_volume, disparity, gru, geometry): one layout, the fields
 // each kernel reads documented at its entry point (src/ops/stereo/mod.rs mirrors it).
 struct StereoP {
     b: u32, c: u32, h: u32, w: u32,

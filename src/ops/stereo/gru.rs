@@ -1,55 +1,22 @@
 //! The ConvGRU's fused gate (shaders/gru.wgsl): h' = (1 - sigmoid(z)) h + sigmoid(z) tanh(q), one
 //! kernel instead of five elementwise ones per GRU step. The z, r and q convolutions are convs.
+use super::{Launch, Params};
 use crate::error::{shape_err, Result};
-use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::Tensor;
-use std::rc::Rc;
 
-#[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-struct Params {
-    n: u32,
-    pad: [u32; 3],
-}
-
-struct Gate {
-    n: usize,
-    backward: bool,
-}
-
-impl Kernel for Gate {
-    fn name(&self) -> &'static str {
-        if self.backward {
-            "conv_gru_backward"
-        } else {
-            "conv_gru"
-        }
-    }
-    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
-        let mut bufs: Vec<&BufView> = ins.iter().collect();
-        bufs.push(out);
-        let entry = if self.backward { "backward" } else { "forward" };
-        ctx.dispatch(self.name(), "gru", entry, &[], &bufs, &Params { n: self.n as u32, pad: [0; 3] }, grid(self.n.max(1) as u64, 64))
-    }
-    fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        if self.backward {
-            return crate::error::arg_err("conv_gru_backward", "second-order gradients are not supported");
-        }
-        let n = self.n as i64;
-        let mut ins = inputs.to_vec();
-        ins.push(grad.clone());
-        let all = Tensor::record(Rc::new(Gate { n: self.n, backward: true }), ins, vec![3 * self.n])?;
-        let shape = inputs[0].shape();
-        (0..3)
-            .map(|i| {
-                if inputs[i].requires_grad() {
-                    Ok(Some(all.slice(0, i as i64 * n, (i as i64 + 1) * n, 1)?.reshape(shape)?))
-                } else {
-                    Ok(None)
-                }
-            })
-            .collect()
-    }
+fn conv_gru_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    // One kernel writes the three gradients (h, z, q) into one (3 n) buffer.
+    let n = k.n;
+    let mut all = ins.to_vec();
+    all.push(g.clone());
+    let three = k.sibling("backward", n).record(all, vec![3 * n])?;
+    let shape = ins[0].shape();
+    (0..3)
+        .map(|i| match ins[i].requires_grad() {
+            true => Ok(Some(three.slice(0, (i * n) as i64, ((i + 1) * n) as i64, 1)?.reshape(shape)?)),
+            false => Ok(None),
+        })
+        .collect()
 }
 
 impl Tensor {
@@ -60,6 +27,11 @@ impl Tensor {
             return shape_err("conv_gru", format!("h {:?}, z {:?} and q {:?} must have one shape", self.shape(), z.shape(), q.shape()));
         }
         crate::ops::check_rank("conv_gru", self.shape())?;
-        Tensor::record(Rc::new(Gate { n: self.numel(), backward: false }), vec![self.clone(), z.clone(), q.clone()], self.shape().to_vec())
+        let n = self.numel();
+        // Elementwise: the element count travels in `b` (c = h = w = 1).
+        let p = Params { b: n as u32, c: 1, h: 1, w: 1, ..Default::default() };
+        Launch::new("conv_gru", "gru", "forward", p, n)
+            .with_backward(conv_gru_backward)
+            .record(vec![self.clone(), z.clone(), q.clone()], self.shape().to_vec())
     }
 }
