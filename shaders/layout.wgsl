@@ -32,13 +32,14 @@ fn gather(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups
 }
 
 // gather over at most 3 (coalesced) dims, coordinates straight from the grid: no integer division,
-// which CPU SIMD lanes do one lane at a time. s0 = (d0, d1, d2) with d2 innermost, s1 = strides.
+// which CPU SIMD lanes do one lane at a time. s0 = (d0, d1, d2) with d2 innermost, s1 = strides;
+// the output starts at element p.offset (one dispatch per leading index of a longer gather).
 @compute @workgroup_size(64)
 fn gather3(@builtin(global_invocation_id) gid: vec3<u32>) {
     let d = vec3<u32>(at8(p.s0, 0u), at8(p.s0, 1u), at8(p.s0, 2u));
     if (gid.x >= d.z || gid.y >= d.y || gid.z >= d.x) { return; }
     let src = p.base + gid.z * at8(p.s1, 0u) + gid.y * at8(p.s1, 1u) + gid.x * at8(p.s1, 2u);
-    b2[(gid.z * d.y + gid.y) * d.z + gid.x] = b1[src];
+    b2[u32(p.offset) + (gid.z * d.y + gid.y) * d.z + gid.x] = b1[src];
 }
 
 // A batched 2-D transpose-like gather: output (d0, d1, d2) where the source is contiguous along d1
@@ -54,7 +55,7 @@ fn gather_t(@builtin(global_invocation_id) gid: vec3<u32>) {
     let t2 = at8(p.s1, 2u);
     for (var a = 0u; a < 4u; a++) {
         if (i1 + a >= d.y) { break; }
-        let o = (gid.z * d.y + i1 + a) * d.z;
+        let o = u32(p.offset) + (gid.z * d.y + i1 + a) * d.z;
         for (var b = 0u; b < 4u; b++) {
             if (i2 + b >= d.z) { break; }
             b2[o + i2 + b] = b1[p.base + gid.z * t0 + (i1 + a) + (i2 + b) * t2];

@@ -63,6 +63,34 @@ fn dispatch_oli(ctx: &mut EncodeCtx, label: &'static str, entry: &'static str, p
     }
 }
 
+/// Whether the 3-D grid kernels (gather_t or gather3) take shape `s` with source strides `t`.
+fn grid3_fits(s: &[usize], t: &[usize]) -> bool {
+    s[0] <= 65535 && ((t[1] == 1 && t[2] > 1 && s[1] <= 65535 * 256 && s[2] <= 65535 * 4) || (s[1] <= 65535 && s[2] <= 65535 * 64))
+}
+
+/// A gather over exactly 3 dims (s0 outermost) on the grid kernels; `grid3_fits` must hold.
+/// The output is written from element `out_off` on.
+#[allow(clippy::too_many_arguments)]
+fn encode_gather3(
+    ctx: &mut EncodeCtx,
+    label: &'static str,
+    s: &[usize],
+    t: &[usize],
+    base: usize,
+    out_off: usize,
+    src: &BufView,
+    dst: &BufView,
+) -> Result<()> {
+    let p =
+        Params { n: numel(s) as u32, rank: 3, base: base as u32, s0: pack8(s), s1: pack8(t), offset: out_off as i32, ..Default::default() };
+    if t[1] == 1 && t[2] > 1 && s[1] <= 65535 * 256 && s[2] <= 65535 * 4 {
+        let groups = [(s[1] as u32).div_ceil(256), (s[2] as u32).div_ceil(4), s[0] as u32];
+        return ctx.dispatch(label, "layout", "gather_t", &[], &[src, dst], &p, groups);
+    }
+    let groups = [(s[2] as u32).div_ceil(64), s[1] as u32, s[0] as u32];
+    ctx.dispatch(label, "layout", "gather3", &[], &[src, dst], &p, groups)
+}
+
 /// out[i] = in[base + sum_k coord_k(i) * istrides[k]] over `out_shape`.
 fn encode_gather(
     ctx: &mut EncodeCtx,
@@ -90,21 +118,26 @@ fn encode_gather(
             }
         }
     }
-    if s.len() <= 3 {
-        while s.len() < 3 {
-            s.insert(0, 1);
-            t.insert(0, 0);
+    while s.len() < 3 {
+        s.insert(0, 1);
+        t.insert(0, 0);
+    }
+    // More than 3 dims: one 3-D grid dispatch per index of the leading dims (a few, typically),
+    // each from its own base offset, rather than the per-element division of the folded kernel.
+    let r = s.len();
+    let lead: usize = s[..r - 3].iter().product();
+    if lead <= 64 && n <= i32::MAX as usize && grid3_fits(&s[r - 3..], &t[r - 3..]) {
+        let (inner_n, lead_shape) = (numel(&s[r - 3..]), &s[..r - 3]);
+        for i in 0..lead {
+            let mut rem = i;
+            let mut off = base;
+            for k in (0..r - 3).rev() {
+                off += (rem % lead_shape[k]) * t[k];
+                rem /= lead_shape[k];
+            }
+            encode_gather3(ctx, label, &s[r - 3..], &t[r - 3..], off, i * inner_n, src, dst)?;
         }
-        if t[1] == 1 && t[2] > 1 && s[0] <= 65535 && s[1] <= 65535 * 256 && s[2] <= 65535 * 4 {
-            let p = Params { n: n as u32, rank: 3, base: base as u32, s0: pack8(&s), s1: pack8(&t), ..Default::default() };
-            let groups = [(s[1] as u32).div_ceil(256), (s[2] as u32).div_ceil(4), s[0] as u32];
-            return ctx.dispatch(label, "layout", "gather_t", &[], &[src, dst], &p, groups);
-        }
-        if s[0] <= 65535 && s[1] <= 65535 && s[2] <= 65535 * 64 {
-            let p = Params { n: n as u32, rank: 3, base: base as u32, s0: pack8(&s), s1: pack8(&t), ..Default::default() };
-            let groups = [(s[2] as u32).div_ceil(64), s[1] as u32, s[0] as u32];
-            return ctx.dispatch(label, "layout", "gather3", &[], &[src, dst], &p, groups);
-        }
+        return Ok(());
     }
     let p = Params { n: n as u32, rank: s.len() as u32, base: base as u32, s0: pack8(&s), s1: pack8(&t), ..Default::default() };
     ctx.dispatch(label, "layout", "gather", &[], &[src, dst], &p, grid(n as u64, 256))
