@@ -3,7 +3,10 @@
 // element (no atomics): a left element is read by its own pixel's D disparities, a right element
 // at w' by the left pixels w' + d.
 //   group_corr (B, G, D, H, W): mean over the C / G channels of a group of left * right; 0 where
-//     w < d. (The cosine variant normalizes the group vectors with ordinary ops first.)
+//     w < d. (The cosine variant normalizes the group vectors with ordinary ops first.) When the
+//     row is short next to D, the op runs it as a batched matmul (all pairs of a row, on the
+//     tuned GEMM) and takes the band w2 = w - d with `band`; else group_corr_forward gathers.
+//   band (B, G, D, H, W) from all-pairs rows (B, G, H, W, W): a[.., w, w - d] * p.f0.
 //   concat_volume (B, 2C, D, H, W): left in the first C channels, right shifted by d in the
 //     others (0 where w < d).
 //   corr_lookup (B, 2r + 1, H, W): a row volume (B, H, W, W2) sampled linearly at coords + k - r
@@ -196,4 +199,32 @@ fn corr_lookup_backward_coords(@builtin(global_invocation_id) gid: vec3<u32>, @b
         acc = fma(g, vol_at(e, x0 + 1) - vol_at(e, x0), acc);
     }
     b4[e] = acc;
+}
+
+// b1 = all-pairs rows (B, G, H, W, W), b2 = out (B, G, D, H, W) = b1[b, g, h, w, w - d] * p.f0
+// (0 where w < d). Grid: x = w, y = h, z = (b, g, d).
+@compute @workgroup_size(64)
+fn band_forward(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let ww = gid.x;
+    let hh = gid.y;
+    if (ww >= p.w) { return; }
+    let dd = gid.z % p.d;
+    let bg = gid.z / p.d;
+    let e = (gid.z * p.h + hh) * p.w + ww;
+    if (dd > ww) { b2[e] = 0.0; return; }
+    b2[e] = b1[((bg * p.h + hh) * p.w + ww) * p.w + ww - dd] * p.f0;
+}
+
+// b1 = grad out (B, G, D, H, W); b2 = grad rows (B, G, H, W, W): the band's entries, 0 elsewhere.
+// Grid: x = w2, y = w1, z = (b, g, h).
+@compute @workgroup_size(64)
+fn band_backward(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let w2 = gid.x;
+    let w1 = gid.y;
+    if (w2 >= p.w) { return; }
+    let hh = gid.z % p.h;
+    let bg = gid.z / p.h;
+    var v = 0.0;
+    if (w1 >= w2 && w1 - w2 < p.d) { v = b1[((bg * p.d + w1 - w2) * p.h + hh) * p.w + w1] * p.f0; }
+    b2[(gid.z * p.w + w1) * p.w + w2] = v;
 }

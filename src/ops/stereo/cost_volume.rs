@@ -22,6 +22,17 @@ fn group_corr_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Re
     Ok(vec![gl, gr])
 }
 
+/// group_corr takes the matmul route when W <= BAND_RATIO x max_disp.
+const BAND_RATIO: usize = 4;
+
+fn band_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    let p = &k.p;
+    let groups = [p.w.div_ceil(64), p.w, p.b * p.g * p.h];
+    Ok(vec![if_grad(&ins[0], || {
+        k.sibling("band_backward", ins[0].numel()).with_grid(groups).record(vec![g.clone()], ins[0].shape().to_vec())
+    })?])
+}
+
 fn concat_volume_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
     let n = ins[0].numel();
     let side = |flag: u32| {
@@ -63,8 +74,32 @@ impl Tensor {
             };
             return unit(self)?.group_corr(&unit(right)?, groups, max_disp, false)?.mul_scalar(cpg as f32);
         }
-        let p = Params { b: b as u32, c: c as u32, h: h as u32, w: w as u32, d: max_disp as u32, g: groups as u32, ..Default::default() };
+        let cpg = c / groups;
+        let p = Params {
+            b: b as u32,
+            c: c as u32,
+            h: h as u32,
+            w: w as u32,
+            d: max_disp as u32,
+            g: groups as u32,
+            f0: 1.0 / cpg as f32,
+            ..Default::default()
+        };
         let shape = vec![b, groups, max_disp, h, w];
+        let band_grid = [(w as u32).div_ceil(64), h as u32, (b * groups * max_disp) as u32];
+        let band_fits = w <= 65535 && h <= 65535 && b * groups * max_disp.max(h) <= 65535;
+        if w <= BAND_RATIO * max_disp && band_fits {
+            // All pairs of each row on the tuned GEMM, (W, C/G) @ (C/G, W), then the band: W / D
+            // times the flops of the band alone but at matmul speed, for an all-pairs buffer at
+            // most BAND_RATIO times the volume.
+            let l = self.reshape(&[b, groups, cpg, h, w])?.permute(&[0, 1, 3, 4, 2])?;
+            let r = right.reshape(&[b, groups, cpg, h, w])?.permute(&[0, 1, 3, 2, 4])?;
+            let rows = l.matmul(&r)?;
+            return Launch::new(op, "cost_volume", "band_forward", p, shape.iter().product())
+                .with_grid(band_grid)
+                .with_backward(band_backward)
+                .record(vec![rows], shape);
+        }
         Launch::new(op, "cost_volume", "group_corr_forward", p, shape.iter().product())
             .with_backward(group_corr_backward)
             .record(vec![self.clone(), right.clone()], shape)

@@ -45,21 +45,28 @@ pub(crate) struct Launch {
     pub entry: &'static str,
     pub p: Params,
     pub n: usize,
+    /// Workgroups of a 3-D-grid entry (coordinates from the grid); None: n / 64 folded over x, y.
+    pub grid: Option<[u32; 3]>,
     /// None: a gradient kernel itself (no second-order gradients) or a non-differentiable result.
     pub backward: Option<Backward>,
 }
 
 impl Launch {
     pub fn new(name: &'static str, shader: &'static str, entry: &'static str, p: Params, n: usize) -> Launch {
-        Launch { name, shader, entry, p, n, backward: None }
+        Launch { name, shader, entry, p, n, grid: None, backward: None }
     }
     pub fn with_backward(mut self, f: Backward) -> Launch {
         self.backward = Some(f);
         self
     }
+    /// The workgroups of an entry that takes its coordinates from a 3-D grid.
+    pub fn with_grid(mut self, groups: [u32; 3]) -> Launch {
+        self.grid = Some(groups);
+        self
+    }
     /// The same kernel family's entry `entry` over `n` invocations, parameters kept.
     pub fn sibling(&self, entry: &'static str, n: usize) -> Launch {
-        Launch { entry, n, backward: None, ..self.clone() }
+        Launch { entry, n, grid: None, backward: None, ..self.clone() }
     }
     pub fn record(self, inputs: Vec<Tensor>, shape: Vec<usize>) -> Result<Tensor> {
         Tensor::record(Rc::new(self), inputs, shape)
@@ -73,7 +80,8 @@ impl Kernel for Launch {
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let mut bufs: Vec<&BufView> = ins.iter().collect();
         bufs.push(out);
-        ctx.dispatch(self.name, self.shader, self.entry, &[], &bufs, &self.p, grid(self.n.max(1) as u64, 64))
+        let groups = self.grid.unwrap_or_else(|| grid(self.n.max(1) as u64, 64));
+        ctx.dispatch(self.name, self.shader, self.entry, &[], &bufs, &self.p, groups)
     }
     fn backward(&self, inputs: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         match self.backward {
