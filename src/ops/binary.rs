@@ -1,5 +1,6 @@
-//! Elementwise binary ops with PyTorch broadcasting (shaders/binary.wgsl). The backward kernel
-//! computes each input's gradient in that input's own shape, summing over its broadcast dims.
+//! Elementwise binary ops with PyTorch broadcasting (shaders/binary.wgsl). The backward computes
+//! grad * df on the output's grid and sums it onto each input's shape with the reduce kernels; for
+//! shapes over 3 coalesced dims one kernel sums each gradient element over its broadcast dims.
 use super::{check_rank, pack8};
 use crate::error::{arg_err, shape_err, Result};
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
