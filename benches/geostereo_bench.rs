@@ -9,13 +9,16 @@ use geostereo::ops::{peak, PadMode};
 use geostereo::{Device, Result, Tensor};
 use std::time::Instant;
 
+/// What a case records from its inputs: the tensors to realize.
+type RunFn = dyn Fn(&[Tensor]) -> Result<Vec<Tensor>>;
+
 struct Case {
     name: &'static str,
     shape: String,
     flops: f64,
     bytes: f64,
     inputs: Vec<Tensor>,
-    run: Box<dyn Fn(&[Tensor]) -> Result<Vec<Tensor>>>,
+    run: Box<RunFn>,
 }
 
 struct Row {

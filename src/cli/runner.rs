@@ -28,15 +28,18 @@ pub struct OpSpec {
 /// each extra result (None when the call does not produce it), computed once.
 pub struct Multi {
     pub names: &'static [&'static str],
-    pub run: fn(&Args) -> Result<(Tensor, Vec<Option<Tensor>>)>,
+    pub run: fn(&Args) -> Result<OutputAndExtras>,
 }
 
-fn warp_call(x: &Args) -> Result<(Tensor, Vec<Option<Tensor>>)> {
+/// An op's output and its extra results (None when the call does not produce one).
+pub type OutputAndExtras = (Tensor, Vec<Option<Tensor>>);
+
+fn warp_call(x: &Args) -> Result<OutputAndExtras> {
     let (y, mask) = x.t("image")?.warp_right_to_left(x.t("disparity")?)?;
     Ok((y, vec![Some(mask)]))
 }
 
-fn batch_norm_call(x: &Args) -> Result<(Tensor, Vec<Option<Tensor>>)> {
+fn batch_norm_call(x: &Args) -> Result<OutputAndExtras> {
     // Running statistics are state, not differentiable inputs: use their values only.
     let rm = x.opt("running_mean").map(|t| t.detach());
     let rv = x.opt("running_var").map(|t| t.detach());

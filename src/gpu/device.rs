@@ -176,8 +176,8 @@ impl Device {
             driver_info: info.driver_info.clone(),
             limits: vec![
                 ("max_buffer_size", l.max_buffer_size),
-                ("max_storage_buffer_binding_size", l.max_storage_buffer_binding_size as u64),
-                ("max_uniform_buffer_binding_size", l.max_uniform_buffer_binding_size as u64),
+                ("max_storage_buffer_binding_size", l.max_storage_buffer_binding_size),
+                ("max_uniform_buffer_binding_size", l.max_uniform_buffer_binding_size),
                 ("max_compute_workgroup_storage_size", l.max_compute_workgroup_storage_size as u64),
                 ("max_compute_invocations_per_workgroup", l.max_compute_invocations_per_workgroup as u64),
                 ("max_compute_workgroup_size_x", l.max_compute_workgroup_size_x as u64),

@@ -50,7 +50,7 @@ pub fn grid(n: u64, wg: u32) -> [u32; 3] {
 
 impl EncodeCtx {
     pub fn max_binding(&self) -> u64 {
-        self.dev.limits.max_storage_buffer_binding_size as u64
+        self.dev.limits.max_storage_buffer_binding_size
     }
 
     /// Whether the kernels that treat a workgroup of 8 as one SIMD register apply

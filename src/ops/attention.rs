@@ -103,7 +103,13 @@ const SG_ROWS_BWD: usize = 16;
 
 /// Whether the lanes kernels apply at all: no mask, head dims multiples of 4 up to 64, grids in range.
 fn lanes_ok(g: &Geo) -> bool {
-    g.mask.is_none() && g.d % 4 == 0 && g.dv % 4 == 0 && g.d <= 64 && g.dv <= 64 && g.l.div_ceil(8) <= 65535 && g.s.div_ceil(8) <= 65535
+    g.mask.is_none()
+        && g.d.is_multiple_of(4)
+        && g.dv.is_multiple_of(4)
+        && g.d <= 64
+        && g.dv <= 64
+        && g.l.div_ceil(8) <= 65535
+        && g.s.div_ceil(8) <= 65535
 }
 
 /// The unrolled entries when D == Dv is one of the generated head dims.

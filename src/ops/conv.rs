@@ -95,7 +95,7 @@ impl Kernel for Conv2d {
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let g = &self.geo;
         let cout_g = g.wt[0] / g.spec.groups;
-        let cob = if cout_g % 4 == 0 { 4 } else { 1 };
+        let cob = if cout_g.is_multiple_of(4) { 4 } else { 1 };
         let z = g.out[0] * g.out[2];
         if z > 65535 {
             return shape_err("conv2d", format!("batch x output rows = {z} is over 65535"));
@@ -111,7 +111,7 @@ impl Kernel for Conv2d {
         let kdim = g.wt[1] * g.wt[2] * g.wt[3];
         let npix = g.out[2] * g.out[3];
         // f16 storage was chosen at record time for the subgroup kernel: it must run there.
-        if (self.f16 || ctx.simd_subgroups()) && kdim % 4 == 0 && g.out[0] * g.spec.groups <= 65535 {
+        if (self.f16 || ctx.simd_subgroups()) && kdim.is_multiple_of(4) && g.out[0] * g.spec.groups <= 65535 {
             // Implicit GEMM (shaders/gen/conv2d_sg.py): 32 output channels x 64 pixels per workgroup.
             let wv = ins[1].window(0, ins[1].size.div_ceil(16) * 16);
             let groups = [cout_g.div_ceil(32) as u32, npix.div_ceil(64) as u32, (g.out[0] * g.spec.groups) as u32];
@@ -224,7 +224,7 @@ struct ConvBackwardWeight {
 impl ConvBackwardWeight {
     fn use_sg(g: &Geo, simd: bool) -> bool {
         // the grid's z is groups x chunks (at most 16 chunks)
-        simd && (g.out[2] * g.out[3]) % 4 == 0 && g.spec.groups <= 4000
+        simd && (g.out[2] * g.out[3]).is_multiple_of(4) && g.spec.groups <= 4000
     }
 }
 

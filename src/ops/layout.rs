@@ -56,7 +56,7 @@ fn dispatch_oli(ctx: &mut EncodeCtx, label: &'static str, entry: &'static str, p
         let yz = grid(outer as u64, 1);
         return ctx.dispatch(label, "layout", entry, &[("GRID3", 2.0)], bufs, p, [len.div_ceil(64), yz[0], yz[1]]);
     }
-    if inner >= 16 && inner <= 65535 * 64 && len <= 65535 && outer <= 65535 {
+    if (16..=65535 * 64).contains(&inner) && len <= 65535 && outer <= 65535 {
         ctx.dispatch(label, "layout", entry, &[("GRID3", 1.0)], bufs, p, [inner.div_ceil(64), len, outer])
     } else {
         ctx.dispatch(label, "layout", entry, &[("GRID3", 0.0)], bufs, p, grid(p.n as u64, 64))
@@ -545,7 +545,7 @@ impl Tensor {
     /// torch.nn.functional.pad(input, pad, mode, value): `pad` lists (left, right) pairs from the
     /// last dim backward. Negative pads crop (constant mode only).
     pub fn pad(&self, pad: &[i64], mode: PadMode, value: f32) -> Result<Tensor> {
-        if pad.len() % 2 != 0 || pad.len() / 2 > self.rank() {
+        if !pad.len().is_multiple_of(2) || pad.len() / 2 > self.rank() {
             return arg_err("pad", format!("pad {pad:?} must have an even length of at most 2 x rank ({})", self.rank()));
         }
         let mut t = self.clone();

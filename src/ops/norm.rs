@@ -231,7 +231,7 @@ impl Tensor {
         if x.len() < 2 {
             return shape_err("group_norm", format!("input must be (N, C, *), got {x:?}"));
         }
-        if num_groups == 0 || x[1] % num_groups != 0 {
+        if num_groups == 0 || !x[1].is_multiple_of(num_groups) {
             return arg_err("group_norm", format!("num_groups={num_groups} must divide the {} channels", x[1]));
         }
         let s = numel(&x[2..]);

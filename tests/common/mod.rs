@@ -114,10 +114,8 @@ pub fn worst(got: &[f32], want: &[f32], abs: f64, rel: f64) -> Option<(usize, f6
     for (i, (&g, &e)) in got.iter().zip(want).enumerate() {
         let (g, e) = (g as f64, e as f64);
         let excess = (g - e).abs() - (abs + rel * e.abs());
-        if excess > 0.0 || g.is_nan() != e.is_nan() {
-            if w.is_none_or(|(_, x, _)| excess > x) {
-                w = Some((i, excess, g));
-            }
+        if (excess > 0.0 || g.is_nan() != e.is_nan()) && w.is_none_or(|(_, x, _)| excess > x) {
+            w = Some((i, excess, g));
         }
     }
     w
