@@ -88,16 +88,17 @@ fn group_corr_backward_right(@builtin(global_invocation_id) gid: vec3<u32>, @bui
     b4[e] = acc / f32(cpg);
 }
 
-// b1 = left, b2 = right, b3 = out (B, 2C, D, H, W)
+// b1 = left, b2 = right, b3 = out (B, 2C, D, H, W). Grid: x = w, y = h, z = (b, channel, d); y and z
+// are read from workgroup_id, which the compiler knows is uniform (no per-lane division).
 @compute @workgroup_size(64)
-fn concat_volume_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let e = lin_id(gid, nwg, 64u);
-    if (e >= p.b * 2u * p.c * p.d * p.h * p.w) { return; }
-    let ww = e % p.w;
-    let hh = (e / p.w) % p.h;
-    let dd = (e / (p.w * p.h)) % p.d;
-    let ch = (e / (p.w * p.h * p.d)) % (2u * p.c);
-    let bb = e / (p.w * p.h * p.d * 2u * p.c);
+fn concat_volume_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let ww = gid.x;
+    let hh = wid.y;
+    if (ww >= p.w) { return; }
+    let dd = wid.z % p.d;
+    let ch = (wid.z / p.d) % (2u * p.c);
+    let bb = wid.z / (p.d * 2u * p.c);
+    let e = (wid.z * p.h + hh) * p.w + ww;
     if (ch < p.c) {
         b3[e] = b1[feat(bb, ch, hh, ww)];
     } else if (dd > ww) {
@@ -204,13 +205,13 @@ fn corr_lookup_backward_coords(@builtin(global_invocation_id) gid: vec3<u32>, @b
 // b1 = all-pairs rows (B, G, H, W, W), b2 = out (B, G, D, H, W) = b1[b, g, h, w, w - d] * p.f0
 // (0 where w < d). Grid: x = w, y = h, z = (b, g, d).
 @compute @workgroup_size(64)
-fn band_forward(@builtin(global_invocation_id) gid: vec3<u32>) {
+fn band_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
     let ww = gid.x;
-    let hh = gid.y;
+    let hh = wid.y;
     if (ww >= p.w) { return; }
-    let dd = gid.z % p.d;
-    let bg = gid.z / p.d;
-    let e = (gid.z * p.h + hh) * p.w + ww;
+    let dd = wid.z % p.d;
+    let bg = wid.z / p.d;
+    let e = (wid.z * p.h + hh) * p.w + ww;
     if (dd > ww) { b2[e] = 0.0; return; }
     b2[e] = b1[((bg * p.h + hh) * p.w + ww) * p.w + ww - dd] * p.f0;
 }
@@ -218,13 +219,13 @@ fn band_forward(@builtin(global_invocation_id) gid: vec3<u32>) {
 // b1 = grad out (B, G, D, H, W); b2 = grad rows (B, G, H, W, W): the band's entries, 0 elsewhere.
 // Grid: x = w2, y = w1, z = (b, g, h).
 @compute @workgroup_size(64)
-fn band_backward(@builtin(global_invocation_id) gid: vec3<u32>) {
+fn band_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
     let w2 = gid.x;
-    let w1 = gid.y;
+    let w1 = wid.y;
     if (w2 >= p.w) { return; }
-    let hh = gid.z % p.h;
-    let bg = gid.z / p.h;
+    let hh = wid.z % p.h;
+    let bg = wid.z / p.h;
     var v = 0.0;
     if (w1 >= w2 && w1 - w2 < p.d) { v = b1[((bg * p.d + w1 - w2) * p.h + hh) * p.w + w1] * p.f0; }
-    b2[(gid.z * p.w + w1) * p.w + w2] = v;
+    b2[(wid.z * p.w + w1) * p.w + w2] = v;
 }

@@ -115,7 +115,12 @@ impl Tensor {
         }
         let p = Params { b: b as u32, c: c as u32, h: h as u32, w: w as u32, d: max_disp as u32, ..Default::default() };
         let shape = vec![b, 2 * c, max_disp, h, w];
+        let z = b * 2 * c * max_disp;
+        if z > 65535 || h > 65535 {
+            return shape_err(op, format!("batch x 2C x max_disp = {z} and H = {h} must be at most 65535 (grid limit)"));
+        }
         Launch::new(op, "cost_volume", "concat_volume_forward", p, shape.iter().product())
+            .with_grid([(w as u32).div_ceil(64), h as u32, z as u32])
             .with_backward(concat_volume_backward)
             .record(vec![self.clone(), right.clone()], shape)
     }
