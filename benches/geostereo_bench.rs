@@ -9,6 +9,8 @@ use geostereo::ops::{peak, PadMode};
 use geostereo::{Device, Result, Tensor};
 use std::time::Instant;
 
+mod models;
+
 /// What a case records from its inputs: the tensors to realize.
 type RunFn = dyn Fn(&[Tensor]) -> Result<Vec<Tensor>>;
 
@@ -28,6 +30,8 @@ struct Row {
     gflops: f64,
     gbs: f64,
     pct: f64,
+    /// Highest device memory held by tensors during the case (inputs and weights included).
+    peak_mib: f64,
 }
 
 fn rand(dev: &Device, shape: &[usize], seed: u64, grad: bool) -> Tensor {
@@ -513,21 +517,31 @@ fn main() {
     let peak_gbs = c.bytes / measure(&dev, &c, iters).unwrap_or_else(|e| fail(e)).0 / 1e6;
     drop(c);
     let mut rows = Vec::new();
-    for c in cases(&dev, quick) {
-        if filter.as_ref().is_some_and(|f| !c.name.contains(f.as_str())) {
+    let wanted = |name: &str| filter.as_ref().is_none_or(|f| name.contains(f.as_str()));
+    let all = cases(&dev, quick).into_iter().chain(if wanted("stereo") { models::cases(&dev, quick) } else { Vec::new() });
+    for c in all {
+        if !wanted(c.name) {
             continue;
         }
+        dev.trim_pool();
+        dev.reset_peak();
         let (ms, prof) = measure(&dev, &c, iters).unwrap_or_else(|e| fail(e));
+        let peak_mib = dev.mem_stats().peak_in_use_bytes as f64 / (1 << 20) as f64;
         if profile && !json {
             println!("{} {}:", c.name, c.shape);
-            for k in &prof.kernels {
-                println!("    {:<28} {:>5} calls {:>10.3} ms", k.label, k.calls, k.total_ms);
+            let total = prof.total_ms().max(1e-9);
+            for k in prof.kernels.iter().take(15) {
+                println!("    {:<28} {:>5} calls {:>10.3} ms {:>5.1}%", k.label, k.calls, k.total_ms, 100.0 * k.total_ms / total);
+            }
+            if prof.kernels.len() > 15 {
+                let rest: f64 = prof.kernels[15..].iter().map(|k| k.total_ms).sum();
+                println!("    ({} more kernels: {rest:.3} ms)", prof.kernels.len() - 15);
             }
         }
         let gflops = c.flops / ms / 1e6;
         let gbs = c.bytes / ms / 1e6;
         let pct = if c.flops > 0.0 { 100.0 * gflops / peak_gflops } else { 100.0 * gbs / peak_gbs };
-        rows.push(Row { name: c.name, shape: c.shape.clone(), ms, gflops, gbs, pct });
+        rows.push(Row { name: c.name, shape: c.shape.clone(), ms, gflops, gbs, pct, peak_mib });
     }
     let mem = dev.mem_stats();
     let timer = if dev.has_timestamps() { "gpu-timestamps" } else { "wall-clock" };
@@ -536,8 +550,8 @@ fn main() {
             .iter()
             .map(|r| {
                 format!(
-                    "{{\"name\": \"{}\", \"shape\": \"{}\", \"ms\": {:.4}, \"gflops\": {:.3}, \"gbs\": {:.3}, \"pct_of_peak\": {:.2}}}",
-                    r.name, r.shape, r.ms, r.gflops, r.gbs, r.pct
+                    "{{\"name\": \"{}\", \"shape\": \"{}\", \"ms\": {:.4}, \"gflops\": {:.3}, \"gbs\": {:.3}, \"pct_of_peak\": {:.2}, \"peak_memory_mib\": {:.1}}}",
+                    r.name, r.shape, r.ms, r.gflops, r.gbs, r.pct, r.peak_mib
                 )
             })
             .collect();
@@ -550,10 +564,12 @@ fn main() {
     } else {
         println!("adapter: {}   timer: {timer}   iterations: {iters} (best)", dev.adapter_name());
         println!("measured peak: {peak_gflops:.1} GFLOP/s (FMA probe), {peak_gbs:.1} GB/s (copy probe)");
-        println!("{:<16} {:<32} {:>10} {:>10} {:>10} {:>8}", "kernel", "shape", "ms", "GFLOP/s", "GB/s", "% peak");
+        println!("{:<16} {:<32} {:>10} {:>10} {:>10} {:>8} {:>9}", "kernel", "shape", "ms", "GFLOP/s", "GB/s", "% peak", "peak MiB");
         for r in &rows {
             let gf = if r.gflops > 0.0 { format!("{:.1}", r.gflops) } else { "-".into() };
-            println!("{:<16} {:<32} {:>10.3} {:>10} {:>10.1} {:>7.1}%", r.name, r.shape, r.ms, gf, r.gbs, r.pct);
+            let (gb, pct) =
+                if r.gflops > 0.0 || r.gbs > 0.0 { (format!("{:.1}", r.gbs), format!("{:.1}%", r.pct)) } else { ("-".into(), "-".into()) };
+            println!("{:<16} {:<32} {:>10.3} {:>10} {:>10} {:>8} {:>9.1}", r.name, r.shape, r.ms, gf, gb, pct, r.peak_mib);
         }
         println!("peak device memory: {:.1} MiB", mem.peak_allocated_bytes as f64 / (1 << 20) as f64);
     }

@@ -21,12 +21,16 @@
 //! # }
 //! ```
 pub mod cli;
+pub mod data;
 pub mod error;
 pub mod geometry;
 pub mod gpu;
 pub mod graph;
 pub mod io;
+pub mod models;
+pub mod nn;
 pub mod ops;
+pub mod optim;
 pub mod tensor;
 
 pub use error::{Error, Result};

@@ -32,6 +32,11 @@ fn every_family_has_forward_and_backward_entry_points() {
         if name.starts_with("peak") {
             continue; // device probes for the benchmark, not a layer
         }
+        if name == "optim" {
+            // An optimizer step is not differentiated: its passes are the moments and the update.
+            assert!(entries.contains(&"adamw_moments") && entries.contains(&"adamw_param"), "optim: {entries:?}");
+            continue;
+        }
         let fwd = entries.iter().any(|e| e.contains("forward") || *e == "gather");
         // matmul and reduce backward through other ops; a cast's backward is the opposite cast.
         let bwd = entries.iter().any(|e| e.contains("backward")) || name.starts_with("matmul") || name == "reduce" || name == "cast";

@@ -1,4 +1,5 @@
-//! `geostereo`: info (adapter, limits, features) and kernel (run one op on safetensors files).
+//! `geostereo`: info (adapter, limits, features), kernel (run one op on safetensors files),
+//! weights (the tensor list of a stereo branch).
 use geostereo::cli::runner;
 use geostereo::io::safetensors as st;
 use geostereo::{Device, Error};
@@ -8,7 +9,9 @@ use std::process::ExitCode;
 const USAGE: &str = "usage:
   geostereo info [--json]
   geostereo kernel --list
-  geostereo kernel OP --in in.safetensors --out out.safetensors [--attr KEY=VALUE ...] [--grad-out g.safetensors]";
+  geostereo kernel OP --in in.safetensors --out out.safetensors [--attr KEY=VALUE ...] [--grad-out g.safetensors]
+  geostereo weights (--branch light|foundation --size tiny|small | --config FILE) [--config-out FILE]
+      lists the tensors (name, shape, dtype) of a stereo branch's weights file";
 
 /// A user mistake (exit 2) or an engine/device failure (exit 1).
 enum Fail {
@@ -117,11 +120,41 @@ fn kernel(args: &[String]) -> Result<(), Fail> {
     Ok(())
 }
 
+fn weights(args: &[String]) -> Result<(), Fail> {
+    use geostereo::models::stereo::{StereoBranch, StereoConfig};
+    let (mut branch, mut size, mut config, mut config_out) = (None, None, None, None);
+    let mut it = args.iter();
+    while let Some(flag) = it.next() {
+        let mut val = || it.next().cloned().ok_or_else(|| Fail::Usage(format!("weights: {flag} needs a value")));
+        match flag.as_str() {
+            "--branch" => branch = Some(val()?),
+            "--size" => size = Some(val()?),
+            "--config" => config = Some(val()?),
+            "--config-out" => config_out = Some(val()?),
+            other => return Err(Fail::Usage(format!("weights: unknown flag {other}\n{USAGE}"))),
+        }
+    }
+    let cfg = match (config, branch, size) {
+        (Some(path), None, None) => {
+            let text = std::fs::read_to_string(&path).map_err(|e| Fail::Usage(format!("{path}: {e}")))?;
+            StereoConfig::from_json(&path, &text)?
+        }
+        (None, Some(b), Some(s)) => StereoConfig::named(&b, &s)?,
+        _ => return Err(Fail::Usage(format!("weights: give --config FILE, or --branch and --size\n{USAGE}"))),
+    };
+    if let Some(path) = config_out {
+        st::write_atomic(std::path::Path::new(&path), (cfg.to_json() + "\n").as_bytes())?;
+    }
+    print!("{}", StereoBranch::new(&cfg).listing());
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let r = match args.first().map(|s| s.as_str()) {
         Some("info") => info(&args[1..]),
         Some("kernel") => kernel(&args[1..]),
+        Some("weights") => weights(&args[1..]),
         Some("--help") | Some("-h") | Some("help") => {
             println!("{USAGE}");
             Ok(())

@@ -24,6 +24,7 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ("geometry", include_str!("../../shaders/geometry.wgsl")),
     ("window", include_str!("../../shaders/window.wgsl")),
     ("peak", include_str!("../../shaders/peak.wgsl")),
+    ("optim", include_str!("../../shaders/optim.wgsl")),
 ];
 
 /// Families with a section between `// #ifdef SUBGROUPS` and `// #endif` get a second module,

@@ -1,0 +1,59 @@
+//! Whole-branch cases: the stereo branches' inference forward at 640x480 (tiny and small sizes)
+//! and one tiny training step (forward, backward, clipping, AdamW), random weights and images.
+use super::{rand, Case};
+use geostereo::models::stereo::{StereoBranch, StereoConfig};
+use geostereo::nn::{loss, Params};
+use geostereo::optim::{clip_grad_norm, AdamW};
+use geostereo::{Device, Tensor};
+use std::cell::RefCell;
+use std::rc::Rc;
+
+fn branch(dev: &Device, name: &'static str, b: &str, size: &str, hw: (usize, usize), train: bool) -> Case {
+    let cfg = StereoConfig::named(b, size).expect("a named config");
+    let net = Rc::new(StereoBranch::new(&cfg));
+    let params = Rc::new(RefCell::new(Params::init(dev, net.specs(), 1).expect("initializing the parameters")));
+    let opt = Rc::new(RefCell::new(AdamW::new(1e-4)));
+    let (h, w) = hw;
+    let img = |seed| rand(dev, &[1, 3, h, w], seed, false).add_scalar(0.5).expect("an image");
+    let inputs = vec![img(1), img(2), Tensor::full(dev, &[1, 1, h, w], 8.0).expect("a target")];
+    let np = params.borrow().num_elements();
+    Case {
+        name,
+        shape: format!("{size} {h}x{w} ({:.2} M params){}", np as f64 / 1e6, if train { " fwd+bwd+adamw" } else { "" }),
+        flops: 0.0,
+        bytes: 0.0,
+        inputs,
+        run: Box::new(move |x| {
+            let dev = x[0].device().clone();
+            if !train {
+                let p = params.borrow().frozen();
+                let out = dev.no_grad(|| net.forward(&p, &x[0], &x[1]))?;
+                return Ok(vec![out.d_final]);
+            }
+            let mut p = params.borrow_mut();
+            let out = net.forward(&p, &x[0], &x[1])?;
+            let mut total = loss::smooth_l1_loss(&out.d_init, &x[2], 1.0)?;
+            for it in &out.iterates {
+                total = total.add(&loss::smooth_l1_loss(it, &x[2], 1.0)?)?;
+            }
+            total.backward()?;
+            let scale = clip_grad_norm(&p, 1.0)?.map(|(_, s)| s);
+            opt.borrow_mut().step(&mut p, scale.as_ref())?;
+            let mut outs: Vec<Tensor> = p.iter().map(|(_, t)| t.clone()).collect();
+            outs.push(total);
+            Ok(outs)
+        }),
+    }
+}
+
+pub fn cases(dev: &Device, quick: bool) -> Vec<Case> {
+    let hw = if quick { (64, 128) } else { (480, 640) };
+    vec![
+        branch(dev, "stereo_light", "light", "tiny", hw, false),
+        branch(dev, "stereo_light", "light", "small", hw, false),
+        branch(dev, "stereo_foundation", "foundation", "tiny", hw, false),
+        branch(dev, "stereo_foundation", "foundation", "small", hw, false),
+        branch(dev, "stereo_light_train", "light", "tiny", hw, true),
+        branch(dev, "stereo_foundation_train", "foundation", "tiny", hw, true),
+    ]
+}

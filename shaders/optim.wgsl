@@ -1,0 +1,37 @@
+// AdamW (torch.optim.AdamW, amsgrad=False, maximize=False) as two elementwise passes, so that the
+// moment state stays one (2, n) tensor [m; v] without copies:
+//   adamw_moments: (grad, state, scale) -> state'   with g = grad * scale[0] (gradient clipping)
+//   adamw_param:   (param, state')      -> param'
+// An optimizer step is not differentiated: there is no backward entry point.
+struct OptimP {
+    n: u32, pad0: u32, pad1: u32, pad2: u32,
+    beta1: f32, beta2: f32, lr_wd: f32, eps: f32,
+    // lr / (1 - beta1^t) and sqrt(1 - beta2^t): PyTorch's step_size and bias_correction2_sqrt
+    step_size: f32, bc2_sqrt: f32, pad3: f32, pad4: f32,
+}
+@group(0) @binding(0) var<uniform> p: OptimP;
+@group(0) @binding(1) var<storage, read_write> b1: array<f32>;
+@group(0) @binding(2) var<storage, read_write> b2: array<f32>;
+@group(0) @binding(3) var<storage, read_write> b3: array<f32>;
+@group(0) @binding(4) var<storage, read_write> b4: array<f32>;
+
+// b1 = grad, b2 = state (m; v), b3 = scale (1 element), b4 = state'
+@compute @workgroup_size(64)
+fn adamw_moments(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.n) { return; }
+    let g = b1[e] * b3[0];
+    b4[e] = p.beta1 * b2[e] + (1.0 - p.beta1) * g;
+    b4[p.n + e] = p.beta2 * b2[p.n + e] + (1.0 - p.beta2) * g * g;
+}
+
+// b1 = param, b2 = state', b3 = param'
+@compute @workgroup_size(64)
+fn adamw_param(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.n) { return; }
+    // Decoupled weight decay first, as PyTorch: param *= 1 - lr * weight_decay.
+    let x = b1[e] * (1.0 - p.lr_wd);
+    let denom = sqrt(b2[p.n + e]) / p.bc2_sqrt + p.eps;
+    b3[e] = x - p.step_size * b2[e] / denom;
+}

@@ -1,0 +1,2 @@
+//! Training and evaluation data. `synthetic`: seeded scenes with exact disparity.
+pub mod synthetic;

@@ -1,0 +1,103 @@
+//! Seeded synthetic stereo pairs with exact ground truth: a textured slanted plane behind a
+//! textured fronto-parallel box. Both textures are procedural (sums of oriented sinusoids), so the
+//! right view is rendered exactly: a right pixel u' shows the surface whose left-view point maps
+//! to it, the nearer one (the box) where both do.
+
+/// One rectified pair: images (3, H, W) in [0, 1], row-major; disparity (H, W) of the left view
+/// in pixels; `visible` 1 where the left pixel is seen in the right view (not occluded, inside).
+pub struct Pair {
+    pub height: usize,
+    pub width: usize,
+    pub left: Vec<f32>,
+    pub right: Vec<f32>,
+    pub disparity: Vec<f32>,
+    pub visible: Vec<f32>,
+}
+
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f32 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (self.0 >> 40) as f32 / (1u64 << 24) as f32
+    }
+    fn range(&mut self, a: f32, b: f32) -> f32 {
+        a + (b - a) * self.next()
+    }
+}
+
+/// Colour texture: per channel a sum of sinusoids with random orientation, frequency and phase.
+struct Texture {
+    waves: Vec<[f32; 6]>, // fx, fy, phase, amplitude r, g, b
+    base: [f32; 3],
+}
+
+impl Texture {
+    fn new(rng: &mut Rng) -> Texture {
+        let waves = (0..6)
+            .map(|_| {
+                let (f, a) = (rng.range(0.15, 0.9), rng.range(0.0, std::f32::consts::TAU));
+                [
+                    f * a.cos(),
+                    f * a.sin(),
+                    rng.range(0.0, std::f32::consts::TAU),
+                    rng.range(0.02, 0.09),
+                    rng.range(0.02, 0.09),
+                    rng.range(0.02, 0.09),
+                ]
+            })
+            .collect();
+        Texture { waves, base: [rng.range(0.3, 0.7), rng.range(0.3, 0.7), rng.range(0.3, 0.7)] }
+    }
+    fn at(&self, x: f32, y: f32) -> [f32; 3] {
+        let mut c = self.base;
+        for w in &self.waves {
+            let s = (w[0] * x + w[1] * y + w[2]).sin();
+            for k in 0..3 {
+                c[k] += w[3 + k] * s;
+            }
+        }
+        c.map(|v| v.clamp(0.0, 1.0))
+    }
+}
+
+/// A plane d = d0 + a u + b v behind a box of disparity `box_d` over [x0, x1) x [y0, y1) of the
+/// left view, disparities within [2, max_disp - 4].
+pub fn plane_and_box(height: usize, width: usize, max_disp: f32, seed: u64) -> Pair {
+    let mut rng = Rng(seed.wrapping_mul(0x9e3779b97f4a7c15) ^ 0x5eed);
+    let (hf, wf) = (height as f32, width as f32);
+    let lo = 2.0f32;
+    let hi = (max_disp - 4.0).max(lo + 1.0);
+    // Plane: disparity at three corners within [lo, 0.6 hi], solved for d0, a, b.
+    let (c00, c10, c01) = (rng.range(lo, 0.6 * hi), rng.range(lo, 0.6 * hi), rng.range(lo, 0.6 * hi));
+    let (d0, a, b) = (c00, (c10 - c00) / wf, (c01 - c00) / hf);
+    let box_d = rng.range(0.7 * hi, hi);
+    let (bw, bh) = (rng.range(0.25, 0.4) * wf, rng.range(0.3, 0.5) * hf);
+    let (x0, y0) = (rng.range(0.35 * wf, wf - bw), rng.range(0.1 * hf, hf - bh - 0.1 * hf));
+    let (x1, y1) = (x0 + bw, y0 + bh);
+    let (back, front) = (Texture::new(&mut rng), Texture::new(&mut rng));
+    let in_box = |x: f32, y: f32| x >= x0 && x < x1 && y >= y0 && y < y1;
+    let n = height * width;
+    let (mut left, mut right) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
+    let (mut disparity, mut visible) = (vec![0.0; n], vec![0.0; n]);
+    for v in 0..height {
+        let y = v as f32;
+        for u in 0..width {
+            let x = u as f32;
+            let i = v * width + u;
+            // Left view: the box where it is, else the plane.
+            let (c, d) = if in_box(x, y) { (front.at(x - x0, y - y0), box_d) } else { (back.at(x, y), d0 + a * x + b * y) };
+            disparity[i] = d;
+            let xr = x - d;
+            let occluded = !in_box(x, y) && in_box(xr + box_d, y);
+            visible[i] = (xr >= 0.0 && !occluded) as u8 as f32;
+            // Right view: the box if u' + box_d falls in it, else the plane point u = (u' + d0 + b v) / (1 - a).
+            let cr = if in_box(x + box_d, y) { front.at(x + box_d - x0, y - y0) } else { back.at((x + d0 + b * y) / (1.0 - a), y) };
+            for k in 0..3 {
+                left[k * n + i] = c[k];
+                right[k * n + i] = cr[k];
+            }
+        }
+    }
+    Pair { height, width, left, right, disparity, visible }
+}

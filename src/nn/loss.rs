@@ -1,0 +1,31 @@
+//! Losses with PyTorch's semantics (reduction = 'mean'), composed of differentiable ops.
+use crate::error::{shape_err, Result};
+use crate::tensor::Tensor;
+
+fn same_shape(op: &str, input: &Tensor, target: &Tensor) -> Result<()> {
+    if input.shape() != target.shape() {
+        return shape_err(op, format!("input {:?} and target {:?} must have the same shape", input.shape(), target.shape()));
+    }
+    Ok(())
+}
+
+/// F.l1_loss(input, target): mean |input - target|.
+pub fn l1_loss(input: &Tensor, target: &Tensor) -> Result<Tensor> {
+    same_shape("l1_loss", input, target)?;
+    input.sub(target)?.abs()?.mean()
+}
+
+/// F.mse_loss(input, target): mean (input - target)^2.
+pub fn mse_loss(input: &Tensor, target: &Tensor) -> Result<Tensor> {
+    same_shape("mse_loss", input, target)?;
+    input.sub(target)?.pow_scalar(2.0)?.mean()
+}
+
+/// F.smooth_l1_loss(input, target, beta): 0.5 x^2 / beta where |x| < beta, else |x| - beta / 2,
+/// written as 0.5 m^2 / beta + (|x| - m) with m = min(|x|, beta).
+pub fn smooth_l1_loss(input: &Tensor, target: &Tensor, beta: f32) -> Result<Tensor> {
+    same_shape("smooth_l1_loss", input, target)?;
+    let a = input.sub(target)?.abs()?;
+    let m = a.clamp(None, Some(beta))?;
+    m.pow_scalar(2.0)?.mul_scalar(0.5 / beta)?.add(&a.sub(&m)?)?.mean()
+}

@@ -1,0 +1,139 @@
+//! Optimizers (shaders/optim.wgsl). An update is functional, like the rest of the graph: it
+//! records new parameter tensors from the old ones and their gradients, so the whole training step
+//! (forward, backward, clipping, update) realizes in one submission.
+use crate::error::{arg_err, Result};
+use crate::graph::{grid, BufView, EncodeCtx, Kernel};
+use crate::nn::Params;
+use crate::tensor::Tensor;
+use std::collections::BTreeMap;
+use std::rc::Rc;
+
+/// Mirrors `OptimP` in shaders/optim.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Default, bytemuck::Pod, bytemuck::Zeroable)]
+struct OptimP {
+    n: u32,
+    pad: [u32; 3],
+    beta1: f32,
+    beta2: f32,
+    lr_wd: f32,
+    eps: f32,
+    step_size: f32,
+    bc2_sqrt: f32,
+    pad2: [f32; 2],
+}
+
+struct AdamWPass {
+    entry: &'static str,
+    p: OptimP,
+}
+
+impl Kernel for AdamWPass {
+    fn name(&self) -> &'static str {
+        "adamw"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let mut bufs: Vec<&BufView> = ins.iter().collect();
+        bufs.push(out);
+        ctx.dispatch("adamw", "optim", self.entry, &[], &bufs, &self.p, grid(self.p.n.max(1) as u64, 64))
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        arg_err("adamw", "an optimizer step has no gradient")
+    }
+}
+
+/// torch.optim.AdamW(lr, betas, eps, weight_decay) with amsgrad = False.
+pub struct AdamW {
+    pub lr: f32,
+    pub betas: (f32, f32),
+    pub eps: f32,
+    pub weight_decay: f32,
+    /// Steps taken (PyTorch's `state['step']`).
+    pub step: u64,
+    /// Per parameter name: the moments (2, n) = [exp_avg; exp_avg_sq].
+    state: BTreeMap<String, Tensor>,
+}
+
+impl AdamW {
+    pub fn new(lr: f32) -> AdamW {
+        AdamW { lr, betas: (0.9, 0.999), eps: 1e-8, weight_decay: 1e-2, step: 0, state: BTreeMap::new() }
+    }
+
+    /// One update of every parameter that has a gradient; the gradients are multiplied by
+    /// `grad_scale` (a 1-element tensor, e.g. from `clip_grad_norm`) first. Parameters without a
+    /// gradient are left as they are (and their moments do not move, as in PyTorch).
+    pub fn step(&mut self, params: &mut Params, grad_scale: Option<&Tensor>) -> Result<()> {
+        let first = params.iter().next().map(|(_, t)| t.device().clone());
+        let Some(dev) = first else { return Ok(()) };
+        self.step += 1;
+        let t = self.step as i32;
+        let (b1, b2) = self.betas;
+        let base = OptimP {
+            beta1: b1,
+            beta2: b2,
+            lr_wd: self.lr * self.weight_decay,
+            eps: self.eps,
+            step_size: self.lr / (1.0 - b1.powi(t)),
+            bc2_sqrt: (1.0 - b2.powi(t)).sqrt(),
+            ..Default::default()
+        };
+        let one;
+        let scale = match grad_scale {
+            Some(s) if s.numel() == 1 => s.clone(),
+            Some(s) => return arg_err("adamw", format!("grad_scale must have one element, got shape {:?}", s.shape())),
+            None => {
+                one = Tensor::scalar(&dev, 1.0)?;
+                one
+            }
+        };
+        let updates: Vec<(String, Tensor)> =
+            params.iter().filter(|(_, t)| t.grad().is_some()).map(|(k, t)| (k.clone(), t.clone())).collect();
+        dev.no_grad(|| -> Result<()> {
+            for (name, param) in updates {
+                let grad = param.grad().expect("filtered on grad");
+                let n = param.numel();
+                let p = OptimP { n: n as u32, ..base };
+                let state = match self.state.get(&name) {
+                    Some(s) => s.clone(),
+                    None => Tensor::zeros(&dev, &[2, n])?,
+                };
+                let moments = Tensor::record(
+                    Rc::new(AdamWPass { entry: "adamw_moments", p }),
+                    vec![grad.reshape(&[n])?, state, scale.clone()],
+                    vec![2, n],
+                )?;
+                let new =
+                    Tensor::record(Rc::new(AdamWPass { entry: "adamw_param", p }), vec![param.reshape(&[n])?, moments.clone()], vec![n])?;
+                self.state.insert(name.clone(), moments);
+                params.set(&name, new.reshape(param.shape())?.requires_grad_(true));
+            }
+            Ok(())
+        })
+    }
+
+    /// The moments (2, n) = [exp_avg; exp_avg_sq] of every parameter updated so far, by name.
+    pub fn state(&self) -> &BTreeMap<String, Tensor> {
+        &self.state
+    }
+}
+
+/// torch.nn.utils.clip_grad_norm_(max_norm) without a readback: returns (total_norm, scale) as
+/// 1-element tensors, scale = min(1, max_norm / (total_norm + 1e-6)), to pass to `AdamW::step`.
+pub fn clip_grad_norm(params: &Params, max_norm: f32) -> Result<Option<(Tensor, Tensor)>> {
+    let grads: Vec<Tensor> = params.iter().filter_map(|(_, t)| t.grad()).collect();
+    let Some(first) = grads.first() else { return Ok(None) };
+    let dev = first.device().clone();
+    dev.no_grad(|| {
+        let mut total: Option<Tensor> = None;
+        for g in &grads {
+            let s = g.pow_scalar(2.0)?.sum()?;
+            total = Some(match total {
+                Some(t) => t.add(&s)?,
+                None => s,
+            });
+        }
+        let norm = total.expect("at least one gradient").sqrt()?;
+        let scale = norm.add_scalar(1e-6)?.pow_scalar(-1.0)?.mul_scalar(max_norm)?.clamp(None, Some(1.0))?;
+        Ok(Some((norm, scale)))
+    })
+}

@@ -1,0 +1,266 @@
+//! The stereo branches end to end: parameter declarations and weight loading, forward and
+//! backward through the graph executor, and overfitting one synthetic pair.
+mod common;
+use common::device;
+use geostereo::data::synthetic;
+use geostereo::io::safetensors as st;
+use geostereo::models::stereo::{StereoBranch, StereoConfig};
+use geostereo::nn::{loss, Params};
+use geostereo::optim::{clip_grad_norm, AdamW};
+use geostereo::{Device, Error, Tensor};
+use std::path::PathBuf;
+
+fn pair_tensors(dev: &Device, p: &synthetic::Pair) -> (Tensor, Tensor, Tensor) {
+    let (h, w) = (p.height, p.width);
+    (
+        Tensor::from_slice(dev, &p.left, &[1, 3, h, w]).unwrap(),
+        Tensor::from_slice(dev, &p.right, &[1, 3, h, w]).unwrap(),
+        Tensor::from_slice(dev, &p.disparity, &[1, 1, h, w]).unwrap(),
+    )
+}
+
+/// Trains `branch` on one pair with AdamW; returns the EPE of D_final over the visible pixels
+/// after each evaluation.
+fn overfit(branch: &str, steps: usize, lr: f32) -> (f32, f32) {
+    let dev = device();
+    let cfg = StereoConfig::named(branch, "tiny").unwrap();
+    let net = StereoBranch::new(&cfg);
+    let mut params = Params::init(&dev, net.specs(), 1).unwrap();
+    let pair = synthetic::plane_and_box(48, 96, cfg.max_disp() as f32, 3);
+    let (l, r, gt) = pair_tensors(&dev, &pair);
+    let mut opt = AdamW::new(lr);
+    opt.weight_decay = 0.0;
+    let epe = |o: &Tensor| -> f32 {
+        let d = o.to_vec().unwrap();
+        let (mut s, mut n) = (0.0, 0.0);
+        for ((d, gt), vis) in d.iter().zip(&pair.disparity).zip(&pair.visible) {
+            if *vis > 0.0 {
+                s += (d - gt).abs();
+                n += 1.0;
+            }
+        }
+        s / n
+    };
+    let first = epe(&dev.no_grad(|| net.forward(&params.frozen(), &l, &r)).unwrap().d_final);
+    let t0 = std::time::Instant::now();
+    for step in 0..steps {
+        let out = net.forward(&params, &l, &r).unwrap();
+        let mut total = loss::smooth_l1_loss(&out.d_init, &gt, 1.0).unwrap();
+        let n = out.iterates.len();
+        for (i, it) in out.iterates.iter().enumerate() {
+            let wgt = 0.9f32.powi((n - 1 - i) as i32);
+            total = total.add(&loss::smooth_l1_loss(it, &gt, 1.0).unwrap().mul_scalar(wgt).unwrap()).unwrap();
+        }
+        total.backward().unwrap();
+        let (_, scale) = clip_grad_norm(&params, 1.0).unwrap().unwrap();
+        opt.step(&mut params, Some(&scale)).unwrap();
+        let mut all: Vec<&Tensor> = params.iter().map(|(_, t)| t).collect();
+        all.push(&total);
+        let v = dev.read(&all).unwrap();
+        if step % 25 == 0 || step + 1 == steps {
+            eprintln!("{branch} step {step}: loss {:.4} ({:.2} s)", v.last().unwrap()[0], t0.elapsed().as_secs_f32());
+        }
+    }
+    let last = epe(&dev.no_grad(|| net.forward(&params.frozen(), &l, &r)).unwrap().d_final);
+    (first, last)
+}
+
+fn steps(default: usize) -> usize {
+    std::env::var("GEOSTEREO_OVERFIT_STEPS").ok().and_then(|s| s.parse().ok()).unwrap_or(default)
+}
+
+#[test]
+fn tiny_light_overfits_one_synthetic_pair() {
+    let (first, last) = overfit("light", steps(100), 3e-3);
+    eprintln!("light EPE {first:.3} -> {last:.3} px");
+    assert!(last < 0.5, "light EPE {first} -> {last} px, want < 0.5");
+}
+
+#[test]
+fn tiny_foundation_overfits_one_synthetic_pair() {
+    let (first, last) = overfit("foundation", steps(120), 3e-3);
+    eprintln!("foundation EPE {first:.3} -> {last:.3} px");
+    assert!(last < 0.5, "foundation EPE {first} -> {last} px, want < 0.5");
+}
+
+fn repo(rel: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(rel)
+}
+
+#[test]
+fn adamw_and_clip_grad_norm_match_pytorch() {
+    let dev = device();
+    let (f, meta) = st::read(repo("tests/fixtures/optim/adamw.safetensors")).unwrap();
+    assert_eq!(meta["weight_decay"], "0.1");
+    let t = |n: &str| f[n].clone();
+    let mut params = Params::default();
+    params.set("p", Tensor::from_slice(&dev, &t("p").data, &t("p").shape).unwrap().requires_grad_(true));
+    params.set("q", Tensor::from_slice(&dev, &t("q").data, &t("q").shape).unwrap().requires_grad_(true));
+    let mut opt = AdamW::new(1e-2);
+    opt.betas = (0.9, 0.99);
+    opt.weight_decay = 0.1;
+    for step in 0..3 {
+        let (np, nq) = (21, 5);
+        let gp = Tensor::from_slice(&dev, &t("grads_p").data[step * np..(step + 1) * np], &[7, 3]).unwrap();
+        let gq = Tensor::from_slice(&dev, &t("grads_q").data[step * nq..(step + 1) * nq], &[5]).unwrap();
+        // sum(p * g) has gradient g.
+        let loss = params
+            .get("p")
+            .unwrap()
+            .mul(&gp)
+            .unwrap()
+            .sum()
+            .unwrap()
+            .add(&params.get("q").unwrap().mul(&gq).unwrap().sum().unwrap())
+            .unwrap();
+        loss.backward().unwrap();
+        let (norm, scale) = clip_grad_norm(&params, 1.0).unwrap().unwrap();
+        opt.step(&mut params, Some(&scale)).unwrap();
+        let v = dev.read(&[params.get("p").unwrap(), params.get("q").unwrap(), &norm]).unwrap();
+        let close = |got: &[f32], want: &[f32], what: &str| {
+            for (i, (g, w)) in got.iter().zip(want).enumerate() {
+                assert!((g - w).abs() <= 1e-5 + 1e-5 * w.abs(), "step {step} {what}[{i}]: {g} vs PyTorch {w}");
+            }
+        };
+        close(&v[0], &t("after_p").data[step * np..(step + 1) * np], "p");
+        close(&v[1], &t("after_q").data[step * nq..(step + 1) * nq], "q");
+        close(&v[2], &t("total_norm").data[step..step + 1], "total_norm");
+    }
+}
+
+#[test]
+fn the_weights_format_lists_and_configs_match_the_code() {
+    for branch in ["light", "foundation"] {
+        for size in ["tiny", "small"] {
+            let cfg = StereoConfig::named(branch, size).unwrap();
+            let base = format!("weights-format/stereo/{branch}-{size}");
+            let listed = std::fs::read_to_string(repo(&format!("{base}.tsv"))).unwrap();
+            assert_eq!(
+                listed,
+                StereoBranch::new(&cfg).listing(),
+                "{base}.tsv is stale: rerun `geostereo weights --branch {branch} --size {size}`"
+            );
+            let path = format!("{base}.json");
+            let parsed = StereoConfig::from_json(&path, &std::fs::read_to_string(repo(&path)).unwrap()).unwrap();
+            assert_eq!(parsed, cfg, "{path}");
+            assert_eq!(StereoConfig::from_json("x", &cfg.to_json()).unwrap(), cfg);
+        }
+    }
+}
+
+#[test]
+fn bad_configs_are_errors_that_say_what_is_wrong() {
+    let good = StereoConfig::named("light", "tiny").unwrap().to_json();
+    let cases = [
+        (good.replace("\"version\": 1", "\"version\": 7"), "version"),
+        (good.replace("geostereo-stereo", "something-else"), "format"),
+        (good.replace("\"expand\"", "\"expnad\""), "expnad"),
+        (good.replace("\"max_disp\": 32", "\"max_disp\": 30"), "max_disp"),
+        (good.replace("\"light\"", "\"heavy\""), "heavy"),
+        ("{not json".to_string(), "JSON"),
+    ];
+    for (text, word) in cases {
+        match StereoConfig::from_json("cfg.json", &text) {
+            Err(Error::Format { path, msg }) => {
+                assert_eq!(path, "cfg.json");
+                assert!(msg.contains(word), "error for a bad {word} does not name it: {msg}");
+            }
+            other => panic!("config with a bad {word} gave {:?}", other.map(|_| ())),
+        }
+    }
+}
+
+#[test]
+fn loading_weights_reports_every_missing_unexpected_and_misshaped_tensor() {
+    let dev = device();
+    let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
+    let params = Params::init(&dev, net.specs(), 5).unwrap();
+    let dir = std::env::temp_dir().join(format!("geostereo-weights-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("light.safetensors");
+    net.save(&params, &path).unwrap();
+    let (mut host, meta) = st::read(&path).unwrap();
+    assert!(StereoConfig::from_json("metadata", &meta["geostereo.config"]).is_ok());
+
+    // Round trip: the loaded weights give the same disparity.
+    let loaded = net.load(&dev, &path).unwrap();
+    let pair = synthetic::plane_and_box(32, 64, 32.0, 1);
+    let (l, r, _) = pair_tensors(&dev, &pair);
+    let a = dev.no_grad(|| net.forward(&params.frozen(), &l, &r)).unwrap().d_final.to_vec().unwrap();
+    let b = dev.no_grad(|| net.forward(&loaded.frozen(), &l, &r)).unwrap().d_final.to_vec().unwrap();
+    assert_eq!(a, b);
+
+    host.remove("spx.conv.weight");
+    host.remove("fpn.smooth.norm.bias");
+    host.get_mut("aggregation.head.bias").unwrap().shape = vec![4, 2];
+    host.insert("extra.weight".into(), st::HostTensor { shape: vec![1], data: vec![0.0] });
+    let broken = dir.join("broken.safetensors");
+    st::write(&broken, &host, None).unwrap();
+    let msg = match net.load(&dev, &broken) {
+        Err(Error::Format { path, msg }) => {
+            assert!(path.ends_with("broken.safetensors"));
+            msg
+        }
+        other => panic!("expected a format error, got {:?}", other.map(|_| ())),
+    };
+    for word in [
+        "2 missing",
+        "spx.conv.weight [144, 16, 3, 3]",
+        "fpn.smooth.norm.bias",
+        "1 unexpected: extra.weight",
+        "aggregation.head.bias is [4, 2], expected [8]",
+    ] {
+        assert!(msg.contains(word), "the load error does not say '{word}': {msg}");
+    }
+    let truncated = dir.join("truncated.safetensors");
+    let bytes = std::fs::read(&path).unwrap();
+    std::fs::write(&truncated, &bytes[..bytes.len() / 2]).unwrap();
+    assert!(matches!(net.load(&dev, &truncated), Err(Error::Format { .. })));
+    assert!(matches!(net.load(&dev, dir.join("absent.safetensors")), Err(Error::Io { .. })));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_stereo_inputs_are_errors_naming_the_problem() {
+    let dev = device();
+    let net = StereoBranch::new(&StereoConfig::named("foundation", "tiny").unwrap());
+    let params = Params::init(&dev, net.specs(), 5).unwrap();
+    let img = |c: usize, h: usize, w: usize| Tensor::zeros(&dev, &[1, c, h, w]).unwrap();
+    for (l, r, word) in [
+        (img(3, 32, 64), img(3, 32, 48), "same shape"),
+        (img(3, 40, 64), img(3, 40, 64), "multiples of 16"),
+        (img(1, 32, 64), img(1, 32, 64), "3 channels"),
+    ] {
+        match net.forward(&params, &l, &r) {
+            Err(Error::Shape { op, msg }) => assert!(op == "stereo" && msg.contains(word), "{op}: {msg}"),
+            other => panic!("expected a shape error ({word}), got {:?}", other.map(|_| ())),
+        }
+    }
+}
+
+#[test]
+fn every_parameter_of_both_branches_gets_a_gradient() {
+    let dev = device();
+    let pair = synthetic::plane_and_box(32, 64, 32.0, 2);
+    let (l, r, gt) = pair_tensors(&dev, &pair);
+    for branch in ["light", "foundation"] {
+        let net = StereoBranch::new(&StereoConfig::named(branch, "tiny").unwrap());
+        let params = Params::init(&dev, net.specs(), 9).unwrap();
+        let out = net.forward(&params, &l, &r).unwrap();
+        assert_eq!(out.d_init_low.shape(), [1, 1, 8, 16]);
+        assert_eq!(out.d_init.shape(), [1, 1, 32, 64]);
+        assert_eq!(out.d_final.shape(), [1, 1, 32, 64]);
+        let mut total = loss::l1_loss(&out.d_init, &gt).unwrap();
+        for it in &out.iterates {
+            total = total.add(&loss::l1_loss(it, &gt).unwrap()).unwrap();
+        }
+        total.backward().unwrap();
+        let names: Vec<&String> = params.iter().map(|(k, _)| k).collect();
+        let grads: Vec<Tensor> = params.iter().map(|(k, t)| t.grad().unwrap_or_else(|| panic!("{branch}: {k} got no gradient"))).collect();
+        let vals = dev.read(&grads.iter().collect::<Vec<_>>()).unwrap();
+        for (name, g) in names.iter().zip(&vals) {
+            assert!(g.iter().all(|v| v.is_finite()), "{branch}: {name} has a non-finite gradient");
+            assert!(g.iter().any(|v| *v != 0.0), "{branch}: {name} has an all-zero gradient");
+        }
+    }
+}
