@@ -518,15 +518,19 @@ fn main() {
     drop(c);
     let mut rows = Vec::new();
     let wanted = |name: &str| filter.as_ref().is_none_or(|f| name.contains(f.as_str()));
-    let all = cases(&dev, quick).into_iter().chain(if wanted("stereo") { models::cases(&dev, quick) } else { Vec::new() });
-    for c in all {
-        if !wanted(c.name) {
-            continue;
-        }
+    // Kernel cases hold their inputs from the start; whole-branch cases are built one at a time.
+    let kernels = cases(&dev, quick).into_iter().filter(|c| wanted(c.name)).map(|c| Box::new(move || c) as Box<dyn FnOnce() -> Case>);
+    let branches = models::cases(&dev, quick).into_iter().filter(|(n, _)| wanted(n)).map(|(_, f)| Box::new(f) as Box<dyn FnOnce() -> Case>);
+    for make in kernels.collect::<Vec<_>>().into_iter().chain(branches) {
         dev.trim_pool();
+        let resident = dev.mem_stats().in_use_bytes;
+        let c = make();
         dev.reset_peak();
         let (ms, prof) = measure(&dev, &c, iters).unwrap_or_else(|e| fail(e));
-        let peak_mib = dev.mem_stats().peak_in_use_bytes as f64 / (1 << 20) as f64;
+        // This case's inputs (and weights) plus what it allocates, without the other cases' inputs.
+        let own: u64 = c.inputs.iter().map(|t| t.nbytes()).sum();
+        let held = resident.saturating_sub(if c.name.starts_with("stereo") { 0 } else { own });
+        let peak_mib = dev.mem_stats().peak_in_use_bytes.saturating_sub(held) as f64 / (1 << 20) as f64;
         if profile && !json {
             println!("{} {}:", c.name, c.shape);
             let total = prof.total_ms().max(1e-9);

@@ -46,14 +46,20 @@ fn branch(dev: &Device, name: &'static str, b: &str, size: &str, hw: (usize, usi
     }
 }
 
-pub fn cases(dev: &Device, quick: bool) -> Vec<Case> {
+/// A case built only when it runs, so that its weights are not resident while others are measured.
+pub type LazyCase<'a> = (&'static str, Box<dyn Fn() -> Case + 'a>);
+
+pub fn cases(dev: &Device, quick: bool) -> Vec<LazyCase<'_>> {
     let hw = if quick { (64, 128) } else { (480, 640) };
-    vec![
-        branch(dev, "stereo_light", "light", "tiny", hw, false),
-        branch(dev, "stereo_light", "light", "small", hw, false),
-        branch(dev, "stereo_foundation", "foundation", "tiny", hw, false),
-        branch(dev, "stereo_foundation", "foundation", "small", hw, false),
-        branch(dev, "stereo_light_train", "light", "tiny", hw, true),
-        branch(dev, "stereo_foundation_train", "foundation", "tiny", hw, true),
-    ]
+    let all: [(&'static str, &'static str, &'static str, bool); 6] = [
+        ("stereo_light", "light", "tiny", false),
+        ("stereo_light", "light", "small", false),
+        ("stereo_foundation", "foundation", "tiny", false),
+        ("stereo_foundation", "foundation", "small", false),
+        ("stereo_light_train", "light", "tiny", true),
+        ("stereo_foundation_train", "foundation", "tiny", true),
+    ];
+    all.into_iter()
+        .map(|(name, b, size, train)| (name, Box::new(move || branch(dev, name, b, size, hw, train)) as Box<dyn Fn() -> Case>))
+        .collect()
 }

@@ -16,6 +16,10 @@ struct P {
 @group(0) @binding(1) var<storage, read_write> b1: array<f32>;
 @group(0) @binding(2) var<storage, read_write> b2: array<f32>;
 
+// The gathers' rank is an override (not p.rank) so that their loops have a constant trip count
+// and unroll, which turns the dynamic indexing of s0 / s1 into constants (6x faster on lavapipe).
+override RANK: u32 = 4u;
+
 // b1 = input, b2 = output: out[i] = in[base + sum_k coord_k(i; s0) * s1[k]]
 @compute @workgroup_size(256)
 fn gather(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
@@ -23,7 +27,7 @@ fn gather(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups
     if (i >= p.n) { return; }
     var rem = i;
     var off = p.base;
-    for (var k = i32(p.rank) - 1; k >= 0; k--) {
+    for (var k = i32(RANK) - 1; k >= 0; k--) {
         let d = at8(p.s0, u32(k));
         off += (rem % d) * at8(p.s1, u32(k));
         rem = rem / d;
@@ -40,6 +44,39 @@ fn gather3(@builtin(global_invocation_id) gid: vec3<u32>) {
     if (gid.x >= d.z || gid.y >= d.y || gid.z >= d.x) { return; }
     let src = p.base + gid.z * at8(p.s1, 0u) + gid.y * at8(p.s1, 1u) + gid.x * at8(p.s1, 2u);
     b2[u32(p.offset) + (gid.z * d.y + gid.y) * d.z + gid.x] = b1[src];
+}
+
+// gather over 4 to 8 (coalesced) dims: x runs along the innermost dim (with FOLD, along the last
+// two, split by one division), y along the next, z over the leading dims flattened. Those are split
+// from workgroup_id.z, which is uniform, so their divisions happen once per workgroup, not per lane.
+override FOLD: u32 = 0u;
+@compute @workgroup_size(64)
+fn gather_nd(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let r = RANK;
+    let inner = 1u + FOLD; // dims covered by x
+    let dx = at8(p.s0, r - 1u);
+    var ix = gid.x;
+    var off = p.base;
+    var extent = dx;
+    if (FOLD == 1u) {
+        let dy = at8(p.s0, r - 2u);
+        extent = dx * dy;
+        if (ix >= extent) { return; }
+        off += (ix / dx) * at8(p.s1, r - 2u) + (ix % dx) * at8(p.s1, r - 1u);
+    } else {
+        if (ix >= dx) { return; }
+        off += ix * at8(p.s1, r - 1u);
+    }
+    let ky = r - 1u - inner; // the dim on the grid's y
+    let dyy = at8(p.s0, ky);
+    off += wid.y * at8(p.s1, ky);
+    var rem = wid.z;
+    for (var k = i32(ky) - 1; k >= 0; k--) {
+        let d = at8(p.s0, u32(k));
+        off += (rem % d) * at8(p.s1, u32(k));
+        rem = rem / d;
+    }
+    b2[(wid.z * dyy + wid.y) * extent + ix] = b1[off];
 }
 
 // A batched 2-D transpose-like gather: output (d0, d1, d2) where the source is contiguous along d1
@@ -73,7 +110,7 @@ fn slice_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_wo
     var off = 0u;
     var stride = 1u;
     var hit = true;
-    for (var k = i32(p.rank) - 1; k >= 0; k--) {
+    for (var k = i32(RANK) - 1; k >= 0; k--) {
         let d = at8(p.s0, u32(k));
         let c = rem % d;
         rem = rem / d;

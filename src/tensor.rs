@@ -35,6 +35,9 @@ pub(crate) struct TensorInner {
     pub(crate) dtype: DType,
     pub(crate) dev: Device,
     pub(crate) state: RefCell<State>,
+    /// Byte offset of this tensor's data in its buffer (non-zero for views such as a slice of a
+    /// contiguous block, which share their source's buffer).
+    pub(crate) offset: Cell<u64>,
     /// The node that produced this tensor, kept for backward while autodiff records.
     pub(crate) grad_fn: RefCell<Option<Node>>,
     pub(crate) requires_grad: Cell<bool>,
@@ -85,6 +88,7 @@ impl Tensor {
             dtype,
             dev: dev.clone(),
             state: RefCell::new(state),
+            offset: Cell::new(0),
             grad_fn: RefCell::new(None),
             requires_grad: Cell::new(false),
             grad: RefCell::new(None),
@@ -233,7 +237,10 @@ impl Tensor {
     pub fn detach(&self) -> Tensor {
         let t = Self::make(&self.0.dev, self.0.shape.clone(), self.0.dtype, State::Running);
         *t.0.state.borrow_mut() = match &*self.0.state.borrow() {
-            State::Ready(b) => State::Ready(b.clone()),
+            State::Ready(b) => {
+                t.0.offset.set(self.0.offset.get());
+                State::Ready(b.clone())
+            }
             _ => State::Pending(Node { kernel: Rc::new(crate::graph::Alias), inputs: vec![self.clone()] }),
         };
         t

@@ -334,3 +334,59 @@ fn f16_matmul_accumulates_in_f32() {
         assert!((ga[i] as f64 - row_sum).abs() <= 1e-4 * (1.0 + row_sum.abs()), "{} vs {row_sum}", ga[i]);
     }
 }
+
+/// Permutes with many leading indices take the n-D grid gather (innermost long, or short and folded
+/// into x); both must match a host permute.
+#[test]
+fn permutes_of_many_dims_match_the_host() {
+    let dev = device();
+    let mut seed = 11;
+    for (shape, perm) in [
+        (vec![3usize, 70, 2, 5, 3, 40], vec![1i64, 0, 3, 2, 5, 4]), // innermost 3 after the permute: folded
+        (vec![1, 9, 4, 4, 30, 40], vec![0, 1, 4, 2, 5, 3]),         // pixel_shuffle's permute
+        (vec![50, 7, 3, 2, 66], vec![1, 0, 3, 2, 4]),               // innermost 66: not folded
+    ] {
+        let x = randn(&dev, &shape, 1.0, &mut seed);
+        let host = x.to_vec().unwrap();
+        let got = x.permute(&perm).unwrap().to_vec().unwrap();
+        let out_shape: Vec<usize> = perm.iter().map(|&p| shape[p as usize]).collect();
+        let strides: Vec<usize> = (0..shape.len()).map(|i| shape[i + 1..].iter().product()).collect();
+        let n = host.len();
+        for (i, g) in got.iter().enumerate().take(n) {
+            let (mut rem, mut src) = (i, 0);
+            for k in (0..out_shape.len()).rev() {
+                src += (rem % out_shape[k]) * strides[perm[k] as usize];
+                rem /= out_shape[k];
+            }
+            assert_eq!(*g, host[src], "permute {shape:?} by {perm:?}: element {i}");
+        }
+    }
+}
+
+/// A slice that is a contiguous block of its input is a view into the same buffer: its values,
+/// a view of a view, ops on it and its gradient must be those of the copying slice.
+#[test]
+fn contiguous_slices_are_views_with_the_same_values_and_gradients() {
+    let dev = device();
+    let mut seed = 5;
+    let x = randn(&dev, &[1, 6, 64], 1.0, &mut seed).requires_grad_(true);
+    let host = x.to_vec().unwrap();
+    let buffers = dev.mem_stats().buffers_created;
+    let a = x.slice(1, 2, 6, 1).unwrap(); // rows 2..6: 512 bytes in
+    let b = a.slice(1, 1, 3, 1).unwrap(); // rows 3..5 of x
+    let (va, vb) = (a.to_vec().unwrap(), b.to_vec().unwrap());
+    assert_eq!(dev.mem_stats().buffers_created, buffers + 2, "the views allocated buffers (only the two staging reads may)");
+    assert_eq!(va, host[2 * 64..6 * 64]);
+    assert_eq!(vb, host[3 * 64..5 * 64]);
+    // Unaligned starts (3 floats per row) still copy, with the same result.
+    let y = randn(&dev, &[5, 3], 1.0, &mut seed);
+    assert_eq!(y.slice(0, 1, 4, 1).unwrap().to_vec().unwrap(), y.to_vec().unwrap()[3..12]);
+    // Gradient through a view and an op on it.
+    let loss = b.mul_scalar(3.0).unwrap().sum().unwrap();
+    loss.backward().unwrap();
+    let g = x.grad().unwrap().to_vec().unwrap();
+    for (i, v) in g.iter().enumerate() {
+        let want = if (3 * 64..5 * 64).contains(&i) { 3.0 } else { 0.0 };
+        assert_eq!(*v, want, "gradient element {i}");
+    }
+}

@@ -38,7 +38,7 @@ fn schedule(roots: &[&Tensor]) -> Vec<Tensor> {
 
 fn view(t: &Tensor) -> Result<BufView> {
     match t.buffer() {
-        Some(b) => Ok(BufView { buffer: b.buffer.clone(), offset: 0, size: t.nbytes().max(4) }),
+        Some(b) => Ok(BufView { buffer: b.buffer.clone(), offset: t.0.offset.get(), size: t.nbytes().max(4) }),
         None => Err(Error::Device(format!("internal: input {t:?} not computed before its user"))),
     }
 }
@@ -59,7 +59,9 @@ pub(crate) fn execute(dev: &Device, roots: &[&Tensor], reads: &[&Tensor]) -> Res
         };
         let result = (|| {
             if node.kernel.is_alias() {
-                return node.inputs[0].buffer().ok_or_else(|| Error::Device("internal: alias input not computed".into()));
+                let src = &node.inputs[0];
+                t.0.offset.set(src.0.offset.get() + node.kernel.alias_offset());
+                return src.buffer().ok_or_else(|| Error::Device("internal: alias input not computed".into()));
             }
             let ins = node.inputs.iter().map(view).collect::<Result<Vec<_>>>()?;
             let out = Rc::new(PooledBuffer::new(inner, t.nbytes(), BufKind::Storage));
@@ -177,7 +179,8 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
         let st = PooledBuffer::new(inner, bytes.max(4), BufKind::Staging);
         if bytes > 0 {
             let src = t.buffer().ok_or_else(|| Error::Device("internal: read of an uncomputed tensor".into()))?;
-            enc.copy_buffer_to_buffer(&src.buffer, 0, &st.buffer, 0, bytes);
+            // A view starts at its offset (aligned to the storage offset alignment, so to 4 bytes).
+            enc.copy_buffer_to_buffer(&src.buffer, t.0.offset.get(), &st.buffer, 0, bytes);
         }
         stagings.push((st, bytes, t.dtype(), t.numel()));
     }

@@ -120,6 +120,10 @@ pub trait Kernel: 'static {
     fn is_alias(&self) -> bool {
         false
     }
+    /// For an alias: where its data starts in the input's buffer, in bytes from the input's start.
+    fn alias_offset(&self) -> u64 {
+        0
+    }
     /// True for kernels that read f16 storage themselves; every other kernel gets f32 inputs.
     fn accepts_f16(&self) -> bool {
         false

@@ -140,7 +140,16 @@ fn encode_gather(
         return Ok(());
     }
     let p = Params { n: n as u32, rank: s.len() as u32, base: base as u32, s0: pack8(&s), s1: pack8(&t), ..Default::default() };
-    ctx.dispatch(label, "layout", "gather", &[], &[src, dst], &p, grid(n as u64, 256))
+    // Many leading indices: the n-D grid kernel (the last two dims folded into x when the innermost
+    // is too short to fill a workgroup).
+    let fold = s[r - 1] < 32;
+    let (x, y) = if fold { (s[r - 1] * s[r - 2], s[r - 3]) } else { (s[r - 1], s[r - 2]) };
+    let z: usize = s[..r - 2 - fold as usize].iter().product();
+    if r <= 8 && x <= 65535 * 64 && y <= 65535 && z <= 65535 && n <= u32::MAX as usize {
+        let groups = [(x as u32).div_ceil(64), y as u32, z as u32];
+        return ctx.dispatch(label, "layout", "gather_nd", &[("FOLD", fold as u32 as f64), ("RANK", r as f64)], &[src, dst], &p, groups);
+    }
+    ctx.dispatch(label, "layout", "gather", &[("RANK", r as f64)], &[src, dst], &p, grid(n as u64, 256))
 }
 
 // ---------------------------------------------------------------- permute
@@ -204,7 +213,7 @@ impl Kernel for Flip {
             s1: pack8(&ist),
             ..Default::default()
         };
-        ctx.dispatch("flip", "layout", "gather", &[], &[&ins[0], out], &p, grid(n as u64, 256))
+        ctx.dispatch("flip", "layout", "gather", &[("RANK", s.len() as f64)], &[&ins[0], out], &p, grid(n as u64, 256))
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         Ok(vec![Some(grad.flip(&self.dims.iter().map(|&d| d as i64).collect::<Vec<_>>())?)])
@@ -265,6 +274,30 @@ impl Kernel for Slice {
     }
 }
 
+/// A slice that is a contiguous block of its input: an alias at a byte offset.
+struct SliceView {
+    slice: Slice,
+    offset: u64,
+}
+
+impl Kernel for SliceView {
+    fn name(&self) -> &'static str {
+        "slice"
+    }
+    fn encode(&self, _: &mut EncodeCtx, _: &[BufView], _: &BufView) -> Result<()> {
+        Ok(())
+    }
+    fn backward(&self, inputs: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        self.slice.backward(inputs, output, grad)
+    }
+    fn is_alias(&self) -> bool {
+        true
+    }
+    fn alias_offset(&self) -> u64 {
+        self.offset
+    }
+}
+
 struct SliceBackward {
     fwd: Slice,
 }
@@ -289,7 +322,7 @@ impl Kernel for SliceBackward {
             s3: pack8(&f.out_shape()),
             ..Default::default()
         };
-        ctx.dispatch("slice_backward", "layout", "slice_backward", &[], &[&ins[0], out], &p, grid(n as u64, 256))
+        ctx.dispatch("slice_backward", "layout", "slice_backward", &[("RANK", r as f64)], &[&ins[0], out], &p, grid(n as u64, 256))
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let f = &self.fwd;
@@ -522,6 +555,14 @@ impl Tensor {
         let len = if e > s { ((e - s) as usize).div_ceil(step) } else { 0 };
         let k = Slice { in_shape: self.shape().to_vec(), dim: d, start: s as usize, step, len };
         let out = k.out_shape();
+        // A contiguous block (nothing but size-1 dims before `dim`, step 1) whose start is aligned
+        // for a storage binding is a view: it shares the buffer, no copy.
+        if (step == 1 || len <= 1) && self.shape()[..d].iter().all(|&x| x == 1) && self.dtype() == crate::DType::F32 {
+            let offset = 4 * (s as usize * strides(self.shape())[d]) as u64;
+            if offset.is_multiple_of(self.device().limits().min_storage_buffer_offset_alignment as u64) {
+                return Tensor::record(Rc::new(SliceView { slice: k, offset }), vec![self.clone()], out);
+            }
+        }
         Tensor::record(Rc::new(k), vec![self.clone()], out)
     }
 

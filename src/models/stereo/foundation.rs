@@ -2,11 +2,11 @@
 //! volume at 1/4 (cosine group-wise correlation beside a concatenation volume of reduced
 //! features), a 3-D hourglass of axial-planar convs (3x3 in the image plane, then 3 along
 //! disparity) with feature attention at every scale and a small transformer along disparity at
-//! the coarsest, soft-argmin D_init, then RAFT-Stereo's multi-level ConvGRU with a context network
+//! the coarsest (upsampling: 1x1x1 conv, then trilinear x2), soft-argmin D_init, then RAFT-Stereo's multi-level ConvGRU with a context network
 //! and a correlation pyramid lookup, each iterate convex-upsampled to full resolution.
 use super::{normalize_image, SpxHead, StereoOutput};
 use crate::error::Result;
-use crate::nn::{Act, Conv2d, Conv3d, Conv3dBlock, ConvBlock, Init, Linear, Norm, Params, Specs, Up3d};
+use crate::nn::{Act, Conv2d, Conv3d, Conv3dBlock, ConvBlock, Init, Linear, Norm, Params, Specs};
 use crate::tensor::Tensor;
 use serde::{Deserialize, Serialize};
 
@@ -62,7 +62,7 @@ impl FoundationConfig {
             max_disp: 192,
             features: vec![32, 64, 96, 128],
             corr_groups: 8,
-            concat_dim: 16,
+            concat_dim: 12, // keeps the hybrid volume at 640x480 under 128 MiB (one binding)
             volume: vec![16, 32, 64],
             heads: 4,
             transformer_layers: 1,
@@ -279,7 +279,7 @@ pub struct Foundation {
     vol_att: Vec<FeatureAtt>,
     down: Vec<(Conv3dBlock, Axial)>,
     transformer: DispTransformer,
-    up: Vec<(Up3d, Axial)>,
+    up: Vec<(Conv3d, Axial)>,
     classifier: Conv3d,
     spx: SpxHead,
     context: Vec<Context>,
@@ -329,7 +329,7 @@ impl Foundation {
             .map(|i| {
                 let n = format!("volume.up{i}");
                 (
-                    Up3d::new(&mut s, &format!("{n}.deconv"), v[i], v[i - 1]),
+                    Conv3d::new(&mut s, &format!("{n}.proj"), v[i], v[i - 1], [1; 3], [1; 3], false),
                     Axial::new(&mut s, &format!("{n}.axial"), v[i - 1], v[i - 1], g),
                 )
             })
@@ -408,8 +408,12 @@ impl Foundation {
             x = self.vol_att[i + 1].forward(p, &axial.forward(p, &down.forward(p, &x)?)?, &fl[i + 1])?;
         }
         x = self.transformer.forward(p, &x)?;
-        for (deconv, axial) in &self.up {
-            x = axial.forward(p, &skips.pop().unwrap().add(&deconv.forward(p, &x)?)?)?;
+        // Up: trilinear x2 and a 1x1x1 conv where FoundationStereo has ConvTranspose3d(k 4, s 2):
+        // the strided transposed conv runs on the direct backward-data kernel, ~10x slower here.
+        for (proj, axial) in &self.up {
+            let skip = skips.pop().unwrap();
+            let up = proj.forward(p, &x)?.interpolate(Some(&skip.shape()[2..]), None, "trilinear", Some(false))?;
+            x = axial.forward(p, &skip.add(&up)?)?;
         }
         let cost = self.classifier.forward(p, &x)?;
         let s = cost.shape().to_vec();
