@@ -147,6 +147,20 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
             grads(y, &x[2], &x[..2])
         }),
     });
+    // Depthwise (the light branch's inverted residuals and MSCA strips): bandwidth-bound.
+    for (k, c, h, w) in [([3, 3], q(96, 8), q(120, 16), q(160, 16)), ([1, 21], q(48, 8), q(120, 16), q(160, 32))] {
+        v.push(Case {
+            name: "conv2d_depthwise",
+            shape: format!("(1,{c},{h},{w}) {}x{}", k[0], k[1]),
+            flops: 2.0 * (c * h * w * k[0] * k[1]) as f64,
+            bytes: 8.0 * (c * h * w) as f64,
+            inputs: vec![rand(dev, &[1, c, h, w], 33, false), rand(dev, &[c, 1, k[0], k[1]], 34, false)],
+            run: Box::new(move |x| {
+                let pad = geostereo::ops::conv::Padding::Explicit([k[0] / 2, k[1] / 2]);
+                Ok(vec![x[0].conv2d(&x[1], None, [1, 1], pad, [1, 1], c)?])
+            }),
+        });
+    }
     for (c, hw) in [(q(64, 8), q(128, 16)), (q(320, 16), q(64, 8))] {
         let flops = 2.0 * (c * c * 9 * hw * hw) as f64;
         let bytes = 4.0 * (2 * c * hw * hw + c * c * 9) as f64;

@@ -66,6 +66,59 @@ fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id)
     }
 }
 
+// Depthwise (groups == Cin == Cout), width stride 1: like `forward` with COB = 1, but along kx
+// the 4-pixel input window slides by one, so an interior invocation loads one new value per tap
+// instead of four (border invocations take the checked path), and each invocation does DW_ROWS
+// output rows (lavapipe pays per workgroup; depthwise work per row is small).
+// Grid: x = ceil(OW / 4) / 8, y = Cout, z = N * ceil(OH / DW_ROWS).
+const DW_ROWS: u32 = 4u;
+@compute @workgroup_size(8)
+fn forward_dw(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let ow0 = gid.x * 4u;
+    if (ow0 >= p.ow) { return; }
+    let c = wid.y;
+    let rows = (p.oh + DW_ROWS - 1u) / DW_ROWS;
+    let n = wid.z / rows;
+    let oh0 = (wid.z % rows) * DW_ROWS;
+    let iw0 = i32(ow0) - i32(p.pw);
+    let span = i32((p.kw - 1u) * p.dw) + 3;
+    let interior = p.dw == 1u && iw0 >= 0 && iw0 + span < i32(p.w);
+    let xbase = (n * p.cin + c) * p.h;
+    var bv = 0.0;
+    if (HAS_BIAS == 1u) { bv = b3[c]; }
+    for (var oh = oh0; oh < min(oh0 + DW_ROWS, p.oh); oh++) {
+        var acc = vec4<f32>(0.0);
+        let ih0 = i32(oh * p.sh) - i32(p.ph);
+        for (var ky = 0u; ky < p.kh; ky++) {
+            let ih = ih0 + i32(ky * p.dh);
+            if (ih < 0 || ih >= i32(p.h)) { continue; }
+            let xrow = (xbase + u32(ih)) * p.w;
+            let wrow = (c * p.kh + ky) * p.kw;
+            if (interior) {
+                let s = xrow + u32(iw0);
+                var win = vec4<f32>(b1[s], b1[s + 1u], b1[s + 2u], b1[s + 3u]);
+                acc = fma(vec4<f32>(b2[wrow]), win, acc);
+                for (var kx = 1u; kx < p.kw; kx++) {
+                    win = vec4<f32>(win.yzw, b1[s + kx + 3u]);
+                    acc = fma(vec4<f32>(b2[wrow + kx]), win, acc);
+                }
+            } else {
+                for (var kx = 0u; kx < p.kw; kx++) {
+                    let iw = vec4<i32>(iw0) + vec4<i32>(0, 1, 2, 3) + vec4<i32>(i32(kx * p.dw));
+                    let ok = (iw >= vec4<i32>(0)) & (iw < vec4<i32>(i32(p.w)));
+                    let cw = vec4<u32>(clamp(iw, vec4<i32>(0), vec4<i32>(i32(p.w) - 1)));
+                    let xv = select(vec4<f32>(0.0), vec4<f32>(b1[xrow + cw.x], b1[xrow + cw.y], b1[xrow + cw.z], b1[xrow + cw.w]), ok);
+                    acc = fma(vec4<f32>(b2[wrow + kx]), xv, acc);
+                }
+            }
+        }
+        let obase = ((n * p.cout + c) * p.oh + oh) * p.ow;
+        for (var q = 0u; q < 4u; q++) {
+            if (ow0 + q < p.ow) { b4[obase + ow0 + q] = acc[q] + bv; }
+        }
+    }
+}
+
 // Backward w.r.t. the input: b1 = grad of output, b2 = weight, b4 = grad of input. Each input
 // element gathers the output positions it fed (oh * s - p + k * d == ih), in a fixed order.
 // Grid: folded over N * Cin * H * W.

@@ -123,7 +123,12 @@ impl Kernel for Conv2d {
             }
             return ctx.dispatch("conv2d", "conv2d+subgroups", "forward_sg", &c, &[&ins[0], &ins[1], bias, out, &wv], &g.params(), groups);
         }
-        let groups = [(g.out[3].div_ceil(4) as u32).div_ceil(8), (g.wt[0] / cob) as u32, z as u32];
+        let mut groups = [(g.out[3].div_ceil(4) as u32).div_ceil(8), (g.wt[0] / cob) as u32, z as u32];
+        if g.spec.groups == g.x[1] && g.wt[0] == g.x[1] && g.spec.stride[1] == 1 {
+            // Depthwise: 4 output rows per invocation (DW_ROWS in the shader).
+            groups[2] = (g.out[0] * g.out[2].div_ceil(4)) as u32;
+            return ctx.dispatch("conv2d", "conv2d", "forward_dw", &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups);
+        }
         ctx.dispatch("conv2d", "conv2d", "forward", &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups)
     }
     fn accepts_f16(&self) -> bool {
