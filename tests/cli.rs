@@ -128,3 +128,37 @@ fn bench_runs_and_prints_json() {
     let json = String::from_utf8_lossy(&out.stdout);
     assert!(json.contains("\"peak_gflops\"") && json.contains("\"name\": \"add\""), "{json}");
 }
+
+/// `geostereo module` on a diffusers fixture folder writes `sample`; a bad call writes nothing.
+#[test]
+fn module_runs_a_diffusers_folder_and_refuses_bad_calls() {
+    let fx = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/diffusion/tiny_vae");
+    let (io, _) = st::read(fx.join("io.safetensors")).unwrap();
+    let d = tmp("module");
+    let (inp, out) = (d.join("in.safetensors"), d.join("out.safetensors"));
+    let mut m = BTreeMap::new();
+    m.insert("sample".to_string(), io["decode.sample"].clone());
+    st::write(&inp, &m, None).unwrap();
+    let run = |args: &[&str]| {
+        let o = bin().arg("module").args(args).output().unwrap();
+        (o.status.code().unwrap(), String::from_utf8_lossy(&o.stderr).into_owned())
+    };
+    let (i, o, f) = (inp.to_str().unwrap(), out.to_str().unwrap(), fx.to_str().unwrap());
+    let (code, err) = run(&["tiny-vae-decode", "--model", f, "--in", i, "--out", o]);
+    assert_eq!(code, 0, "{err}");
+    let (res, _) = st::read(&out).unwrap();
+    assert_eq!(res["sample"].shape, io["decode.expected"].shape);
+    std::fs::remove_file(&out).unwrap();
+    for (args, word) in [
+        (vec!["unet-xl", "--model", f, "--in", i, "--out", o], "unknown module"),
+        (vec!["vae-decode", "--in", i, "--out", o], "--model"),
+        (vec!["unet", "--model", f, "--in", i, "--out", o], "config of a AutoencoderTiny, not of a UNet2DConditionModel"),
+        (vec!["tiny-vae-encode", "--model", f, "--in", i, "--out", o], "channels"),
+    ] {
+        let (code, err) = run(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(word) && err.lines().count() == 1, "{args:?}: {err}");
+        assert!(!out.exists(), "{args:?} left an output file");
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}

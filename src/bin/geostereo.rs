@@ -1,5 +1,6 @@
 //! `geostereo`: info (adapter, limits, features), kernel (run one op on safetensors files),
-//! weights (the tensor list of a stereo branch).
+//! module (a diffusers-compatible U-Net, VAE or scheduler step), weights (the tensor list of a
+//! stereo branch).
 use geostereo::cli::runner;
 use geostereo::io::safetensors as st;
 use geostereo::{Device, Error};
@@ -10,6 +11,9 @@ const USAGE: &str = "usage:
   geostereo info [--json]
   geostereo kernel --list
   geostereo kernel OP --in in.safetensors --out out.safetensors [--attr KEY=VALUE ...] [--grad-out g.safetensors]
+  geostereo module unet|vae-encode|vae-decode|tiny-vae-encode|tiny-vae-decode --model DIR --in in.safetensors --out out.safetensors
+  geostereo module ddim --config scheduler_config.json --in in.safetensors --out out.safetensors [--steps N]
+      runs one diffusers-compatible module (inputs and outputs named as diffusers' arguments)
   geostereo weights (--branch light|foundation --size tiny|small | --config FILE) [--config-out FILE]
       lists the tensors (name, shape, dtype) of a stereo branch's weights file";
 
@@ -120,6 +124,40 @@ fn kernel(args: &[String]) -> Result<(), Fail> {
     Ok(())
 }
 
+fn module(args: &[String]) -> Result<(), Fail> {
+    use geostereo::cli::module;
+    let Some(name) = args.first().filter(|a| !a.starts_with("--")) else {
+        return Err(Fail::Usage(format!("module: missing the module name\n{USAGE}")));
+    };
+    if !module::MODULES.contains(&name.as_str()) {
+        return Err(Fail::Usage(format!("module: unknown module '{name}' (modules: {})", module::MODULES.join(", "))));
+    }
+    let (mut model, mut input, mut output, mut steps) = (None, None, None, None);
+    let mut it = args[1..].iter();
+    while let Some(flag) = it.next() {
+        let mut val = || it.next().cloned().ok_or_else(|| Fail::Usage(format!("module: {flag} needs a value")));
+        match flag.as_str() {
+            "--model" | "--config" => model = Some(val()?),
+            "--in" => input = Some(val()?),
+            "--out" => output = Some(val()?),
+            "--steps" => {
+                let v = val()?;
+                steps = Some(v.parse::<usize>().map_err(|_| Fail::Usage(format!("module: --steps {v} is not a positive integer")))?);
+            }
+            other => return Err(Fail::Usage(format!("module: unknown flag {other}\n{USAGE}"))),
+        }
+    }
+    let want = if name == "ddim" { "--config" } else { "--model" };
+    let model = model.ok_or_else(|| Fail::Usage(format!("module: {want} is required")))?;
+    let input = input.ok_or_else(|| Fail::Usage("module: --in is required".into()))?;
+    let output = output.ok_or_else(|| Fail::Usage("module: --out is required".into()))?;
+    let (ins, _) = st::read(&input)?;
+    let dev = Device::new()?;
+    let result = module::run(&dev, name, std::path::Path::new(&model), &ins, steps)?;
+    st::write(&output, &result, None)?;
+    Ok(())
+}
+
 fn weights(args: &[String]) -> Result<(), Fail> {
     use geostereo::models::stereo::{StereoBranch, StereoConfig};
     let (mut branch, mut size, mut config, mut config_out) = (None, None, None, None);
@@ -155,6 +193,7 @@ fn main() -> ExitCode {
         Some("info") => info(&args[1..]),
         Some("kernel") => kernel(&args[1..]),
         Some("weights") => weights(&args[1..]),
+        Some("module") => module(&args[1..]),
         Some("--help") | Some("-h") | Some("help") => {
             println!("{USAGE}");
             Ok(())

@@ -1,1 +1,2 @@
+pub mod module;
 pub mod runner;

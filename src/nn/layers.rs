@@ -150,6 +150,7 @@ pub struct Norm {
     /// Some(groups): GroupNorm over (N, C, *); None: LayerNorm over the last dim.
     groups: Option<usize>,
     dim: usize,
+    pub eps: f32,
 }
 
 impl Norm {
@@ -158,19 +159,23 @@ impl Norm {
         let g = (1..=groups.min(c)).rev().find(|g| c.is_multiple_of(*g)).unwrap_or(1);
         Self::make(s, name, c, Some(g))
     }
+    /// nn.GroupNorm(groups, c, eps) exactly (groups must divide c; configs are checked before).
+    pub fn group_exact(s: &mut Specs, name: &str, c: usize, groups: usize, eps: f32) -> Norm {
+        Norm { eps, ..Self::make(s, name, c, Some(groups)) }
+    }
     pub fn layer(s: &mut Specs, name: &str, c: usize) -> Norm {
         Self::make(s, name, c, None)
     }
     fn make(s: &mut Specs, name: &str, c: usize, groups: Option<usize>) -> Norm {
         let weight = s.add(format!("{name}.weight"), vec![c], Init::Const(1.0));
         let bias = s.add(format!("{name}.bias"), vec![c], Init::Const(0.0));
-        Norm { weight, bias, groups, dim: c }
+        Norm { weight, bias, groups, dim: c, eps: 1e-5 }
     }
     pub fn forward(&self, p: &Params, x: &Tensor) -> Result<Tensor> {
         let (w, b) = (p.get(&self.weight)?, p.get(&self.bias)?);
         match self.groups {
-            Some(g) => x.group_norm(g, Some(w), Some(b), 1e-5),
-            None => x.layer_norm(&[self.dim], Some(w), Some(b), 1e-5),
+            Some(g) => x.group_norm(g, Some(w), Some(b), self.eps),
+            None => x.layer_norm(&[self.dim], Some(w), Some(b), self.eps),
         }
     }
 }
