@@ -35,7 +35,7 @@ fn unet_matches_diffusers() {
     for name in ["unet_sd2_shaped", "unet_sd1_shaped_fp16"] {
         let f = io(name);
         let ins = subset(&f, &[("sample", "sample"), ("timestep", "timestep"), ("encoder_hidden_states", "encoder_hidden_states")]);
-        let out = module::run(&dev, "unet", &case(name), &ins, None).unwrap();
+        let out = module::run(&dev, "unet", &case(name), &ins, module::Options::default()).unwrap();
         let e = rel_err(&out["sample"], &f["expected.sample"]);
         eprintln!("{name}: relative error {e:.2e}");
         assert!(e <= 1e-3, "{name}: relative error {e}");
@@ -49,11 +49,26 @@ fn vae_and_tiny_vae_match_diffusers() {
         let f = io(name);
         for dir in ["encode", "decode"] {
             let ins = subset(&f, &[("sample", &format!("{dir}.sample"))]);
-            let out = module::run(&dev, &format!("{prefix}-{dir}"), &case(name), &ins, None).unwrap();
+            let out = module::run(&dev, &format!("{prefix}-{dir}"), &case(name), &ins, module::Options::default()).unwrap();
             let e = rel_err(&out["sample"], &f[&format!("{dir}.expected")]);
             eprintln!("{name} {dir}: relative error {e:.2e}");
             assert!(e <= 1e-3, "{name} {dir}: relative error {e}");
         }
+    }
+}
+
+#[test]
+fn tiled_vae_matches_diffusers_tiling() {
+    let dev = device();
+    let (f, meta) = st::read(case("vae").join("io_tiled.safetensors")).unwrap();
+    let tile: usize = meta["tile_sample_min_size"].parse().unwrap();
+    for dir in ["encode", "decode"] {
+        let ins = subset(&f, &[("sample", &format!("{dir}.sample"))]);
+        let out = module::run(&dev, &format!("vae-{dir}"), &case("vae"), &ins, module::Options { tile: Some(tile), ..Default::default() })
+            .unwrap();
+        let e = rel_err(&out["sample"], &f[&format!("{dir}.expected")]);
+        eprintln!("tiled vae {dir}: relative error {e:.2e}");
+        assert!(e <= 1e-3, "tiled vae {dir}: relative error {e}");
     }
 }
 
@@ -78,7 +93,7 @@ fn ddim_steps_and_timesteps_match_diffusers() {
             ],
         );
         let cfg = case(name).join("scheduler_config.json");
-        let out = module::run(&dev, "ddim", &cfg, &ins, None).unwrap();
+        let out = module::run(&dev, "ddim", &cfg, &ins, module::Options::default()).unwrap();
         for k in ["prev_sample", "pred_original_sample"] {
             let e = rel_err(&out[k], &f[&format!("expected.{k}")]);
             eprintln!("{name} {k}: relative error {e:.2e}");
@@ -177,8 +192,9 @@ fn bad_module_inputs_are_errors_that_name_the_problem() {
     let dev = device();
     let f = io("unet_sd2_shaped");
     let good = subset(&f, &[("sample", "sample"), ("timestep", "timestep"), ("encoder_hidden_states", "encoder_hidden_states")]);
-    let run =
-        |ins: &BTreeMap<String, HostTensor>, dir: PathBuf| module::run(&dev, "unet", &dir, ins, None).map(|_| ()).unwrap_err().to_string();
+    let run = |ins: &BTreeMap<String, HostTensor>, dir: PathBuf| {
+        module::run(&dev, "unet", &dir, ins, module::Options::default()).map(|_| ()).unwrap_err().to_string()
+    };
     let mut missing = good.clone();
     missing.remove("timestep");
     assert!(run(&missing, case("unet_sd2_shaped")).contains("'timestep'"));
@@ -219,7 +235,7 @@ fn bad_module_inputs_are_errors_that_name_the_problem() {
         "ddim",
         &case("ddim_linear_last_step").join("scheduler_config.json"),
         &subset(&io("ddim_linear_last_step"), &[("model_output", "model_output"), ("timestep", "timestep"), ("sample", "sample")]),
-        None,
+        module::Options::default(),
     ) {
         Err(Error::Argument { msg, .. }) => assert!(msg.contains("num_inference_steps"), "{msg}"),
         other => panic!("ddim without num_inference_steps: {:?}", other.map(|_| ())),

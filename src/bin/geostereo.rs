@@ -11,7 +11,7 @@ const USAGE: &str = "usage:
   geostereo info [--json]
   geostereo kernel --list
   geostereo kernel OP --in in.safetensors --out out.safetensors [--attr KEY=VALUE ...] [--grad-out g.safetensors]
-  geostereo module unet|vae-encode|vae-decode|tiny-vae-encode|tiny-vae-decode --model DIR --in in.safetensors --out out.safetensors
+  geostereo module unet|vae-encode|vae-decode|tiny-vae-encode|tiny-vae-decode --model DIR --in in.safetensors --out out.safetensors [--tile N]
   geostereo module ddim --config scheduler_config.json --in in.safetensors --out out.safetensors [--steps N]
       runs one diffusers-compatible module (inputs and outputs named as diffusers' arguments)
   geostereo weights (--branch light|foundation --size tiny|small | --config FILE) [--config-out FILE]
@@ -132,7 +132,8 @@ fn module(args: &[String]) -> Result<(), Fail> {
     if !module::MODULES.contains(&name.as_str()) {
         return Err(Fail::Usage(format!("module: unknown module '{name}' (modules: {})", module::MODULES.join(", "))));
     }
-    let (mut model, mut input, mut output, mut steps) = (None, None, None, None);
+    let (mut model, mut input, mut output) = (None, None, None);
+    let mut opt = module::Options::default();
     let mut it = args[1..].iter();
     while let Some(flag) = it.next() {
         let mut val = || it.next().cloned().ok_or_else(|| Fail::Usage(format!("module: {flag} needs a value")));
@@ -140,9 +141,18 @@ fn module(args: &[String]) -> Result<(), Fail> {
             "--model" | "--config" => model = Some(val()?),
             "--in" => input = Some(val()?),
             "--out" => output = Some(val()?),
-            "--steps" => {
+            "--steps" | "--tile" => {
                 let v = val()?;
-                steps = Some(v.parse::<usize>().map_err(|_| Fail::Usage(format!("module: --steps {v} is not a positive integer")))?);
+                let n = v
+                    .parse::<usize>()
+                    .ok()
+                    .filter(|n| *n > 0)
+                    .ok_or_else(|| Fail::Usage(format!("module: {flag} {v} is not a positive integer")))?;
+                if flag == "--steps" {
+                    opt.steps = Some(n);
+                } else {
+                    opt.tile = Some(n);
+                }
             }
             other => return Err(Fail::Usage(format!("module: unknown flag {other}\n{USAGE}"))),
         }
@@ -153,7 +163,7 @@ fn module(args: &[String]) -> Result<(), Fail> {
     let output = output.ok_or_else(|| Fail::Usage("module: --out is required".into()))?;
     let (ins, _) = st::read(&input)?;
     let dev = Device::new()?;
-    let result = module::run(&dev, name, std::path::Path::new(&model), &ins, steps)?;
+    let result = module::run(&dev, name, std::path::Path::new(&model), &ins, opt)?;
     st::write(&output, &result, None)?;
     Ok(())
 }

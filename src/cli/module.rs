@@ -51,15 +51,25 @@ fn host(t: &Tensor) -> Result<HostTensor> {
     Ok(HostTensor { shape: t.shape().to_vec(), data: t.to_vec()? })
 }
 
+/// Options of `geostereo module`.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Options {
+    /// ddim's num_inference_steps when the inputs do not carry it.
+    pub steps: Option<usize>,
+    /// VAE tiling with tiles of this many image pixels (diffusers' enable_tiling with
+    /// tile_sample_min_size = N, overlap 0.25).
+    pub tile: Option<usize>,
+}
+
 /// Runs `module` with the model folder (or, for ddim, the scheduler config file) at `model`.
-/// `steps` is ddim's num_inference_steps when the inputs do not carry it.
 pub fn run(
     dev: &Device,
     module: &str,
     model: &Path,
     ins: &BTreeMap<String, HostTensor>,
-    steps: Option<usize>,
+    opt: Options,
 ) -> Result<BTreeMap<String, HostTensor>> {
+    let steps = opt.steps;
     let mut out = BTreeMap::new();
     let infer = |p: &Params| p.frozen();
     match module {
@@ -79,7 +89,8 @@ pub fn run(
                 let (net, p) = diffusion::load_tiny_vae(dev, model)?;
                 dev.no_grad(|| if encode { net.encode(&infer(&p), &x) } else { net.decode(&infer(&p), &x) })?
             } else {
-                let (net, p) = diffusion::load_vae(dev, model)?;
+                let (mut net, p) = diffusion::load_vae(dev, model)?;
+                net.tiling = opt.tile.map(|sample| diffusion::vae::Tiling { sample, overlap: 0.25 });
                 dev.no_grad(|| if encode { net.encode(&infer(&p), &x) } else { net.decode(&infer(&p), &x) })?
             };
             out.insert("sample".into(), host(&y)?);

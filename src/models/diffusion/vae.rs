@@ -30,8 +30,68 @@ impl Mid {
     }
 }
 
+/// diffusers' VAE tiling (`enable_tiling`): images are encoded in overlapping tiles of
+/// `sample` pixels (latents decoded in tiles of sample / 2^(blocks - 1)), neighbours blended
+/// linearly over `overlap` of a tile. diffusers' defaults: sample = config.sample_size, overlap 0.25.
+/// Tiles keep every activation under the device's binding limit (128 MiB on lavapipe: an SD VAE
+/// decode at 512 x 512 has 256 x 512 x 512 activations, 256 MiB).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tiling {
+    pub sample: usize,
+    pub overlap: f64,
+}
+
+/// diffusers' blend_v / blend_h: the first `extent` rows (or columns) of `b` fade in from the last
+/// ones of `a`, with weights y / extent.
+fn blend(a: &Tensor, b: &Tensor, extent: usize, dim: usize) -> Result<Tensor> {
+    let e = extent.min(a.shape()[dim]).min(b.shape()[dim]);
+    if e == 0 {
+        return Ok(b.clone());
+    }
+    let mut shape = vec![1usize; 4];
+    shape[dim] = e;
+    let r: Vec<f32> = (0..e).map(|y| (y as f64 / e as f64) as f32).collect();
+    let inv: Vec<f32> = (0..e).map(|y| (1.0 - y as f64 / e as f64) as f32).collect();
+    let dev = b.device();
+    let (r, inv) = (Tensor::from_slice(dev, &r, &shape)?, Tensor::from_slice(dev, &inv, &shape)?);
+    let (d, n) = (dim as i64, a.shape()[dim] as i64);
+    let top = a.slice(d, n - e as i64, n, 1)?.mul(&inv)?.add(&b.slice(d, 0, e as i64, 1)?.mul(&r)?)?;
+    Tensor::cat(&[top, b.slice(d, e as i64, b.shape()[dim] as i64, 1)?], d)
+}
+
+/// diffusers' tiled encode / decode: `f` maps input tiles of `tile_in` to output tiles of
+/// `tile_out`; tiles start every tile_in (1 - overlap), are blended over tile_out overlap and cut
+/// to tile_out (1 - overlap).
+fn tiled(x: &Tensor, tile_in: usize, tile_out: usize, overlap: f64, f: impl Fn(&Tensor) -> Result<Tensor>) -> Result<Tensor> {
+    let step = ((tile_in as f64 * (1.0 - overlap)) as usize).max(1);
+    let extent = (tile_out as f64 * overlap) as usize;
+    let limit = tile_out - extent;
+    let (h, w) = (x.shape()[2], x.shape()[3]);
+    let mut rows: Vec<Vec<Tensor>> = Vec::new();
+    for i in (0..h).step_by(step) {
+        let mut row: Vec<Tensor> = Vec::new();
+        for j in (0..w).step_by(step) {
+            let t = x.slice(2, i as i64, (i + tile_in) as i64, 1)?.slice(3, j as i64, (j + tile_in) as i64, 1)?;
+            let mut t = f(&t)?;
+            if let Some(up) = rows.last() {
+                t = blend(&up[row.len()], &t, extent, 2)?;
+            }
+            if let Some(left) = row.last() {
+                t = blend(left, &t, extent, 3)?;
+            }
+            row.push(t);
+        }
+        rows.push(row);
+    }
+    let cut = |t: &Tensor| t.slice(2, 0, limit as i64, 1)?.slice(3, 0, limit as i64, 1);
+    let rows = rows.iter().map(|r| Tensor::cat(&r.iter().map(cut).collect::<Result<Vec<_>>>()?, 3)).collect::<Result<Vec<_>>>()?;
+    Tensor::cat(&rows, 2)
+}
+
 pub struct Vae {
     pub config: VaeConfig,
+    /// Tile encode / decode when set and the input is larger than a tile (diffusers' use_tiling).
+    pub tiling: Option<Tiling>,
     pub specs: Specs,
     enc_in: Conv2d,
     enc_down: Vec<(Vec<ResnetBlock>, Option<Downsample>)>,
@@ -94,6 +154,7 @@ impl Vae {
         let dec_out = Conv2d::new(&mut s, "decoder.conv_out", boc[0], c.out_channels, 3, 1);
         Vae {
             config,
+            tiling: None,
             specs: s,
             enc_in,
             enc_down,
@@ -121,6 +182,16 @@ impl Vae {
                 format!("sample must have {} channels and H, W multiples of {f}, got {:?}", self.config.in_channels, sample.shape()),
             );
         }
+        let moments = match self.tiling {
+            Some(t) if h > t.sample || w > t.sample => tiled(sample, t.sample, t.sample / f, t.overlap, |x| self.moments(p, x))?,
+            _ => self.moments(p, sample)?,
+        };
+        // The first half of the channels is the mean, the second the log-variance.
+        moments.slice(1, 0, self.config.latent_channels as i64, 1)
+    }
+
+    /// The encoder and quant_conv: (B, 2 latent_channels, h, w).
+    fn moments(&self, p: &Params, sample: &Tensor) -> Result<Tensor> {
         let mut x = self.enc_in.forward(p, sample)?;
         for (res, down) in &self.enc_down {
             for r in res {
@@ -132,19 +203,26 @@ impl Vae {
         }
         x = self.enc_mid.forward(p, &x)?;
         x = self.enc_out.forward(p, &self.enc_norm.forward(p, &x)?.silu()?)?;
-        if let Some(q) = &self.quant {
-            x = q.forward(p, &x)?;
+        match &self.quant {
+            Some(q) => q.forward(p, &x),
+            None => Ok(x),
         }
-        // The first half of the channels is the mean, the second the log-variance.
-        x.slice(1, 0, self.config.latent_channels as i64, 1)
     }
 
     /// The image of latents `z` (B, latent_channels, h, w), unscaled: (B, out_channels, h f, w f).
     pub fn decode(&self, p: &Params, z: &Tensor) -> Result<Tensor> {
-        let [_, c, _, _] = crate::ops::dims4("vae-decode", "sample", z)?;
+        let [_, c, h, w] = crate::ops::dims4("vae-decode", "sample", z)?;
         if c != self.config.latent_channels {
             return shape_err("vae-decode", format!("latents must have {} channels, got {:?}", self.config.latent_channels, z.shape()));
         }
+        let f = 1usize << (self.config.block_out_channels.len() - 1);
+        match self.tiling {
+            Some(t) if h > t.sample / f || w > t.sample / f => tiled(z, t.sample / f, t.sample, t.overlap, |x| self.decode_tile(p, x)),
+            _ => self.decode_tile(p, z),
+        }
+    }
+
+    fn decode_tile(&self, p: &Params, z: &Tensor) -> Result<Tensor> {
         let mut x = match &self.post_quant {
             Some(q) => q.forward(p, z)?,
             None => z.clone(),
