@@ -9,6 +9,7 @@ use geostereo::ops::{peak, PadMode};
 use geostereo::{Device, Result, Tensor};
 use std::time::Instant;
 
+mod diffusion;
 mod models;
 
 /// What a case records from its inputs: the tensors to realize.
@@ -534,13 +535,25 @@ fn main() {
     let wanted = |name: &str| filter.as_ref().is_none_or(|f| name.contains(f.as_str()));
     // Kernel cases hold their inputs from the start; whole-branch cases are built one at a time.
     let kernels = cases(&dev, quick).into_iter().filter(|c| wanted(c.name)).map(|c| Box::new(move || c) as Box<dyn FnOnce() -> Case>);
-    let branches = models::cases(&dev, quick).into_iter().filter(|(n, _)| wanted(n)).map(|(_, f)| Box::new(f) as Box<dyn FnOnce() -> Case>);
+    // The diffusion cases hold SD-sized weights (3.5 GB): only when asked for by --filter.
+    let asked = |n: &str| filter.as_ref().is_some_and(|f| n.contains(f.as_str()));
+    let diffusion = diffusion::cases(&dev, quick).into_iter().filter(|(n, _)| asked(n));
+    let branches = models::cases(&dev, quick)
+        .into_iter()
+        .filter(|(n, _)| wanted(n))
+        .chain(diffusion)
+        .map(|(_, f)| Box::new(f) as Box<dyn FnOnce() -> Case>);
     for make in kernels.collect::<Vec<_>>().into_iter().chain(branches) {
         dev.trim_pool();
         let resident = dev.mem_stats().in_use_bytes;
         let c = make();
         dev.reset_peak();
+        let flops_before = dev.flops();
         let (ms, prof) = measure(&dev, &c, iters).unwrap_or_else(|e| fail(e));
+        // Whole models count their conv / matmul / attention FLOPs as they record (measure runs
+        // the case iters + 2 times).
+        let counted = (dev.flops() - flops_before) / (iters + 2) as f64;
+        let flops = if c.flops > 0.0 { c.flops } else { counted };
         // This case's inputs (and weights) plus what it allocates, without the other cases' inputs.
         let own: u64 = c.inputs.iter().map(|t| t.nbytes()).sum();
         let held = resident.saturating_sub(if c.name.starts_with("stereo") { 0 } else { own });
@@ -556,9 +569,9 @@ fn main() {
                 println!("    ({} more kernels: {rest:.3} ms)", prof.kernels.len() - 15);
             }
         }
-        let gflops = c.flops / ms / 1e6;
+        let gflops = flops / ms / 1e6;
         let gbs = c.bytes / ms / 1e6;
-        let pct = if c.flops > 0.0 { 100.0 * gflops / peak_gflops } else { 100.0 * gbs / peak_gbs };
+        let pct = if flops > 0.0 { 100.0 * gflops / peak_gflops } else { 100.0 * gbs / peak_gbs };
         rows.push(Row { name: c.name, shape: c.shape.clone(), ms, gflops, gbs, pct, peak_mib });
     }
     let mem = dev.mem_stats();

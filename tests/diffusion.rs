@@ -20,8 +20,14 @@ fn io(name: &str) -> BTreeMap<String, HostTensor> {
 
 /// max |got - want| relative to max |want| (the output's scale), as the 1e-3 is meant.
 fn rel_err(got: &HostTensor, want: &HostTensor) -> f32 {
+    rel_err_floor(got, want, 1e-12)
+}
+
+/// `rel_err` with the scale at least `floor` (gradients that are zero in exact arithmetic, such as
+/// an attention key bias's, are rounding noise on both sides).
+fn rel_err_floor(got: &HostTensor, want: &HostTensor, floor: f32) -> f32 {
     assert_eq!(got.shape, want.shape, "shape");
-    let scale = want.data.iter().fold(0f32, |m, v| m.max(v.abs())).max(1e-12);
+    let scale = want.data.iter().fold(0f32, |m, v| m.max(v.abs())).max(floor);
     got.data.iter().zip(&want.data).fold(0f32, |m, (a, b)| m.max((a - b).abs())) / scale
 }
 
@@ -240,4 +246,95 @@ fn bad_module_inputs_are_errors_that_name_the_problem() {
         Err(Error::Argument { msg, .. }) => assert!(msg.contains("num_inference_steps"), "{msg}"),
         other => panic!("ddim without num_inference_steps: {:?}", other.map(|_| ())),
     }
+}
+
+/// The SD 2.1 U-Net and VAE and TAESD configs (weights-format/diffusion/) build with diffusers'
+/// parameter and tensor counts (diffusers 0.43: 865,910,724 / 686; 83,653,863 / 248; 2,445,063 / 134).
+#[test]
+fn sd21_and_taesd_configs_have_diffusers_parameter_counts() {
+    let cfg = |n: &str| -> serde_json::Value {
+        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("weights-format/diffusion").join(n);
+        serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+    };
+    let unet = diffusion::UNet::new(diffusion::UNetConfig::from_json("sd21-unet.json", &cfg("sd21-unet.json")).unwrap());
+    assert_eq!((unet.specs.num_elements(), unet.specs.0.len()), (865_910_724, 686));
+    let vae = diffusion::Vae::new(diffusion::VaeConfig::from_json("sd21-vae.json", &cfg("sd21-vae.json")).unwrap());
+    assert_eq!((vae.specs.num_elements(), vae.specs.0.len()), (83_653_863, 248));
+    let taesd = diffusion::TinyVae::new(diffusion::TinyVaeConfig::from_json("taesd.json", &cfg("taesd.json")).unwrap());
+    assert_eq!((taesd.specs.num_elements(), taesd.specs.0.len()), (2_445_063, 134));
+}
+
+/// Gradient checkpointing gives the same parameter gradients with less peak memory.
+#[test]
+fn checkpointed_unet_backward_matches_and_holds_less() {
+    let dev = device();
+    let (mut net, params) = diffusion::load_unet(&dev, case("unet_sd2_shaped")).unwrap();
+    let mut seed = 3u64;
+    let mut rnd = |shape: &[usize]| {
+        let n: usize = shape.iter().product();
+        let v: Vec<f32> = (0..n)
+            .map(|_| {
+                seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                (seed >> 40) as f32 / (1u64 << 24) as f32 - 0.5
+            })
+            .collect();
+        Tensor::from_slice(&dev, &v, shape).unwrap()
+    };
+    let (x, ctx) = (rnd(&[1, 4, 48, 64]), rnd(&[1, 3, 24]));
+    let mut run = |ckpt: bool| -> (Vec<Vec<f32>>, u64) {
+        net.checkpoint = ckpt;
+        let p = params.frozen();
+        let p = {
+            let mut q = geostereo::nn::Params::default();
+            for (k, t) in p.iter() {
+                q.set(k, t.clone().requires_grad_(true));
+            }
+            q
+        };
+        dev.trim_pool();
+        dev.reset_peak();
+        let loss = net.forward(&p, &x, &[500.0], &ctx).unwrap().pow_scalar(2.0).unwrap().mean().unwrap();
+        loss.backward().unwrap();
+        let grads: Vec<Tensor> = p.iter().map(|(_, t)| t.grad().unwrap()).collect();
+        let v = dev.read(&grads.iter().collect::<Vec<_>>()).unwrap();
+        (v, dev.mem_stats().peak_in_use_bytes)
+    };
+    let (plain, plain_peak) = run(false);
+    let (ckpt, ckpt_peak) = run(true);
+    for (a, b) in plain.iter().zip(&ckpt) {
+        let scale = a.iter().fold(1e-12f32, |m, v| m.max(v.abs()));
+        let diff = a.iter().zip(b).fold(0f32, |m, (x, y)| m.max((x - y).abs()));
+        assert!(diff <= 1e-5 * scale, "checkpointed gradient differs: {diff} (scale {scale})");
+    }
+    eprintln!("peak memory: {:.1} MiB plain, {:.1} MiB checkpointed", plain_peak as f64 / 1048576.0, ckpt_peak as f64 / 1048576.0);
+    assert!(ckpt_peak < plain_peak * 7 / 10, "checkpointing did not cut the peak: {plain_peak} -> {ckpt_peak} bytes");
+}
+
+/// The VAE encoder's backward (the normal branch trains through it): gradients of
+/// sum(mean * grad_output) w.r.t. the image and every encoder parameter against PyTorch autograd.
+#[test]
+fn vae_encoder_backward_matches_autograd() {
+    let dev = device();
+    let (f, _) = st::read(case("vae").join("io_encode_grad.safetensors")).unwrap();
+    let (net, params) = diffusion::load_vae(&dev, case("vae")).unwrap();
+    let x = Tensor::from_slice(&dev, &f["sample"].data, &f["sample"].shape).unwrap().requires_grad_(true);
+    let g = Tensor::from_slice(&dev, &f["grad_output"].data, &f["grad_output"].shape).unwrap();
+    net.encode(&params, &x).unwrap().mul(&g).unwrap().sum().unwrap().backward().unwrap();
+    let mut checked = 0;
+    let mut worst = (0f32, String::new());
+    let floor = 1e-3 * f.iter().filter(|(k, _)| k.starts_with("grad.")).flat_map(|(_, t)| t.data.iter()).fold(0f32, |m, v| m.max(v.abs()));
+    for (k, p) in params.iter().chain([(&"sample".to_string(), &x)]) {
+        let Some(want) = f.get(&format!("grad.{k}")) else {
+            assert!(!k.starts_with("encoder.") && k != "quant_conv.weight", "{k}: PyTorch has no gradient");
+            continue;
+        };
+        let got = HostTensor { shape: want.shape.clone(), data: p.grad().unwrap_or_else(|| panic!("{k}: no gradient")).to_vec().unwrap() };
+        let e = rel_err_floor(&got, want, floor);
+        if e > worst.0 {
+            worst = (e, k.clone());
+        }
+        checked += 1;
+    }
+    eprintln!("vae encoder backward: {checked} gradients, worst {} {:.2e}", worst.1, worst.0);
+    assert!(checked > 30 && worst.0 <= 1e-3, "worst gradient {} relative error {}", worst.1, worst.0);
 }

@@ -28,6 +28,8 @@ pub(crate) struct DeviceInner {
     pub(crate) errors: Arc<Mutex<Vec<String>>>,
     pub(crate) next_id: Cell<u64>,
     pub(crate) submissions: Cell<u64>,
+    /// Multiply-add FLOPs (x2) of the conv, matmul and attention nodes recorded so far.
+    pub(crate) flops: Cell<f64>,
     pub(crate) simd_subgroups: Cell<bool>,
 }
 
@@ -144,6 +146,7 @@ impl Device {
                 errors,
                 next_id: Cell::new(1),
                 submissions: Cell::new(0),
+                flops: Cell::new(0.0),
                 simd_subgroups: Cell::new(simd),
             }),
         })
@@ -216,6 +219,16 @@ impl Device {
         out
     }
 
+    /// Runs `f` with autodiff recording on, also inside `no_grad` or a backward pass (activation
+    /// checkpointing recomputes a block this way).
+    pub fn enable_grad<T>(&self, f: impl FnOnce() -> T) -> T {
+        let d = &self.inner.no_grad_depth;
+        let old = d.replace(0);
+        let out = f();
+        d.set(old);
+        out
+    }
+
     pub fn grad_enabled(&self) -> bool {
         self.inner.no_grad_depth.get() == 0
     }
@@ -250,6 +263,16 @@ impl Device {
 
     pub fn simd_subgroups(&self) -> bool {
         self.inner.simd_subgroups.get()
+    }
+
+    /// FLOPs (2 per multiply-add) of the conv2d, matmul and attention nodes recorded so far, the
+    /// benchmark's work count for whole models. Backward kernels are not counted.
+    pub fn flops(&self) -> f64 {
+        self.inner.flops.get()
+    }
+
+    pub(crate) fn count_flops(&self, f: f64) {
+        self.inner.flops.set(self.inner.flops.get() + f);
     }
 
     /// Queue submissions made so far (the executor makes one per realization).

@@ -74,7 +74,10 @@ impl Conv2d {
             Some(n) => Some(p.get(n)?),
             None => None,
         };
-        x.conv2d(p.get(&self.weight)?, b, self.stride, Padding::Explicit(self.padding), self.dilation, self.groups)
+        let w = p.get(&self.weight)?;
+        // f16 weights: the input goes f16 too, so that the f16-storage kernel runs.
+        let x = if w.dtype() == crate::DType::F16 { &x.to_dtype(crate::DType::F16)? } else { x };
+        x.conv2d(w, b, self.stride, Padding::Explicit(self.padding), self.dilation, self.groups)
     }
 }
 

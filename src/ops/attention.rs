@@ -305,11 +305,21 @@ impl Tensor {
         if k[..2] != q[..2] || v[..3] != k[..3] || k[3] != q[3] {
             return shape_err(op, format!("query {q:?}, key {k:?} and value {v:?} do not match"));
         }
-        if q[3] > MAX_HEAD_DIM || v[3] > MAX_HEAD_DIM {
-            return shape_err(op, format!("head dims {} and {} must be at most {MAX_HEAD_DIM}", q[3], v[3]));
-        }
         if is_causal && attn_mask.is_some() {
             return arg_err(op, "attn_mask and is_causal cannot both be set");
+        }
+        if q[3] > MAX_HEAD_DIM || v[3] > MAX_HEAD_DIM {
+            // The kernels keep a query row in registers; wider heads (the SD VAE's single 512-wide
+            // head) take the materialized form: softmax(q k^T scale + mask) v, (L, S) scores in memory.
+            if is_causal {
+                return shape_err(op, format!("is_causal with head dims {} / {} over {MAX_HEAD_DIM} is not supported", q[3], v[3]));
+            }
+            let sc = scale.unwrap_or(1.0 / (q[3] as f32).sqrt());
+            let mut scores = self.to_dtype(DType::F32)?.matmul(&key.to_dtype(DType::F32)?.transpose(2, 3)?)?.mul_scalar(sc)?;
+            if let Some(m) = attn_mask {
+                scores = scores.add(&m.to_dtype(DType::F32)?.detach())?; // as the kernels: no mask gradient
+            }
+            return scores.softmax(-1)?.matmul(&value.to_dtype(DType::F32)?);
         }
         let full = [q[0], q[1], q[2], k[2]];
         if let Some(m) = attn_mask {
@@ -336,6 +346,8 @@ impl Tensor {
         let widen = |t: &Tensor| if f16 { Ok(t.clone()) } else { t.to_dtype(DType::F32) };
         let mut ins = vec![widen(self)?, widen(key)?, widen(value)?];
         ins.extend(attn_mask.map(|m| m.to_dtype(DType::F32)).transpose()?);
+        // QK^T and PV: 2 (D + Dv) multiply-adds per (query, key) pair.
+        self.device().count_flops(2.0 * (g.b * g.h * g.l * g.s * (g.d + g.dv)) as f64);
         Tensor::record(Rc::new(Sdpa { g, f16 }), ins, vec![q[0], q[1], q[2], v[3]])
     }
 }

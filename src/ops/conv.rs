@@ -485,6 +485,7 @@ impl Tensor {
             inputs[0] = inputs[0].to_dtype(DType::F32)?;
             inputs[1] = inputs[1].to_dtype(DType::F32)?;
         }
+        self.device().count_flops(2.0 * (out.iter().product::<usize>() * w[1] * w[2] * w[3]) as f64);
         Tensor::record(Rc::new(Conv2d { geo, bias: bias.is_some(), simd, f16 }), inputs, out.to_vec())
     }
 }

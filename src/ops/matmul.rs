@@ -158,6 +158,7 @@ impl Tensor {
             }
             inputs.push(bias.clone());
         }
+        self.device().count_flops(2.0 * (numel(&batch) * m * n * k) as f64);
         let kern = Matmul { a: a_full, b: b_full, batch, bias: bias.is_some(), f16 };
         Tensor::record(Rc::new(kern), inputs, out)
     }

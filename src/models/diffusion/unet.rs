@@ -3,10 +3,11 @@
 use super::blocks::{timestep_embedding, Downsample, ResnetBlock, Transformer2d, Upsample};
 use super::config::UNetConfig;
 use crate::error::{shape_err, Result};
-use crate::nn::{Conv2d, Linear, Norm, Params, Specs};
+use crate::nn::{checkpoint_block, Conv2d, Linear, Norm, Params, Specs};
 use crate::tensor::Tensor;
 
 struct Block {
+    name: String,
     resnets: Vec<ResnetBlock>,
     attentions: Vec<Transformer2d>,
     down: Option<Downsample>,
@@ -15,6 +16,9 @@ struct Block {
 
 pub struct UNet {
     pub config: UNetConfig,
+    /// Recompute each resnet and transformer in the backward instead of keeping its activations
+    /// (torch's gradient checkpointing; a submission per block in the backward).
+    pub checkpoint: bool,
     pub specs: Specs,
     conv_in: Conv2d,
     time_1: Linear,
@@ -55,7 +59,7 @@ impl UNet {
             let in_ch = out_ch;
             out_ch = ch;
             let name = format!("down_blocks.{i}");
-            let mut b = Block { resnets: Vec::new(), attentions: Vec::new(), down: None, up: None };
+            let mut b = Block { name: name.clone(), resnets: Vec::new(), attentions: Vec::new(), down: None, up: None };
             for j in 0..c.layers_per_block[i] {
                 let cin = if j == 0 { in_ch } else { out_ch };
                 b.resnets.push(ResnetBlock::new(&mut s, &format!("{name}.resnets.{j}"), cin, out_ch, Some(temb), g, eps));
@@ -70,6 +74,7 @@ impl UNet {
         }
         let top = boc[n - 1];
         let mid = Block {
+            name: "mid_block".into(),
             resnets: (0..2).map(|j| ResnetBlock::new(&mut s, &format!("mid_block.resnets.{j}"), top, top, Some(temb), g, eps)).collect(),
             attentions: vec![tf(&mut s, "mid_block.attentions.0".into(), top, n - 1)],
             down: None,
@@ -85,7 +90,7 @@ impl UNet {
             let bi = n - 1 - i; // the matching down block's config index
             let name = format!("up_blocks.{i}");
             let layers = c.layers_per_block[bi] + 1;
-            let mut b = Block { resnets: Vec::new(), attentions: Vec::new(), down: None, up: None };
+            let mut b = Block { name: name.clone(), resnets: Vec::new(), attentions: Vec::new(), down: None, up: None };
             for j in 0..layers {
                 let skip = if j == layers - 1 { in_ch } else { out_ch };
                 let cin = if j == 0 { prev } else { out_ch };
@@ -101,7 +106,7 @@ impl UNet {
         }
         let norm_out = Norm::group_exact(&mut s, "conv_norm_out", boc[0], g, eps);
         let conv_out = Conv2d::new(&mut s, "conv_out", boc[0], c.out_channels, c.conv_out_kernel, 1);
-        UNet { config, specs: s, conv_in, time_1, time_2, down, mid, up, norm_out, conv_out }
+        UNet { config, checkpoint: false, specs: s, conv_in, time_1, time_2, down, mid, up, norm_out, conv_out }
     }
 
     /// The predicted output for `sample` (B, in_channels, H, W) at `timestep` (one value, or one per
@@ -137,10 +142,10 @@ impl UNet {
         x = self.conv_in.forward(p, &x)?;
         let mut skips = vec![x.clone()];
         for blk in &self.down {
-            for (j, r) in blk.resnets.iter().enumerate() {
-                x = r.forward(p, &x, Some(&temb))?;
-                if let Some(a) = blk.attentions.get(j) {
-                    x = a.forward(p, &x, ctx)?;
+            for j in 0..blk.resnets.len() {
+                x = self.resnet(p, blk, j, &x, &temb)?;
+                if j < blk.attentions.len() {
+                    x = self.attention(p, blk, j, &x, ctx)?;
                 }
                 skips.push(x.clone());
             }
@@ -149,15 +154,15 @@ impl UNet {
                 skips.push(x.clone());
             }
         }
-        x = self.mid.resnets[0].forward(p, &x, Some(&temb))?;
-        x = self.mid.attentions[0].forward(p, &x, ctx)?;
-        x = self.mid.resnets[1].forward(p, &x, Some(&temb))?;
+        x = self.resnet(p, &self.mid, 0, &x, &temb)?;
+        x = self.attention(p, &self.mid, 0, &x, ctx)?;
+        x = self.resnet(p, &self.mid, 1, &x, &temb)?;
         for blk in &self.up {
-            for (j, r) in blk.resnets.iter().enumerate() {
+            for j in 0..blk.resnets.len() {
                 let skip = skips.pop().expect("a skip per up resnet");
-                x = r.forward(p, &Tensor::cat(&[x, skip], 1)?, Some(&temb))?;
-                if let Some(a) = blk.attentions.get(j) {
-                    x = a.forward(p, &x, ctx)?;
+                x = self.resnet(p, blk, j, &Tensor::cat(&[x, skip], 1)?, &temb)?;
+                if j < blk.attentions.len() {
+                    x = self.attention(p, blk, j, &x, ctx)?;
                 }
             }
             if let Some(u) = &blk.up {
@@ -167,5 +172,21 @@ impl UNet {
         }
         let x = self.norm_out.forward(p, &x)?.silu()?;
         self.conv_out.forward(p, &x)
+    }
+
+    fn resnet(&self, p: &Params, blk: &Block, j: usize, x: &Tensor, temb: &Tensor) -> Result<Tensor> {
+        if !self.checkpoint {
+            return blk.resnets[j].forward(p, x, Some(temb));
+        }
+        let r = blk.resnets[j].clone();
+        checkpoint_block(p, &format!("{}.resnets.{j}.", blk.name), &[x.clone(), temb.clone()], move |p, t| r.forward(p, &t[0], Some(&t[1])))
+    }
+
+    fn attention(&self, p: &Params, blk: &Block, j: usize, x: &Tensor, ctx: &Tensor) -> Result<Tensor> {
+        if !self.checkpoint {
+            return blk.attentions[j].forward(p, x, ctx);
+        }
+        let a = blk.attentions[j].clone();
+        checkpoint_block(p, &format!("{}.attentions.{j}.", blk.name), &[x.clone(), ctx.clone()], move |p, t| a.forward(p, &t[0], &t[1]))
     }
 }
