@@ -2,7 +2,7 @@
 //! them, else wall clock around submit + wait) and prints ms, GFLOP/s or GB/s, and the share of
 //! the device's measured peak (an FMA probe and a copy probe run first).
 //!
-//!   geostereo-bench [--json] [--filter SUBSTR] [--iters N] [--quick] [--profile]
+//!   geostereo-bench [--json] [--filter SUBSTR] [--iters N] [--warmup N] [--quick] [--profile]
 //!
 //! `--profile` prints each case's per-kernel breakdown (GPU timestamps per dispatch).
 use geostereo::ops::{peak, PadMode};
@@ -69,14 +69,15 @@ fn grads(y: Tensor, g: &Tensor, params: &[Tensor]) -> Result<Vec<Tensor>> {
 /// Best time of `iters` iterations in ms (GPU timestamps if available, else wall clock) and the
 /// per-kernel profile of that iteration (empty without timestamps). The best, not the median: on a
 /// shared CPU the median mixes in other tenants' load.
-fn measure(dev: &Device, c: &Case, iters: usize) -> Result<(f64, geostereo::gpu::Profile)> {
+fn measure(dev: &Device, c: &Case, iters: usize, warmup: usize) -> Result<(f64, geostereo::gpu::Profile)> {
     let run = || -> Result<()> {
         let outs = (c.run)(&c.inputs)?;
         dev.run(&outs.iter().collect::<Vec<_>>())?;
         dev.wait()
     };
-    run()?; // compile + warm up
-    run()?;
+    for _ in 0..warmup {
+        run()?; // compile + warm up
+    }
     let mut best = (f64::INFINITY, geostereo::gpu::Profile::default());
     for _ in 0..iters {
         if dev.has_timestamps() {
@@ -477,6 +478,13 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
     v
 }
 
+fn fmt_row(r: &Row) -> String {
+    let gf = if r.gflops > 0.0 { format!("{:.1}", r.gflops) } else { "-".into() };
+    let (gb, pct) =
+        if r.gflops > 0.0 || r.gbs > 0.0 { (format!("{:.1}", r.gbs), format!("{:.1}%", r.pct)) } else { ("-".into(), "-".into()) };
+    format!("{:<16} {:<32} {:>10.3} {:>10} {:>10} {:>8} {:>9.1}", r.name, r.shape, r.ms, gf, gb, pct, r.peak_mib)
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let json = args.iter().any(|a| a == "--json");
@@ -484,6 +492,16 @@ fn main() {
     let quick = args.iter().any(|a| a == "--quick");
     let flag = |name: &str| args.iter().position(|a| a == name).and_then(|i| args.get(i + 1)).cloned();
     let filter = flag("--filter");
+    // Warm-up runs before the timed ones (GPU timestamps do not include pipeline compilation, so
+    // whole-model cases can take --warmup 0).
+    let warmup: usize = match flag("--warmup").map(|s| s.parse()) {
+        None => 2,
+        Some(Ok(n)) => n,
+        _ => {
+            eprintln!("error: --warmup needs a non-negative integer");
+            std::process::exit(2);
+        }
+    };
     let iters: usize = match flag("--iters").map(|s| s.parse()) {
         None => 5,
         Some(Ok(n)) if n > 0 => n,
@@ -516,7 +534,7 @@ fn main() {
             inputs: vec![seed.clone()],
             run: Box::new(move |x| Ok(vec![peak::fma_probe(&x[0], inv, 256)?.0])),
         };
-        (measure(&dev, &c, iters).unwrap_or_else(|e| fail(e)).0, f)
+        (measure(&dev, &c, iters, warmup).unwrap_or_else(|e| fail(e)).0, f)
     };
     let peak_gflops = flops / fl / 1e6;
     let cn = if quick { 1 << 18 } else { 16 << 20 };
@@ -529,7 +547,7 @@ fn main() {
         inputs: vec![big],
         run: Box::new(|x| Ok(vec![peak::copy_probe(&x[0])?])),
     };
-    let peak_gbs = c.bytes / measure(&dev, &c, iters).unwrap_or_else(|e| fail(e)).0 / 1e6;
+    let peak_gbs = c.bytes / measure(&dev, &c, iters, warmup).unwrap_or_else(|e| fail(e)).0 / 1e6;
     drop(c);
     let mut rows = Vec::new();
     let wanted = |name: &str| filter.as_ref().is_none_or(|f| name.contains(f.as_str()));
@@ -549,10 +567,10 @@ fn main() {
         let c = make();
         dev.reset_peak();
         let flops_before = dev.flops();
-        let (ms, prof) = measure(&dev, &c, iters).unwrap_or_else(|e| fail(e));
+        let (ms, prof) = measure(&dev, &c, iters, warmup).unwrap_or_else(|e| fail(e));
         // Whole models count their conv / matmul / attention FLOPs as they record (measure runs
-        // the case iters + 2 times).
-        let counted = (dev.flops() - flops_before) / (iters + 2) as f64;
+        // the case iters + warmup times).
+        let counted = (dev.flops() - flops_before) / (iters + warmup) as f64;
         let flops = if c.flops > 0.0 { c.flops } else { counted };
         // This case's inputs (and weights) plus what it allocates, without the other cases' inputs.
         let own: u64 = c.inputs.iter().map(|t| t.nbytes()).sum();
@@ -572,7 +590,12 @@ fn main() {
         let gflops = flops / ms / 1e6;
         let gbs = c.bytes / ms / 1e6;
         let pct = if flops > 0.0 { 100.0 * gflops / peak_gflops } else { 100.0 * gbs / peak_gbs };
-        rows.push(Row { name: c.name, shape: c.shape.clone(), ms, gflops, gbs, pct, peak_mib });
+        let row = Row { name: c.name, shape: c.shape.clone(), ms, gflops, gbs, pct, peak_mib };
+        if !json {
+            // Also as it completes (the summary table follows at the end): long runs show progress.
+            eprintln!("done: {}", fmt_row(&row));
+        }
+        rows.push(row);
     }
     let mem = dev.mem_stats();
     let timer = if dev.has_timestamps() { "gpu-timestamps" } else { "wall-clock" };
@@ -597,10 +620,7 @@ fn main() {
         println!("measured peak: {peak_gflops:.1} GFLOP/s (FMA probe), {peak_gbs:.1} GB/s (copy probe)");
         println!("{:<16} {:<32} {:>10} {:>10} {:>10} {:>8} {:>9}", "kernel", "shape", "ms", "GFLOP/s", "GB/s", "% peak", "peak MiB");
         for r in &rows {
-            let gf = if r.gflops > 0.0 { format!("{:.1}", r.gflops) } else { "-".into() };
-            let (gb, pct) =
-                if r.gflops > 0.0 || r.gbs > 0.0 { (format!("{:.1}", r.gbs), format!("{:.1}%", r.pct)) } else { ("-".into(), "-".into()) };
-            println!("{:<16} {:<32} {:>10.3} {:>10} {:>10} {:>8} {:>9.1}", r.name, r.shape, r.ms, gf, gb, pct, r.peak_mib);
+            println!("{}", fmt_row(r));
         }
         println!("peak device memory: {:.1} MiB", mem.peak_allocated_bytes as f64 / (1 << 20) as f64);
     }

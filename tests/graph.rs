@@ -390,3 +390,23 @@ fn contiguous_slices_are_views_with_the_same_values_and_gradients() {
         assert_eq!(*v, want, "gradient element {i}");
     }
 }
+
+/// Inside one submission an intermediate's buffer goes back to the pool once its last consumer is
+/// encoded: a chain of 40 elementwise ops on a 4 MiB tensor holds a few buffers, not 40.
+#[test]
+fn a_long_chain_reuses_buffers_within_one_submission() {
+    let dev = device();
+    let n = 1 << 20;
+    let x = Tensor::from_slice(&dev, &vec![0.5f32; n], &[n]).unwrap();
+    dev.trim_pool();
+    dev.reset_peak();
+    let before = dev.mem_stats().in_use_bytes;
+    let mut y = x.clone();
+    for i in 0..40 {
+        y = if i % 2 == 0 { y.mul_scalar(1.01).unwrap() } else { y.add_scalar(0.01).unwrap() };
+    }
+    let s = y.sum().unwrap().item().unwrap();
+    assert!(s.is_finite());
+    let held = dev.mem_stats().peak_in_use_bytes - before;
+    assert!(held <= 4 * 4 * n as u64, "the chain held {} MiB at its peak (4 MiB per intermediate)", held >> 20);
+}

@@ -264,3 +264,66 @@ fn every_parameter_of_both_branches_gets_a_gradient() {
         }
     }
 }
+
+/// The paper's coupling: the normal branch's latent x0 loss, conditioned on N_init = D2N(D_init) and
+/// I_{r->l} = warp(I_r, D_init), sends gradients into the stereo branch's parameters.
+#[test]
+fn the_normal_loss_reaches_the_stereo_branch_through_d2n_and_the_warp() {
+    use geostereo::models::diffusion::{self, normal};
+    let dev = device();
+    let fx = repo("tests/fixtures/diffusion");
+    let (tiny, vae_p) = diffusion::load_tiny_vae(&dev, fx.join("tiny_vae")).unwrap();
+    let unet_cfg = serde_json::json!({"_class_name": "UNet2DConditionModel", "in_channels": 16, "out_channels": 4,
+        "block_out_channels": [16, 32], "down_block_types": ["CrossAttnDownBlock2D", "DownBlock2D"],
+        "up_block_types": ["UpBlock2D", "CrossAttnUpBlock2D"], "layers_per_block": 1, "cross_attention_dim": 8,
+        "attention_head_dim": [2, 4], "use_linear_projection": true, "norm_num_groups": 4});
+    let unet = diffusion::UNet::new(diffusion::UNetConfig::from_json("unet", &unet_cfg).unwrap());
+    let sched = diffusion::Ddim::from_json(
+        "scheduler",
+        &serde_json::json!({"beta_schedule": "scaled_linear", "beta_start": 0.00085,
+        "beta_end": 0.012, "prediction_type": "sample", "timestep_spacing": "trailing", "rescale_betas_zero_snr": true}),
+    )
+    .unwrap();
+    let unet_p = Params::init(&dev, &unet.specs, 4).unwrap();
+    let branch = normal::NormalBranch::new(unet, normal::Autoencoder::Tiny(Box::new(tiny)), sched).unwrap();
+    let np = normal::NormalParams { unet: unet_p, vae: vae_p.frozen() };
+
+    let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
+    let sp = Params::init(&dev, net.specs(), 2).unwrap();
+    let pair = synthetic::plane_and_box(32, 64, 32.0, 4);
+    let (l, r, _) = pair_tensors(&dev, &pair);
+    let d = net.forward(&sp, &l, &r).unwrap().d_init;
+    let n_init = d.d2n(32.0, 1e-3, 3).unwrap();
+    let (warped, _) = r.warp_right_to_left(&d).unwrap();
+    let cond = branch.condition(&np, &l, &n_init, &warped).unwrap();
+    assert_eq!(cond.shape(), [1, 12, 4, 8]);
+    let target = normal::l2_normalize(&Tensor::full(&dev, &[1, 3, 32, 64], 0.5).unwrap().add(&n_init.detach()).unwrap(), 1e-6).unwrap();
+    let x0 = branch.vae.encode(&np.vae, &target).unwrap().detach();
+    let noise = Tensor::full(&dev, x0.shape(), 0.1).unwrap();
+    let ctx = Tensor::zeros(&dev, &[1, 2, 8]).unwrap();
+    let loss = branch.x0_loss(&np, &x0, &noise, 999, &cond, &ctx).unwrap();
+    loss.backward().unwrap();
+    let stereo_grads: Vec<Tensor> = sp.iter().filter_map(|(_, t)| t.grad()).collect();
+    assert_eq!(stereo_grads.len(), sp.len(), "every stereo parameter is reached by the normal loss");
+    let vals = dev.read(&stereo_grads.iter().collect::<Vec<_>>()).unwrap();
+    let nonzero = vals.iter().filter(|g| g.iter().any(|v| *v != 0.0 && v.is_finite())).count();
+    assert!(nonzero * 10 >= vals.len() * 9, "only {nonzero} of {} stereo gradients are non-zero", vals.len());
+    // And sampling gives unit normals.
+    let n = dev
+        .no_grad(|| {
+            branch.sample(
+                &normal::NormalParams { unet: np.unet.frozen(), vae: np.vae.clone() },
+                &Tensor::zeros(&dev, x0.shape()).unwrap(),
+                &cond.detach(),
+                &ctx,
+                1,
+            )
+        })
+        .unwrap();
+    let v = n.to_vec().unwrap();
+    let hw = 32 * 64;
+    for i in (0..hw).step_by(97) {
+        let len = (v[i].powi(2) + v[hw + i].powi(2) + v[2 * hw + i].powi(2)).sqrt();
+        assert!((len - 1.0).abs() < 1e-4, "normal {i} has length {len}");
+    }
+}

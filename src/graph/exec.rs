@@ -49,7 +49,10 @@ pub(crate) fn execute(dev: &Device, roots: &[&Tensor], reads: &[&Tensor]) -> Res
     let all: Vec<&Tensor> = roots.iter().chain(reads.iter()).copied().collect();
     let order = schedule(&all);
     let mut ctx = EncodeCtx { dev: inner.clone(), dispatches: Vec::new(), temps: Vec::new() };
-    for t in &order {
+    // Consumed as it goes: the schedule's handle on a tensor drops after its node is encoded, so
+    // that the tensor's buffer returns to the pool once its last consumer is encoded too.
+    for t in order {
+        let t = &t;
         let node = match std::mem::replace(&mut *t.0.state.borrow_mut(), State::Running) {
             State::Pending(n) => n,
             other => {

@@ -1,10 +1,12 @@
-//! The diffusion normal branch's networks (paper section 3.4), numerically diffusers': the
+//! The diffusion normal branch (paper section 3.4). Its networks are numerically diffusers': the
 //! SD 1.x / 2.x U-Net (`unet`), AutoencoderKL (`vae`), AutoencoderTiny (`tiny_vae`) and the DDIM
 //! scheduler (`ddim`), loaded from diffusers model folders (config.json +
-//! diffusion_pytorch_model[.fp16].safetensors) with diffusers' parameter names.
+//! diffusion_pytorch_model[.fp16].safetensors) with diffusers' parameter names; `normal` puts them
+//! together as GeoStereo's conditioned normal branch.
 pub mod blocks;
 pub mod config;
 pub mod ddim;
+pub mod normal;
 pub mod tiny_vae;
 pub mod unet;
 pub mod vae;
