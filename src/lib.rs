@@ -23,6 +23,7 @@
 pub mod cli;
 pub mod data;
 pub mod error;
+pub mod eval;
 pub mod geometry;
 pub mod gpu;
 pub mod graph;

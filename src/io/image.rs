@@ -1,0 +1,89 @@
+//! Images in and out: RGB images as (3, H, W) floats in [0, 1], KITTI's 16-bit disparity PNGs,
+//! and the visualizations (colour-mapped disparity, normal maps as round(255 (n + 1) / 2)).
+use super::pfm::FloatImage;
+use crate::error::{Error, Result};
+use std::path::Path;
+
+fn open(path: &Path) -> Result<image::DynamicImage> {
+    let ps = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|e| Error::Io { path: ps.clone(), msg: e.to_string() })?;
+    image::load_from_memory(&bytes).map_err(|e| Error::Format { path: ps, msg: format!("not a readable image: {e}") })
+}
+
+/// An RGB (or gray, or RGBA: alpha dropped) 8- or 16-bit image as (3, H, W) in [0, 1].
+pub fn read_rgb(path: impl AsRef<Path>) -> Result<FloatImage> {
+    let img = open(path.as_ref())?.to_rgb32f();
+    let (w, h) = (img.width() as usize, img.height() as usize);
+    let mut data = vec![0.0f32; 3 * w * h];
+    for (i, p) in img.pixels().enumerate() {
+        for c in 0..3 {
+            data[c * w * h + i] = p.0[c].clamp(0.0, 1.0);
+        }
+    }
+    Ok(FloatImage { channels: 3, height: h, width: w, data })
+}
+
+/// KITTI's disparity PNG: 16-bit gray, d = value / 256, 0 = no ground truth (+inf here).
+pub fn read_kitti_disparity(path: impl AsRef<Path>) -> Result<FloatImage> {
+    let path = path.as_ref();
+    let img = open(path)?;
+    if !matches!(img, image::DynamicImage::ImageLuma16(_)) {
+        return Err(Error::Format { path: path.display().to_string(), msg: "a KITTI disparity PNG must be 16-bit grayscale".into() });
+    }
+    let g = img.to_luma16();
+    let data = g.pixels().map(|p| if p.0[0] == 0 { f32::INFINITY } else { p.0[0] as f32 / 256.0 }).collect();
+    Ok(FloatImage { channels: 1, height: g.height() as usize, width: g.width() as usize, data })
+}
+
+fn write_rgb8(path: &Path, w: usize, h: usize, rgb: Vec<u8>) -> Result<()> {
+    let ps = path.display().to_string();
+    let img = image::RgbImage::from_raw(w as u32, h as u32, rgb)
+        .ok_or_else(|| Error::Argument { op: "png".into(), msg: "pixel count does not match the size".into() })?;
+    let mut bytes = Vec::new();
+    img.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png).map_err(|e| Error::Io { path: ps, msg: e.to_string() })?;
+    super::safetensors::write_atomic(path, &bytes)
+}
+
+/// Writes (3, H, W) floats in [0, 1] as an 8-bit RGB PNG, atomically.
+pub fn write_rgb(path: impl AsRef<Path>, img: &FloatImage) -> Result<()> {
+    let (w, h) = (img.width, img.height);
+    if img.channels != 3 || img.data.len() != 3 * w * h {
+        return Err(Error::Argument { op: "png".into(), msg: format!("an RGB PNG needs 3 channels, got {}", img.channels) });
+    }
+    let mut rgb = vec![0u8; 3 * w * h];
+    for i in 0..w * h {
+        for c in 0..3 {
+            rgb[3 * i + c] = (img.data[c * w * h + i].clamp(0.0, 1.0) * 255.0).round() as u8;
+        }
+    }
+    write_rgb8(path.as_ref(), w, h, rgb)
+}
+
+/// Anchors of the disparity colour map (dark blue far -> red near), linearly interpolated.
+const MAP: [[f32; 3]; 6] =
+    [[0.05, 0.03, 0.30], [0.10, 0.35, 0.85], [0.10, 0.75, 0.80], [0.55, 0.90, 0.25], [0.98, 0.70, 0.10], [0.80, 0.10, 0.05]];
+
+fn colour(t: f32) -> [f32; 3] {
+    let x = t.clamp(0.0, 1.0) * (MAP.len() - 1) as f32;
+    let i = (x.floor() as usize).min(MAP.len() - 2);
+    let f = x - i as f32;
+    [0, 1, 2].map(|c| MAP[i][c] * (1.0 - f) + MAP[i + 1][c] * f)
+}
+
+/// Colour-maps a disparity map (1, H, W) over [0, max] (max: the largest finite value when None);
+/// invalid (non-finite) pixels are black.
+pub fn write_disparity_png(path: impl AsRef<Path>, disp: &FloatImage, max: Option<f32>) -> Result<()> {
+    let top = max.unwrap_or_else(|| disp.data.iter().filter(|v| v.is_finite()).fold(1e-6f32, |m, v| m.max(*v)));
+    let mut rgb = Vec::with_capacity(3 * disp.data.len());
+    for &d in &disp.data {
+        let c = if d.is_finite() { colour(d / top) } else { [0.0; 3] };
+        rgb.extend(c.map(|v| (v * 255.0).round() as u8));
+    }
+    write_rgb8(path.as_ref(), disp.width, disp.height, rgb)
+}
+
+/// Writes unit normals (3, H, W) as round(255 (n + 1) / 2) per component, R = x, G = y, B = z.
+pub fn write_normals_png(path: impl AsRef<Path>, n: &FloatImage) -> Result<()> {
+    let mapped = FloatImage { data: n.data.iter().map(|v| (v + 1.0) / 2.0).collect(), ..n.clone() };
+    write_rgb(path, &mapped)
+}
