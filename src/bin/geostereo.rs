@@ -11,6 +11,10 @@ const USAGE: &str = "usage:
   geostereo info [--json]
   geostereo kernel --list
   geostereo kernel OP --in in.safetensors --out out.safetensors [--attr KEY=VALUE ...] [--grad-out g.safetensors]
+  geostereo predict --left L.png --right R.png [--weights W] [--intrinsics K.txt|calib.txt] [--out DIR] [--z-far METRES] [--ascii]
+      disparity.pfm/.png, normals.pfm/.png, and with intrinsics depth.pfm and points.ply (bundled model by default)
+  geostereo train --config train.json [--out DIR] [--resume]
+      trains a stereo branch on seeded synthetic pairs; checkpoint.safetensors, stereo.safetensors, train.log in DIR
   geostereo module unet|vae-encode|vae-decode|tiny-vae-encode|tiny-vae-decode --model DIR --in in.safetensors --out out.safetensors [--tile N]
   geostereo module ddim --config scheduler_config.json --in in.safetensors --out out.safetensors [--steps N]
       runs one diffusers-compatible module (inputs and outputs named as diffusers' arguments)
@@ -124,6 +128,76 @@ fn kernel(args: &[String]) -> Result<(), Fail> {
     Ok(())
 }
 
+fn predict(args: &[String]) -> Result<(), Fail> {
+    use geostereo::cli::predict::{self, PredictArgs};
+    let mut a = PredictArgs {
+        left: "".into(),
+        right: "".into(),
+        weights: None,
+        intrinsics: None,
+        out: "out".into(),
+        z_far: f32::INFINITY,
+        ascii_ply: false,
+    };
+    let (mut left, mut right) = (None, None);
+    let mut it = args.iter();
+    while let Some(flag) = it.next() {
+        if flag == "--ascii" {
+            a.ascii_ply = true;
+            continue;
+        }
+        let v = it.next().cloned().ok_or_else(|| Fail::Usage(format!("predict: {flag} needs a value")))?;
+        match flag.as_str() {
+            "--left" => left = Some(v),
+            "--right" => right = Some(v),
+            "--weights" => a.weights = Some(v.into()),
+            "--intrinsics" => a.intrinsics = Some(v.into()),
+            "--out" => a.out = v.into(),
+            "--z-far" => {
+                a.z_far = v
+                    .parse()
+                    .ok()
+                    .filter(|z: &f32| *z > 0.0)
+                    .ok_or_else(|| Fail::Usage(format!("predict: --z-far {v} is not a positive number")))?
+            }
+            other => return Err(Fail::Usage(format!("predict: unknown flag {other}\n{USAGE}"))),
+        }
+    }
+    a.left = left.ok_or_else(|| Fail::Usage("predict: --left is required".into()))?.into();
+    a.right = right.ok_or_else(|| Fail::Usage("predict: --right is required".into()))?.into();
+    let dev = Device::new()?;
+    let r = predict::predict(&dev, &a)?;
+    for (stage, s) in &r.stages {
+        println!("{stage:<28} {:>8.3} s", s);
+    }
+    for f in &r.files {
+        println!("wrote {}", f.display());
+    }
+    Ok(())
+}
+
+fn train(args: &[String]) -> Result<(), Fail> {
+    let mut a = geostereo::train::TrainArgs { config: "".into(), out: "train-out".into(), resume: false };
+    let mut config = None;
+    let mut it = args.iter();
+    while let Some(flag) = it.next() {
+        if flag == "--resume" {
+            a.resume = true;
+            continue;
+        }
+        let v = it.next().cloned().ok_or_else(|| Fail::Usage(format!("train: {flag} needs a value")))?;
+        match flag.as_str() {
+            "--config" => config = Some(v),
+            "--out" => a.out = v.into(),
+            other => return Err(Fail::Usage(format!("train: unknown flag {other}\n{USAGE}"))),
+        }
+    }
+    a.config = config.ok_or_else(|| Fail::Usage("train: --config is required".into()))?.into();
+    let dev = Device::new()?;
+    geostereo::train::train(&dev, &a)?;
+    Ok(())
+}
+
 fn module(args: &[String]) -> Result<(), Fail> {
     use geostereo::cli::module;
     let Some(name) = args.first().filter(|a| !a.starts_with("--")) else {
@@ -204,6 +278,8 @@ fn main() -> ExitCode {
         Some("kernel") => kernel(&args[1..]),
         Some("weights") => weights(&args[1..]),
         Some("module") => module(&args[1..]),
+        Some("predict") => predict(&args[1..]),
+        Some("train") => train(&args[1..]),
         Some("--help") | Some("-h") | Some("help") => {
             println!("{USAGE}");
             Ok(())

@@ -1,2 +1,3 @@
 pub mod module;
+pub mod predict;
 pub mod runner;

@@ -115,6 +115,11 @@ impl AdamW {
     pub fn state(&self) -> &BTreeMap<String, Tensor> {
         &self.state
     }
+
+    /// Restores the moments of parameter `name` (from a checkpoint), shape (2, n).
+    pub fn set_state(&mut self, name: &str, moments: Tensor) {
+        self.state.insert(name.to_string(), moments);
+    }
 }
 
 /// torch.nn.utils.clip_grad_norm_(max_norm) without a readback: returns (total_norm, scale) as

@@ -1,0 +1,100 @@
+//! The user-facing pipeline: `predict` on a pair of any size (outputs, sizes, errors without
+//! half-written files) and `train` (resuming from a checkpoint gives the same weights as not
+//! stopping).
+mod common;
+use common::device;
+use geostereo::cli::predict::{predict, PredictArgs};
+use geostereo::data::synthetic;
+use geostereo::io::pfm::{self, FloatImage};
+use geostereo::io::{image as img, safetensors as st};
+use geostereo::models::stereo::{StereoBranch, StereoConfig};
+use geostereo::nn::Params;
+use geostereo::train::{train, TrainArgs};
+use geostereo::Error;
+use std::path::PathBuf;
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("geostereo-pipe-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn predict_writes_every_output_for_an_odd_sized_pair_and_refuses_bad_input() {
+    let dev = device();
+    let d = tmp("predict");
+    let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
+    net.save(&Params::init(&dev, net.specs(), 3).unwrap(), d.join("w.safetensors")).unwrap();
+    let p = synthetic::plane_and_box(37, 53, 32.0, 5); // not a multiple of the stride: padded inside
+    let im = |data: &[f32]| FloatImage { channels: 3, height: 37, width: 53, data: data.to_vec() };
+    img::write_rgb(d.join("l.png"), &im(&p.left)).unwrap();
+    img::write_rgb(d.join("r.png"), &im(&p.right)).unwrap();
+    std::fs::write(d.join("K.txt"), "500 0 26 0 500 18 0 0 1\n0.1\n").unwrap();
+    let args = |out: &str| PredictArgs {
+        left: d.join("l.png"),
+        right: d.join("r.png"),
+        weights: Some(d.join("w.safetensors")),
+        intrinsics: Some(d.join("K.txt")),
+        out: d.join(out),
+        z_far: 100.0,
+        ascii_ply: true,
+    };
+    let r = predict(&dev, &args("out")).unwrap();
+    assert_eq!(r.stages.len(), 3);
+    for f in ["disparity.pfm", "disparity.png", "normals.pfm", "normals.png", "depth.pfm", "points.ply"] {
+        assert!(d.join("out").join(f).is_file(), "{f} missing");
+    }
+    let disp = pfm::read(d.join("out/disparity.pfm")).unwrap();
+    assert_eq!((disp.channels, disp.height, disp.width), (1, 37, 53));
+    let n = pfm::read(d.join("out/normals.pfm")).unwrap();
+    assert_eq!((n.channels, n.height, n.width), (3, 37, 53));
+    let ply = std::fs::read_to_string(d.join("out/points.ply")).unwrap();
+    assert!(ply.starts_with("ply\nformat ascii"));
+
+    // Mismatched sizes, a missing image, a missing weights file: errors, no output folder.
+    img::write_rgb(d.join("small.png"), &FloatImage { channels: 3, height: 30, width: 53, data: vec![0.5; 3 * 30 * 53] }).unwrap();
+    let mut a = args("bad1");
+    a.right = d.join("small.png");
+    assert!(matches!(predict(&dev, &a), Err(Error::Shape { msg, .. }) if msg.contains("small.png")));
+    let mut a = args("bad2");
+    a.left = d.join("nope.png");
+    assert!(matches!(predict(&dev, &a), Err(Error::Io { path, .. }) if path.ends_with("nope.png")));
+    let mut a = args("bad3");
+    a.weights = Some(d.join("absent.safetensors"));
+    assert!(matches!(predict(&dev, &a), Err(Error::Io { path, .. }) if path.ends_with("absent.safetensors")));
+    for o in ["bad1", "bad2", "bad3"] {
+        assert!(!d.join(o).exists(), "{o}: an output folder was made for a failed run");
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn training_resumes_to_the_same_weights() {
+    let dev = device();
+    let d = tmp("train");
+    let cfg = |steps: usize| {
+        format!(
+            r#"{{"format": "geostereo-train", "version": 1, "model": {{"branch": "light", "size": "tiny"}}, "height": 32, "width": 64,
+               "steps": {steps}, "lr": 0.002, "seed": 3, "val_every": 2, "val_pairs": 1, "checkpoint_every": 2, "jitter": 0.1}}"#
+        )
+    };
+    std::fs::write(d.join("six.json"), cfg(6)).unwrap();
+    std::fs::write(d.join("three.json"), cfg(3)).unwrap();
+    let run = |c: &str, out: &str, resume: bool| train(&dev, &TrainArgs { config: d.join(c), out: d.join(out), resume }).unwrap();
+    run("six.json", "straight", false);
+    run("three.json", "split", false);
+    run("six.json", "split", true);
+    let (a, _) = st::read(d.join("straight/stereo.safetensors")).unwrap();
+    let (b, _) = st::read(d.join("split/stereo.safetensors")).unwrap();
+    assert_eq!(a, b, "resuming at step 3 changed the weights of step 6");
+    let log = std::fs::read_to_string(d.join("split/train.log")).unwrap();
+    assert!(log.contains("from step 3") && log.contains("val_epe"), "{log}");
+    // A bad config is an error naming the file.
+    std::fs::write(d.join("bad.json"), r#"{"format": "geostereo-train", "version": 2}"#).unwrap();
+    match train(&dev, &TrainArgs { config: d.join("bad.json"), out: d.join("x"), resume: false }) {
+        Err(Error::Format { path, .. }) => assert!(path.ends_with("bad.json")),
+        other => panic!("{:?}", other.map(|_| ())),
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}
