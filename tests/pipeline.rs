@@ -98,3 +98,24 @@ fn training_resumes_to_the_same_weights() {
     }
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+#[test]
+fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
+    use geostereo::cli::eval::{eval, json, table, EvalArgs};
+    let dev = device();
+    let d = tmp("eval");
+    let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
+    net.save(&Params::init(&dev, net.specs(), 3).unwrap(), d.join("w.safetensors")).unwrap();
+    let w = Some(d.join("w.safetensors"));
+    let r = eval(&dev, &EvalArgs { data: "synthetic:2".into(), weights: w.clone() }).unwrap();
+    assert_eq!(r.len(), 2);
+    assert!(r.iter().all(|s| s.all.pixels == 256 * 384 && s.noc.is_some_and(|n| n.pixels < s.all.pixels)));
+    assert!(table(&r).contains("synthetic-1") && json(&r).starts_with("[{\"scene\": \"synthetic-0\""));
+    // The bundled Motorcycle scene reads as a Middlebury folder.
+    let mb = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/example/motorcycle");
+    let r = eval(&dev, &EvalArgs { data: mb.display().to_string(), weights: w.clone() }).unwrap();
+    assert_eq!((r[0].name.as_str(), r[0].noc.is_none()), ("motorcycle", true));
+    assert!(r[0].all.pixels > 300_000 && r[0].all.epe.is_finite());
+    assert!(matches!(eval(&dev, &EvalArgs { data: d.display().to_string(), weights: w }), Err(Error::Format { .. })));
+    std::fs::remove_dir_all(&d).unwrap();
+}

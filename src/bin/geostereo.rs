@@ -13,6 +13,8 @@ const USAGE: &str = "usage:
   geostereo kernel OP --in in.safetensors --out out.safetensors [--attr KEY=VALUE ...] [--grad-out g.safetensors]
   geostereo predict --left L.png --right R.png [--weights W] [--intrinsics K.txt|calib.txt] [--out DIR] [--z-far METRES] [--ascii]
       disparity.pfm/.png, normals.pfm/.png, and with intrinsics depth.pfm and points.ply (bundled model by default)
+  geostereo eval --data DIR|synthetic:N [--weights W] [--json]
+      EPE, D1, bad-2 (all / non-occluded) on Middlebury or KITTI folders or generated scenes
   geostereo train --config train.json [--out DIR] [--resume]
       trains a stereo branch on seeded synthetic pairs; checkpoint.safetensors, stereo.safetensors, train.log in DIR
   geostereo module unet|vae-encode|vae-decode|tiny-vae-encode|tiny-vae-decode --model DIR --in in.safetensors --out out.safetensors [--tile N]
@@ -176,6 +178,32 @@ fn predict(args: &[String]) -> Result<(), Fail> {
     Ok(())
 }
 
+fn eval(args: &[String]) -> Result<(), Fail> {
+    use geostereo::cli::eval;
+    let mut a = eval::EvalArgs { data: String::new(), weights: None };
+    let mut as_json = false;
+    let mut it = args.iter();
+    while let Some(flag) = it.next() {
+        if flag == "--json" {
+            as_json = true;
+            continue;
+        }
+        let v = it.next().cloned().ok_or_else(|| Fail::Usage(format!("eval: {flag} needs a value")))?;
+        match flag.as_str() {
+            "--data" => a.data = v,
+            "--weights" => a.weights = Some(v.into()),
+            other => return Err(Fail::Usage(format!("eval: unknown flag {other}\n{USAGE}"))),
+        }
+    }
+    if a.data.is_empty() {
+        return Err(Fail::Usage("eval: --data is required".into()));
+    }
+    let dev = Device::new()?;
+    let r = eval::eval(&dev, &a)?;
+    print!("{}", if as_json { eval::json(&r) + "\n" } else { eval::table(&r) });
+    Ok(())
+}
+
 fn train(args: &[String]) -> Result<(), Fail> {
     let mut a = geostereo::train::TrainArgs { config: "".into(), out: "train-out".into(), resume: false };
     let mut config = None;
@@ -280,6 +308,7 @@ fn main() -> ExitCode {
         Some("module") => module(&args[1..]),
         Some("predict") => predict(&args[1..]),
         Some("train") => train(&args[1..]),
+        Some("eval") => eval(&args[1..]),
         Some("--help") | Some("-h") | Some("help") => {
             println!("{USAGE}");
             Ok(())

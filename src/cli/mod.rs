@@ -1,3 +1,4 @@
+pub mod eval;
 pub mod module;
 pub mod predict;
 pub mod runner;

@@ -52,6 +52,26 @@ fn to_tensor(dev: &Device, im: &FloatImage) -> Result<Tensor> {
     Tensor::from_slice(dev, &im.data, &[1, im.channels, im.height, im.width])
 }
 
+/// Disparity (H W) and N_init normals (3 H W) of a pair of equal size: padded with replicated
+/// borders to the model's stride, run in inference mode, cropped back.
+pub fn infer(dev: &Device, net: &StereoBranch, params: &Params, left: &FloatImage, right: &FloatImage) -> Result<[Vec<f32>; 2]> {
+    let (h, w) = (left.height, left.width);
+    let m = net.config().size_multiple();
+    let (ph, pw) = (h.next_multiple_of(m), w.next_multiple_of(m));
+    let pad = |x: Tensor| x.pad(&[0, (pw - w) as i64, 0, (ph - h) as i64], PadMode::Replicate, 0.0);
+    let (l, r) = (pad(to_tensor(dev, left)?)?, pad(to_tensor(dev, right)?)?);
+    let max_disp = net.config().max_disp() as f32;
+    let (disp, normals) = dev.no_grad(|| -> Result<(Tensor, Tensor)> {
+        let d = net.forward(params, &l, &r)?.d_final.clamp(Some(0.0), None)?;
+        let n = d.d2n(max_disp, 1e-3, 3)?;
+        let crop = |x: Tensor| x.slice(2, 0, h as i64, 1)?.slice(3, 0, w as i64, 1);
+        Ok((crop(d)?, crop(n)?))
+    })?;
+    let mut v = dev.read(&[&disp, &normals])?;
+    let n = v.pop().expect("normals");
+    Ok([v.pop().expect("disparity"), n])
+}
+
 pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
     let mut stages = Vec::new();
     let mut t = Instant::now();
@@ -84,18 +104,8 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
     lap("read inputs and model", &mut stages);
 
     let (h, w) = (left.height, left.width);
-    let m = net.config().size_multiple();
-    let (ph, pw) = (h.next_multiple_of(m), w.next_multiple_of(m));
-    let pad = |x: Tensor| x.pad(&[0, (pw - w) as i64, 0, (ph - h) as i64], PadMode::Replicate, 0.0);
-    let (l, r) = (pad(to_tensor(dev, &left)?)?, pad(to_tensor(dev, &right)?)?);
     let max_disp = net.config().max_disp() as f32;
-    let (disp, normals) = dev.no_grad(|| -> Result<(Tensor, Tensor)> {
-        let d = net.forward(&params, &l, &r)?.d_final.clamp(Some(0.0), None)?;
-        let n = d.d2n(max_disp, 1e-3, 3)?;
-        let crop = |x: Tensor| x.slice(2, 0, h as i64, 1)?.slice(3, 0, w as i64, 1);
-        Ok((crop(d)?, crop(n)?))
-    })?;
-    let vals = dev.read(&[&disp, &normals])?;
+    let vals = infer(dev, &net, &params, &left, &right)?;
     lap("stereo branch and D2N", &mut stages);
 
     std::fs::create_dir_all(&a.out).map_err(|e| Error::Io { path: a.out.display().to_string(), msg: e.to_string() })?;
@@ -105,8 +115,9 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
         files.push(p.clone());
         p
     };
-    let d = FloatImage { channels: 1, height: h, width: w, data: vals[0].clone() };
-    let n = FloatImage { channels: 3, height: h, width: w, data: vals[1].clone() };
+    let [dv, nv] = vals;
+    let d = FloatImage { channels: 1, height: h, width: w, data: dv };
+    let n = FloatImage { channels: 3, height: h, width: w, data: nv };
     pfm::write(out("disparity.pfm"), &d)?;
     image::write_disparity_png(out("disparity.png"), &d, Some(max_disp))?;
     pfm::write(out("normals.pfm"), &n)?;

@@ -1,5 +1,5 @@
 //! Seeded synthetic stereo pairs with exact ground truth: a textured slanted plane behind a
-//! textured fronto-parallel box. Both textures are procedural (sums of oriented sinusoids), so the
+//! textured fronto-parallel box. Both textures are procedural (value noise and a sinusoid), so the
 //! right view is rendered exactly: a right pixel u' shows the surface whose left-view point maps
 //! to it, the nearer one (the box) where both do.
 
@@ -26,36 +26,54 @@ impl Rng {
     }
 }
 
-/// Colour texture: per channel a sum of sinusoids with random orientation, frequency and phase.
+/// Colour texture: value noise (random values on grids of 5 to 32 pixels, bilinearly
+/// interpolated, summed over octaves) plus one sinusoid; aperiodic, so that matching is unique.
 struct Texture {
-    waves: Vec<[f32; 6]>, // fx, fy, phase, amplitude r, g, b
+    octaves: Vec<(f32, usize, Vec<[f32; 3]>)>, // (cell size, grid width, values)
+    wave: [f32; 6],                            // fx, fy, phase, r, g, b amplitudes
     base: [f32; 3],
 }
 
+const GRID: usize = 64;
+
 impl Texture {
     fn new(rng: &mut Rng) -> Texture {
-        let waves = (0..6)
-            .map(|_| {
-                let (f, a) = (rng.range(0.15, 0.9), rng.range(0.0, std::f32::consts::TAU));
-                [
-                    f * a.cos(),
-                    f * a.sin(),
-                    rng.range(0.0, std::f32::consts::TAU),
-                    rng.range(0.02, 0.09),
-                    rng.range(0.02, 0.09),
-                    rng.range(0.02, 0.09),
-                ]
+        let octaves = [5.0f32, 12.0, 32.0]
+            .iter()
+            .map(|&cell| {
+                let cell = cell * rng.range(0.8, 1.25);
+                let amp = rng.range(0.08, 0.2);
+                let vals = (0..GRID * GRID).map(|_| [0, 1, 2].map(|_| (rng.next() - 0.5) * amp)).collect();
+                (cell, GRID, vals)
             })
             .collect();
-        Texture { waves, base: [rng.range(0.3, 0.7), rng.range(0.3, 0.7), rng.range(0.3, 0.7)] }
+        let (f, a) = (rng.range(0.05, 0.4), rng.range(0.0, std::f32::consts::TAU));
+        let wave = [
+            f * a.cos(),
+            f * a.sin(),
+            rng.range(0.0, std::f32::consts::TAU),
+            rng.range(0.0, 0.06),
+            rng.range(0.0, 0.06),
+            rng.range(0.0, 0.06),
+        ];
+        Texture { octaves, wave, base: [rng.range(0.3, 0.7), rng.range(0.3, 0.7), rng.range(0.3, 0.7)] }
     }
     fn at(&self, x: f32, y: f32) -> [f32; 3] {
         let mut c = self.base;
-        for w in &self.waves {
-            let s = (w[0] * x + w[1] * y + w[2]).sin();
+        for (cell, n, vals) in &self.octaves {
+            let (gx, gy) = ((x / cell).rem_euclid(*n as f32 - 1.0), (y / cell).rem_euclid(*n as f32 - 1.0));
+            let (ix, iy) = (gx.floor() as usize, gy.floor() as usize);
+            let (fx, fy) = (gx - ix as f32, gy - iy as f32);
+            let v = |i: usize, j: usize| vals[(j.min(n - 1)) * n + i.min(n - 1)];
+            let (a, b, cc, d) = (v(ix, iy), v(ix + 1, iy), v(ix, iy + 1), v(ix + 1, iy + 1));
             for k in 0..3 {
-                c[k] += w[3 + k] * s;
+                c[k] += (a[k] * (1.0 - fx) + b[k] * fx) * (1.0 - fy) + (cc[k] * (1.0 - fx) + d[k] * fx) * fy;
             }
+        }
+        let w = &self.wave;
+        let s = (w[0] * x + w[1] * y + w[2]).sin();
+        for k in 0..3 {
+            c[k] += w[3 + k] * s;
         }
         c.map(|v| v.clamp(0.0, 1.0))
     }

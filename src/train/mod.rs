@@ -77,7 +77,10 @@ impl TrainConfig {
             });
         }
         if c.steps == 0 || c.lr.is_nan() || c.lr <= 0.0 || c.height == 0 || c.width == 0 || c.val_every == 0 || c.checkpoint_every == 0 {
-            return Err(Error::Format { path: what, msg: "steps, lr, height, width, val_every and checkpoint_every must be positive".into() });
+            return Err(Error::Format {
+                path: what,
+                msg: "steps, lr, height, width, val_every and checkpoint_every must be positive".into(),
+            });
         }
         Ok(c)
     }

@@ -1,0 +1,106 @@
+//! `geostereo eval`: disparity metrics of a stereo model on Middlebury-layout scene folders,
+//! KITTI 2015-layout folders or generated synthetic scenes, as a table or JSON.
+use super::predict::{infer, load_stereo, BUNDLED};
+use crate::data::{middlebury, synthetic};
+use crate::error::{Error, Result};
+use crate::eval::metrics::{self, DisparityMetrics};
+use crate::io::pfm::FloatImage;
+use crate::Device;
+use std::path::{Path, PathBuf};
+
+pub struct EvalArgs {
+    /// A Middlebury scene folder, a folder of them, a KITTI root (image_2 / image_3), or
+    /// `synthetic:N` for N held-out generated scenes.
+    pub data: String,
+    pub weights: Option<PathBuf>,
+}
+
+pub struct SceneResult {
+    pub name: String,
+    pub all: DisparityMetrics,
+    /// Over non-occluded pixels, where the dataset marks them.
+    pub noc: Option<DisparityMetrics>,
+}
+
+fn scenes(data: &str, max_disp: f32) -> Result<Vec<middlebury::StereoSample>> {
+    if let Some(n) = data.strip_prefix("synthetic:") {
+        let n: usize = n.parse().map_err(|_| Error::Argument { op: "eval".into(), msg: format!("synthetic:{n} needs a count") })?;
+        return Ok((0..n)
+            .map(|k| {
+                let p = synthetic::plane_and_box(256, 384, max_disp, 0x5eed_0000 + k as u64);
+                let im = |d: Vec<f32>| FloatImage { channels: 3, height: p.height, width: p.width, data: d };
+                middlebury::StereoSample {
+                    name: format!("synthetic-{k}"),
+                    left: im(p.left.clone()),
+                    right: im(p.right.clone()),
+                    disparity: Some(FloatImage { channels: 1, height: p.height, width: p.width, data: p.disparity.clone() }),
+                    nonoccluded: Some(p.visible.clone()),
+                    intrinsics: None,
+                }
+            })
+            .collect());
+    }
+    let dir = Path::new(data);
+    if dir.join("image_2").is_dir() {
+        return middlebury::read_kitti(dir);
+    }
+    if dir.join("im0.png").is_file() {
+        return Ok(vec![middlebury::read_middlebury(dir)?]);
+    }
+    let rd = std::fs::read_dir(dir).map_err(|e| Error::Io { path: data.to_string(), msg: e.to_string() })?;
+    let mut subs: Vec<PathBuf> = rd.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.join("im0.png").is_file()).collect();
+    subs.sort();
+    if subs.is_empty() {
+        return Err(Error::Format {
+            path: data.to_string(),
+            msg: "neither a Middlebury scene (im0.png), a folder of scenes, nor a KITTI root (image_2)".into(),
+        });
+    }
+    subs.iter().map(middlebury::read_middlebury).collect()
+}
+
+pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
+    let w = a.weights.clone().unwrap_or_else(|| PathBuf::from(BUNDLED));
+    let (net, p) = load_stereo(dev, &w)?;
+    let p = p.frozen();
+    let mut out = Vec::new();
+    for s in scenes(&a.data, net.config().max_disp() as f32)? {
+        let Some(gt) = &s.disparity else { continue };
+        let [d, _] = infer(dev, &net, &p, &s.left, &s.right)?;
+        let all = metrics::disparity(&d, &gt.data, None);
+        let noc = s.nonoccluded.as_ref().map(|m| metrics::disparity(&d, &gt.data, Some(m)));
+        out.push(SceneResult { name: s.name.clone(), all, noc });
+    }
+    if out.is_empty() {
+        return Err(Error::Format { path: a.data.clone(), msg: "no scene with a ground-truth disparity".into() });
+    }
+    Ok(out)
+}
+
+pub fn table(rs: &[SceneResult]) -> String {
+    let mut s = format!("{:<20} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8}\n", "scene", "EPE all", "D1 all", "bad2", "EPE noc", "D1 noc", "bad2");
+    let f = |m: Option<&DisparityMetrics>| {
+        m.map_or(format!("{:>9} {:>8} {:>8}", "-", "-", "-"), |m| format!("{:>9.3} {:>7.2}% {:>7.2}%", m.epe, m.d1, m.bad2))
+    };
+    for r in rs {
+        s += &format!("{:<20} {} {}\n", r.name, f(Some(&r.all)), f(r.noc.as_ref()));
+    }
+    s
+}
+
+pub fn json(rs: &[SceneResult]) -> String {
+    let m =
+        |m: &DisparityMetrics| format!("{{\"epe\": {:.4}, \"d1\": {:.4}, \"bad2\": {:.4}, \"pixels\": {}}}", m.epe, m.d1, m.bad2, m.pixels);
+    let items: Vec<String> = rs
+        .iter()
+        .map(|r| {
+            format!(
+                "{{\"scene\": {}, \"all\": {}, \"noc\": {}}}",
+                serde_json::Value::from(r.name.clone()),
+                m(&r.all),
+                r.noc.as_ref().map_or("null".into(), m)
+            )
+        })
+        .collect();
+    format!("[{}]", items.join(", "))
+}
