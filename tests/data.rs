@@ -29,3 +29,41 @@ fn synthetic_right_views_warp_onto_the_left_views() {
         assert!(mean < 0.02, "seed {seed}: mean |warp(right) - left| over visible pixels is {mean}");
     }
 }
+
+/// The ground-truth normals are those of the metric surface the disparities describe: back-project
+/// Z = f B / d and take the cross product of the central differences inside the plane region.
+#[test]
+fn synthetic_normals_match_the_back_projected_surface() {
+    for seed in 0..4 {
+        let p = synthetic::plane_and_box(48, 96, 40.0, seed);
+        let (h, w, k) = (p.height, p.width, p.intrinsics);
+        let pt = |u: usize, v: usize| -> [f64; 3] {
+            let z = k.fx * k.baseline / p.disparity[v * w + u] as f64;
+            [(u as f64 - k.cx) * z / k.fx, (v as f64 - k.cy) * z / k.fy, z]
+        };
+        let box_d = p.disparity.iter().fold(0f32, |m, d| m.max(*d));
+        let mut checked = 0;
+        for v in 1..h - 1 {
+            for u in 1..w - 1 {
+                let near = [(u - 1, v), (u + 1, v), (u, v - 1), (u, v + 1), (u, v)];
+                if near.iter().any(|&(x, y)| p.disparity[y * w + x] == box_d) {
+                    continue; // the box and its border
+                }
+                let (a, b, c, d) = (pt(u + 1, v), pt(u - 1, v), pt(u, v + 1), pt(u, v - 1));
+                let tx = [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+                let ty = [c[0] - d[0], c[1] - d[1], c[2] - d[2]];
+                let mut n = [tx[1] * ty[2] - tx[2] * ty[1], tx[2] * ty[0] - tx[0] * ty[2], tx[0] * ty[1] - tx[1] * ty[0]];
+                let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+                let s = if n[2] > 0.0 { -1.0 } else { 1.0 };
+                n = n.map(|x| s * x / len);
+                let i = v * w + u;
+                let g = [p.normals[i], p.normals[h * w + i], p.normals[2 * h * w + i]];
+                let dot: f64 = (0..3).map(|c| n[c] * g[c] as f64).sum();
+                assert!(dot > 1.0 - 1e-6, "seed {seed} ({u}, {v}): normal {g:?} vs surface {n:?}");
+                assert!(g[2] < 0.0, "normals face the camera");
+                checked += 1;
+            }
+        }
+        assert!(checked > h * w / 3, "seed {seed}: only {checked} plane pixels checked");
+    }
+}

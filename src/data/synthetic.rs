@@ -12,6 +12,10 @@ pub struct Pair {
     pub right: Vec<f32>,
     pub disparity: Vec<f32>,
     pub visible: Vec<f32>,
+    /// Unit surface normals (3, H, W) in the OpenCV camera frame, facing the camera (n_z < 0).
+    pub normals: Vec<f32>,
+    /// The pinhole camera that makes the disparities metric: Z = f B / d.
+    pub intrinsics: crate::geometry::Intrinsics,
 }
 
 struct Rng(u64);
@@ -117,5 +121,32 @@ pub fn plane_and_box(height: usize, width: usize, max_disp: f32, seed: u64) -> P
             }
         }
     }
-    Pair { height, width, left, right, disparity, visible }
+    // The camera: f = 0.8 W, principal point at the centre, baseline 0.1 m. A disparity plane
+    // d = d0 + a u + b v is the 3-D plane a f X + b f Y + (d0 + a cx + b cy) Z = f B, whose normal
+    // is (a f, b f, d0 + a cx + b cy); the box is fronto-parallel.
+    let k = crate::geometry::Intrinsics {
+        fx: 0.8 * wf as f64,
+        fy: 0.8 * wf as f64,
+        cx: (wf as f64 - 1.0) / 2.0,
+        cy: (hf as f64 - 1.0) / 2.0,
+        baseline: 0.1,
+        doffs: 0.0,
+    };
+    let plane = {
+        let n = [a as f64 * k.fx, b as f64 * k.fy, d0 as f64 + a as f64 * k.cx + b as f64 * k.cy];
+        let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        let sign = if n[2] > 0.0 { -1.0 } else { 1.0 };
+        n.map(|v| (sign * v / len) as f32)
+    };
+    let mut normals = vec![0.0; 3 * n];
+    for v in 0..height {
+        for u in 0..width {
+            let i = v * width + u;
+            let nv = if in_box(u as f32, v as f32) { [0.0, 0.0, -1.0] } else { plane };
+            for c in 0..3 {
+                normals[c * n + i] = nv[c];
+            }
+        }
+    }
+    Pair { height, width, left, right, disparity, visible, normals, intrinsics: k }
 }
