@@ -119,3 +119,31 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
     assert!(matches!(eval(&dev, &EvalArgs { data: d.display().to_string(), weights: w }), Err(Error::Format { .. })));
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+#[test]
+fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
+    use geostereo::cli::eval::{eval, EvalArgs};
+    let dev = device();
+    let d = tmp("synth");
+    geostereo::data::write::write_synthetic(&d.join("set"), 2, 48, 96, 32.0, 11).unwrap();
+    let s = geostereo::data::middlebury::read_middlebury(d.join("set/scene-0001")).unwrap();
+    let p = synthetic::plane_and_box(48, 96, 32.0, 12);
+    assert_eq!(s.disparity.unwrap().data, p.disparity);
+    assert_eq!(s.normals.unwrap().data, p.normals);
+    assert_eq!(s.nonoccluded.unwrap(), p.visible);
+    let k = s.intrinsics.unwrap();
+    assert!((k.fx - p.intrinsics.fx).abs() < 1e-9 && (k.baseline - p.intrinsics.baseline).abs() < 1e-12);
+    let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
+    net.save(&Params::init(&dev, net.specs(), 3).unwrap(), d.join("w.safetensors")).unwrap();
+    let r = eval(&dev, &EvalArgs { data: d.join("set").display().to_string(), weights: Some(d.join("w.safetensors")) }).unwrap();
+    assert_eq!(r.len(), 2);
+    assert!(r.iter().all(|s| s.normals.is_some_and(|n| n.pixels == 48 * 96 && n.mean.is_finite()) && s.noc.is_some()));
+    // Normal maps read back from PNG and NPY as well.
+    let n = FloatImage { channels: 3, height: 48, width: 96, data: p.normals.clone() };
+    img::write_normals_png(d.join("n.png"), &n).unwrap();
+    let back = img::read_normals(d.join("n.png")).unwrap();
+    let worst = back.data.iter().zip(&n.data).fold(0f32, |m, (a, b)| m.max((a - b).abs()));
+    assert!(worst < 0.01, "PNG normals off by {worst}");
+    assert!(matches!(img::read_normals(d.join("set/scene-0000/calib.txt")), Err(Error::Format { .. })));
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -15,6 +15,8 @@ const USAGE: &str = "usage:
       disparity.pfm/.png, normals.pfm/.png, and with intrinsics depth.pfm and points.ply (bundled model by default)
   geostereo eval --data DIR|synthetic:N [--weights W] [--json]
       EPE, D1, bad-2 (all / non-occluded) on Middlebury or KITTI folders or generated scenes
+  geostereo synth --out DIR --count N [--height 256] [--width 384] [--max-disp 64] [--seed 0]
+      writes N generated scenes (Middlebury layout plus normals0.pfm) for eval and other tools
   geostereo train --config train.json [--out DIR] [--resume]
       trains a stereo branch on seeded synthetic pairs; checkpoint.safetensors, stereo.safetensors, train.log in DIR
   geostereo module unet|vae-encode|vae-decode|tiny-vae-encode|tiny-vae-decode --model DIR --in in.safetensors --out out.safetensors [--tile N]
@@ -204,6 +206,32 @@ fn eval(args: &[String]) -> Result<(), Fail> {
     Ok(())
 }
 
+fn synth(args: &[String]) -> Result<(), Fail> {
+    let (mut out, mut count, mut h, mut w, mut md, mut seed) = (None, None, 256usize, 384usize, 64usize, 0u64);
+    let mut it = args.iter();
+    while let Some(flag) = it.next() {
+        let v = it.next().cloned().ok_or_else(|| Fail::Usage(format!("synth: {flag} needs a value")))?;
+        let num = || v.parse::<u64>().map_err(|_| Fail::Usage(format!("synth: {flag} {v} is not a non-negative integer")));
+        match flag.as_str() {
+            "--out" => out = Some(v.clone()),
+            "--count" => count = Some(num()? as usize),
+            "--height" => h = num()? as usize,
+            "--width" => w = num()? as usize,
+            "--max-disp" => md = num()? as usize,
+            "--seed" => seed = num()?,
+            other => return Err(Fail::Usage(format!("synth: unknown flag {other}\n{USAGE}"))),
+        }
+    }
+    let out = out.ok_or_else(|| Fail::Usage("synth: --out is required".into()))?;
+    let count = count.ok_or_else(|| Fail::Usage("synth: --count is required".into()))?;
+    if h < 8 || w < 8 || md < 8 {
+        return Err(Fail::Usage("synth: height, width and max-disp must be at least 8".into()));
+    }
+    geostereo::data::write::write_synthetic(std::path::Path::new(&out), count, h, w, md as f32, seed)?;
+    println!("wrote {count} scenes to {out}");
+    Ok(())
+}
+
 fn train(args: &[String]) -> Result<(), Fail> {
     let mut a = geostereo::train::TrainArgs { config: "".into(), out: "train-out".into(), resume: false };
     let mut config = None;
@@ -309,6 +337,7 @@ fn main() -> ExitCode {
         Some("predict") => predict(&args[1..]),
         Some("train") => train(&args[1..]),
         Some("eval") => eval(&args[1..]),
+        Some("synth") => synth(&args[1..]),
         Some("--help") | Some("-h") | Some("help") => {
             println!("{USAGE}");
             Ok(())

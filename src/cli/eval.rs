@@ -3,7 +3,7 @@
 use super::predict::{infer, load_stereo, BUNDLED};
 use crate::data::{middlebury, synthetic};
 use crate::error::{Error, Result};
-use crate::eval::metrics::{self, DisparityMetrics};
+use crate::eval::metrics::{self, DisparityMetrics, NormalMetrics};
 use crate::io::pfm::FloatImage;
 use crate::Device;
 use std::path::{Path, PathBuf};
@@ -20,6 +20,8 @@ pub struct SceneResult {
     pub all: DisparityMetrics,
     /// Over non-occluded pixels, where the dataset marks them.
     pub noc: Option<DisparityMetrics>,
+    /// N_init (D2N of the predicted disparity) against ground-truth normals, where there are any.
+    pub normals: Option<NormalMetrics>,
 }
 
 fn scenes(data: &str, max_disp: f32) -> Result<Vec<middlebury::StereoSample>> {
@@ -35,7 +37,8 @@ fn scenes(data: &str, max_disp: f32) -> Result<Vec<middlebury::StereoSample>> {
                     right: im(p.right.clone()),
                     disparity: Some(FloatImage { channels: 1, height: p.height, width: p.width, data: p.disparity.clone() }),
                     nonoccluded: Some(p.visible.clone()),
-                    intrinsics: None,
+                    normals: Some(FloatImage { channels: 3, height: p.height, width: p.width, data: p.normals.clone() }),
+                    intrinsics: Some(p.intrinsics),
                 }
             })
             .collect());
@@ -66,10 +69,11 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
     let mut out = Vec::new();
     for s in scenes(&a.data, net.config().max_disp() as f32)? {
         let Some(gt) = &s.disparity else { continue };
-        let [d, _] = infer(dev, &net, &p, &s.left, &s.right)?;
+        let [d, n] = infer(dev, &net, &p, &s.left, &s.right)?;
         let all = metrics::disparity(&d, &gt.data, None);
         let noc = s.nonoccluded.as_ref().map(|m| metrics::disparity(&d, &gt.data, Some(m)));
-        out.push(SceneResult { name: s.name.clone(), all, noc });
+        let normals = s.normals.as_ref().map(|g| metrics::normals(&n, &g.data, None));
+        out.push(SceneResult { name: s.name.clone(), all, noc, normals });
     }
     if out.is_empty() {
         return Err(Error::Format { path: a.data.clone(), msg: "no scene with a ground-truth disparity".into() });
@@ -94,8 +98,14 @@ pub fn json(rs: &[SceneResult]) -> String {
     let items: Vec<String> = rs
         .iter()
         .map(|r| {
+            let n = r.normals.map_or("null".into(), |n| {
+                format!(
+                    "{{\"mean\": {:.4}, \"median\": {:.4}, \"within_11_25\": {:.4}, \"within_22_5\": {:.4}, \"within_30\": {:.4}}}",
+                    n.mean, n.median, n.within_11_25, n.within_22_5, n.within_30
+                )
+            });
             format!(
-                "{{\"scene\": {}, \"all\": {}, \"noc\": {}}}",
+                "{{\"scene\": {}, \"all\": {}, \"noc\": {}, \"normals\": {n}}}",
                 serde_json::Value::from(r.name.clone()),
                 m(&r.all),
                 r.noc.as_ref().map_or("null".into(), m)

@@ -15,6 +15,9 @@ pub struct StereoSample {
     pub disparity: Option<FloatImage>,
     /// 1 where the pixel is visible in the right view (non-occluded), when the dataset says.
     pub nonoccluded: Option<Vec<f32>>,
+    /// Ground-truth unit normals (3, H, W) of the left view, when the dataset has them
+    /// (normals0.pfm / .npy / .png in a Middlebury-layout folder written by `data::write`).
+    pub normals: Option<FloatImage>,
     pub intrinsics: Option<Intrinsics>,
 }
 
@@ -55,7 +58,21 @@ pub fn read_middlebury(dir: impl AsRef<Path>) -> Result<StereoSample> {
     } else {
         None
     };
-    Ok(StereoSample { name, left, right, disparity, nonoccluded, intrinsics })
+    let normals = ["normals0.pfm", "normals0.npy", "normals0.png"]
+        .iter()
+        .map(|f| dir.join(f))
+        .find(|p| p.is_file())
+        .map(image::read_normals)
+        .transpose()?;
+    if let Some(n) = &normals {
+        if (n.width, n.height) != (left.width, left.height) {
+            return Err(Error::Format {
+                path: dir.display().to_string(),
+                msg: format!("normals0 is {}x{}, the images {}x{}", n.width, n.height, left.width, left.height),
+            });
+        }
+    }
+    Ok(StereoSample { name, left, right, disparity, nonoccluded, normals, intrinsics })
 }
 
 /// The scenes of a KITTI 2015 training folder (`image_2`, `image_3`, `disp_occ_0`, `disp_noc_0`).
@@ -77,7 +94,15 @@ pub fn read_kitti(root: impl AsRef<Path>) -> Result<Vec<StereoSample>> {
         } else {
             None
         };
-        out.push(StereoSample { name: n.trim_end_matches(".png").to_string(), left, right, disparity, nonoccluded, intrinsics: None });
+        out.push(StereoSample {
+            name: n.trim_end_matches(".png").to_string(),
+            left,
+            right,
+            disparity,
+            nonoccluded,
+            normals: None,
+            intrinsics: None,
+        });
     }
     if out.is_empty() {
         return Err(Error::Format {

@@ -87,3 +87,48 @@ pub fn write_normals_png(path: impl AsRef<Path>, n: &FloatImage) -> Result<()> {
     let mapped = FloatImage { data: n.data.iter().map(|v| (v + 1.0) / 2.0).collect(), ..n.clone() };
     write_rgb(path, &mapped)
 }
+
+/// A normal map (3, H, W) from .pfm (3 channels), .npy ((H, W, 3) or (3, H, W)) or .png
+/// (round(255 (n + 1) / 2) per component, mapped back and normalized).
+pub fn read_normals(path: impl AsRef<Path>) -> Result<FloatImage> {
+    let path = path.as_ref();
+    let ps = path.display().to_string();
+    let bad = |msg: String| Error::Format { path: ps.clone(), msg };
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    let im = match ext.as_str() {
+        "pfm" => super::pfm::read(path)?,
+        "npy" => {
+            let (shape, data) = super::npy::read(path)?;
+            match shape[..] {
+                [3, h, w] => FloatImage { channels: 3, height: h, width: w, data },
+                [h, w, 3] => {
+                    let mut planar = vec![0.0; data.len()];
+                    for i in 0..h * w {
+                        for c in 0..3 {
+                            planar[c * h * w + i] = data[3 * i + c];
+                        }
+                    }
+                    FloatImage { channels: 3, height: h, width: w, data: planar }
+                }
+                _ => return Err(bad(format!("a normal map must be (3, H, W) or (H, W, 3), got {shape:?}"))),
+            }
+        }
+        "png" => {
+            let mut m = read_rgb(path)?;
+            let n = m.width * m.height;
+            for i in 0..n {
+                let v = [0, 1, 2].map(|c| m.data[c * n + i] * 2.0 - 1.0);
+                let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt().max(1e-6);
+                for (c, vc) in v.iter().enumerate() {
+                    m.data[c * n + i] = vc / len;
+                }
+            }
+            m
+        }
+        other => return Err(bad(format!("unknown normal map format '.{other}' (pfm, npy or png)"))),
+    };
+    if im.channels != 3 {
+        return Err(bad(format!("a normal map needs 3 channels, got {}", im.channels)));
+    }
+    Ok(im)
+}
