@@ -82,12 +82,35 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
 }
 
 pub fn table(rs: &[SceneResult]) -> String {
-    let mut s = format!("{:<20} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8}\n", "scene", "EPE all", "D1 all", "bad2", "EPE noc", "D1 noc", "bad2");
+    let mut s = format!(
+        "{:<20} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>9} {:>8}\n",
+        "scene", "EPE all", "D1 all", "bad2", "EPE noc", "D1 noc", "bad2", "N mean", "N <30"
+    );
     let f = |m: Option<&DisparityMetrics>| {
         m.map_or(format!("{:>9} {:>8} {:>8}", "-", "-", "-"), |m| format!("{:>9.3} {:>7.2}% {:>7.2}%", m.epe, m.d1, m.bad2))
     };
+    let g = |m: Option<&NormalMetrics>| m.map_or(format!("{:>9} {:>8}", "-", "-"), |m| format!("{:>8.2}° {:>7.1}%", m.mean, m.within_30));
     for r in rs {
-        s += &format!("{:<20} {} {}\n", r.name, f(Some(&r.all)), f(r.noc.as_ref()));
+        s += &format!("{:<20} {} {} {}\n", r.name, f(Some(&r.all)), f(r.noc.as_ref()), g(r.normals.as_ref()));
+    }
+    if rs.len() > 1 {
+        let mean = |get: &dyn Fn(&SceneResult) -> Option<f64>| {
+            let v: Vec<f64> = rs.iter().filter_map(get).collect();
+            if v.is_empty() {
+                "-".to_string()
+            } else {
+                format!("{:.3}", v.iter().sum::<f64>() / v.len() as f64)
+            }
+        };
+        s += &format!(
+            "mean of {} scenes: EPE all {}, D1 all {} %, EPE noc {}, D1 noc {} %, normal mean error {} degrees\n",
+            rs.len(),
+            mean(&|r| Some(r.all.epe)),
+            mean(&|r| Some(r.all.d1)),
+            mean(&|r| r.noc.map(|m| m.epe)),
+            mean(&|r| r.noc.map(|m| m.d1)),
+            mean(&|r| r.normals.map(|m| m.mean))
+        );
     }
     s
 }
