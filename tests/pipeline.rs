@@ -147,3 +147,14 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
     assert!(matches!(img::read_normals(d.join("set/scene-0000/calib.txt")), Err(Error::Format { .. })));
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// The bundled model loads by default and is the one its log describes: on held-out synthetic
+/// scenes it stays near the validation EPE its training reached (0.67 px at 96x192).
+#[test]
+fn the_bundled_model_is_used_by_default_and_matches_synthetic_disparity() {
+    use geostereo::cli::eval::{eval, EvalArgs};
+    let dev = device();
+    let r = eval(&dev, &EvalArgs { data: "synthetic:3".into(), weights: None }).unwrap();
+    let epe = r.iter().map(|s| s.noc.unwrap().epe).sum::<f64>() / 3.0;
+    assert!(epe < 1.5, "the bundled model's non-occluded EPE on synthetic scenes is {epe} px");
+}
