@@ -67,3 +67,32 @@ fn synthetic_normals_match_the_back_projected_surface() {
         assert!(checked > h * w / 3, "seed {seed}: only {checked} plane pixels checked");
     }
 }
+
+/// Both views' disparities agree where the left pixel is visible: d_r(u - d_l(u)) = d_l(u)
+/// (sampled linearly along the right row).
+#[test]
+fn left_and_right_disparities_are_consistent() {
+    for seed in 0..4 {
+        let p = synthetic::plane_and_box(48, 96, 40.0, seed);
+        let w = p.width;
+        let mut checked = 0;
+        for v in 0..p.height {
+            for u in 0..w {
+                let i = v * w + u;
+                let xr = u as f32 - p.disparity[i];
+                if p.visible[i] == 0.0 || xr < 0.0 || xr > (w - 2) as f32 {
+                    continue;
+                }
+                let (j, f) = (xr.floor() as usize, xr - xr.floor());
+                let (a, b) = (p.disparity_right[v * w + j], p.disparity_right[v * w + j + 1]);
+                if (a - b).abs() > 1.0 {
+                    continue; // a depth edge between the two samples
+                }
+                let dr = a * (1.0 - f) + b * f;
+                assert!((dr - p.disparity[i]).abs() < 1e-2, "seed {seed} ({u}, {v}): left {} right {dr}", p.disparity[i]);
+                checked += 1;
+            }
+        }
+        assert!(checked > p.height * w / 3, "seed {seed}: only {checked} pixels checked");
+    }
+}

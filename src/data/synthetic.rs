@@ -11,6 +11,8 @@ pub struct Pair {
     pub left: Vec<f32>,
     pub right: Vec<f32>,
     pub disparity: Vec<f32>,
+    /// Right-view disparity (H, W): the right pixel u' shows the left pixel u' + d.
+    pub disparity_right: Vec<f32>,
     pub visible: Vec<f32>,
     /// Unit surface normals (3, H, W) in the OpenCV camera frame, facing the camera (n_z < 0).
     pub normals: Vec<f32>,
@@ -101,7 +103,7 @@ pub fn plane_and_box(height: usize, width: usize, max_disp: f32, seed: u64) -> P
     let in_box = |x: f32, y: f32| x >= x0 && x < x1 && y >= y0 && y < y1;
     let n = height * width;
     let (mut left, mut right) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
-    let (mut disparity, mut visible) = (vec![0.0; n], vec![0.0; n]);
+    let (mut disparity, mut visible, mut disparity_right) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     for v in 0..height {
         let y = v as f32;
         for u in 0..width {
@@ -114,7 +116,14 @@ pub fn plane_and_box(height: usize, width: usize, max_disp: f32, seed: u64) -> P
             let occluded = !in_box(x, y) && in_box(xr + box_d, y);
             visible[i] = (xr >= 0.0 && !occluded) as u8 as f32;
             // Right view: the box if u' + box_d falls in it, else the plane point u = (u' + d0 + b v) / (1 - a).
-            let cr = if in_box(x + box_d, y) { front.at(x + box_d - x0, y - y0) } else { back.at((x + d0 + b * y) / (1.0 - a), y) };
+            let cr = if in_box(x + box_d, y) {
+                disparity_right[i] = box_d;
+                front.at(x + box_d - x0, y - y0)
+            } else {
+                let ul = (x + d0 + b * y) / (1.0 - a);
+                disparity_right[i] = ul - x; // the right view's disparity: x_left = x_right + d
+                back.at(ul, y)
+            };
             for k in 0..3 {
                 left[k * n + i] = c[k];
                 right[k * n + i] = cr[k];
@@ -148,5 +157,5 @@ pub fn plane_and_box(height: usize, width: usize, max_disp: f32, seed: u64) -> P
             }
         }
     }
-    Pair { height, width, left, right, disparity, visible, normals, intrinsics: k }
+    Pair { height, width, left, right, disparity, disparity_right, visible, normals, intrinsics: k }
 }

@@ -1,5 +1,5 @@
 //! Writes generated scenes to disk in the Middlebury 2014 layout (im0.png, im1.png, disp0.pfm,
-//! calib.txt, mask0nocc.png) plus normals0.pfm, so that `geostereo eval` and other tools read them.
+//! disp1.pfm, calib.txt, mask0nocc.png) plus normals0.pfm, so that `geostereo eval` and other tools read them.
 use super::synthetic;
 use crate::error::{Error, Result};
 use crate::io::image;
@@ -16,6 +16,7 @@ pub fn write_synthetic(dir: &Path, count: usize, height: usize, width: usize, ma
         image::write_rgb(d.join("im0.png"), &rgb(&p.left))?;
         image::write_rgb(d.join("im1.png"), &rgb(&p.right))?;
         pfm::write(d.join("disp0.pfm"), &FloatImage { channels: 1, height, width, data: p.disparity.clone() })?;
+        pfm::write(d.join("disp1.pfm"), &FloatImage { channels: 1, height, width, data: p.disparity_right.clone() })?;
         pfm::write(d.join("normals0.pfm"), &FloatImage { channels: 3, height, width, data: p.normals.clone() })?;
         // Middlebury's mask: 255 where the left pixel is visible in the right view.
         image::write_rgb(d.join("mask0nocc.png"), &rgb(&p.visible.repeat(3)))?;
