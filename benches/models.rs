@@ -2,8 +2,8 @@
 //! and one tiny training step (forward, backward, clipping, AdamW), random weights and images.
 use super::{rand, Case};
 use geostereo::models::stereo::{StereoBranch, StereoConfig};
-use geostereo::nn::{loss, Params};
-use geostereo::optim::{clip_grad_norm, AdamW};
+use geostereo::nn::Params;
+use geostereo::optim::AdamW;
 use geostereo::{Device, Tensor};
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -31,14 +31,7 @@ fn branch(dev: &Device, name: &'static str, b: &str, size: &str, hw: (usize, usi
                 return Ok(vec![out.d_final]);
             }
             let mut p = params.borrow_mut();
-            let out = net.forward(&p, &x[0], &x[1])?;
-            let mut total = loss::smooth_l1_loss(&out.d_init, &x[2], 1.0)?;
-            for it in &out.iterates {
-                total = total.add(&loss::smooth_l1_loss(it, &x[2], 1.0)?)?;
-            }
-            total.backward()?;
-            let scale = clip_grad_norm(&p, 1.0)?.map(|(_, s)| s);
-            opt.borrow_mut().step(&mut p, scale.as_ref())?;
+            let total = geostereo::train::step(&net, &mut p, &mut opt.borrow_mut(), [&x[0], &x[1], &x[2]], 1.0, 0.9, 1.0)?;
             let mut outs: Vec<Tensor> = p.iter().map(|(_, t)| t.clone()).collect();
             outs.push(total);
             Ok(outs)

@@ -3,10 +3,12 @@
 mod common;
 use common::device;
 use geostereo::data::synthetic;
+use geostereo::eval::metrics;
 use geostereo::io::safetensors as st;
 use geostereo::models::stereo::{StereoBranch, StereoConfig};
 use geostereo::nn::{loss, Params};
 use geostereo::optim::{clip_grad_norm, AdamW};
+use geostereo::train;
 use geostereo::{Device, Error, Tensor};
 use std::path::PathBuf;
 
@@ -30,35 +32,14 @@ fn overfit(branch: &str, steps: usize, lr: f32) -> (f32, f32) {
     let (l, r, gt) = pair_tensors(&dev, &pair);
     let mut opt = AdamW::new(lr);
     opt.weight_decay = 0.0;
-    let epe = |o: &Tensor| -> f32 {
-        let d = o.to_vec().unwrap();
-        let (mut s, mut n) = (0.0, 0.0);
-        for ((d, gt), vis) in d.iter().zip(&pair.disparity).zip(&pair.visible) {
-            if *vis > 0.0 {
-                s += (d - gt).abs();
-                n += 1.0;
-            }
-        }
-        s / n
-    };
+    let epe = |o: &Tensor| metrics::disparity(&o.to_vec().unwrap(), &pair.disparity, Some(&pair.visible)).epe as f32;
     let first = epe(&dev.no_grad(|| net.forward(&params.frozen(), &l, &r)).unwrap().d_final);
     let t0 = std::time::Instant::now();
     for step in 0..steps {
-        let out = net.forward(&params, &l, &r).unwrap();
-        let mut total = loss::smooth_l1_loss(&out.d_init, &gt, 1.0).unwrap();
-        let n = out.iterates.len();
-        for (i, it) in out.iterates.iter().enumerate() {
-            let wgt = 0.9f32.powi((n - 1 - i) as i32);
-            total = total.add(&loss::smooth_l1_loss(it, &gt, 1.0).unwrap().mul_scalar(wgt).unwrap()).unwrap();
-        }
-        total.backward().unwrap();
-        let (_, scale) = clip_grad_norm(&params, 1.0).unwrap().unwrap();
-        opt.step(&mut params, Some(&scale)).unwrap();
-        let mut all: Vec<&Tensor> = params.iter().map(|(_, t)| t).collect();
-        all.push(&total);
-        let v = dev.read(&all).unwrap();
+        let total = train::step(&net, &mut params, &mut opt, [&l, &r, &gt], 1.0, 0.9, 1.0).unwrap();
+        let v = train::realize(&dev, &params, &total).unwrap();
         if step % 25 == 0 || step + 1 == steps {
-            eprintln!("{branch} step {step}: loss {:.4} ({:.2} s)", v.last().unwrap()[0], t0.elapsed().as_secs_f32());
+            eprintln!("{branch} step {step}: loss {:.4} ({:.2} s)", v, t0.elapsed().as_secs_f32());
         }
     }
     let last = epe(&dev.no_grad(|| net.forward(&params.frozen(), &l, &r)).unwrap().d_final);

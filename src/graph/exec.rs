@@ -252,4 +252,10 @@ impl Device {
     pub fn read(&self, tensors: &[&Tensor]) -> Result<Vec<Vec<f32>>> {
         execute(self, &[], tensors)
     }
+
+    /// Computes `run` and `read` in one submission and reads back only `read` (a training step:
+    /// realize the updated parameters, read the loss).
+    pub fn run_and_read(&self, run: &[&Tensor], read: &[&Tensor]) -> Result<Vec<Vec<f32>>> {
+        execute(self, run, read)
+    }
 }

@@ -107,22 +107,6 @@ impl Conv3d {
     }
 }
 
-/// nn.ConvTranspose3d with kernel 4, stride 2, padding 1: doubles D, H and W.
-#[derive(Debug, Clone)]
-pub struct Up3d {
-    weight: String,
-}
-
-impl Up3d {
-    pub fn new(s: &mut Specs, name: &str, cin: usize, cout: usize) -> Up3d {
-        // PyTorch computes the transposed conv's fan_in from weight.size(1) * kernel volume.
-        Up3d { weight: s.add(format!("{name}.weight"), vec![cin, cout, 4, 4, 4], fan_in_bound(cout * 64)) }
-    }
-    pub fn forward(&self, p: &Params, x: &Tensor) -> Result<Tensor> {
-        x.conv_transpose3d(p.get(&self.weight)?, None, [2; 3], [1; 3], [0; 3], 1, [1; 3])
-    }
-}
-
 /// nn.Linear (weight (out, in)).
 #[derive(Debug, Clone)]
 pub struct Linear {

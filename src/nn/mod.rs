@@ -6,5 +6,5 @@ pub mod loss;
 pub mod params;
 
 pub use checkpoint::{checkpoint, checkpoint_block};
-pub use layers::{Act, Conv2d, Conv3d, Conv3dBlock, ConvBlock, Linear, Norm, Up3d};
+pub use layers::{Act, Conv2d, Conv3d, Conv3dBlock, ConvBlock, Linear, Norm};
 pub use params::{Init, ParamSpec, Params, Specs};

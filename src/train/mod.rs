@@ -8,7 +8,7 @@ use crate::data::synthetic;
 use crate::error::{Error, Result};
 use crate::io::safetensors::{self, HostTensor};
 use crate::models::stereo::{StereoBranch, StereoConfig};
-use crate::nn::{loss, Params};
+use crate::nn::Params;
 use crate::optim::{clip_grad_norm, AdamW};
 use crate::tensor::Tensor;
 use crate::Device;
@@ -172,6 +172,30 @@ pub fn export_weights(checkpoint: &Path, out: &Path) -> Result<()> {
     safetensors::write(out, &host, Some(keep))
 }
 
+/// One training step of a stereo branch, recorded (nothing runs): forward, `StereoOutput::loss`,
+/// backward, gradient clipping at `clip`, AdamW. Returns the loss; `realize` runs it all.
+pub fn step(
+    net: &StereoBranch,
+    params: &mut Params,
+    opt: &mut AdamW,
+    [l, r, gt]: [&Tensor; 3],
+    lambda_init: f32,
+    gamma: f32,
+    clip: f32,
+) -> Result<Tensor> {
+    let total = net.forward(params, l, r)?.loss(gt, lambda_init, gamma)?;
+    total.backward()?;
+    let scale = clip_grad_norm(params, clip)?.map(|(_, s)| s);
+    opt.step(params, scale.as_ref())?;
+    Ok(total)
+}
+
+/// Computes the updated parameters and the loss in one submission; reads back only the loss.
+pub fn realize(dev: &Device, params: &Params, loss: &Tensor) -> Result<f32> {
+    let all: Vec<&Tensor> = params.iter().map(|(_, t)| t).collect();
+    Ok(dev.run_and_read(&all, &[loss])?[0][0])
+}
+
 pub struct TrainArgs {
     pub config: PathBuf,
     pub out: PathBuf,
@@ -224,18 +248,8 @@ pub fn train(dev: &Device, a: &TrainArgs) -> Result<()> {
         let l = Tensor::from_slice(dev, &jitter(&s.left, c.jitter, 2 * step as u64), &[1, 3, h, w])?;
         let r = Tensor::from_slice(dev, &jitter(&s.right, c.jitter, 2 * step as u64 + 1), &[1, 3, h, w])?;
         let gt = Tensor::from_slice(dev, &s.disparity, &[1, 1, h, w])?;
-        let out = net.forward(&params, &l, &r)?;
-        let mut total = loss::smooth_l1_loss(&out.d_init, &gt, 1.0)?.mul_scalar(c.lambda_init)?;
-        let n = out.iterates.len();
-        for (i, it) in out.iterates.iter().enumerate() {
-            total = total.add(&loss::smooth_l1_loss(it, &gt, 1.0)?.mul_scalar(c.gamma.powi((n - 1 - i) as i32))?)?;
-        }
-        total.backward()?;
-        let scale = clip_grad_norm(&params, c.clip)?.map(|(_, s)| s);
-        opt.step(&mut params, scale.as_ref())?;
-        let mut all: Vec<&Tensor> = params.iter().map(|(_, t)| t).collect();
-        all.push(&total);
-        let v = dev.read(&all)?.pop().expect("the loss")[0];
+        let total = self::step(&net, &mut params, &mut opt, [&l, &r, &gt], c.lambda_init, c.gamma, c.clip)?;
+        let v = realize(dev, &params, &total)?;
         if !v.is_finite() {
             return Err(Error::NonFinite { what: format!("the training loss at step {step}") });
         }

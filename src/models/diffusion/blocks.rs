@@ -170,15 +170,22 @@ impl TransformerBlock {
     }
 }
 
-/// Transformer2DModel for continuous inputs: GroupNorm (eps 1e-6), proj_in (Linear with
-/// use_linear_projection, else a 1x1 conv), transformer blocks, proj_out, plus the input.
+/// Transformer2DModel's proj_in / proj_out: a Linear on tokens (use_linear_projection) or a
+/// 1x1 conv on the image.
+#[derive(Debug, Clone)]
+enum Proj {
+    Linear(Linear),
+    Conv(Conv2d),
+}
+
+/// Transformer2DModel for continuous inputs: GroupNorm (eps 1e-6), proj_in, transformer blocks,
+/// proj_out, plus the input.
 #[derive(Debug, Clone)]
 pub struct Transformer2d {
     norm: Norm,
-    linear: bool,
-    proj_in: (Option<Linear>, Option<Conv2d>),
+    proj_in: Proj,
     blocks: Vec<TransformerBlock>,
-    proj_out: (Option<Linear>, Option<Conv2d>),
+    proj_out: Proj,
 }
 
 impl Transformer2d {
@@ -186,35 +193,32 @@ impl Transformer2d {
     pub fn new(s: &mut Specs, name: &str, c: usize, heads: usize, layers: usize, context_dim: usize, groups: usize, linear: bool) -> Self {
         let norm = Norm::group_exact(s, &format!("{name}.norm"), c, groups, 1e-6);
         let proj = |s: &mut Specs, part: &str| match linear {
-            true => (Some(Linear::new(s, &format!("{name}.{part}"), c, c, true)), None),
-            false => (None, Some(Conv2d::new(s, &format!("{name}.{part}"), c, c, 1, 1))),
+            true => Proj::Linear(Linear::new(s, &format!("{name}.{part}"), c, c, true)),
+            false => Proj::Conv(Conv2d::new(s, &format!("{name}.{part}"), c, c, 1, 1)),
         };
         let proj_in = proj(s, "proj_in");
         let blocks = (0..layers)
             .map(|i| TransformerBlock::new(s, &format!("{name}.transformer_blocks.{i}"), c, context_dim, heads, c / heads))
             .collect();
         let proj_out = proj(s, "proj_out");
-        Transformer2d { norm, linear, proj_in, blocks, proj_out }
+        Transformer2d { norm, proj_in, blocks, proj_out }
     }
     pub fn forward(&self, p: &Params, x: &Tensor, context: &Tensor) -> Result<Tensor> {
         let [b, c, h, w] = crate::ops::dims4("transformer", "input", x)?;
-        let mut t = self.norm.forward(p, x)?;
         let tokens = |t: &Tensor| t.permute(&[0, 2, 3, 1])?.reshape(&[b, h * w, c]);
-        t = match &self.proj_in {
-            (Some(l), _) => l.forward(p, &tokens(&t)?)?,
-            (_, Some(conv)) => tokens(&conv.forward(p, &t)?)?,
-            _ => unreachable!("one projection"),
+        let image = |t: &Tensor| t.reshape(&[b, h, w, c])?.permute(&[0, 3, 1, 2]);
+        let n = self.norm.forward(p, x)?;
+        let mut t = match &self.proj_in {
+            Proj::Linear(l) => l.forward(p, &tokens(&n)?)?,
+            Proj::Conv(conv) => tokens(&conv.forward(p, &n)?)?,
         };
         for blk in &self.blocks {
             t = blk.forward(p, &t, context)?;
         }
-        let image = |t: &Tensor| t.reshape(&[b, h, w, c])?.permute(&[0, 3, 1, 2]);
         let y = match &self.proj_out {
-            (Some(l), _) => image(&l.forward(p, &t)?)?,
-            (_, Some(conv)) => conv.forward(p, &image(&t)?)?,
-            _ => unreachable!("one projection"),
+            Proj::Linear(l) => image(&l.forward(p, &t)?)?,
+            Proj::Conv(conv) => conv.forward(p, &image(&t)?)?,
         };
-        debug_assert!(self.linear == self.proj_out.0.is_some());
         x.add(&y)
     }
 }

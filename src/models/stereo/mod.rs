@@ -25,6 +25,19 @@ pub struct StereoOutput {
     pub iterates: Vec<Tensor>,
 }
 
+impl StereoOutput {
+    /// The disparity loss of the paper: smooth-L1 (beta 1) of D_init times `lambda_init`, plus each
+    /// refinement iterate's, weighted gamma^(n - 1 - i) (the last iterate weighs 1).
+    pub fn loss(&self, gt: &Tensor, lambda_init: f32, gamma: f32) -> Result<Tensor> {
+        let mut total = crate::nn::loss::smooth_l1_loss(&self.d_init, gt, 1.0)?.mul_scalar(lambda_init)?;
+        let n = self.iterates.len();
+        for (i, it) in self.iterates.iter().enumerate() {
+            total = total.add(&crate::nn::loss::smooth_l1_loss(it, gt, 1.0)?.mul_scalar(gamma.powi((n - 1 - i) as i32))?)?;
+        }
+        Ok(total)
+    }
+}
+
 /// A branch's config file (JSON): `{"format": "geostereo-stereo", "version": 1, "branch":
 /// "light" | "foundation", "config": {...}}`; also stored in a weights file's metadata.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
