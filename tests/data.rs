@@ -2,31 +2,36 @@
 //! disparity reproduces the left view wherever the left pixel is visible.
 mod common;
 use common::device;
+use geostereo::data::scene::{self, Generator, Scene, SceneConfig};
 use geostereo::data::synthetic;
 use geostereo::Tensor;
+
+/// Warps the right view by the exact left disparity; asserts it reproduces the left view over
+/// the visible pixels (mean absolute error under 0.02).
+fn assert_right_warps_onto_left(dev: &geostereo::Device, p: &synthetic::Pair, what: &str) {
+    let (h, w) = (p.height, p.width);
+    let r = Tensor::from_slice(dev, &p.right, &[1, 3, h, w]).unwrap();
+    let d = Tensor::from_slice(dev, &p.disparity, &[1, 1, h, w]).unwrap();
+    let v = r.warp_right_to_left(&d).unwrap().0.to_vec().unwrap();
+    let (mut err, mut n) = (0f64, 0usize);
+    for c in 0..3 {
+        for i in 0..h * w {
+            if p.visible[i] > 0.0 {
+                err += (v[c * h * w + i] - p.left[c * h * w + i]).abs() as f64;
+                n += 1;
+            }
+        }
+    }
+    assert!(n > h * w, "{what}: too few visible pixels ({n})");
+    let mean = err / n as f64;
+    assert!(mean < 0.02, "{what}: mean |warp(right) - left| over visible pixels is {mean}");
+}
 
 #[test]
 fn synthetic_right_views_warp_onto_the_left_views() {
     let dev = device();
     for seed in 0..4 {
-        let p = synthetic::plane_and_box(48, 96, 40.0, seed);
-        let (h, w) = (p.height, p.width);
-        let r = Tensor::from_slice(&dev, &p.right, &[1, 3, h, w]).unwrap();
-        let d = Tensor::from_slice(&dev, &p.disparity, &[1, 1, h, w]).unwrap();
-        let (warped, _) = r.warp_right_to_left(&d).unwrap();
-        let v = warped.to_vec().unwrap();
-        let (mut err, mut n) = (0f64, 0usize);
-        for c in 0..3 {
-            for i in 0..h * w {
-                if p.visible[i] > 0.0 {
-                    err += (v[c * h * w + i] - p.left[c * h * w + i]).abs() as f64;
-                    n += 1;
-                }
-            }
-        }
-        let mean = err / n as f64;
-        assert!(n > h * w, "seed {seed}: too few visible pixels");
-        assert!(mean < 0.02, "seed {seed}: mean |warp(right) - left| over visible pixels is {mean}");
+        assert_right_warps_onto_left(&dev, &synthetic::plane_and_box(48, 96, 40.0, seed), &format!("plane-box {seed}"));
     }
 }
 
@@ -94,5 +99,106 @@ fn left_and_right_disparities_are_consistent() {
             }
         }
         assert!(checked > p.height * w / 3, "seed {seed}: only {checked} pixels checked");
+    }
+}
+
+
+fn lambertian() -> SceneConfig {
+    SceneConfig { supersample: 1, ..SceneConfig::easy() }
+}
+
+/// Ray-traced scenes of many shapes are consistent pairs too: warping the right view by the
+/// exact disparity gives the left view (Lambertian, well lit: the views agree).
+#[test]
+fn ray_traced_scenes_warp_onto_the_left_views() {
+    let dev = device();
+    for seed in 0..6 {
+        assert_right_warps_onto_left(&dev, &scene::scene(48, 96, 40.0, seed, &lambertian()), &format!("scene {seed}"));
+    }
+}
+
+/// Every generator: disparities within (0, max_disp], both disparities consistent, unit normals
+/// facing the camera that match the back-projected surface wherever it is locally smooth.
+#[test]
+fn ray_traced_ground_truth_is_exact() {
+    for name in Generator::NAMES {
+        let gen = Generator::named(name).unwrap();
+        for seed in 0..4 {
+            let p = gen.pair(40, 72, 40.0, seed);
+            let (h, w, k) = (p.height, p.width, p.intrinsics);
+            assert!(p.disparity.iter().all(|&d| d > 0.0 && d <= 40.0), "{name} {seed}: disparity out of range");
+            let visible = p.visible.iter().filter(|&&v| v > 0.0).count();
+            assert!(visible > h * w / 2 && visible < h * w, "{name} {seed}: {visible} visible pixels");
+            let pt = |u: usize, v: usize| -> [f64; 3] {
+                let z = k.fx * k.baseline / p.disparity[v * w + u] as f64;
+                [(u as f64 - k.cx) * z / k.fx, (v as f64 - k.cy) * z / k.fy, z]
+            };
+            let (mut smooth, mut agree) = (0, 0);
+            for v in 1..h - 1 {
+                for u in 1..w - 1 {
+                    let i = v * w + u;
+                    let g = [p.normals[i], p.normals[h * w + i], p.normals[2 * h * w + i]].map(|x| x as f64);
+                    let ray = [(u as f64 - k.cx) / k.fx, (v as f64 - k.cy) / k.fy, 1.0];
+                    assert!((g.iter().map(|x| x * x).sum::<f64>() - 1.0).abs() < 1e-5, "{name} {seed}: normal not unit");
+                    assert!(g.iter().zip(ray).map(|(a, b)| a * b).sum::<f64>() < 0.0, "{name} {seed}: normal faces away");
+                    let d = |x: usize, y: usize| p.disparity[y * w + x] as f64;
+                    let second = (d(u + 1, v) + d(u - 1, v) - 2.0 * d(u, v)).abs().max((d(u, v + 1) + d(u, v - 1) - 2.0 * d(u, v)).abs());
+                    if second > 1e-3 {
+                        continue; // an edge, a crease or strong curvature
+                    }
+                    let (a, b, c, e) = (pt(u + 1, v), pt(u - 1, v), pt(u, v + 1), pt(u, v - 1));
+                    let tx = [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+                    let ty = [c[0] - e[0], c[1] - e[1], c[2] - e[2]];
+                    let n = [tx[1] * ty[2] - tx[2] * ty[1], tx[2] * ty[0] - tx[0] * ty[2], tx[0] * ty[1] - tx[1] * ty[0]];
+                    let len = n.iter().map(|x| x * x).sum::<f64>().sqrt();
+                    let dot: f64 = (0..3).map(|c| n[c] * g[c]).sum::<f64>().abs() / len;
+                    smooth += 1;
+                    agree += (dot > 0.999) as usize;
+                }
+            }
+            assert!(smooth > h * w / 3, "{name} {seed}: only {smooth} smooth pixels");
+            assert!(agree as f64 > 0.97 * smooth as f64, "{name} {seed}: normals agree at {agree} of {smooth} smooth pixels");
+        }
+    }
+}
+
+/// A crop is a window of the same scene: every array equals the full render's, and the
+/// principal point moves by the window's origin.
+#[test]
+fn scene_crops_are_windows_of_the_full_view() {
+    let s = Scene::new(36, 60, 32.0, 9, &SceneConfig::default());
+    let full = s.render_all();
+    let c = s.render(11, 5, 20, 30);
+    assert_eq!((c.intrinsics.cx, c.intrinsics.cy), (full.intrinsics.cx - 11.0, full.intrinsics.cy - 5.0));
+    for v in 0..20 {
+        for u in 0..30 {
+            let (i, j) = (v * 30 + u, (v + 5) * 60 + u + 11);
+            assert_eq!(c.disparity[i], full.disparity[j]);
+            assert_eq!(c.disparity_right[i], full.disparity_right[j]);
+            assert_eq!(c.left[i], full.left[j]);
+            assert_eq!(c.right[2 * 600 + i], full.right[2 * 2160 + j]);
+            assert_eq!(c.normals[600 + i], full.normals[2160 + j]);
+            // Visibility differs only where the right pixel leaves the crop.
+            if u as f32 - c.disparity[i] >= 0.0 {
+                assert_eq!(c.visible[i], full.visible[j], "({u}, {v})");
+            }
+        }
+    }
+    let again = Scene::new(36, 60, 32.0, 9, &SceneConfig::default()).render_all();
+    assert_eq!(again.left, full.left, "seeded: the same scene twice");
+    assert_ne!(scene::scene(36, 60, 32.0, 10, &SceneConfig::default()).left, full.left);
+}
+
+/// The hard cases change what the views see, not the geometry: the same seed gives the same
+/// disparity with and without them, and low light darkens the images.
+#[test]
+fn hard_cases_keep_the_geometry() {
+    let easy = SceneConfig::easy();
+    let dark = SceneConfig { low_light: 1.0, ..SceneConfig::easy() };
+    for seed in 0..3 {
+        let (a, b) = (scene::scene(32, 48, 32.0, seed, &easy), scene::scene(32, 48, 32.0, seed, &dark));
+        assert_eq!(a.disparity, b.disparity);
+        let mean = |x: &[f32]| x.iter().sum::<f32>() / x.len() as f32;
+        assert!(mean(&b.left) < 0.6 * mean(&a.left), "seed {seed}: low light is not darker");
     }
 }

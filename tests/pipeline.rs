@@ -39,6 +39,8 @@ fn predict_writes_every_output_for_an_odd_sized_pair_and_refuses_bad_input() {
         out: d.join(out),
         z_far: 100.0,
         ascii_ply: true,
+        stereo_only: false,
+        normal_steps: 1,
     };
     let r = predict(&dev, &args("out")).unwrap();
     assert_eq!(r.stages.len(), 3);
@@ -107,16 +109,16 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
     let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
     net.save(&Params::init(&dev, net.specs(), 3).unwrap(), d.join("w.safetensors")).unwrap();
     let w = Some(d.join("w.safetensors"));
-    let r = eval(&dev, &EvalArgs { data: "synthetic:2".into(), weights: w.clone() }).unwrap();
+    let r = eval(&dev, &EvalArgs { data: "synthetic:2".into(), weights: w.clone(), stereo_only: false }).unwrap();
     assert_eq!(r.len(), 2);
     assert!(r.iter().all(|s| s.all.pixels == 256 * 384 && s.noc.is_some_and(|n| n.pixels < s.all.pixels)));
     assert!(table(&r).contains("synthetic-1") && json(&r).starts_with("[{\"scene\": \"synthetic-0\""));
     // The bundled Motorcycle scene reads as a Middlebury folder.
     let mb = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/example/motorcycle");
-    let r = eval(&dev, &EvalArgs { data: mb.display().to_string(), weights: w.clone() }).unwrap();
+    let r = eval(&dev, &EvalArgs { data: mb.display().to_string(), weights: w.clone(), stereo_only: false }).unwrap();
     assert_eq!((r[0].name.as_str(), r[0].noc.is_none()), ("motorcycle", true));
     assert!(r[0].all.pixels > 300_000 && r[0].all.epe.is_finite());
-    assert!(matches!(eval(&dev, &EvalArgs { data: d.display().to_string(), weights: w }), Err(Error::Format { .. })));
+    assert!(matches!(eval(&dev, &EvalArgs { data: d.display().to_string(), weights: w, stereo_only: false }), Err(Error::Format { .. })));
     std::fs::remove_dir_all(&d).unwrap();
 }
 
@@ -125,7 +127,7 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
     use geostereo::cli::eval::{eval, EvalArgs};
     let dev = device();
     let d = tmp("synth");
-    geostereo::data::write::write_synthetic(&d.join("set"), 2, 48, 96, 32.0, 11).unwrap();
+    geostereo::data::write::write_synthetic(&d.join("set"), &geostereo::data::scene::Generator::PlaneAndBox, 2, 48, 96, 32.0, 11).unwrap();
     let s = geostereo::data::middlebury::read_middlebury(d.join("set/scene-0001")).unwrap();
     let p = synthetic::plane_and_box(48, 96, 32.0, 12);
     assert_eq!(s.disparity.unwrap().data, p.disparity);
@@ -135,9 +137,12 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
     assert!((k.fx - p.intrinsics.fx).abs() < 1e-9 && (k.baseline - p.intrinsics.baseline).abs() < 1e-12);
     let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
     net.save(&Params::init(&dev, net.specs(), 3).unwrap(), d.join("w.safetensors")).unwrap();
-    let r = eval(&dev, &EvalArgs { data: d.join("set").display().to_string(), weights: Some(d.join("w.safetensors")) }).unwrap();
+    let r = eval(&dev, &EvalArgs { data: d.join("set").display().to_string(), weights: Some(d.join("w.safetensors")), stereo_only: false })
+        .unwrap();
     assert_eq!(r.len(), 2);
-    assert!(r.iter().all(|s| s.normals.is_some_and(|n| n.pixels == 48 * 96 && n.mean.is_finite()) && s.noc.is_some()));
+    assert!(r
+        .iter()
+        .all(|s| s.n_init.is_some_and(|n| n.pixels == 48 * 96 && n.mean.is_finite()) && s.noc.is_some() && s.normals.is_none()));
     // Normal maps read back from PNG and NPY as well.
     let n = FloatImage { channels: 3, height: 48, width: 96, data: p.normals.clone() };
     img::write_normals_png(d.join("n.png"), &n).unwrap();
@@ -154,7 +159,91 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
 fn the_bundled_model_is_used_by_default_and_matches_synthetic_disparity() {
     use geostereo::cli::eval::{eval, EvalArgs};
     let dev = device();
-    let r = eval(&dev, &EvalArgs { data: "synthetic:3".into(), weights: None }).unwrap();
+    let r = eval(&dev, &EvalArgs { data: "synthetic:3".into(), weights: None, stereo_only: false }).unwrap();
     let epe = r.iter().map(|s| s.noc.unwrap().epe).sum::<f64>() / 3.0;
     assert!(epe < 1.5, "the bundled model's non-occluded EPE on synthetic scenes is {epe} px");
+}
+
+/// The paper's stages end to end on a tiny model: stereo -> vae -> normal -> joint, each
+/// writing a model folder the next starts from; the joint stage resumes exactly; predict uses
+/// the folder's normal branch (normals.* from it, normals_init.* = N_init).
+#[test]
+fn stages_chain_into_a_model_folder_that_predict_uses() {
+    let dev = device();
+    let d = tmp("stages");
+    let normal = r#""normal": {
+        "unet": {"_class_name": "UNet2DConditionModel", "in_channels": 16, "out_channels": 4,
+                 "down_block_types": ["CrossAttnDownBlock2D", "DownBlock2D"], "up_block_types": ["UpBlock2D", "CrossAttnUpBlock2D"],
+                 "block_out_channels": [8, 16], "layers_per_block": 1, "norm_num_groups": 4, "cross_attention_dim": 8,
+                 "attention_head_dim": [1, 2], "use_linear_projection": true},
+        "vae": {"_class_name": "AutoencoderTiny", "encoder_block_out_channels": [8, 8, 8], "decoder_block_out_channels": [8, 8, 8],
+                "num_encoder_blocks": [1, 1, 1], "num_decoder_blocks": [1, 1, 1], "latent_channels": 4},
+        "scheduler": {"_class_name": "DDIMScheduler", "prediction_type": "sample", "timestep_spacing": "trailing",
+                      "rescale_betas_zero_snr": true, "beta_schedule": "scaled_linear", "clip_sample": false}}"#;
+    let cfg = |stage: &str, init: &str, extra: &str, steps: usize| {
+        format!(
+            r#"{{"format": "geostereo-train", "version": 1, "stage": "{stage}", {init} {extra} "height": 32, "width": 64, "steps": {steps},
+               "lr": 0.001, "seed": 5, "val_every": 2, "val_pairs": 1, "checkpoint_every": 2, "crop": 0.3, "jitter": 0.1}}"#
+        )
+    };
+    let write = |name: &str, text: String| std::fs::write(d.join(name), text).unwrap();
+    write("stereo.json", cfg("stereo", "", r#""model": {"branch": "light", "size": "tiny"},"#, 2));
+    write("vae.json", cfg("vae", r#""init": "stereo","#, &format!("{normal},"), 2));
+    write("normal.json", cfg("normal", r#""init": "vae","#, &format!("{normal},"), 2));
+    write("joint4.json", cfg("joint", r#""init": "normal","#, "", 4));
+    write("joint2.json", cfg("joint", r#""init": "normal","#, "", 2));
+    let run = |c: &str, out: &str, resume: bool| train(&dev, &TrainArgs { config: d.join(c), out: d.join(out), resume }).unwrap();
+    run("stereo.json", "stereo", false);
+    run("vae.json", "vae", false);
+    assert!(d.join("vae/stereo.safetensors").is_file() && d.join("vae/normal/vae/config.json").is_file());
+    run("normal.json", "normal", false);
+    for f in [
+        "stereo.safetensors",
+        "normal/unet/config.json",
+        "normal/unet/diffusion_pytorch_model.safetensors",
+        "normal/scheduler/scheduler_config.json",
+    ] {
+        assert!(d.join("normal").join(f).is_file(), "normal stage: {f} missing");
+    }
+    let log = std::fs::read_to_string(d.join("normal/train.log")).unwrap();
+    assert!(log.contains("val_normal_deg") && log.contains("val_n_init_deg"), "{log}");
+    run("joint4.json", "joint", false);
+    run("joint2.json", "split", false);
+    run("joint4.json", "split", true);
+    for f in ["stereo.safetensors", "normal/unet/diffusion_pytorch_model.safetensors"] {
+        let (a, _) = st::read(d.join("joint").join(f)).unwrap();
+        let (b, _) = st::read(d.join("split").join(f)).unwrap();
+        assert_eq!(a, b, "joint stage: resuming at step 2 changed {f}");
+    }
+    // The joint stage trained the stereo branch (the normal stage did not).
+    let (s0, _) = st::read(d.join("normal/stereo.safetensors")).unwrap();
+    let (s1, _) = st::read(d.join("joint/stereo.safetensors")).unwrap();
+    assert_eq!(s0, st::read(d.join("stereo/stereo.safetensors")).unwrap().0);
+    assert_ne!(s0, s1);
+
+    let p = synthetic::plane_and_box(37, 53, 32.0, 5);
+    let im = |data: &[f32]| FloatImage { channels: 3, height: 37, width: 53, data: data.to_vec() };
+    img::write_rgb(d.join("l.png"), &im(&p.left)).unwrap();
+    img::write_rgb(d.join("r.png"), &im(&p.right)).unwrap();
+    let a = PredictArgs {
+        left: d.join("l.png"),
+        right: d.join("r.png"),
+        weights: Some(d.join("joint/stereo.safetensors")),
+        intrinsics: None,
+        out: d.join("out"),
+        z_far: 100.0,
+        ascii_ply: false,
+        stereo_only: false,
+        normal_steps: 2,
+    };
+    predict(&dev, &a).unwrap();
+    let n = pfm::read(d.join("out/normals.pfm")).unwrap();
+    let n0 = pfm::read(d.join("out/normals_init.pfm")).unwrap();
+    assert_eq!((n.channels, n.height, n.width), (3, 37, 53));
+    assert_ne!(n.data, n0.data, "normals.pfm should be the normal branch's, not N_init");
+    for i in 0..37 * 53 {
+        let len = (0..3).map(|c| n.data[c * 37 * 53 + i].powi(2)).sum::<f32>().sqrt();
+        assert!((len - 1.0).abs() < 1e-3, "normal {i} has length {len}");
+    }
+    std::fs::remove_dir_all(&d).unwrap();
 }

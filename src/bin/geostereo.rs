@@ -12,10 +12,12 @@ const USAGE: &str = "usage:
   geostereo kernel --list
   geostereo kernel OP --in in.safetensors --out out.safetensors [--attr KEY=VALUE ...] [--grad-out g.safetensors]
   geostereo predict --left L.png --right R.png [--weights W] [--intrinsics K.txt|calib.txt] [--out DIR] [--z-far METRES] [--ascii]
-      disparity.pfm/.png, normals.pfm/.png, and with intrinsics depth.pfm and points.ply (bundled model by default)
-  geostereo eval --data DIR|synthetic:N [--weights W] [--json]
+                    [--normal-steps 2] [--stereo-only]
+      disparity.pfm/.png, normals.pfm/.png (the normal branch of W's folder when it has one; normals_init.* = N_init),
+      and with intrinsics depth.pfm and points.ply (bundled model by default)
+  geostereo eval --data DIR|synthetic:N[:KIND] [--weights W] [--stereo-only] [--json]
       EPE, D1, bad-2 (all / non-occluded) on Middlebury or KITTI folders or generated scenes
-  geostereo synth --out DIR --count N [--height 256] [--width 384] [--max-disp 64] [--seed 0]
+  geostereo synth --out DIR --count N [--kind scenes|easy|hard|plane-box] [--height 256] [--width 384] [--max-disp 64] [--seed 0]
       writes N generated scenes (Middlebury layout plus normals0.pfm) for eval and other tools
   geostereo train --config train.json [--out DIR] [--resume]
       trains a stereo branch on seeded synthetic pairs; checkpoint.safetensors, stereo.safetensors, train.log in DIR
@@ -142,10 +144,16 @@ fn predict(args: &[String]) -> Result<(), Fail> {
         out: "out".into(),
         z_far: f32::INFINITY,
         ascii_ply: false,
+        stereo_only: false,
+        normal_steps: 2,
     };
     let (mut left, mut right) = (None, None);
     let mut it = args.iter();
     while let Some(flag) = it.next() {
+        if flag == "--stereo-only" {
+            a.stereo_only = true;
+            continue;
+        }
         if flag == "--ascii" {
             a.ascii_ply = true;
             continue;
@@ -156,6 +164,13 @@ fn predict(args: &[String]) -> Result<(), Fail> {
             "--right" => right = Some(v),
             "--weights" => a.weights = Some(v.into()),
             "--intrinsics" => a.intrinsics = Some(v.into()),
+            "--normal-steps" => {
+                a.normal_steps = v
+                    .parse::<usize>()
+                    .ok()
+                    .filter(|n| *n > 0)
+                    .ok_or_else(|| Fail::Usage(format!("predict: --normal-steps {v} is not a positive integer")))?
+            }
             "--out" => a.out = v.into(),
             "--z-far" => {
                 a.z_far = v
@@ -182,10 +197,14 @@ fn predict(args: &[String]) -> Result<(), Fail> {
 
 fn eval(args: &[String]) -> Result<(), Fail> {
     use geostereo::cli::eval;
-    let mut a = eval::EvalArgs { data: String::new(), weights: None };
+    let mut a = eval::EvalArgs { data: String::new(), weights: None, stereo_only: false };
     let mut as_json = false;
     let mut it = args.iter();
     while let Some(flag) = it.next() {
+        if flag == "--stereo-only" {
+            a.stereo_only = true;
+            continue;
+        }
         if flag == "--json" {
             as_json = true;
             continue;
@@ -208,6 +227,7 @@ fn eval(args: &[String]) -> Result<(), Fail> {
 
 fn synth(args: &[String]) -> Result<(), Fail> {
     let (mut out, mut count, mut h, mut w, mut md, mut seed) = (None, None, 256usize, 384usize, 64usize, 0u64);
+    let mut gen = geostereo::data::scene::Generator::named("scenes").expect("a named generator");
     let mut it = args.iter();
     while let Some(flag) = it.next() {
         let v = it.next().cloned().ok_or_else(|| Fail::Usage(format!("synth: {flag} needs a value")))?;
@@ -219,6 +239,11 @@ fn synth(args: &[String]) -> Result<(), Fail> {
             "--width" => w = num()? as usize,
             "--max-disp" => md = num()? as usize,
             "--seed" => seed = num()?,
+            "--kind" => {
+                gen = geostereo::data::scene::Generator::named(&v).ok_or_else(|| {
+                    Fail::Usage(format!("synth: unknown kind {v} (kinds: {})", geostereo::data::scene::Generator::NAMES.join(", ")))
+                })?
+            }
             other => return Err(Fail::Usage(format!("synth: unknown flag {other}\n{USAGE}"))),
         }
     }
@@ -227,7 +252,7 @@ fn synth(args: &[String]) -> Result<(), Fail> {
     if h < 8 || w < 8 || md < 8 {
         return Err(Fail::Usage("synth: height, width and max-disp must be at least 8".into()));
     }
-    geostereo::data::write::write_synthetic(std::path::Path::new(&out), count, h, w, md as f32, seed)?;
+    geostereo::data::write::write_synthetic(std::path::Path::new(&out), &gen, count, h, w, md as f32, seed)?;
     println!("wrote {count} scenes to {out}");
     Ok(())
 }

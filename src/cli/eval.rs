@@ -1,7 +1,8 @@
 //! `geostereo eval`: disparity metrics of a stereo model on Middlebury-layout scene folders,
 //! KITTI 2015-layout folders or generated synthetic scenes, as a table or JSON.
-use super::predict::{infer, load_stereo, BUNDLED};
-use crate::data::{middlebury, synthetic};
+use super::predict::{infer, load_model, BUNDLED};
+use crate::data::middlebury;
+use crate::data::scene::Generator;
 use crate::error::{Error, Result};
 use crate::eval::metrics::{self, DisparityMetrics, NormalMetrics};
 use crate::io::pfm::FloatImage;
@@ -10,9 +11,11 @@ use std::path::{Path, PathBuf};
 
 pub struct EvalArgs {
     /// A Middlebury scene folder, a folder of them, a KITTI root (image_2 / image_3), or
-    /// `synthetic:N` for N held-out generated scenes.
+    /// `synthetic:N[:KIND]` for N held-out generated scenes (KIND: scenes, easy, hard, plane-box).
     pub data: String,
     pub weights: Option<PathBuf>,
+    /// Evaluate the stereo branch alone (normals: N_init only).
+    pub stereo_only: bool,
 }
 
 pub struct SceneResult {
@@ -21,15 +24,22 @@ pub struct SceneResult {
     /// Over non-occluded pixels, where the dataset marks them.
     pub noc: Option<DisparityMetrics>,
     /// N_init (D2N of the predicted disparity) against ground-truth normals, where there are any.
+    pub n_init: Option<NormalMetrics>,
+    /// The normal branch's normals against the ground truth (a model with a normal branch).
     pub normals: Option<NormalMetrics>,
 }
 
 fn scenes(data: &str, max_disp: f32) -> Result<Vec<middlebury::StereoSample>> {
-    if let Some(n) = data.strip_prefix("synthetic:") {
+    if let Some(spec) = data.strip_prefix("synthetic:") {
+        let (n, kind) = spec.split_once(':').unwrap_or((spec, "scenes"));
         let n: usize = n.parse().map_err(|_| Error::Argument { op: "eval".into(), msg: format!("synthetic:{n} needs a count") })?;
+        let gen = Generator::named(kind).ok_or_else(|| Error::Argument {
+            op: "eval".into(),
+            msg: format!("unknown synthetic kind '{kind}' (kinds: {})", Generator::NAMES.join(", ")),
+        })?;
         return Ok((0..n)
             .map(|k| {
-                let p = synthetic::plane_and_box(256, 384, max_disp, 0x5eed_0000 + k as u64);
+                let p = gen.pair(256, 384, max_disp, 0x5eed_0000 + k as u64);
                 let im = |d: Vec<f32>| FloatImage { channels: 3, height: p.height, width: p.width, data: d };
                 middlebury::StereoSample {
                     name: format!("synthetic-{k}"),
@@ -64,16 +74,17 @@ fn scenes(data: &str, max_disp: f32) -> Result<Vec<middlebury::StereoSample>> {
 
 pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
     let w = a.weights.clone().unwrap_or_else(|| PathBuf::from(BUNDLED));
-    let (net, p) = load_stereo(dev, &w)?;
-    let p = p.frozen();
+    let m = load_model(dev, &w, !a.stereo_only)?;
     let mut out = Vec::new();
-    for s in scenes(&a.data, net.config().max_disp() as f32)? {
+    for s in scenes(&a.data, m.stereo.config().max_disp() as f32)? {
         let Some(gt) = &s.disparity else { continue };
-        let [d, n] = infer(dev, &net, &p, &s.left, &s.right)?;
-        let all = metrics::disparity(&d, &gt.data, None);
-        let noc = s.nonoccluded.as_ref().map(|m| metrics::disparity(&d, &gt.data, Some(m)));
-        let normals = s.normals.as_ref().map(|g| metrics::normals(&n, &g.data, None));
-        out.push(SceneResult { name: s.name.clone(), all, noc, normals });
+        let inf = infer(dev, &m, &s.left, &s.right)?;
+        let d = &inf.disparity;
+        let all = metrics::disparity(d, &gt.data, None);
+        let noc = s.nonoccluded.as_ref().map(|m| metrics::disparity(d, &gt.data, Some(m)));
+        let n_init = s.normals.as_ref().map(|g| metrics::normals(&inf.n_init, &g.data, None));
+        let normals = s.normals.as_ref().zip(inf.normals.as_ref()).map(|(g, n)| metrics::normals(n, &g.data, None));
+        out.push(SceneResult { name: s.name.clone(), all, noc, n_init, normals });
     }
     if out.is_empty() {
         return Err(Error::Format { path: a.data.clone(), msg: "no scene with a ground-truth disparity".into() });
@@ -83,15 +94,25 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
 
 pub fn table(rs: &[SceneResult]) -> String {
     let mut s = format!(
-        "{:<20} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>9} {:>8}\n",
-        "scene", "EPE all", "D1 all", "bad2", "EPE noc", "D1 noc", "bad2", "N mean", "N <30"
+        "{:<20} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>9} {:>9} {:>9} {:>8}\n",
+        "scene", "EPE all", "D1 all", "bad2", "EPE noc", "D1 noc", "bad2", "Ninit", "N mean", "N median", "N <30"
     );
     let f = |m: Option<&DisparityMetrics>| {
         m.map_or(format!("{:>9} {:>8} {:>8}", "-", "-", "-"), |m| format!("{:>9.3} {:>7.2}% {:>7.2}%", m.epe, m.d1, m.bad2))
     };
-    let g = |m: Option<&NormalMetrics>| m.map_or(format!("{:>9} {:>8}", "-", "-"), |m| format!("{:>8.2}° {:>7.1}%", m.mean, m.within_30));
+    let deg = |m: Option<f64>| m.map_or(format!("{:>9}", "-"), |v| format!("{v:>8.2}°"));
     for r in rs {
-        s += &format!("{:<20} {} {} {}\n", r.name, f(Some(&r.all)), f(r.noc.as_ref()), g(r.normals.as_ref()));
+        let n = r.normals.as_ref();
+        s += &format!(
+            "{:<20} {} {} {} {} {} {}\n",
+            r.name,
+            f(Some(&r.all)),
+            f(r.noc.as_ref()),
+            deg(r.n_init.map(|m| m.mean)),
+            deg(n.map(|m| m.mean)),
+            deg(n.map(|m| m.median)),
+            n.map_or(format!("{:>8}", "-"), |m| format!("{:>7.1}%", m.within_30))
+        );
     }
     if rs.len() > 1 {
         let mean = |get: &dyn Fn(&SceneResult) -> Option<f64>| {
@@ -103,12 +124,13 @@ pub fn table(rs: &[SceneResult]) -> String {
             }
         };
         s += &format!(
-            "mean of {} scenes: EPE all {}, D1 all {} %, EPE noc {}, D1 noc {} %, normal mean error {} degrees\n",
+            "mean of {} scenes: EPE all {}, D1 all {} %, EPE noc {}, D1 noc {} %, N_init mean error {} degrees, normal branch mean error {} degrees\n",
             rs.len(),
             mean(&|r| Some(r.all.epe)),
             mean(&|r| Some(r.all.d1)),
             mean(&|r| r.noc.map(|m| m.epe)),
             mean(&|r| r.noc.map(|m| m.d1)),
+            mean(&|r| r.n_init.map(|m| m.mean)),
             mean(&|r| r.normals.map(|m| m.mean))
         );
     }
@@ -121,17 +143,21 @@ pub fn json(rs: &[SceneResult]) -> String {
     let items: Vec<String> = rs
         .iter()
         .map(|r| {
-            let n = r.normals.map_or("null".into(), |n| {
-                format!(
-                    "{{\"mean\": {:.4}, \"median\": {:.4}, \"within_11_25\": {:.4}, \"within_22_5\": {:.4}, \"within_30\": {:.4}}}",
-                    n.mean, n.median, n.within_11_25, n.within_22_5, n.within_30
-                )
-            });
+            let nm = |n: Option<NormalMetrics>| {
+                n.map_or("null".into(), |n| {
+                    format!(
+                        "{{\"mean\": {:.4}, \"median\": {:.4}, \"within_11_25\": {:.4}, \"within_22_5\": {:.4}, \"within_30\": {:.4}}}",
+                        n.mean, n.median, n.within_11_25, n.within_22_5, n.within_30
+                    )
+                })
+            };
             format!(
-                "{{\"scene\": {}, \"all\": {}, \"noc\": {}, \"normals\": {n}}}",
+                "{{\"scene\": {}, \"all\": {}, \"noc\": {}, \"n_init\": {}, \"normals\": {}}}",
                 serde_json::Value::from(r.name.clone()),
                 m(&r.all),
-                r.noc.as_ref().map_or("null".into(), m)
+                r.noc.as_ref().map_or("null".into(), m),
+                nm(r.n_init),
+                nm(r.normals)
             )
         })
         .collect();

@@ -1,13 +1,13 @@
 //! `geostereo predict`: disparity, normals, depth and a point cloud from a rectified pair.
 //! The pair is padded (replicated borders) to the model's stride and the results cropped back,
-//! so any image size works. Normals are N_init, D2N of the predicted disparity (the normal
-//! branch's refinement is used once a model with one is given).
+//! so any image size works. Normals come from the normal branch when the model folder has one
+//! (N_init, D2N of the predicted disparity, is written beside them), else they are N_init.
 use crate::error::{Error, Result};
 use crate::geometry::{depth_from_disparity, point_cloud, Intrinsics};
 use crate::io::image;
 use crate::io::pfm::{self, FloatImage};
-use crate::io::safetensors;
-use crate::models::stereo::{StereoBranch, StereoConfig};
+use crate::models::diffusion::normal::{geometry, NormalBranch, NormalParams};
+use crate::models::stereo::StereoBranch;
 use crate::nn::Params;
 use crate::ops::PadMode;
 use crate::tensor::Tensor;
@@ -24,6 +24,10 @@ pub struct PredictArgs {
     pub out: PathBuf,
     pub z_far: f32,
     pub ascii_ply: bool,
+    /// Skip the normal branch (normals are N_init).
+    pub stereo_only: bool,
+    /// DDIM steps of the normal branch.
+    pub normal_steps: usize,
 }
 
 /// The bundled default model (trained by this engine, see assets/model/README.md).
@@ -35,41 +39,74 @@ pub struct Report {
     pub files: Vec<PathBuf>,
 }
 
-/// A stereo model from a weights file whose metadata carries its config.
-pub fn load_stereo(dev: &Device, path: &Path) -> Result<(StereoBranch, Params)> {
-    let what = path.display().to_string();
-    let (host, meta) = safetensors::read(path)?;
-    let cfg = meta.get("geostereo.config").ok_or_else(|| Error::Format {
-        path: what.clone(),
-        msg: "no geostereo.config in the metadata (not a stereo weights file written by this engine)".into(),
-    })?;
-    let net = StereoBranch::new(&StereoConfig::from_json(&what, cfg)?);
-    let p = Params::from_host(dev, &what, host, net.specs())?;
-    Ok((net, p))
-}
+pub use crate::models::geostereo::load_stereo;
 
 fn to_tensor(dev: &Device, im: &FloatImage) -> Result<Tensor> {
     Tensor::from_slice(dev, &im.data, &[1, im.channels, im.height, im.width])
 }
 
-/// Disparity (H W) and N_init normals (3 H W) of a pair of equal size: padded with replicated
-/// borders to the model's stride, run in inference mode, cropped back.
-pub fn infer(dev: &Device, net: &StereoBranch, params: &Params, left: &FloatImage, right: &FloatImage) -> Result<[Vec<f32>; 2]> {
+/// A loaded model: the stereo branch and, when the model folder has one, the normal branch.
+pub struct Model {
+    pub stereo: StereoBranch,
+    pub stereo_params: Params,
+    pub normal: Option<(NormalBranch, NormalParams)>,
+    /// DDIM steps of the normal branch.
+    pub normal_steps: usize,
+}
+
+/// The stereo weights at `weights` and the normal branch of the folder they are in
+/// (`<folder>/normal/`, see `models::geostereo`) when it has one and `with_normal`.
+pub fn load_model(dev: &Device, weights: &Path, with_normal: bool) -> Result<Model> {
+    if !weights.is_file() {
+        return Err(Error::Io { path: weights.display().to_string(), msg: "no such weights file (pass --weights FILE)".into() });
+    }
+    let (stereo, p) = load_stereo(dev, weights)?;
+    let dir = weights.parent().unwrap_or(Path::new(".")).join("normal");
+    let normal = if with_normal && dir.join("unet/config.json").is_file() {
+        let (_, b, np) = crate::models::geostereo::load_normal(dev, &dir)?;
+        Some((b, NormalParams { unet: np.unet.frozen(), vae: np.vae.frozen() }))
+    } else {
+        None
+    };
+    Ok(Model { stereo, stereo_params: p.frozen(), normal, normal_steps: 2 })
+}
+
+/// What a model predicts for one pair, each (C, H, W) row-major at the input's size.
+pub struct Inference {
+    pub disparity: Vec<f32>,
+    /// D2N of the disparity.
+    pub n_init: Vec<f32>,
+    /// The normal branch's normals (None without one).
+    pub normals: Option<Vec<f32>>,
+}
+
+/// Runs a model on a pair of equal size: padded with replicated borders to the model's stride,
+/// run in inference mode, cropped back. The normal branch samples from fixed-seed noise, so a
+/// prediction is reproducible.
+pub fn infer(dev: &Device, m: &Model, left: &FloatImage, right: &FloatImage) -> Result<Inference> {
     let (h, w) = (left.height, left.width);
-    let m = net.config().size_multiple();
-    let (ph, pw) = (h.next_multiple_of(m), w.next_multiple_of(m));
+    let mult = m.stereo.config().size_multiple().max(8);
+    let (ph, pw) = (h.next_multiple_of(mult), w.next_multiple_of(mult));
     let pad = |x: Tensor| x.pad(&[0, (pw - w) as i64, 0, (ph - h) as i64], PadMode::Replicate, 0.0);
     let (l, r) = (pad(to_tensor(dev, left)?)?, pad(to_tensor(dev, right)?)?);
-    let max_disp = net.config().max_disp() as f32;
-    let (disp, normals) = dev.no_grad(|| -> Result<(Tensor, Tensor)> {
-        let d = net.forward(params, &l, &r)?.d_final.clamp(Some(0.0), None)?;
-        let n = d.d2n(max_disp, 1e-3, 3)?;
+    let max_disp = m.stereo.config().max_disp() as f32;
+    let outs = dev.no_grad(|| -> Result<Vec<Tensor>> {
+        let d = m.stereo.forward(&m.stereo_params, &l, &r)?.d_final.clamp(Some(0.0), None)?;
+        let (n_init, warped) = geometry(&r, &d, max_disp)?;
         let crop = |x: Tensor| x.slice(2, 0, h as i64, 1)?.slice(3, 0, w as i64, 1);
-        Ok((crop(d)?, crop(n)?))
+        let mut v = vec![crop(d)?, crop(n_init.clone())?];
+        if let Some((b, np)) = &m.normal {
+            let cond = b.condition(np, &l, &n_init, &warped)?;
+            let [_, c, lh, lw] = crate::ops::dims4("predict", "conditioning latents", &cond)?;
+            let mut rng = crate::data::texture::Rng::new(0x5a3d);
+            let noise: Vec<f32> = (0..c / 3 * lh * lw).map(|_| rng.normal()).collect();
+            let x_t = Tensor::from_slice(dev, &noise, &[1, c / 3, lh, lw])?;
+            v.push(crop(b.sample(np, &x_t, &cond, &b.context(dev, 1)?, m.normal_steps)?)?);
+        }
+        Ok(v)
     })?;
-    let mut v = dev.read(&[&disp, &normals])?;
-    let n = v.pop().expect("normals");
-    Ok([v.pop().expect("disparity"), n])
+    let mut v = dev.read(&outs.iter().collect::<Vec<_>>())?.into_iter();
+    Ok(Inference { disparity: v.next().expect("disparity"), n_init: v.next().expect("N_init"), normals: v.next() })
 }
 
 pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
@@ -96,17 +133,14 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
     }
     let k = a.intrinsics.as_ref().map(Intrinsics::load).transpose()?;
     let wpath = a.weights.clone().unwrap_or_else(|| PathBuf::from(BUNDLED));
-    if !wpath.is_file() {
-        return Err(Error::Io { path: wpath.display().to_string(), msg: "no such weights file (pass --weights FILE)".into() });
-    }
-    let (net, params) = load_stereo(dev, &wpath)?;
-    let params = params.frozen();
+    let mut model = load_model(dev, &wpath, !a.stereo_only)?;
+    model.normal_steps = a.normal_steps;
     lap("read inputs and model", &mut stages);
 
     let (h, w) = (left.height, left.width);
-    let max_disp = net.config().max_disp() as f32;
-    let vals = infer(dev, &net, &params, &left, &right)?;
-    lap("stereo branch and D2N", &mut stages);
+    let max_disp = model.stereo.config().max_disp() as f32;
+    let inf = infer(dev, &model, &left, &right)?;
+    lap(if model.normal.is_some() { "stereo branch, D2N, warp and normal branch" } else { "stereo branch and D2N" }, &mut stages);
 
     std::fs::create_dir_all(&a.out).map_err(|e| Error::Io { path: a.out.display().to_string(), msg: e.to_string() })?;
     let mut files = Vec::new();
@@ -115,13 +149,23 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
         files.push(p.clone());
         p
     };
-    let [dv, nv] = vals;
-    let d = FloatImage { channels: 1, height: h, width: w, data: dv };
-    let n = FloatImage { channels: 3, height: h, width: w, data: nv };
+    let d = FloatImage { channels: 1, height: h, width: w, data: inf.disparity };
+    let n_init = FloatImage { channels: 3, height: h, width: w, data: inf.n_init };
     pfm::write(out("disparity.pfm"), &d)?;
     image::write_disparity_png(out("disparity.png"), &d, Some(max_disp))?;
-    pfm::write(out("normals.pfm"), &n)?;
-    image::write_normals_png(out("normals.png"), &n)?;
+    match inf.normals {
+        Some(nv) => {
+            let n = FloatImage { channels: 3, height: h, width: w, data: nv };
+            pfm::write(out("normals.pfm"), &n)?;
+            image::write_normals_png(out("normals.png"), &n)?;
+            pfm::write(out("normals_init.pfm"), &n_init)?;
+            image::write_normals_png(out("normals_init.png"), &n_init)?;
+        }
+        None => {
+            pfm::write(out("normals.pfm"), &n_init)?;
+            image::write_normals_png(out("normals.png"), &n_init)?;
+        }
+    }
     if let Some(k) = k {
         let depth = depth_from_disparity(&d.data, &k);
         pfm::write(out("depth.pfm"), &FloatImage { channels: 1, height: h, width: w, data: depth.clone() })?;

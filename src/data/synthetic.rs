@@ -1,7 +1,8 @@
-//! Seeded synthetic stereo pairs with exact ground truth: a textured slanted plane behind a
-//! textured fronto-parallel box. Both textures are procedural (value noise and a sinusoid), so the
-//! right view is rendered exactly: a right pixel u' shows the surface whose left-view point maps
-//! to it, the nearer one (the box) where both do.
+//! Seeded synthetic stereo pairs with exact ground truth. `plane_and_box` is the simplest scene (a
+//! textured slanted plane behind a fronto-parallel box, solved in closed form: a right pixel u'
+//! shows the surface whose left-view point maps to it, the nearer one where both do); the
+//! ray-traced scenes of many shapes and the hard cases are in `scene`.
+use super::texture::{Noise, Rng};
 
 /// One rectified pair: images (3, H, W) in [0, 1], row-major; disparity (H, W) of the left view
 /// in pixels; `visible` 1 where the left pixel is seen in the right view (not occluded, inside).
@@ -20,75 +21,10 @@ pub struct Pair {
     pub intrinsics: crate::geometry::Intrinsics,
 }
 
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f32 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (self.0 >> 40) as f32 / (1u64 << 24) as f32
-    }
-    fn range(&mut self, a: f32, b: f32) -> f32 {
-        a + (b - a) * self.next()
-    }
-}
-
-/// Colour texture: value noise (random values on grids of 5 to 32 pixels, bilinearly
-/// interpolated, summed over octaves) plus one sinusoid; aperiodic, so that matching is unique.
-struct Texture {
-    octaves: Vec<(f32, usize, Vec<[f32; 3]>)>, // (cell size, grid width, values)
-    wave: [f32; 6],                            // fx, fy, phase, r, g, b amplitudes
-    base: [f32; 3],
-}
-
-const GRID: usize = 64;
-
-impl Texture {
-    fn new(rng: &mut Rng) -> Texture {
-        let octaves = [5.0f32, 12.0, 32.0]
-            .iter()
-            .map(|&cell| {
-                let cell = cell * rng.range(0.8, 1.25);
-                let amp = rng.range(0.08, 0.2);
-                let vals = (0..GRID * GRID).map(|_| [0, 1, 2].map(|_| (rng.next() - 0.5) * amp)).collect();
-                (cell, GRID, vals)
-            })
-            .collect();
-        let (f, a) = (rng.range(0.05, 0.4), rng.range(0.0, std::f32::consts::TAU));
-        let wave = [
-            f * a.cos(),
-            f * a.sin(),
-            rng.range(0.0, std::f32::consts::TAU),
-            rng.range(0.0, 0.06),
-            rng.range(0.0, 0.06),
-            rng.range(0.0, 0.06),
-        ];
-        Texture { octaves, wave, base: [rng.range(0.3, 0.7), rng.range(0.3, 0.7), rng.range(0.3, 0.7)] }
-    }
-    fn at(&self, x: f32, y: f32) -> [f32; 3] {
-        let mut c = self.base;
-        for (cell, n, vals) in &self.octaves {
-            let (gx, gy) = ((x / cell).rem_euclid(*n as f32 - 1.0), (y / cell).rem_euclid(*n as f32 - 1.0));
-            let (ix, iy) = (gx.floor() as usize, gy.floor() as usize);
-            let (fx, fy) = (gx - ix as f32, gy - iy as f32);
-            let v = |i: usize, j: usize| vals[(j.min(n - 1)) * n + i.min(n - 1)];
-            let (a, b, cc, d) = (v(ix, iy), v(ix + 1, iy), v(ix, iy + 1), v(ix + 1, iy + 1));
-            for k in 0..3 {
-                c[k] += (a[k] * (1.0 - fx) + b[k] * fx) * (1.0 - fy) + (cc[k] * (1.0 - fx) + d[k] * fx) * fy;
-            }
-        }
-        let w = &self.wave;
-        let s = (w[0] * x + w[1] * y + w[2]).sin();
-        for k in 0..3 {
-            c[k] += w[3 + k] * s;
-        }
-        c.map(|v| v.clamp(0.0, 1.0))
-    }
-}
-
 /// A plane d = d0 + a u + b v behind a box of disparity `box_d` over [x0, x1) x [y0, y1) of the
 /// left view, disparities within [2, max_disp - 4].
 pub fn plane_and_box(height: usize, width: usize, max_disp: f32, seed: u64) -> Pair {
-    let mut rng = Rng(seed.wrapping_mul(0x9e3779b97f4a7c15) ^ 0x5eed);
+    let mut rng = Rng::new(seed);
     let (hf, wf) = (height as f32, width as f32);
     let lo = 2.0f32;
     let hi = (max_disp - 4.0).max(lo + 1.0);
@@ -99,7 +35,7 @@ pub fn plane_and_box(height: usize, width: usize, max_disp: f32, seed: u64) -> P
     let (bw, bh) = (rng.range(0.25, 0.4) * wf, rng.range(0.3, 0.5) * hf);
     let (x0, y0) = (rng.range(0.35 * wf, wf - bw), rng.range(0.1 * hf, hf - bh - 0.1 * hf));
     let (x1, y1) = (x0 + bw, y0 + bh);
-    let (back, front) = (Texture::new(&mut rng), Texture::new(&mut rng));
+    let (back, front) = (Noise::new(&mut rng), Noise::new(&mut rng));
     let in_box = |x: f32, y: f32| x >= x0 && x < x1 && y >= y0 && y < y1;
     let n = height * width;
     let (mut left, mut right) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
@@ -158,4 +94,41 @@ pub fn plane_and_box(height: usize, width: usize, max_disp: f32, seed: u64) -> P
         }
     }
     Pair { height, width, left, right, disparity, disparity_right, visible, normals, intrinsics: k }
+}
+
+impl Pair {
+    /// The `height` x `width` window at (x0, y0): a crop of every map, the principal point moved,
+    /// and pixels whose right-view match leaves the window marked not visible.
+    pub fn crop(&self, x0: usize, y0: usize, height: usize, width: usize) -> Pair {
+        assert!(x0 + width <= self.width && y0 + height <= self.height, "crop inside the pair");
+        let win = |src: &[f32], channels: usize| {
+            let mut out = Vec::with_capacity(channels * height * width);
+            for c in 0..channels {
+                for v in 0..height {
+                    let row = c * self.height * self.width + (y0 + v) * self.width + x0;
+                    out.extend_from_slice(&src[row..row + width]);
+                }
+            }
+            out
+        };
+        let disparity = win(&self.disparity, 1);
+        let mut visible = win(&self.visible, 1);
+        for (i, vis) in visible.iter_mut().enumerate() {
+            if ((i % width) as f32) < disparity[i] {
+                *vis = 0.0;
+            }
+        }
+        let k = self.intrinsics;
+        Pair {
+            height,
+            width,
+            left: win(&self.left, 3),
+            right: win(&self.right, 3),
+            disparity,
+            disparity_right: win(&self.disparity_right, 1),
+            visible,
+            normals: win(&self.normals, 3),
+            intrinsics: crate::geometry::Intrinsics { cx: k.cx - x0 as f64, cy: k.cy - y0 as f64, ..k },
+        }
+    }
 }

@@ -1,15 +1,15 @@
 //! Writes generated scenes to disk in the Middlebury 2014 layout (im0.png, im1.png, disp0.pfm,
 //! disp1.pfm, calib.txt, mask0nocc.png) plus normals0.pfm, so that `geostereo eval` and other tools read them.
-use super::synthetic;
+use super::scene::Generator;
 use crate::error::{Error, Result};
 use crate::io::image;
 use crate::io::pfm::{self, FloatImage};
 use std::path::Path;
 
-/// Scenes `seed .. seed + count` of size `height` x `width` into `dir/scene-NNNN/`.
-pub fn write_synthetic(dir: &Path, count: usize, height: usize, width: usize, max_disp: f32, seed: u64) -> Result<()> {
+/// Scenes `seed .. seed + count` of `gen` of size `height` x `width` into `dir/scene-NNNN/`.
+pub fn write_synthetic(dir: &Path, gen: &Generator, count: usize, height: usize, width: usize, max_disp: f32, seed: u64) -> Result<()> {
     for k in 0..count {
-        let p = synthetic::plane_and_box(height, width, max_disp, seed + k as u64);
+        let p = gen.pair(height, width, max_disp, seed + k as u64);
         let d = dir.join(format!("scene-{k:04}"));
         std::fs::create_dir_all(&d).map_err(|e| Error::Io { path: d.display().to_string(), msg: e.to_string() })?;
         let rgb = |data: &[f32]| FloatImage { channels: 3, height, width, data: data.to_vec() };

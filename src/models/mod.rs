@@ -1,4 +1,6 @@
 //! The paper's networks, written with `crate::nn` on the graph executor: the stereo branches
-//! (`stereo`) and the diffusion normal branch's U-Net, VAEs and scheduler (`diffusion`).
+//! (`stereo`), the diffusion normal branch's U-Net, VAEs and scheduler (`diffusion`), and the
+//! whole model as a folder (`geostereo`).
 pub mod diffusion;
+pub mod geostereo;
 pub mod stereo;

@@ -1,22 +1,49 @@
-//! `geostereo train --config FILE`: the stereo stage of the paper's training on seeded synthetic
-//! pairs (the normal branch and the joint stage build on the same loop). Smooth-L1 on D_init and
-//! gamma-weighted on each GRU iterate, AdamW, constant learning rate then x0.1 at 80 % of the
-//! steps, gradient clipping, colour jitter (asymmetric on the right image), periodic validation
-//! EPE on held-out scenes, atomic checkpoints (weights + AdamW moments + step) that resume
-//! exactly: the data of step i depends only on (seed, i).
-use crate::data::synthetic;
+//! `geostereo train --config FILE`: the paper's training on seeded synthetic scenes, in stages:
+//! `stereo` (the stereo branch: smooth-L1 on D_init and gamma-weighted on each GRU iterate),
+//! `vae` (the normal branch's autoencoder: L1 reconstruction of normal maps and images),
+//! `normal` (the U-Net's latent x0 loss, conditioned on the frozen stereo branch's N_init and
+//! warped right view) and `joint` (L = L_disp + lambda_norm L_norm, the normal loss reaching the
+//! stereo branch through D2N and the warp). Each stage: AdamW, constant learning rate then x0.1
+//! at 80 % of the steps, gradient clipping, random crops and colour jitter (asymmetric on the
+//! right image), periodic validation on held-out scenes, atomic checkpoints (weights + AdamW
+//! moments + step) that resume exactly (the data of step i depends only on (seed, i)), and a
+//! model folder (see `models::geostereo`) at the end, which the next stage starts from.
+pub mod checkpoint;
+pub mod normal;
+
+use crate::data::scene::{Generator, SceneConfig};
+use crate::data::synthetic::Pair;
+use crate::data::texture::Rng;
 use crate::error::{Error, Result};
-use crate::io::safetensors::{self, HostTensor};
+use crate::models::geostereo::NormalSpec;
 use crate::models::stereo::{StereoBranch, StereoConfig};
 use crate::nn::Params;
 use crate::optim::{clip_grad_norm, AdamW};
 use crate::tensor::Tensor;
 use crate::Device;
+use checkpoint::Group;
 use serde::Deserialize;
-use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Stage {
+    Stereo,
+    Vae,
+    Normal,
+    Joint,
+}
+
+/// The diffusers configs of a normal branch to build (stages `vae` and `normal`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NormalJson {
+    pub unet: serde_json::Value,
+    pub vae: serde_json::Value,
+    pub scheduler: serde_json::Value,
+}
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -24,8 +51,18 @@ pub struct TrainConfig {
     /// "geostereo-train", version 1.
     pub format: String,
     pub version: u32,
-    /// A stereo config: {"branch": "light", "config": {...}} or {"branch": "light", "size": "tiny"}.
-    pub model: serde_json::Value,
+    #[serde(default = "stereo_stage")]
+    pub stage: Stage,
+    /// A stereo config, {"branch": "light", "config": {...}} or {"branch": "light", "size": "tiny"}:
+    /// the stereo stage's network when it does not start from `init`.
+    #[serde(default)]
+    pub model: Option<serde_json::Value>,
+    /// The normal branch's diffusers configs (stages `vae` and `normal`).
+    #[serde(default)]
+    pub normal: Option<NormalJson>,
+    /// A model folder to start from (relative to the config file), e.g. the previous stage's output.
+    #[serde(default)]
+    pub init: Option<PathBuf>,
     pub height: usize,
     pub width: usize,
     pub steps: usize,
@@ -38,6 +75,9 @@ pub struct TrainConfig {
     pub gamma: f32,
     #[serde(default = "one")]
     pub lambda_init: f32,
+    /// The weight of the normal loss in the joint stage.
+    #[serde(default = "one")]
+    pub lambda_norm: f32,
     #[serde(default)]
     pub seed: u64,
     #[serde(default = "hundred")]
@@ -49,10 +89,28 @@ pub struct TrainConfig {
     /// Colour jitter amplitude (brightness and contrast, per image).
     #[serde(default)]
     pub jitter: f32,
+    /// The scene generator: scenes | easy | hard | plane-box.
+    #[serde(default = "scenes")]
+    pub data: String,
+    /// Overrides the generator's mix (for `scenes`).
+    #[serde(default)]
+    pub scene: Option<SceneConfig>,
+    /// Random crops: the scene is rendered up to (1 + crop) times larger and a window taken.
+    #[serde(default)]
+    pub crop: f32,
+    /// DDIM steps when validating the normal branch.
+    #[serde(default = "one_step")]
+    pub sample_steps: usize,
 }
 
+fn stereo_stage() -> Stage {
+    Stage::Stereo
+}
 fn one() -> f32 {
     1.0
+}
+fn one_step() -> usize {
+    1
 }
 fn gamma() -> f32 {
     0.9
@@ -63,37 +121,67 @@ fn hundred() -> usize {
 fn eight() -> usize {
     8
 }
+fn scenes() -> String {
+    "scenes".into()
+}
 
 impl TrainConfig {
     pub fn load(path: &Path) -> Result<TrainConfig> {
         let what = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| Error::Io { path: what.clone(), msg: e.to_string() })?;
-        let c: TrainConfig =
+        let mut c: TrainConfig =
             serde_json::from_str(&text).map_err(|e| Error::Format { path: what.clone(), msg: format!("bad training config: {e}") })?;
+        let bad = |msg: String| Err(Error::Format { path: what.clone(), msg });
         if c.format != "geostereo-train" || c.version != 1 {
-            return Err(Error::Format {
-                path: what,
-                msg: format!("format must be geostereo-train version 1, got {} version {}", c.format, c.version),
-            });
+            return bad(format!("format must be geostereo-train version 1, got {} version {}", c.format, c.version));
         }
         if c.steps == 0 || c.lr.is_nan() || c.lr <= 0.0 || c.height == 0 || c.width == 0 || c.val_every == 0 || c.checkpoint_every == 0 {
-            return Err(Error::Format {
-                path: what,
-                msg: "steps, lr, height, width, val_every and checkpoint_every must be positive".into(),
-            });
+            return bad("steps, lr, height, width, val_every and checkpoint_every must be positive".into());
+        }
+        if !(0.0..=4.0).contains(&c.crop) || c.sample_steps == 0 {
+            return bad(format!("crop must be within [0, 4] and sample_steps positive, got {} and {}", c.crop, c.sample_steps));
+        }
+        if Generator::named(&c.data).is_none() {
+            return bad(format!("unknown data '{}' (generators: {})", c.data, Generator::NAMES.join(", ")));
+        }
+        let needs = match c.stage {
+            Stage::Stereo => (c.model.is_none() && c.init.is_none()).then_some("a model (or an init folder)"),
+            Stage::Vae => c.normal.is_none().then_some("normal configs"),
+            Stage::Normal => (c.normal.is_none() || c.init.is_none()).then_some("normal configs and an init folder (stereo and vae)"),
+            Stage::Joint => c.init.is_none().then_some("an init folder (a whole model)"),
+        };
+        if let Some(n) = needs {
+            return bad(format!("the {:?} stage needs {n}", c.stage).to_lowercase());
+        }
+        if let Some(init) = &c.init {
+            if init.is_relative() {
+                c.init = Some(path.parent().unwrap_or(Path::new(".")).join(init));
+            }
         }
         Ok(c)
     }
 
     pub fn stereo(&self, what: &str) -> Result<StereoConfig> {
-        match (self.model.get("branch").and_then(|b| b.as_str()), self.model.get("size").and_then(|s| s.as_str())) {
+        let model = self.model.clone().ok_or_else(|| Error::Format { path: what.into(), msg: "no model config".into() })?;
+        match (model.get("branch").and_then(|b| b.as_str()), model.get("size").and_then(|s| s.as_str())) {
             (Some(b), Some(s)) => StereoConfig::named(b, s),
             _ => {
-                let mut v = self.model.clone();
+                let mut v = model;
                 v["format"] = "geostereo-stereo".into();
                 v["version"] = 1.into();
                 StereoConfig::from_json(what, &v.to_string())
             }
+        }
+    }
+
+    pub fn normal_spec(&self) -> Option<NormalSpec> {
+        self.normal.as_ref().map(|n| NormalSpec { unet: n.unet.clone(), vae: n.vae.clone(), scheduler: n.scheduler.clone() })
+    }
+
+    fn generator(&self) -> Generator {
+        match (Generator::named(&self.data).expect("checked at load"), &self.scene) {
+            (Generator::Scenes(_), Some(s)) => Generator::Scenes(s.clone()),
+            (g, _) => g,
         }
     }
 }
@@ -122,9 +210,36 @@ fn jitter(img: &[f32], amp: f32, seed: u64) -> Vec<f32> {
     img.iter().map(|v| ((v - 0.5) * c + 0.5 + b).clamp(0.0, 1.0)).collect()
 }
 
-/// Training pair `i` (the same for a given seed whatever the resume point).
-fn pair(c: &TrainConfig, max_disp: f32, i: u64) -> synthetic::Pair {
-    synthetic::plane_and_box(c.height, c.width, max_disp, c.seed.wrapping_mul(1_000_003).wrapping_add(i))
+/// Training pair `i` (the same for a given seed whatever the resume point): rendered up to
+/// (1 + crop) times larger, a random window of the training size.
+fn pair(c: &TrainConfig, max_disp: f32, i: u64) -> Pair {
+    let seed = c.seed.wrapping_mul(1_000_003).wrapping_add(i);
+    let gen = c.generator();
+    if c.crop == 0.0 {
+        return gen.pair(c.height, c.width, max_disp, seed);
+    }
+    let mut r = Rng::new(seed ^ 0xc409);
+    let s = 1.0 + c.crop * r.next();
+    let (h, w) = ((c.height as f32 * s) as usize, (c.width as f32 * s) as usize);
+    let p = gen.pair(h.max(c.height), w.max(c.width), max_disp, seed);
+    let (x0, y0) = (r.below(p.width - c.width + 1), r.below(p.height - c.height + 1));
+    p.crop(x0, y0, c.height, c.width)
+}
+
+/// A held-out validation scene (never a training seed), whole, at the training size.
+fn val_pair(c: &TrainConfig, max_disp: f32, k: usize) -> Pair {
+    c.generator().pair(c.height, c.width, max_disp, u64::MAX - k as u64)
+}
+
+/// The pair's tensors: jittered left and right (1, 3, H, W), disparity (1, 1, H, W), normals (1, 3, H, W).
+fn tensors(dev: &Device, s: &Pair, amp: f32, step: usize) -> Result<[Tensor; 4]> {
+    let (h, w) = (s.height, s.width);
+    Ok([
+        Tensor::from_slice(dev, &jitter(&s.left, amp, 2 * step as u64), &[1, 3, h, w])?,
+        Tensor::from_slice(dev, &jitter(&s.right, amp, 2 * step as u64 + 1), &[1, 3, h, w])?,
+        Tensor::from_slice(dev, &s.disparity, &[1, 1, h, w])?,
+        Tensor::from_slice(dev, &s.normals, &[1, 3, h, w])?,
+    ])
 }
 
 /// Mean EPE of D_final over the visible pixels of `n` held-out scenes.
@@ -132,7 +247,7 @@ pub fn validate(dev: &Device, net: &StereoBranch, p: &Params, c: &TrainConfig, n
     let frozen = p.frozen();
     let mut total = 0.0;
     for k in 0..n {
-        let s = pair(c, net.config().max_disp() as f32, u64::MAX - k as u64);
+        let s = val_pair(c, net.config().max_disp() as f32, k);
         let (h, w) = (s.height, s.width);
         let l = Tensor::from_slice(dev, &s.left, &[1, 3, h, w])?;
         let r = Tensor::from_slice(dev, &s.right, &[1, 3, h, w])?;
@@ -140,36 +255,6 @@ pub fn validate(dev: &Device, net: &StereoBranch, p: &Params, c: &TrainConfig, n
         total += crate::eval::metrics::disparity(&d, &s.disparity, Some(&s.visible)).epe;
     }
     Ok(total / n.max(1) as f64)
-}
-
-/// Writes weights, AdamW moments and the step atomically (`<path>`), with the model config.
-fn save_checkpoint(path: &Path, net: &StereoBranch, p: &Params, opt: &AdamW) -> Result<()> {
-    let dev = p.iter().next().map(|(_, t)| t.device().clone()).expect("a parameter");
-    let mut names = Vec::new();
-    let mut ts = Vec::new();
-    for (k, t) in p.iter() {
-        names.push(k.clone());
-        ts.push(t.clone());
-    }
-    for (k, t) in opt.state() {
-        names.push(format!("adamw.{k}"));
-        ts.push(t.clone());
-    }
-    let vals = dev.read(&ts.iter().collect::<Vec<_>>())?;
-    let host: BTreeMap<String, HostTensor> =
-        names.into_iter().zip(ts.iter().zip(vals)).map(|(n, (t, d))| (n, HostTensor { shape: t.shape().to_vec(), data: d })).collect();
-    let meta = [("geostereo.config".to_string(), net.config().to_json()), ("geostereo.step".to_string(), opt.step.to_string())]
-        .into_iter()
-        .collect();
-    safetensors::write(path, &host, Some(meta))
-}
-
-/// The weights of a checkpoint without the optimizer state (what `predict` loads).
-pub fn export_weights(checkpoint: &Path, out: &Path) -> Result<()> {
-    let (mut host, meta) = safetensors::read(checkpoint)?;
-    host.retain(|k, _| !k.starts_with("adamw."));
-    let keep = meta.into_iter().filter(|(k, _)| k == "geostereo.config").collect();
-    safetensors::write(out, &host, Some(keep))
 }
 
 /// One training step of a stereo branch, recorded (nothing runs): forward, `StereoOutput::loss`,
@@ -202,77 +287,137 @@ pub struct TrainArgs {
     pub resume: bool,
 }
 
-/// Trains; writes `<out>/checkpoint.safetensors`, `<out>/stereo.safetensors` and appends to
-/// `<out>/train.log`.
-pub fn train(dev: &Device, a: &TrainArgs) -> Result<()> {
-    let c = TrainConfig::load(&a.config)?;
-    let cfg = c.stereo(&a.config.display().to_string())?;
-    let net = StereoBranch::new(&cfg);
+/// The training log: printed and appended to `<out>/train.log`.
+pub(crate) struct Log(std::fs::File);
+
+impl Log {
+    fn open(out: &Path) -> Result<Log> {
+        let path = out.join("train.log");
+        let f = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&path)
+            .map_err(|e| Error::Io { path: path.display().to_string(), msg: e.to_string() })?;
+        Ok(Log(f))
+    }
+    pub(crate) fn line(&mut self, s: String) {
+        eprintln!("{s}");
+        let _ = writeln!(self.0, "{s}");
+    }
+}
+
+/// What a stage does each step, around the shared loop: record one step and return its loss.
+pub(crate) trait Trainer {
+    fn groups(&mut self) -> &mut [Group];
+    fn step(&mut self, dev: &Device, c: &TrainConfig, step: usize) -> Result<Tensor>;
+    /// Validation metrics, printed as `name value`.
+    fn validate(&mut self, dev: &Device, c: &TrainConfig) -> Result<Vec<(&'static str, f64)>>;
+    /// Writes the model folder.
+    fn export(&mut self, out: &Path) -> Result<()>;
+}
+
+/// The loop shared by every stage: learning rate, step, realize, progress line (loss, it/s,
+/// ETA), validation, checkpoints, resume.
+pub(crate) fn run(dev: &Device, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn Trainer) -> Result<()> {
     std::fs::create_dir_all(&a.out).map_err(|e| Error::Io { path: a.out.display().to_string(), msg: e.to_string() })?;
     let ckpt = a.out.join("checkpoint.safetensors");
-    let mut opt = AdamW::new(c.lr);
-    opt.weight_decay = c.weight_decay;
-    let mut params = if a.resume && ckpt.is_file() {
-        let (mut host, meta) = safetensors::read(&ckpt)?;
-        let moments: BTreeMap<String, HostTensor> =
-            host.iter().filter(|(k, _)| k.starts_with("adamw.")).map(|(k, v)| (k["adamw.".len()..].to_string(), v.clone())).collect();
-        host.retain(|k, _| !k.starts_with("adamw."));
-        let p = Params::from_host(dev, &ckpt.display().to_string(), host, net.specs())?;
-        opt.step = meta.get("geostereo.step").and_then(|s| s.parse().ok()).unwrap_or(0);
-        for (k, m) in moments {
-            opt.set_state(&k, Tensor::from_slice(dev, &m.data, &m.shape)?);
-        }
-        p
-    } else {
-        Params::init(dev, net.specs(), c.seed)?
-    };
-    let mut log = std::fs::OpenOptions::new()
-        .create(true)
-        .append(true)
-        .open(a.out.join("train.log"))
-        .map_err(|e| Error::Io { path: a.out.join("train.log").display().to_string(), msg: e.to_string() })?;
-    let mut logln = |s: String| {
-        eprintln!("{s}");
-        let _ = writeln!(log, "{s}");
-    };
-    logln(format!("train: {} params, {} steps from step {}, config {}", params.num_elements(), c.steps, opt.step, a.config.display()));
-    let max_disp = cfg.max_disp() as f32;
+    if a.resume && ckpt.is_file() {
+        checkpoint::load(dev, &ckpt, stage.groups())?;
+    }
+    let mut log = Log::open(&a.out)?;
+    let count: usize = stage.groups().iter().map(|g| g.params.num_elements()).sum();
+    let first = stage.groups()[0].opt.step as usize;
+    log.line(format!("train {:?}: {count} trained params, {} steps from step {first}, config {}", c.stage, c.steps, a.config.display()));
     let t0 = Instant::now();
-    let first = opt.step as usize;
     let mut ema = None;
-    while (opt.step as usize) < c.steps {
-        let step = opt.step as usize;
-        opt.lr = lr_at(&c, step);
-        let s = pair(&c, max_disp, step as u64);
-        let (h, w) = (s.height, s.width);
-        let l = Tensor::from_slice(dev, &jitter(&s.left, c.jitter, 2 * step as u64), &[1, 3, h, w])?;
-        let r = Tensor::from_slice(dev, &jitter(&s.right, c.jitter, 2 * step as u64 + 1), &[1, 3, h, w])?;
-        let gt = Tensor::from_slice(dev, &s.disparity, &[1, 1, h, w])?;
-        let total = self::step(&net, &mut params, &mut opt, [&l, &r, &gt], c.lambda_init, c.gamma, c.clip)?;
-        let v = realize(dev, &params, &total)?;
+    while (stage.groups()[0].opt.step as usize) < c.steps {
+        let step = stage.groups()[0].opt.step as usize;
+        for g in stage.groups().iter_mut() {
+            g.opt.lr = lr_at(c, step) * g.lr_scale;
+        }
+        let total = stage.step(dev, c, step)?;
+        let all: Vec<Tensor> = stage.groups().iter().flat_map(|g| g.params.iter().map(|(_, t)| t.clone()).collect::<Vec<_>>()).collect();
+        let v = dev.run_and_read(&all.iter().collect::<Vec<_>>(), &[&total])?[0][0];
         if !v.is_finite() {
             return Err(Error::NonFinite { what: format!("the training loss at step {step}") });
         }
         ema = Some(ema.map_or(v, |e: f32| 0.98 * e + 0.02 * v));
-        let done = opt.step as usize;
+        let done = step + 1;
         let rate = (done - first) as f64 / t0.elapsed().as_secs_f64().max(1e-9);
         let eta = (c.steps - done) as f64 / rate.max(1e-9);
         eprint!("\rstep {done}/{} loss {:.4} {:.2} it/s ETA {:.0} s   ", c.steps, ema.unwrap_or(v), rate, eta);
         if done.is_multiple_of(c.val_every) || done == c.steps {
-            let epe = validate(dev, &net, &params, &c, c.val_pairs)?;
+            let m = stage.validate(dev, c)?;
             eprintln!();
-            logln(format!(
-                "step {done} loss {:.4} lr {:.2e} val_epe {epe:.3} ({:.1} s)",
+            let metrics: Vec<String> = m.iter().map(|(k, v)| format!("{k} {v:.3}")).collect();
+            log.line(format!(
+                "step {done} loss {:.4} lr {:.2e} {} ({:.1} s)",
                 ema.unwrap_or(v),
-                opt.lr,
+                lr_at(c, step),
+                metrics.join(" "),
                 t0.elapsed().as_secs_f64()
             ));
         }
         if done.is_multiple_of(c.checkpoint_every) || done == c.steps {
-            save_checkpoint(&ckpt, &net, &params, &opt)?;
+            checkpoint::save(&ckpt, stage.groups())?;
         }
     }
-    export_weights(&ckpt, &a.out.join("stereo.safetensors"))?;
-    logln(format!("done: {}", a.out.join("stereo.safetensors").display()));
+    stage.export(&a.out)?;
+    log.line(format!("done: model folder {}", a.out.display()));
     Ok(())
+}
+
+/// The stereo stage.
+struct StereoStage {
+    net: StereoBranch,
+    groups: Vec<Group>,
+    /// The normal branch of the init folder, carried into the output folder unchanged.
+    carry: Option<PathBuf>,
+}
+
+impl Trainer for StereoStage {
+    fn groups(&mut self) -> &mut [Group] {
+        &mut self.groups
+    }
+    fn step(&mut self, dev: &Device, c: &TrainConfig, i: usize) -> Result<Tensor> {
+        let s = pair(c, self.net.config().max_disp() as f32, i as u64);
+        let [l, r, gt, _] = tensors(dev, &s, c.jitter, i)?;
+        let g = &mut self.groups[0];
+        step(&self.net, &mut g.params, &mut g.opt, [&l, &r, &gt], c.lambda_init, c.gamma, c.clip)
+    }
+    fn validate(&mut self, dev: &Device, c: &TrainConfig) -> Result<Vec<(&'static str, f64)>> {
+        Ok(vec![("val_epe", validate(dev, &self.net, &self.groups[0].params, c, c.val_pairs)?)])
+    }
+    fn export(&mut self, out: &Path) -> Result<()> {
+        checkpoint::export_stereo(&out.join("checkpoint.safetensors"), "", &out.join("stereo.safetensors"))?;
+        if let Some(n) = &self.carry {
+            checkpoint::copy_dir(n, &out.join("normal"))?;
+        }
+        Ok(())
+    }
+}
+
+/// Trains the configured stage; writes `<out>/checkpoint.safetensors`, the model folder
+/// (`<out>/stereo.safetensors`, `<out>/normal/...`) and appends to `<out>/train.log`.
+pub fn train(dev: &Device, a: &TrainArgs) -> Result<()> {
+    let c = TrainConfig::load(&a.config)?;
+    match c.stage {
+        Stage::Stereo => {
+            let (net, params, carry) = match &c.init {
+                Some(dir) => {
+                    let (net, p) = crate::models::geostereo::load_stereo(dev, &dir.join("stereo.safetensors"))?;
+                    let n = dir.join("normal");
+                    (net, p, n.is_dir().then_some(n))
+                }
+                None => {
+                    let net = StereoBranch::new(&c.stereo(&a.config.display().to_string())?);
+                    let p = Params::init(dev, net.specs(), c.seed)?;
+                    (net, p, None)
+                }
+            };
+            let group = Group::new("", params, &c, Some(net.config().to_json()));
+            run(dev, &c, a, &mut StereoStage { net, groups: vec![group], carry })
+        }
+        Stage::Vae | Stage::Normal | Stage::Joint => normal::train(dev, &c, a),
+    }
 }

@@ -43,6 +43,14 @@ pub fn l2_normalize(x: &Tensor, eps: f32) -> Result<Tensor> {
     x.div(&n)
 }
 
+/// The geometric inputs of the normal branch from a disparity (B, 1, H, W) (clamped at 0): N_init,
+/// D2N of the disparity, and the right image warped into the left view. Differentiable in the
+/// disparity, which is how the normal loss reaches the stereo branch in the joint stage.
+pub fn geometry(right: &Tensor, disparity: &Tensor, max_disp: f32) -> Result<(Tensor, Tensor)> {
+    let d = disparity.clamp(Some(0.0), None)?;
+    Ok((d.d2n(max_disp, 1e-3, 3)?, right.warp_right_to_left(&d)?.0))
+}
+
 pub struct NormalBranch {
     pub unet: UNet,
     pub vae: Autoencoder,
@@ -68,6 +76,12 @@ impl NormalBranch {
             );
         }
         Ok(NormalBranch { unet, vae, scheduler })
+    }
+
+    /// The cross-attention context: GeoStereo has no text, so one zero token (as Marigold's empty
+    /// prompt is one fixed embedding).
+    pub fn context(&self, dev: &crate::Device, batch: usize) -> Result<Tensor> {
+        Tensor::zeros(dev, &[batch, 1, self.unet.config.cross_attention_dim[0]])
     }
 
     /// The conditioning latents [left, N_init, I_{r->l}] of the left image and the warped right

@@ -1,0 +1,104 @@
+//! The whole GeoStereo model as a folder: the stereo branch and, optionally, the diffusion normal
+//! branch as diffusers-layout subfolders (so diffusers reads them too):
+//!
+//! ```text
+//! stereo.safetensors                        the stereo branch (its config in the metadata)
+//! normal/unet/config.json                   UNet2DConditionModel, in_channels = 4 x latent
+//! normal/unet/diffusion_pytorch_model.safetensors
+//! normal/vae/config.json                    AutoencoderTiny or AutoencoderKL
+//! normal/vae/diffusion_pytorch_model.safetensors
+//! normal/scheduler/scheduler_config.json    DDIMScheduler (prediction_type "sample")
+//! ```
+use super::diffusion::normal::{Autoencoder, NormalBranch, NormalParams};
+use super::diffusion::{config, Ddim, TinyVae, TinyVaeConfig, UNet, UNetConfig, Vae, VaeConfig};
+use super::stereo::{StereoBranch, StereoConfig};
+use crate::error::{Error, Result};
+use crate::io::safetensors;
+use crate::nn::{Params, Specs};
+use crate::Device;
+use serde_json::Value;
+use std::path::Path;
+
+/// The diffusers configs of a normal branch (what its folder stores).
+#[derive(Debug, Clone)]
+pub struct NormalSpec {
+    pub unet: Value,
+    pub vae: Value,
+    pub scheduler: Value,
+}
+
+impl NormalSpec {
+    /// Builds the networks; `what` names the source in errors.
+    pub fn build(&self, what: &str) -> Result<NormalBranch> {
+        let unet = UNet::new(UNetConfig::from_json(&format!("{what}: unet"), &self.unet)?);
+        let vae = match self.vae.get("_class_name").and_then(|c| c.as_str()) {
+            Some("AutoencoderKL") => Autoencoder::Kl(Box::new(Vae::new(VaeConfig::from_json(&format!("{what}: vae"), &self.vae)?))),
+            _ => Autoencoder::Tiny(Box::new(TinyVae::new(TinyVaeConfig::from_json(&format!("{what}: vae"), &self.vae)?))),
+        };
+        NormalBranch::new(unet, vae, Ddim::from_json(&format!("{what}: scheduler"), &self.scheduler)?)
+    }
+
+    pub fn read(dir: &Path) -> Result<NormalSpec> {
+        Ok(NormalSpec {
+            unet: config::read_json(&dir.join("unet/config.json"))?,
+            vae: config::read_json(&dir.join("vae/config.json"))?,
+            scheduler: config::read_json(&dir.join("scheduler/scheduler_config.json"))?,
+        })
+    }
+}
+
+/// The autoencoder's parameter declarations.
+pub fn vae_specs(b: &NormalBranch) -> &Specs {
+    match &b.vae {
+        Autoencoder::Kl(v) => &v.specs,
+        Autoencoder::Tiny(v) => &v.specs,
+    }
+}
+
+/// A stereo branch from a weights file whose metadata carries its config.
+pub fn load_stereo(dev: &Device, path: &Path) -> Result<(StereoBranch, Params)> {
+    let what = path.display().to_string();
+    let (host, meta) = safetensors::read(path)?;
+    let cfg = meta.get("geostereo.config").ok_or_else(|| Error::Format {
+        path: what.clone(),
+        msg: "no geostereo.config in the metadata (not a stereo weights file written by this engine)".into(),
+    })?;
+    let net = StereoBranch::new(&StereoConfig::from_json(&what, cfg)?);
+    let p = Params::from_host(dev, &what, host, net.specs())?;
+    Ok((net, p))
+}
+
+fn load_params(dev: &Device, dir: &Path, specs: &Specs) -> Result<Params> {
+    let w = super::diffusion::weights_file(dir)?;
+    let (host, _) = safetensors::read(&w)?;
+    Params::from_host(dev, &w.display().to_string(), host, specs)
+}
+
+/// The normal branch of a model folder (`<dir>/normal`), checked by name and shape.
+pub fn load_normal(dev: &Device, dir: &Path) -> Result<(NormalSpec, NormalBranch, NormalParams)> {
+    let spec = NormalSpec::read(dir)?;
+    let b = spec.build(&dir.display().to_string())?;
+    let unet = load_params(dev, &dir.join("unet"), &b.unet.specs)?;
+    let vae = load_params(dev, &dir.join("vae"), vae_specs(&b))?;
+    Ok((spec, b, NormalParams { unet, vae }))
+}
+
+fn write_json(path: &Path, v: &Value) -> Result<()> {
+    let dir = path.parent().expect("a file in a folder");
+    std::fs::create_dir_all(dir).map_err(|e| Error::Io { path: dir.display().to_string(), msg: e.to_string() })?;
+    let text = serde_json::to_string_pretty(v).expect("JSON values serialize") + "\n";
+    safetensors::write_atomic(path, text.as_bytes())
+}
+
+/// Writes one part of the normal branch (`unet` or `vae`) into `<dir>/<part>/`.
+pub fn save_part(dir: &Path, part: &str, config: &Value, p: &Params) -> Result<()> {
+    write_json(&dir.join(part).join("config.json"), config)?;
+    p.save(dir.join(part).join("diffusion_pytorch_model.safetensors"), Default::default())
+}
+
+/// Writes the whole normal branch into `dir` (a model folder's `normal/`).
+pub fn save_normal(dir: &Path, spec: &NormalSpec, p: &NormalParams) -> Result<()> {
+    save_part(dir, "unet", &spec.unet, &p.unet)?;
+    save_part(dir, "vae", &spec.vae, &p.vae)?;
+    write_json(&dir.join("scheduler/scheduler_config.json"), &spec.scheduler)
+}

@@ -1,0 +1,238 @@
+//! The normal branch's stages: `vae` (autoencoder from scratch: L1 reconstruction of normal maps
+//! and left images), `normal` (the U-Net's latent x0 loss, eq. 9, with the stereo branch and the
+//! autoencoder frozen) and `joint` (stereo branch and U-Net together: L = L_disp + lambda_norm
+//! L_norm, the conditioning computed from the stereo branch's D_final with its gradient, so the
+//! normal loss reaches the stereo branch through D2N and the warp). The autoencoder stays frozen
+//! after its stage, as SD's VAE does in latent diffusion.
+use super::checkpoint::{self, Group};
+use super::{pair, tensors, val_pair, Stage, TrainArgs, TrainConfig, Trainer};
+use crate::data::texture::Rng;
+use crate::error::{Error, Result};
+use crate::eval::metrics;
+use crate::models::diffusion::normal::{geometry, NormalBranch, NormalParams};
+use crate::models::geostereo::{self, NormalSpec};
+use crate::models::stereo::StereoBranch;
+use crate::nn::{loss, Params};
+use crate::tensor::Tensor;
+use crate::Device;
+use std::path::{Path, PathBuf};
+
+struct NormalStage {
+    stage: Stage,
+    /// None only in the vae stage without an init folder (it does not need one).
+    stereo: Option<StereoBranch>,
+    branch: NormalBranch,
+    spec: NormalSpec,
+    /// The parts not trained in this stage (frozen copies); the trained ones are in `groups`.
+    frozen: [Params; 3],
+    groups: Vec<Group>,
+    init: Option<PathBuf>,
+}
+
+const PARTS: [&str; 3] = ["stereo.", "unet.", "vae."];
+
+impl NormalStage {
+    /// The current parameters of part `prefix`: the trained group's, else the frozen copy.
+    fn part(&self, prefix: &str) -> &Params {
+        let i = PARTS.iter().position(|p| *p == prefix).expect("a part");
+        self.groups.iter().find(|g| g.prefix == prefix).map_or(&self.frozen[i], |g| &g.params)
+    }
+
+    fn normal_params(&self) -> NormalParams {
+        NormalParams { unet: self.part("unet.").clone(), vae: self.part("vae.").clone() }
+    }
+
+    /// The disparity range of the scenes: the stereo branch's (64 without one).
+    fn max_disp(&self) -> f32 {
+        self.stereo.as_ref().map_or(64.0, |s| s.config().max_disp() as f32)
+    }
+
+    fn stereo(&self) -> &StereoBranch {
+        self.stereo.as_ref().expect("the normal and joint stages load a stereo branch")
+    }
+}
+
+/// Standard normal noise of `shape`, seeded.
+fn noise(dev: &Device, shape: &[usize], seed: u64) -> Result<Tensor> {
+    let mut r = Rng::new(seed);
+    let n: usize = shape.iter().product();
+    Tensor::from_slice(dev, &(0..n).map(|_| r.normal()).collect::<Vec<_>>(), shape)
+}
+
+/// Backward, then per group: gradient clipping and AdamW.
+fn update(groups: &mut [Group], total: &Tensor, clip: f32) -> Result<()> {
+    total.backward()?;
+    for g in groups {
+        let scale = crate::optim::clip_grad_norm(&g.params, clip)?.map(|(_, s)| s);
+        g.opt.step(&mut g.params, scale.as_ref())?;
+    }
+    Ok(())
+}
+
+impl Trainer for NormalStage {
+    fn groups(&mut self) -> &mut [Group] {
+        &mut self.groups
+    }
+
+    fn step(&mut self, dev: &Device, c: &TrainConfig, i: usize) -> Result<Tensor> {
+        let s = pair(c, self.max_disp(), i as u64);
+        let [l, r, gt, nrm] = tensors(dev, &s, c.jitter, i)?;
+        let np = self.normal_params();
+        let total = match self.stage {
+            Stage::Vae => {
+                let img = l.mul_scalar(2.0)?.add_scalar(-1.0)?;
+                let rec = |x: &Tensor| self.branch.vae.decode(&np.vae, &self.branch.vae.encode(&np.vae, x)?);
+                loss::l1_loss(&rec(&nrm)?, &nrm)?.add(&loss::l1_loss(&rec(&img)?, &img)?)?
+            }
+            Stage::Normal | Stage::Joint => {
+                let joint = self.stage == Stage::Joint;
+                let sp = self.part("stereo.");
+                let (d, l_disp) = if joint {
+                    let out = self.stereo().forward(sp, &l, &r)?;
+                    let ld = out.loss(&gt, c.lambda_init, c.gamma)?;
+                    (out.d_final, Some(ld))
+                } else {
+                    (dev.no_grad(|| self.stereo().forward(&sp.frozen(), &l, &r))?.d_final, None)
+                };
+                let cond = {
+                    let mk = || -> Result<Tensor> {
+                        let (n_init, warped) = geometry(&r, &d, self.max_disp())?;
+                        self.branch.condition(&np, &l, &n_init, &warped)
+                    };
+                    if joint {
+                        mk()?
+                    } else {
+                        dev.no_grad(mk)?
+                    }
+                };
+                let x0 = dev.no_grad(|| self.branch.vae.encode(&np.vae, &nrm))?;
+                let t = Rng::new(c.seed ^ (i as u64).wrapping_mul(31) ^ 0x7157).below(self.branch.scheduler.num_train_timesteps);
+                let eps = noise(dev, x0.shape(), c.seed.wrapping_mul(7919) ^ i as u64)?;
+                let ctx = self.branch.context(dev, 1)?;
+                let l_norm = self.branch.x0_loss(&np, &x0, &eps, t, &cond, &ctx)?;
+                match l_disp {
+                    Some(ld) => ld.add(&l_norm.mul_scalar(c.lambda_norm)?)?,
+                    None => l_norm,
+                }
+            }
+            Stage::Stereo => unreachable!("the stereo stage has its own trainer"),
+        };
+        update(&mut self.groups, &total, c.clip)?;
+        Ok(total)
+    }
+
+    fn validate(&mut self, dev: &Device, c: &TrainConfig) -> Result<Vec<(&'static str, f64)>> {
+        let np = NormalParams { unet: self.part("unet.").frozen(), vae: self.part("vae.").frozen() };
+        let sp = self.part("stereo.").frozen();
+        let n = c.val_pairs.max(1);
+        let (mut epe, mut init_err, mut err) = (0.0, 0.0, 0.0);
+        for k in 0..n {
+            let s = val_pair(c, self.max_disp(), k);
+            let [l, r, _, nrm] = tensors(dev, &s, 0.0, 0)?;
+            let (pred, n_init, d) = dev.no_grad(|| -> Result<(Tensor, Tensor, Tensor)> {
+                if self.stage == Stage::Vae {
+                    let rec = self.branch.vae.decode(&np.vae, &self.branch.vae.encode(&np.vae, &nrm)?)?;
+                    let pred = crate::models::diffusion::normal::l2_normalize(&rec, 1e-6)?;
+                    return Ok((pred, nrm.clone(), nrm.clone()));
+                }
+                let d = self.stereo().forward(&sp, &l, &r)?.d_final;
+                let (n_init, warped) = geometry(&r, &d, self.max_disp())?;
+                let cond = self.branch.condition(&np, &l, &n_init, &warped)?;
+                let [b, ch, h, w] = crate::ops::dims4("validate", "cond", &cond)?;
+                let x_t = noise(dev, &[b, ch / 3, h, w], 0x5a3d + k as u64)?;
+                let pred = self.branch.sample(&np, &x_t, &cond, &self.branch.context(dev, 1)?, c.sample_steps)?;
+                Ok((pred, n_init, d))
+            })?;
+            let v = dev.read(&[&pred, &n_init, &d])?;
+            err += metrics::normals(&v[0], &s.normals, None).mean;
+            if self.stage != Stage::Vae {
+                init_err += metrics::normals(&v[1], &s.normals, None).mean;
+                epe += metrics::disparity(&v[2], &s.disparity, Some(&s.visible)).epe;
+            }
+        }
+        let f = n as f64;
+        Ok(match self.stage {
+            Stage::Vae => vec![("val_normal_reconstruction_deg", err / f)],
+            _ => vec![("val_epe", epe / f), ("val_n_init_deg", init_err / f), ("val_normal_deg", err / f)],
+        })
+    }
+
+    fn export(&mut self, out: &Path) -> Result<()> {
+        let dir = out.join("normal");
+        if self.stage == Stage::Joint {
+            checkpoint::export_stereo(&out.join("checkpoint.safetensors"), "stereo.", &out.join("stereo.safetensors"))?;
+        } else if let Some(init) = self.init.as_ref().filter(|d| d.join("stereo.safetensors").is_file()) {
+            let src = init.join("stereo.safetensors");
+            if src != out.join("stereo.safetensors") {
+                std::fs::copy(&src, out.join("stereo.safetensors"))
+                    .map_err(|e| Error::Io { path: src.display().to_string(), msg: e.to_string() })?;
+            }
+        }
+        geostereo::save_part(&dir, "vae", &self.spec.vae, self.part("vae."))?;
+        if self.stage != Stage::Vae {
+            geostereo::save_part(&dir, "unet", &self.spec.unet, self.part("unet."))?;
+            geostereo::save_normal(&dir, &self.spec, &self.normal_params())?;
+        }
+        Ok(())
+    }
+}
+
+pub fn train(dev: &Device, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
+    let what = a.config.display().to_string();
+    // The stereo branch: from the init folder (any stage that has one), else from the model config.
+    let (stereo, sp) = match (&c.init, &c.model) {
+        (Some(dir), _) => {
+            let (n, p) = geostereo::load_stereo(dev, &dir.join("stereo.safetensors"))?;
+            (Some(n), p)
+        }
+        (None, Some(_)) => {
+            let net = StereoBranch::new(&c.stereo(&what)?);
+            let p = Params::init(dev, net.specs(), c.seed)?;
+            (Some(net), p)
+        }
+        (None, None) => (None, Params::default()),
+    };
+    let cfg_json = stereo.as_ref().map(|s| s.config().to_json()).unwrap_or_default();
+    let init_normal = c.init.as_ref().map(|d| d.join("normal"));
+    let (spec, branch, unet, vae) = match (c.stage, c.normal_spec()) {
+        // The vae and normal stages build from the config's specs; the normal stage reads the vae.
+        (Stage::Vae, Some(spec)) => {
+            let b = spec.build(&what)?;
+            let (u, v) = (Params::init(dev, &b.unet.specs, c.seed)?, Params::init(dev, geostereo::vae_specs(&b), c.seed ^ 1)?);
+            (spec, b, u, v)
+        }
+        (Stage::Normal, Some(mut spec)) => {
+            let dir = init_normal.clone().expect("checked at load");
+            spec.vae = crate::models::diffusion::config::read_json(&dir.join("vae/config.json"))?;
+            let b = spec.build(&what)?;
+            let w = crate::models::diffusion::weights_file(&dir.join("vae"))?;
+            let v = Params::from_host(dev, &w.display().to_string(), crate::io::safetensors::read(&w)?.0, geostereo::vae_specs(&b))?;
+            let u = Params::init(dev, &b.unet.specs, c.seed)?;
+            (spec, b, u, v)
+        }
+        _ => {
+            let dir = init_normal
+                .clone()
+                .ok_or_else(|| Error::Format { path: what.clone(), msg: "the joint stage needs an init folder".into() })?;
+            let (spec, b, p) = geostereo::load_normal(dev, &dir)?;
+            (spec, b, p.unet, p.vae)
+        }
+    };
+    let mut groups = Vec::new();
+    let mut frozen = [Params::default(), Params::default(), Params::default()];
+    let trained: &[&str] = match c.stage {
+        Stage::Vae => &["vae."],
+        Stage::Normal => &["unet."],
+        _ => &["stereo.", "unet."],
+    };
+    for (i, p) in [sp, unet, vae].into_iter().enumerate() {
+        let prefix = PARTS[i];
+        if trained.contains(&prefix) {
+            groups.push(Group::new(prefix, p, c, (prefix == "stereo.").then(|| cfg_json.clone())));
+        } else {
+            frozen[i] = p.frozen();
+        }
+    }
+    let mut s = NormalStage { stage: c.stage, stereo, branch, spec, frozen, groups, init: c.init.clone() };
+    super::run(dev, c, a, &mut s)
+}
