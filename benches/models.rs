@@ -39,6 +39,24 @@ fn branch(dev: &Device, name: &'static str, b: &str, size: &str, hw: (usize, usi
     }
 }
 
+/// The bundled model (stereo and normal branch, as `geostereo predict` runs it) at `hw`.
+fn bundled(dev: &Device, hw: (usize, usize)) -> Case {
+    let path = std::path::Path::new(geostereo::cli::predict::BUNDLED);
+    let m = Rc::new(geostereo::cli::predict::load_model(dev, path, true).expect("the bundled model loads"));
+    let (h, w) = hw;
+    let img = |seed| rand(dev, &[1, 3, h, w], seed, false).add_scalar(0.5).expect("an image");
+    let np = m.stereo_params.num_elements() + m.normal.as_ref().map_or(0, |(_, p)| p.unet.num_elements() + p.vae.num_elements());
+    let steps = m.normal_steps;
+    Case {
+        name: "geostereo_bundled",
+        shape: format!("{h}x{w} ({:.2} M params, {steps} DDIM steps)", np as f64 / 1e6),
+        flops: 0.0,
+        bytes: 0.0,
+        inputs: vec![img(1), img(2)],
+        run: Box::new(move |x| geostereo::cli::predict::forward(x[0].device(), &m, &x[0], &x[1])),
+    }
+}
+
 /// A case built only when it runs, so that its weights are not resident while others are measured.
 pub type LazyCase<'a> = (&'static str, Box<dyn Fn() -> Case + 'a>);
 
@@ -52,7 +70,10 @@ pub fn cases(dev: &Device, quick: bool) -> Vec<LazyCase<'_>> {
         ("stereo_light_train", "light", "tiny", true),
         ("stereo_foundation_train", "foundation", "tiny", true),
     ];
-    all.into_iter()
+    let mut v: Vec<LazyCase<'_>> = all
+        .into_iter()
         .map(|(name, b, size, train)| (name, Box::new(move || branch(dev, name, b, size, hw, train)) as Box<dyn Fn() -> Case>))
-        .collect()
+        .collect();
+    v.push(("geostereo_bundled", Box::new(move || bundled(dev, hw))));
+    v
 }

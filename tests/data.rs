@@ -102,7 +102,6 @@ fn left_and_right_disparities_are_consistent() {
     }
 }
 
-
 fn lambertian() -> SceneConfig {
     SceneConfig { supersample: 1, ..SceneConfig::easy() }
 }
@@ -200,5 +199,18 @@ fn hard_cases_keep_the_geometry() {
         assert_eq!(a.disparity, b.disparity);
         let mean = |x: &[f32]| x.iter().sum::<f32>() / x.len() as f32;
         assert!(mean(&b.left) < 0.6 * mean(&a.left), "seed {seed}: low light is not darker");
+    }
+}
+
+/// The non-occluded mask derived from the left disparity alone agrees with the exact visibility
+/// of the synthetic scenes on nearly every pixel.
+#[test]
+fn nonoccluded_mask_from_the_left_disparity_matches_exact_visibility() {
+    for seed in 0..4 {
+        let p = scene::scene(48, 96, 40.0, seed, &SceneConfig::easy());
+        let m = geostereo::data::middlebury::nonoccluded_from_disparity(&p.disparity, p.width, p.height);
+        let agree = m.iter().zip(&p.visible).filter(|(a, b)| a == b).count();
+        assert!(agree as f64 > 0.97 * m.len() as f64, "seed {seed}: {agree} of {} agree", m.len());
+        assert!(m.iter().any(|&v| v == 0.0) && m.iter().any(|&v| v == 1.0));
     }
 }

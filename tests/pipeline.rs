@@ -247,3 +247,29 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
     }
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// A stage without what it needs, an unknown generator or a bad crop is an error naming the file.
+#[test]
+fn training_configs_name_what_is_missing() {
+    use geostereo::train::TrainConfig;
+    let d = tmp("configs");
+    let base = r#""format": "geostereo-train", "version": 1, "height": 32, "width": 64, "steps": 2, "lr": 0.001"#;
+    for (name, extra, want) in [
+        ("normal", r#""stage": "normal""#, "needs normal configs and an init folder"),
+        ("joint", r#""stage": "joint""#, "needs an init folder"),
+        ("stereo", r#""stage": "stereo""#, "needs a model"),
+        ("data", r#""model": {"branch": "light", "size": "tiny"}, "data": "clouds""#, "unknown data 'clouds'"),
+        ("crop", r#""model": {"branch": "light", "size": "tiny"}, "crop": -1"#, "crop must be within"),
+    ] {
+        let p = d.join(format!("{name}.json"));
+        std::fs::write(&p, format!("{{{base}, {extra}}}")).unwrap();
+        match TrainConfig::load(&p) {
+            Err(Error::Format { path, msg }) => assert!(path.ends_with(&format!("{name}.json")) && msg.contains(want), "{name}: {msg}"),
+            other => panic!("{name}: {:?}", other.map(|_| ())),
+        }
+    }
+    use geostereo::cli::eval::{eval, EvalArgs};
+    let e = eval(&device(), &EvalArgs { data: "synthetic:2:clouds".into(), weights: None, stereo_only: true });
+    assert!(matches!(e, Err(Error::Argument { msg, .. }) if msg.contains("clouds")));
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -80,6 +80,26 @@ pub struct Inference {
     pub normals: Option<Vec<f32>>,
 }
 
+/// The model's graph on a padded pair (1, 3, H, W) (H, W multiples of the stride), recorded in
+/// inference mode: [D_final clamped at 0, N_init, the normal branch's normals (with one)].
+pub fn forward(dev: &Device, m: &Model, l: &Tensor, r: &Tensor) -> Result<Vec<Tensor>> {
+    let max_disp = m.stereo.config().max_disp() as f32;
+    dev.no_grad(|| {
+        let d = m.stereo.forward(&m.stereo_params, l, r)?.d_final.clamp(Some(0.0), None)?;
+        let (n_init, warped) = geometry(r, &d, max_disp)?;
+        let mut v = vec![d, n_init.clone()];
+        if let Some((b, np)) = &m.normal {
+            let cond = b.condition(np, l, &n_init, &warped)?;
+            let [_, c, lh, lw] = crate::ops::dims4("predict", "conditioning latents", &cond)?;
+            let mut rng = crate::data::texture::Rng::new(0x5a3d);
+            let noise: Vec<f32> = (0..c / 3 * lh * lw).map(|_| rng.normal()).collect();
+            let x_t = Tensor::from_slice(dev, &noise, &[1, c / 3, lh, lw])?;
+            v.push(b.sample(np, &x_t, &cond, &b.context(dev, 1)?, m.normal_steps)?);
+        }
+        Ok(v)
+    })
+}
+
 /// Runs a model on a pair of equal size: padded with replicated borders to the model's stride,
 /// run in inference mode, cropped back. The normal branch samples from fixed-seed noise, so a
 /// prediction is reproducible.
@@ -89,22 +109,8 @@ pub fn infer(dev: &Device, m: &Model, left: &FloatImage, right: &FloatImage) -> 
     let (ph, pw) = (h.next_multiple_of(mult), w.next_multiple_of(mult));
     let pad = |x: Tensor| x.pad(&[0, (pw - w) as i64, 0, (ph - h) as i64], PadMode::Replicate, 0.0);
     let (l, r) = (pad(to_tensor(dev, left)?)?, pad(to_tensor(dev, right)?)?);
-    let max_disp = m.stereo.config().max_disp() as f32;
-    let outs = dev.no_grad(|| -> Result<Vec<Tensor>> {
-        let d = m.stereo.forward(&m.stereo_params, &l, &r)?.d_final.clamp(Some(0.0), None)?;
-        let (n_init, warped) = geometry(&r, &d, max_disp)?;
-        let crop = |x: Tensor| x.slice(2, 0, h as i64, 1)?.slice(3, 0, w as i64, 1);
-        let mut v = vec![crop(d)?, crop(n_init.clone())?];
-        if let Some((b, np)) = &m.normal {
-            let cond = b.condition(np, &l, &n_init, &warped)?;
-            let [_, c, lh, lw] = crate::ops::dims4("predict", "conditioning latents", &cond)?;
-            let mut rng = crate::data::texture::Rng::new(0x5a3d);
-            let noise: Vec<f32> = (0..c / 3 * lh * lw).map(|_| rng.normal()).collect();
-            let x_t = Tensor::from_slice(dev, &noise, &[1, c / 3, lh, lw])?;
-            v.push(crop(b.sample(np, &x_t, &cond, &b.context(dev, 1)?, m.normal_steps)?)?);
-        }
-        Ok(v)
-    })?;
+    let crop = |x: Tensor| x.slice(2, 0, h as i64, 1)?.slice(3, 0, w as i64, 1);
+    let outs = dev.no_grad(|| -> Result<Vec<Tensor>> { forward(dev, m, &l, &r)?.into_iter().map(crop).collect() })?;
     let mut v = dev.read(&outs.iter().collect::<Vec<_>>())?.into_iter();
     Ok(Inference { disparity: v.next().expect("disparity"), n_init: v.next().expect("N_init"), normals: v.next() })
 }

@@ -33,6 +33,34 @@ fn check_pair(name: &str, l: &FloatImage, r: &FloatImage) -> Result<()> {
 
 /// A Middlebury 2014 scene folder. The ground truth and calibration are optional (test scenes
 /// have none); a ground truth of another size than the images is an error.
+/// The non-occluded mask of a dense left disparity alone (when a scene has no mask0nocc.png,
+/// as scikit-image's Motorcycle): a right-view z-buffer per row keeps the largest disparity that
+/// lands on each right pixel; a left pixel is non-occluded if it lands inside the right view and
+/// within 1 px of that disparity. Invalid (non-finite) disparities are 0.
+pub fn nonoccluded_from_disparity(d: &[f32], width: usize, height: usize) -> Vec<f32> {
+    let mut mask = vec![0.0; d.len()];
+    let mut zbuf = vec![f32::NEG_INFINITY; width];
+    for v in 0..height {
+        let row = &d[v * width..(v + 1) * width];
+        zbuf.fill(f32::NEG_INFINITY);
+        let target = |u: usize| {
+            let x = (u as f32 - row[u]).round();
+            (row[u].is_finite() && x >= 0.0).then_some(x as usize)
+        };
+        for u in 0..width {
+            if let Some(x) = target(u) {
+                zbuf[x] = zbuf[x].max(row[u]);
+            }
+        }
+        for u in 0..width {
+            if let Some(x) = target(u) {
+                mask[v * width + u] = (row[u] >= zbuf[x] - 1.0) as u8 as f32;
+            }
+        }
+    }
+    mask
+}
+
 pub fn read_middlebury(dir: impl AsRef<Path>) -> Result<StereoSample> {
     let dir = dir.as_ref();
     let name = dir.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| dir.display().to_string());
@@ -56,7 +84,7 @@ pub fn read_middlebury(dir: impl AsRef<Path>) -> Result<StereoSample> {
         let m = image::read_rgb(&mask)?;
         Some(m.data[..m.width * m.height].iter().map(|v| (*v > 0.9) as u8 as f32).collect())
     } else {
-        None
+        disparity.as_ref().map(|d| nonoccluded_from_disparity(&d.data, d.width, d.height))
     };
     let normals = ["normals0.pfm", "normals0.npy", "normals0.png"]
         .iter()

@@ -63,6 +63,10 @@ pub struct TrainConfig {
     /// A model folder to start from (relative to the config file), e.g. the previous stage's output.
     #[serde(default)]
     pub init: Option<PathBuf>,
+    /// Stereo weights to use instead of the init folder's (relative to the config file): e.g. the
+    /// joint stage starting from the normal stage's folder and the longer-trained stereo branch.
+    #[serde(default)]
+    pub init_stereo: Option<PathBuf>,
     pub height: usize,
     pub width: usize,
     pub steps: usize,
@@ -75,6 +79,10 @@ pub struct TrainConfig {
     pub gamma: f32,
     #[serde(default = "one")]
     pub lambda_init: f32,
+    /// The vae stage: the weight of the image reconstruction next to the normal maps' (the
+    /// normal branch decodes only normals; images are only encoded, as conditioning).
+    #[serde(default = "one")]
+    pub image_weight: f32,
     /// The weight of the normal loss in the joint stage.
     #[serde(default = "one")]
     pub lambda_norm: f32,
@@ -153,12 +161,18 @@ impl TrainConfig {
         if let Some(n) = needs {
             return bad(format!("the {:?} stage needs {n}", c.stage).to_lowercase());
         }
-        if let Some(init) = &c.init {
-            if init.is_relative() {
-                c.init = Some(path.parent().unwrap_or(Path::new(".")).join(init));
+        let base = path.parent().unwrap_or(Path::new("."));
+        for p in [&mut c.init, &mut c.init_stereo].into_iter().flatten() {
+            if p.is_relative() {
+                *p = base.join(&*p);
             }
         }
         Ok(c)
+    }
+
+    /// The stereo weights to start from: `init_stereo`, else the init folder's, else none.
+    pub fn stereo_weights(&self) -> Option<PathBuf> {
+        self.init_stereo.clone().or_else(|| self.init.as_ref().map(|d| d.join("stereo.safetensors")))
     }
 
     pub fn stereo(&self, what: &str) -> Result<StereoConfig> {
@@ -403,11 +417,11 @@ pub fn train(dev: &Device, a: &TrainArgs) -> Result<()> {
     let c = TrainConfig::load(&a.config)?;
     match c.stage {
         Stage::Stereo => {
-            let (net, params, carry) = match &c.init {
-                Some(dir) => {
-                    let (net, p) = crate::models::geostereo::load_stereo(dev, &dir.join("stereo.safetensors"))?;
-                    let n = dir.join("normal");
-                    (net, p, n.is_dir().then_some(n))
+            let (net, params, carry) = match c.stereo_weights() {
+                Some(w) => {
+                    let (net, p) = crate::models::geostereo::load_stereo(dev, &w)?;
+                    let n = c.init.as_ref().map(|d| d.join("normal"));
+                    (net, p, n.filter(|n| n.is_dir()))
                 }
                 None => {
                     let net = StereoBranch::new(&c.stereo(&a.config.display().to_string())?);

@@ -1,5 +1,5 @@
 //! The normal branch's stages: `vae` (autoencoder from scratch: L1 reconstruction of normal maps
-//! and left images), `normal` (the U-Net's latent x0 loss, eq. 9, with the stereo branch and the
+//! and, weighted by `image_weight`, of left images), `normal` (the U-Net's latent x0 loss, eq. 9, with the stereo branch and the
 //! autoencoder frozen) and `joint` (stereo branch and U-Net together: L = L_disp + lambda_norm
 //! L_norm, the conditioning computed from the stereo branch's D_final with its gradient, so the
 //! normal loss reaches the stereo branch through D2N and the warp). The autoencoder stays frozen
@@ -26,7 +26,8 @@ struct NormalStage {
     /// The parts not trained in this stage (frozen copies); the trained ones are in `groups`.
     frozen: [Params; 3],
     groups: Vec<Group>,
-    init: Option<PathBuf>,
+    /// The stereo weights this stage started from (copied into its model folder).
+    init_stereo: Option<PathBuf>,
 }
 
 const PARTS: [&str; 3] = ["stereo.", "unet.", "vae."];
@@ -80,9 +81,14 @@ impl Trainer for NormalStage {
         let np = self.normal_params();
         let total = match self.stage {
             Stage::Vae => {
-                let img = l.mul_scalar(2.0)?.add_scalar(-1.0)?;
                 let rec = |x: &Tensor| self.branch.vae.decode(&np.vae, &self.branch.vae.encode(&np.vae, x)?);
-                loss::l1_loss(&rec(&nrm)?, &nrm)?.add(&loss::l1_loss(&rec(&img)?, &img)?)?
+                let normals = loss::l1_loss(&rec(&nrm)?, &nrm)?;
+                if c.image_weight > 0.0 {
+                    let img = l.mul_scalar(2.0)?.add_scalar(-1.0)?;
+                    normals.add(&loss::l1_loss(&rec(&img)?, &img)?.mul_scalar(c.image_weight)?)?
+                } else {
+                    normals
+                }
             }
             Stage::Normal | Stage::Joint => {
                 let joint = self.stage == Stage::Joint;
@@ -161,9 +167,8 @@ impl Trainer for NormalStage {
         let dir = out.join("normal");
         if self.stage == Stage::Joint {
             checkpoint::export_stereo(&out.join("checkpoint.safetensors"), "stereo.", &out.join("stereo.safetensors"))?;
-        } else if let Some(init) = self.init.as_ref().filter(|d| d.join("stereo.safetensors").is_file()) {
-            let src = init.join("stereo.safetensors");
-            if src != out.join("stereo.safetensors") {
+        } else if let Some(src) = self.init_stereo.as_ref().filter(|w| w.is_file()) {
+            if *src != out.join("stereo.safetensors") {
                 std::fs::copy(&src, out.join("stereo.safetensors"))
                     .map_err(|e| Error::Io { path: src.display().to_string(), msg: e.to_string() })?;
             }
@@ -180,9 +185,9 @@ impl Trainer for NormalStage {
 pub fn train(dev: &Device, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
     let what = a.config.display().to_string();
     // The stereo branch: from the init folder (any stage that has one), else from the model config.
-    let (stereo, sp) = match (&c.init, &c.model) {
-        (Some(dir), _) => {
-            let (n, p) = geostereo::load_stereo(dev, &dir.join("stereo.safetensors"))?;
+    let (stereo, sp) = match (c.stereo_weights().filter(|w| c.stage != Stage::Vae || w.is_file()), &c.model) {
+        (Some(w), _) => {
+            let (n, p) = geostereo::load_stereo(dev, &w)?;
             (Some(n), p)
         }
         (None, Some(_)) => {
@@ -233,6 +238,6 @@ pub fn train(dev: &Device, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
             frozen[i] = p.frozen();
         }
     }
-    let mut s = NormalStage { stage: c.stage, stereo, branch, spec, frozen, groups, init: c.init.clone() };
+    let mut s = NormalStage { stage: c.stage, stereo, branch, spec, frozen, groups, init_stereo: c.stereo_weights() };
     super::run(dev, c, a, &mut s)
 }
