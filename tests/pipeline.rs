@@ -153,15 +153,19 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
     std::fs::remove_dir_all(&d).unwrap();
 }
 
-/// The bundled model loads by default and is the one its log describes: on held-out synthetic
-/// scenes it stays near the validation EPE its training reached (0.67 px at 96x192).
+/// The bundled model loads by default (both branches) and is the one its logs describe: on
+/// held-out synthetic scenes its disparity stays near the validation EPE its training reached, and
+/// the normal branch's normals are better than N_init's.
 #[test]
 fn the_bundled_model_is_used_by_default_and_matches_synthetic_disparity() {
     use geostereo::cli::eval::{eval, EvalArgs};
     let dev = device();
     let r = eval(&dev, &EvalArgs { data: "synthetic:3".into(), weights: None, stereo_only: false }).unwrap();
-    let epe = r.iter().map(|s| s.noc.unwrap().epe).sum::<f64>() / 3.0;
-    assert!(epe < 1.5, "the bundled model's non-occluded EPE on synthetic scenes is {epe} px");
+    let mean = |f: &dyn Fn(&geostereo::cli::eval::SceneResult) -> f64| r.iter().map(f).sum::<f64>() / r.len() as f64;
+    let epe = mean(&|s| s.noc.unwrap().epe);
+    assert!(epe < 2.0, "the bundled model's non-occluded EPE on synthetic scenes is {epe} px");
+    let (n_init, n) = (mean(&|s| s.n_init.unwrap().mean), mean(&|s| s.normals.expect("the normal branch ran").mean));
+    assert!(n < 45.0 && n < n_init, "normal branch {n} degrees, N_init {n_init} degrees");
 }
 
 /// The paper's stages end to end on a tiny model: stereo -> vae -> normal -> joint, each

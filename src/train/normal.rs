@@ -201,10 +201,24 @@ pub fn train(dev: &Device, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
     let init_normal = c.init.as_ref().map(|d| d.join("normal"));
     let (spec, branch, unet, vae) = match (c.stage, c.normal_spec()) {
         // The vae and normal stages build from the config's specs; the normal stage reads the vae.
-        (Stage::Vae, Some(spec)) => {
+        (Stage::Vae, Some(mut spec)) => {
+            // Continues the init folder's autoencoder when it has one, else starts from scratch.
+            let from = init_normal.as_ref().map(|d| d.join("vae")).filter(|d| d.join("config.json").is_file());
+            if let Some(dir) = &from {
+                spec.vae = crate::models::diffusion::config::read_json(&dir.join("config.json"))?;
+            }
             let b = spec.build(&what)?;
-            let (u, v) = (Params::init(dev, &b.unet.specs, c.seed)?, Params::init(dev, geostereo::vae_specs(&b), c.seed ^ 1)?);
-            (spec, b, u, v)
+            let v = match &from {
+                Some(dir) => {
+                    let w = crate::models::diffusion::weights_file(dir)?;
+                    Params::from_host(dev, &w.display().to_string(), crate::io::safetensors::read(&w)?.0, geostereo::vae_specs(&b))?
+                }
+                None => Params::init(dev, geostereo::vae_specs(&b), c.seed ^ 1)?,
+            };
+            {
+                let u = Params::init(dev, &b.unet.specs, c.seed)?;
+                (spec, b, u, v)
+            }
         }
         (Stage::Normal, Some(mut spec)) => {
             let dir = init_normal.clone().expect("checked at load");
