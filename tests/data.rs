@@ -211,6 +211,6 @@ fn nonoccluded_mask_from_the_left_disparity_matches_exact_visibility() {
         let m = geostereo::data::middlebury::nonoccluded_from_disparity(&p.disparity, p.width, p.height);
         let agree = m.iter().zip(&p.visible).filter(|(a, b)| a == b).count();
         assert!(agree as f64 > 0.97 * m.len() as f64, "seed {seed}: {agree} of {} agree", m.len());
-        assert!(m.iter().any(|&v| v == 0.0) && m.iter().any(|&v| v == 1.0));
+        assert!(m.contains(&0.0) && m.contains(&1.0));
     }
 }

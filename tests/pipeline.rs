@@ -113,10 +113,12 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
     assert_eq!(r.len(), 2);
     assert!(r.iter().all(|s| s.all.pixels == 256 * 384 && s.noc.is_some_and(|n| n.pixels < s.all.pixels)));
     assert!(table(&r).contains("synthetic-1") && json(&r).starts_with("[{\"scene\": \"synthetic-0\""));
-    // The bundled Motorcycle scene reads as a Middlebury folder.
+    // The bundled Motorcycle scene reads as a Middlebury folder; it has no mask0nocc.png, so the
+    // non-occluded pixels come from the disparity's z-buffer (most of them, not all).
     let mb = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/example/motorcycle");
     let r = eval(&dev, &EvalArgs { data: mb.display().to_string(), weights: w.clone(), stereo_only: false }).unwrap();
-    assert_eq!((r[0].name.as_str(), r[0].noc.is_none()), ("motorcycle", true));
+    assert_eq!(r[0].name, "motorcycle");
+    assert!(r[0].noc.is_some_and(|n| n.pixels < r[0].all.pixels && n.pixels > r[0].all.pixels * 3 / 4));
     assert!(r[0].all.pixels > 300_000 && r[0].all.epe.is_finite());
     assert!(matches!(eval(&dev, &EvalArgs { data: d.display().to_string(), weights: w, stereo_only: false }), Err(Error::Format { .. })));
     std::fs::remove_dir_all(&d).unwrap();
@@ -163,9 +165,9 @@ fn the_bundled_model_is_used_by_default_and_matches_synthetic_disparity() {
     let r = eval(&dev, &EvalArgs { data: "synthetic:3".into(), weights: None, stereo_only: false }).unwrap();
     let mean = |f: &dyn Fn(&geostereo::cli::eval::SceneResult) -> f64| r.iter().map(f).sum::<f64>() / r.len() as f64;
     let epe = mean(&|s| s.noc.unwrap().epe);
-    assert!(epe < 2.0, "the bundled model's non-occluded EPE on synthetic scenes is {epe} px");
+    assert!(epe < 1.0, "the bundled model's non-occluded EPE on synthetic scenes is {epe} px");
     let (n_init, n) = (mean(&|s| s.n_init.unwrap().mean), mean(&|s| s.normals.expect("the normal branch ran").mean));
-    assert!(n < 45.0 && n < n_init, "normal branch {n} degrees, N_init {n_init} degrees");
+    assert!(n < 30.0 && n < n_init, "normal branch {n} degrees, N_init {n_init} degrees");
 }
 
 /// The paper's stages end to end on a tiny model: stereo -> vae -> normal -> joint, each

@@ -47,14 +47,14 @@ pub fn nonoccluded_from_disparity(d: &[f32], width: usize, height: usize) -> Vec
             let x = (u as f32 - row[u]).round();
             (row[u].is_finite() && x >= 0.0).then_some(x as usize)
         };
-        for u in 0..width {
+        for (u, &du) in row.iter().enumerate() {
             if let Some(x) = target(u) {
-                zbuf[x] = zbuf[x].max(row[u]);
+                zbuf[x] = zbuf[x].max(du);
             }
         }
-        for u in 0..width {
+        for (u, &du) in row.iter().enumerate() {
             if let Some(x) = target(u) {
-                mask[v * width + u] = (row[u] >= zbuf[x] - 1.0) as u8 as f32;
+                mask[v * width + u] = (du >= zbuf[x] - 1.0) as u8 as f32;
             }
         }
     }

@@ -169,7 +169,7 @@ impl Trainer for NormalStage {
             checkpoint::export_stereo(&out.join("checkpoint.safetensors"), "stereo.", &out.join("stereo.safetensors"))?;
         } else if let Some(src) = self.init_stereo.as_ref().filter(|w| w.is_file()) {
             if *src != out.join("stereo.safetensors") {
-                std::fs::copy(&src, out.join("stereo.safetensors"))
+                std::fs::copy(src, out.join("stereo.safetensors"))
                     .map_err(|e| Error::Io { path: src.display().to_string(), msg: e.to_string() })?;
             }
         }
