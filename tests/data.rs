@@ -161,13 +161,13 @@ fn ray_traced_ground_truth_is_exact() {
     }
 }
 
-/// A crop is a window of the same scene: every array equals the full render's, and the
-/// principal point moves by the window's origin.
+/// A crop is a window of the same scene: every array equals the full render's, the principal
+/// point moves by the window's origin, and a left pixel whose match leaves the window is not visible.
 #[test]
 fn scene_crops_are_windows_of_the_full_view() {
     let s = Scene::new(36, 60, 32.0, 9, &SceneConfig::default());
-    let full = s.render_all();
-    let c = s.render(11, 5, 20, 30);
+    let full = s.render();
+    let c = full.crop(11, 5, 20, 30);
     assert_eq!((c.intrinsics.cx, c.intrinsics.cy), (full.intrinsics.cx - 11.0, full.intrinsics.cy - 5.0));
     for v in 0..20 {
         for u in 0..30 {
@@ -177,13 +177,11 @@ fn scene_crops_are_windows_of_the_full_view() {
             assert_eq!(c.left[i], full.left[j]);
             assert_eq!(c.right[2 * 600 + i], full.right[2 * 2160 + j]);
             assert_eq!(c.normals[600 + i], full.normals[2160 + j]);
-            // Visibility differs only where the right pixel leaves the crop.
-            if u as f32 - c.disparity[i] >= 0.0 {
-                assert_eq!(c.visible[i], full.visible[j], "({u}, {v})");
-            }
+            let inside = u as f32 - c.disparity[i] >= 0.0;
+            assert_eq!(c.visible[i], if inside { full.visible[j] } else { 0.0 }, "({u}, {v})");
         }
     }
-    let again = Scene::new(36, 60, 32.0, 9, &SceneConfig::default()).render_all();
+    let again = Scene::new(36, 60, 32.0, 9, &SceneConfig::default()).render();
     assert_eq!(again.left, full.left, "seeded: the same scene twice");
     assert_ne!(scene::scene(36, 60, 32.0, 10, &SceneConfig::default()).left, full.left);
 }

@@ -37,7 +37,7 @@ fn overfit(branch: &str, steps: usize, lr: f32) -> (f32, f32) {
     let t0 = std::time::Instant::now();
     for step in 0..steps {
         let total = train::step(&net, &mut params, &mut opt, [&l, &r, &gt], 1.0, 0.9, 1.0).unwrap();
-        let v = train::realize(&dev, &params, &total).unwrap();
+        let v = train::realize(&dev, &[&params], &total).unwrap();
         if step % 25 == 0 || step + 1 == steps {
             eprintln!("{branch} step {step}: loss {:.4} ({:.2} s)", v, t0.elapsed().as_secs_f32());
         }

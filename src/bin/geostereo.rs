@@ -145,7 +145,7 @@ fn predict(args: &[String]) -> Result<(), Fail> {
         z_far: f32::INFINITY,
         ascii_ply: false,
         stereo_only: false,
-        normal_steps: 2,
+        normal_steps: geostereo::cli::predict::NORMAL_STEPS,
     };
     let (mut left, mut right) = (None, None);
     let mut it = args.iter();

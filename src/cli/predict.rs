@@ -45,6 +45,11 @@ fn to_tensor(dev: &Device, im: &FloatImage) -> Result<Tensor> {
     Tensor::from_slice(dev, &im.data, &[1, im.channels, im.height, im.width])
 }
 
+/// The seed of the normal branch's sampling noise: a prediction is reproducible.
+pub const NOISE_SEED: u64 = 0x5a3d;
+/// DDIM steps of the normal branch unless asked otherwise (what the bundled model was validated with).
+pub const NORMAL_STEPS: usize = 2;
+
 /// A loaded model: the stereo branch and, when the model folder has one, the normal branch.
 pub struct Model {
     pub stereo: StereoBranch,
@@ -68,7 +73,7 @@ pub fn load_model(dev: &Device, weights: &Path, with_normal: bool) -> Result<Mod
     } else {
         None
     };
-    Ok(Model { stereo, stereo_params: p.frozen(), normal, normal_steps: 2 })
+    Ok(Model { stereo, stereo_params: p.frozen(), normal, normal_steps: NORMAL_STEPS })
 }
 
 /// What a model predicts for one pair, each (C, H, W) row-major at the input's size.
@@ -86,17 +91,12 @@ pub fn forward(dev: &Device, m: &Model, l: &Tensor, r: &Tensor) -> Result<Vec<Te
     let max_disp = m.stereo.config().max_disp() as f32;
     dev.no_grad(|| {
         let d = m.stereo.forward(&m.stereo_params, l, r)?.d_final.clamp(Some(0.0), None)?;
-        let (n_init, warped) = geometry(r, &d, max_disp)?;
-        let mut v = vec![d, n_init.clone()];
-        if let Some((b, np)) = &m.normal {
-            let cond = b.condition(np, l, &n_init, &warped)?;
-            let [_, c, lh, lw] = crate::ops::dims4("predict", "conditioning latents", &cond)?;
-            let mut rng = crate::data::texture::Rng::new(0x5a3d);
-            let noise: Vec<f32> = (0..c / 3 * lh * lw).map(|_| rng.normal()).collect();
-            let x_t = Tensor::from_slice(dev, &noise, &[1, c / 3, lh, lw])?;
-            v.push(b.sample(np, &x_t, &cond, &b.context(dev, 1)?, m.normal_steps)?);
-        }
-        Ok(v)
+        let Some((b, np)) = &m.normal else {
+            let n_init = geometry(r, &d, max_disp)?.0;
+            return Ok(vec![d, n_init]);
+        };
+        let (normals, n_init) = b.predict(np, [l, r, &d], max_disp, m.normal_steps, NOISE_SEED)?;
+        Ok(vec![d, n_init, normals])
     })
 }
 

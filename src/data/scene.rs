@@ -317,10 +317,6 @@ impl Scene {
         Scene { height, width, k, objects, light, ambient, env, dim, seed, supersample: cfg.supersample.max(1) }
     }
 
-    pub fn intrinsics(&self) -> Intrinsics {
-        self.k
-    }
-
     fn trace(&self, o: DVec3, d: DVec3, skip: Option<usize>) -> Option<Hit> {
         let mut best: Option<Hit> = None;
         for (i, ob) in self.objects.iter().enumerate() {
@@ -372,9 +368,9 @@ impl Scene {
         DVec3::new((x - self.k.cx) / self.k.fx, (y - self.k.cy) / self.k.fy, 1.0)
     }
 
-    /// Renders the `height` x `width` window at (x0, y0) of the scene's view (a crop: the
-    /// principal point moves, the scene stays): both images, disparities, visibility, normals.
-    pub fn render(&self, x0: usize, y0: usize, height: usize, width: usize) -> Pair {
+    /// Renders the view: both images, both disparities, visibility, normals (crops: `Pair::crop`).
+    pub fn render(&self) -> Pair {
+        let (height, width) = (self.height, self.width);
         let k = self.k;
         let fb = k.fx * k.baseline;
         let right_o = DVec3::new(k.baseline, 0.0, 0.0);
@@ -395,9 +391,9 @@ impl Scene {
             c.map(|v| v / (ss * ss) as f32)
         };
         for v in 0..height {
-            let y = (y0 + v) as f64;
+            let y = v as f64;
             for u in 0..width {
-                let x = (x0 + u) as f64;
+                let x = u as f64;
                 let i = v * width + u;
                 let cl = colour(DVec3::ZERO, x, y);
                 let cr = colour(right_o, x, y);
@@ -415,7 +411,7 @@ impl Scene {
                     }
                     // Seen by the right camera: its ray through u - d meets the same point.
                     let xr = x - d;
-                    let seen = xr >= x0 as f64 && self.trace(right_o, self.ray(xr, y), None).is_some_and(|r| r.t > z * (1.0 - 1e-6));
+                    let seen = xr >= 0.0 && self.trace(right_o, self.ray(xr, y), None).is_some_and(|r| r.t > z * (1.0 - 1e-6));
                     visible[i] = seen as u8 as f32;
                 }
                 if let Some(h) = self.trace(right_o, self.ray(x, y), None) {
@@ -431,19 +427,13 @@ impl Scene {
         } else {
             left.iter_mut().chain(right.iter_mut()).for_each(|p| *p = p.clamp(0.0, 1.0));
         }
-        let intrinsics = Intrinsics { cx: k.cx - x0 as f64, cy: k.cy - y0 as f64, ..k };
-        Pair { height, width, left, right, disparity, disparity_right, visible, normals, intrinsics }
-    }
-
-    /// The whole view.
-    pub fn render_all(&self) -> Pair {
-        self.render(0, 0, self.height, self.width)
+        Pair { height, width, left, right, disparity, disparity_right, visible, normals, intrinsics: k }
     }
 }
 
 /// Scene `seed` rendered whole.
 pub fn scene(height: usize, width: usize, max_disp: f32, seed: u64, cfg: &SceneConfig) -> Pair {
-    Scene::new(height, width, max_disp, seed, cfg).render_all()
+    Scene::new(height, width, max_disp, seed, cfg).render()
 }
 
 /// The named generators: `scenes` (the training mix), `easy` (no hard cases), `hard` (every hard

@@ -68,11 +68,7 @@ pub fn load_stereo(dev: &Device, path: &Path) -> Result<(StereoBranch, Params)> 
     Ok((net, p))
 }
 
-fn load_params(dev: &Device, dir: &Path, specs: &Specs) -> Result<Params> {
-    let w = super::diffusion::weights_file(dir)?;
-    let (host, _) = safetensors::read(&w)?;
-    Params::from_host(dev, &w.display().to_string(), host, specs)
-}
+pub use super::diffusion::load_params;
 
 /// The normal branch of a model folder (`<dir>/normal`), checked by name and shape.
 pub fn load_normal(dev: &Device, dir: &Path) -> Result<(NormalSpec, NormalBranch, NormalParams)> {

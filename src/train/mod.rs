@@ -289,9 +289,10 @@ pub fn step(
     Ok(total)
 }
 
-/// Computes the updated parameters and the loss in one submission; reads back only the loss.
-pub fn realize(dev: &Device, params: &Params, loss: &Tensor) -> Result<f32> {
-    let all: Vec<&Tensor> = params.iter().map(|(_, t)| t).collect();
+/// Computes the updated parameters (of every group) and the loss in one submission; reads back
+/// only the loss.
+pub fn realize(dev: &Device, params: &[&Params], loss: &Tensor) -> Result<f32> {
+    let all: Vec<&Tensor> = params.iter().flat_map(|p| p.iter().map(|(_, t)| t)).collect();
     Ok(dev.run_and_read(&all, &[loss])?[0][0])
 }
 
@@ -350,8 +351,8 @@ pub(crate) fn run(dev: &Device, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn 
             g.opt.lr = lr_at(c, step) * g.lr_scale;
         }
         let total = stage.step(dev, c, step)?;
-        let all: Vec<Tensor> = stage.groups().iter().flat_map(|g| g.params.iter().map(|(_, t)| t.clone()).collect::<Vec<_>>()).collect();
-        let v = dev.run_and_read(&all.iter().collect::<Vec<_>>(), &[&total])?[0][0];
+        let groups = stage.groups();
+        let v = realize(dev, &groups.iter().map(|g| &g.params).collect::<Vec<_>>(), &total)?;
         if !v.is_finite() {
             return Err(Error::NonFinite { what: format!("the training loss at step {step}") });
         }

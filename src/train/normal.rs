@@ -9,7 +9,7 @@ use super::{pair, tensors, val_pair, Stage, TrainArgs, TrainConfig, Trainer};
 use crate::data::texture::Rng;
 use crate::error::{Error, Result};
 use crate::eval::metrics;
-use crate::models::diffusion::normal::{geometry, NormalBranch, NormalParams};
+use crate::models::diffusion::normal::{gaussian, geometry, l2_normalize, NormalBranch, NormalParams};
 use crate::models::geostereo::{self, NormalSpec};
 use crate::models::stereo::StereoBranch;
 use crate::nn::{loss, Params};
@@ -51,13 +51,6 @@ impl NormalStage {
     fn stereo(&self) -> &StereoBranch {
         self.stereo.as_ref().expect("the normal and joint stages load a stereo branch")
     }
-}
-
-/// Standard normal noise of `shape`, seeded.
-fn noise(dev: &Device, shape: &[usize], seed: u64) -> Result<Tensor> {
-    let mut r = Rng::new(seed);
-    let n: usize = shape.iter().product();
-    Tensor::from_slice(dev, &(0..n).map(|_| r.normal()).collect::<Vec<_>>(), shape)
 }
 
 /// Backward, then per group: gradient clipping and AdamW.
@@ -113,7 +106,7 @@ impl Trainer for NormalStage {
                 };
                 let x0 = dev.no_grad(|| self.branch.vae.encode(&np.vae, &nrm))?;
                 let t = Rng::new(c.seed ^ (i as u64).wrapping_mul(31) ^ 0x7157).below(self.branch.scheduler.num_train_timesteps);
-                let eps = noise(dev, x0.shape(), c.seed.wrapping_mul(7919) ^ i as u64)?;
+                let eps = gaussian(dev, x0.shape(), c.seed.wrapping_mul(7919) ^ i as u64)?;
                 let ctx = self.branch.context(dev, 1)?;
                 let l_norm = self.branch.x0_loss(&np, &x0, &eps, t, &cond, &ctx)?;
                 match l_disp {
@@ -135,26 +128,20 @@ impl Trainer for NormalStage {
         for k in 0..n {
             let s = val_pair(c, self.max_disp(), k);
             let [l, r, _, nrm] = tensors(dev, &s, 0.0, 0)?;
+            if self.stage == Stage::Vae {
+                let rec = dev.no_grad(|| self.branch.vae.decode(&np.vae, &self.branch.vae.encode(&np.vae, &nrm)?))?;
+                err += metrics::normals(&l2_normalize(&rec, 1e-6)?.to_vec()?, &s.normals, None).mean;
+                continue;
+            }
             let (pred, n_init, d) = dev.no_grad(|| -> Result<(Tensor, Tensor, Tensor)> {
-                if self.stage == Stage::Vae {
-                    let rec = self.branch.vae.decode(&np.vae, &self.branch.vae.encode(&np.vae, &nrm)?)?;
-                    let pred = crate::models::diffusion::normal::l2_normalize(&rec, 1e-6)?;
-                    return Ok((pred, nrm.clone(), nrm.clone()));
-                }
                 let d = self.stereo().forward(&sp, &l, &r)?.d_final;
-                let (n_init, warped) = geometry(&r, &d, self.max_disp())?;
-                let cond = self.branch.condition(&np, &l, &n_init, &warped)?;
-                let [b, ch, h, w] = crate::ops::dims4("validate", "cond", &cond)?;
-                let x_t = noise(dev, &[b, ch / 3, h, w], 0x5a3d + k as u64)?;
-                let pred = self.branch.sample(&np, &x_t, &cond, &self.branch.context(dev, 1)?, c.sample_steps)?;
+                let (pred, n_init) = self.branch.predict(&np, [&l, &r, &d], self.max_disp(), c.sample_steps, 0x5a3d + k as u64)?;
                 Ok((pred, n_init, d))
             })?;
             let v = dev.read(&[&pred, &n_init, &d])?;
             err += metrics::normals(&v[0], &s.normals, None).mean;
-            if self.stage != Stage::Vae {
-                init_err += metrics::normals(&v[1], &s.normals, None).mean;
-                epe += metrics::disparity(&v[2], &s.disparity, Some(&s.visible)).epe;
-            }
+            init_err += metrics::normals(&v[1], &s.normals, None).mean;
+            epe += metrics::disparity(&v[2], &s.disparity, Some(&s.visible)).epe;
         }
         let f = n as f64;
         Ok(match self.stage {
@@ -209,10 +196,7 @@ pub fn train(dev: &Device, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
             }
             let b = spec.build(&what)?;
             let v = match &from {
-                Some(dir) => {
-                    let w = crate::models::diffusion::weights_file(dir)?;
-                    Params::from_host(dev, &w.display().to_string(), crate::io::safetensors::read(&w)?.0, geostereo::vae_specs(&b))?
-                }
+                Some(dir) => geostereo::load_params(dev, dir, geostereo::vae_specs(&b))?,
                 None => Params::init(dev, geostereo::vae_specs(&b), c.seed ^ 1)?,
             };
             {
@@ -224,8 +208,7 @@ pub fn train(dev: &Device, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
             let dir = init_normal.clone().expect("checked at load");
             spec.vae = crate::models::diffusion::config::read_json(&dir.join("vae/config.json"))?;
             let b = spec.build(&what)?;
-            let w = crate::models::diffusion::weights_file(&dir.join("vae"))?;
-            let v = Params::from_host(dev, &w.display().to_string(), crate::io::safetensors::read(&w)?.0, geostereo::vae_specs(&b))?;
+            let v = geostereo::load_params(dev, &dir.join("vae"), geostereo::vae_specs(&b))?;
             let u = Params::init(dev, &b.unet.specs, c.seed)?;
             (spec, b, u, v)
         }

@@ -47,10 +47,15 @@ fn load<M>(
 ) -> Result<(M, Params)> {
     let cfg = dir.join("config.json");
     let net = build(&cfg.display().to_string(), &config::read_json(&cfg)?)?;
+    let p = load_params(dev, dir, specs(&net))?;
+    Ok((net, p))
+}
+
+/// The weights of a diffusers model folder, checked against `specs` by name and shape.
+pub fn load_params(dev: &Device, dir: &Path, specs: &crate::nn::Specs) -> Result<Params> {
     let w = weights_file(dir)?;
     let (host, _) = safetensors::read(&w)?;
-    let p = Params::from_host(dev, &w.display().to_string(), host, specs(&net))?;
-    Ok((net, p))
+    Params::from_host(dev, &w.display().to_string(), host, specs)
 }
 
 /// A U-Net from a diffusers folder, its weights checked against the config by name and shape.

@@ -51,6 +51,13 @@ pub fn geometry(right: &Tensor, disparity: &Tensor, max_disp: f32) -> Result<(Te
     Ok((d.d2n(max_disp, 1e-3, 3)?, right.warp_right_to_left(&d)?.0))
 }
 
+/// Standard normal noise of `shape` from a seeded generator (reproducible sampling and training).
+pub fn gaussian(dev: &crate::Device, shape: &[usize], seed: u64) -> Result<Tensor> {
+    let mut r = crate::data::texture::Rng::new(seed);
+    let n: usize = shape.iter().product();
+    Tensor::from_slice(dev, &(0..n).map(|_| r.normal()).collect::<Vec<_>>(), shape)
+}
+
 pub struct NormalBranch {
     pub unet: UNet,
     pub vae: Autoencoder,
@@ -105,6 +112,23 @@ impl NormalBranch {
         let a = self.scheduler.alphas_cumprod[t.min(self.scheduler.num_train_timesteps - 1)];
         let x_t = x0.mul_scalar(a.sqrt())?.add(&noise.mul_scalar((1.0 - a).sqrt())?)?;
         loss::mse_loss(&self.denoise(p, &x_t, t as f32, cond, context)?, x0)
+    }
+
+    /// The branch at inference: N_init and the warp from `disparity`, the conditioning latents,
+    /// DDIM sampling from noise seeded by `seed` over `steps` steps. Returns (normals, N_init).
+    pub fn predict(
+        &self,
+        p: &NormalParams,
+        [left, right, disparity]: [&Tensor; 3],
+        max_disp: f32,
+        steps: usize,
+        seed: u64,
+    ) -> Result<(Tensor, Tensor)> {
+        let (n_init, warped) = geometry(right, disparity, max_disp)?;
+        let cond = self.condition(p, left, &n_init, &warped)?;
+        let [b, c, h, w] = crate::ops::dims4("normal branch", "conditioning latents", &cond)?;
+        let x_t = gaussian(cond.device(), &[b, c / 3, h, w], seed)?;
+        Ok((self.sample(p, &x_t, &cond, &self.context(cond.device(), b)?, steps)?, n_init))
     }
 
     /// DDIM sampling from `x_t` (noise, or zeros for the single x0 step of E2E-FT) over `steps`
