@@ -2,7 +2,10 @@
 //! them, else wall clock around submit + wait) and prints ms, GFLOP/s or GB/s, and the share of
 //! the device's measured peak (an FMA probe and a copy probe run first).
 //!
-//!   geostereo-bench [--json] [--filter SUBSTR] [--iters N] [--warmup N] [--quick] [--profile]
+//!   geostereo-bench [--json] [--filter SUBSTR] [--iters N] [--warmup N] [--quick] [--profile] [--weights FILE]
+//!
+//! `--weights` (a model folder's stereo.safetensors) replaces the bundled model in the
+//! `geostereo_bundled` case (the whole model as predict runs it, at the example pair's size).
 //!
 //! `--profile` prints each case's per-kernel breakdown (GPU timestamps per dispatch).
 use geostereo::ops::{peak, PadMode};
@@ -549,6 +552,7 @@ fn main() {
     };
     let peak_gbs = c.bytes / measure(&dev, &c, iters, warmup).unwrap_or_else(|e| fail(e)).0 / 1e6;
     drop(c);
+    let weights = flag("--weights").map(std::path::PathBuf::from);
     let mut rows = Vec::new();
     let wanted = |name: &str| filter.as_ref().is_none_or(|f| name.contains(f.as_str()));
     // Kernel cases hold their inputs from the start; whole-branch cases are built one at a time.
@@ -556,7 +560,7 @@ fn main() {
     // The diffusion cases hold SD-sized weights (3.5 GB): only when asked for by --filter.
     let asked = |n: &str| filter.as_ref().is_some_and(|f| n.contains(f.as_str()));
     let diffusion = diffusion::cases(&dev, quick).into_iter().filter(|(n, _)| asked(n));
-    let branches = models::cases(&dev, quick)
+    let branches = models::cases(&dev, quick, weights.as_deref())
         .into_iter()
         .filter(|(n, _)| wanted(n))
         .chain(diffusion)

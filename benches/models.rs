@@ -39,17 +39,22 @@ fn branch(dev: &Device, name: &'static str, b: &str, size: &str, hw: (usize, usi
     }
 }
 
-/// The bundled model (stereo and normal branch, as `geostereo predict` runs it) at `hw`.
-fn bundled(dev: &Device, hw: (usize, usize)) -> Case {
-    let path = std::path::Path::new(geostereo::cli::predict::BUNDLED);
-    let m = Rc::new(geostereo::cli::predict::load_model(dev, path, true).expect("the bundled model loads"));
-    let (h, w) = hw;
+/// The bundled model, or the model at `weights` (stereo and normal branch, as `geostereo predict`
+/// runs it) at `hw`, padded as predict pads: the Motorcycle example's size unless `--quick`.
+fn bundled(dev: &Device, hw: (usize, usize), weights: Option<&std::path::Path>) -> Case {
+    let path = weights.unwrap_or(std::path::Path::new(geostereo::cli::predict::BUNDLED));
+    let m = Rc::new(geostereo::cli::predict::load_model(dev, path, true).expect("the model loads"));
+    let mult = m.normal.as_ref().map_or(32, |(b, _)| b.size_multiple().max(32));
+    let (h, w) = (hw.0.next_multiple_of(mult), hw.1.next_multiple_of(mult));
     let img = |seed| rand(dev, &[1, 3, h, w], seed, false).add_scalar(0.5).expect("an image");
     let np = m.stereo_params.num_elements() + m.normal.as_ref().map_or(0, |(_, p)| p.unet.num_elements() + p.vae.num_elements());
-    let steps = m.normal_steps;
+    let steps = match m.sampling {
+        geostereo::cli::predict::Sampling::OneStep => "one-step normal branch".to_string(),
+        geostereo::cli::predict::Sampling::Ddim { steps, .. } => format!("{steps} DDIM steps"),
+    };
     Case {
         name: "geostereo_bundled",
-        shape: format!("{h}x{w} ({:.2} M params, {steps} DDIM steps)", np as f64 / 1e6),
+        shape: format!("{h}x{w} ({:.2} M params, {steps})", np as f64 / 1e6),
         flops: 0.0,
         bytes: 0.0,
         inputs: vec![img(1), img(2)],
@@ -60,7 +65,7 @@ fn bundled(dev: &Device, hw: (usize, usize)) -> Case {
 /// A case built only when it runs, so that its weights are not resident while others are measured.
 pub type LazyCase<'a> = (&'static str, Box<dyn Fn() -> Case + 'a>);
 
-pub fn cases(dev: &Device, quick: bool) -> Vec<LazyCase<'_>> {
+pub fn cases<'a>(dev: &'a Device, quick: bool, weights: Option<&'a std::path::Path>) -> Vec<LazyCase<'a>> {
     let hw = if quick { (64, 128) } else { (480, 640) };
     let all: [(&'static str, &'static str, &'static str, bool); 6] = [
         ("stereo_light", "light", "tiny", false),
@@ -74,6 +79,7 @@ pub fn cases(dev: &Device, quick: bool) -> Vec<LazyCase<'_>> {
         .into_iter()
         .map(|(name, b, size, train)| (name, Box::new(move || branch(dev, name, b, size, hw, train)) as Box<dyn Fn() -> Case>))
         .collect();
-    v.push(("geostereo_bundled", Box::new(move || bundled(dev, hw))));
+    let example = if quick { hw } else { (500, 741) };
+    v.push(("geostereo_bundled", Box::new(move || bundled(dev, example, weights))));
     v
 }

@@ -162,3 +162,26 @@ fn module_runs_a_diffusers_folder_and_refuses_bad_calls() {
     }
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// predict's sampling flags: the default one-step mode takes no seed; DDIM's step count and seed
+/// are checked before anything runs (one line, exit 2, no output folder).
+#[test]
+fn predict_refuses_bad_sampling_flags() {
+    let d = tmp("sampling");
+    let out = d.join("out");
+    let _ = std::fs::remove_dir_all(&out);
+    let o = out.to_str().unwrap();
+    let pair = ["predict", "--left", "assets/example/motorcycle/im0.png", "--right", "assets/example/motorcycle/im1.png", "--out", o];
+    for (extra, needle) in [
+        (&["--normal-seed", "3"][..], "--normal-seed needs --normal-steps"),
+        (&["--normal-steps", "0"][..], "--normal-steps 0 is not a positive integer"),
+        (&["--normal-steps", "2", "--normal-seed", "-1"][..], "--normal-seed -1"),
+    ] {
+        let r = bin().args(pair).args(extra).output().unwrap();
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(err.contains(needle) && err.trim().lines().count() == 1, "{extra:?}: {err:?}");
+        assert!(!out.exists(), "{extra:?} wrote {o}");
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}

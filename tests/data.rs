@@ -212,3 +212,37 @@ fn nonoccluded_mask_from_the_left_disparity_matches_exact_visibility() {
         assert!(m.contains(&0.0) && m.contains(&1.0));
     }
 }
+
+/// Pseudo ground-truth normals (plane fits of a disparity, for real pairs without normals) agree
+/// with the ray tracer's exact normals on the pixels they keep, and keep the planar surfaces.
+#[test]
+fn pseudo_normals_from_the_disparity_match_the_exact_normals() {
+    use geostereo::eval::{metrics, pseudo_normals};
+    let gen = Generator::named("easy").unwrap();
+    for seed in [3u64, 4] {
+        let mut p = gen.pair(96, 160, 48.0, seed);
+        // As in a Middlebury calib.txt: a disparity offset, so that Z = f B / (d + doffs).
+        let doffs = 7.0;
+        p.disparity.iter_mut().for_each(|d| *d -= doffs as f32);
+        p.intrinsics.doffs = doffs;
+        let (n, mask) = pseudo_normals::from_disparity(&p.disparity, p.height, p.width, &p.intrinsics);
+        let kept = mask.iter().filter(|m| **m > 0.0).count();
+        assert!(kept * 3 > p.height * p.width, "seed {seed}: only {kept} planar pixels kept");
+        let m = metrics::normals(&n, &p.normals, Some(&mask));
+        assert!(m.mean < 2.0 && m.within_11_25 > 98.0, "seed {seed}: pseudo normals {m:?}");
+        // A step in depth is not a plane: its windows are dropped.
+        let mut step = p.disparity.clone();
+        for v in 0..p.height {
+            for u in p.width / 2..p.width {
+                step[v * p.width + u] += 3.0;
+            }
+        }
+        let (_, m2) = pseudo_normals::from_disparity(&step, p.height, p.width, &p.intrinsics);
+        let r = (pseudo_normals::WINDOW / 2) as usize;
+        for v in 0..p.height {
+            for u in p.width / 2 - r..p.width / 2 + r {
+                assert_eq!(m2[v * p.width + u], 0.0, "window across the step kept at ({u}, {v})");
+            }
+        }
+    }
+}

@@ -148,3 +148,64 @@ fn every_backward_matches_finite_differences() {
     assert!(checked > 1000);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// Head dims between the unrolled ones (12, 24: 96 channels over 4 heads) run zero-padded on the
+/// next unrolled kernel; forward and gradients against the f64 reference and its central
+/// differences, causal and not.
+#[test]
+fn attention_with_padded_head_dims_matches_the_f64_reference() {
+    use geostereo::io::safetensors::HostTensor;
+    let dev = device();
+    let mut z = 0x243f6a8885a308d3u64;
+    let mut rnd = |n: usize| -> Vec<f32> {
+        (0..n)
+            .map(|_| {
+                z ^= z << 13;
+                z ^= z >> 7;
+                z ^= z << 17;
+                ((z >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0) * 0.8
+            })
+            .collect()
+    };
+    for (d, causal) in [(24usize, false), (12, true), (28, false)] {
+        let (b, h, l, s) = (1usize, 2usize, 7usize, if causal { 7 } else { 9 });
+        let mut ins = BTreeMap::new();
+        for (name, rows) in [("query", l), ("key", s), ("value", s)] {
+            ins.insert(name.to_string(), HostTensor { shape: vec![b, h, rows, d], data: rnd(b * h * rows * d) });
+        }
+        let mut attrs = BTreeMap::new();
+        if causal {
+            attrs.insert("is_causal".to_string(), "true".to_string());
+        }
+        let gout = HostTensor { shape: vec![b, h, l, d], data: rnd(b * h * l * d) };
+        let gpu = runner::run_op(&dev, "scaled_dot_product_attention", &ins, &attrs, Some(&gout)).unwrap();
+        let spec = runner::find("scaled_dot_product_attention").unwrap();
+        let ra = resolve_attrs(spec, &attrs).unwrap();
+        let base: BTreeMap<String, RefTensor> = ins.iter().map(|(k, v)| (k.clone(), to_ref(v))).collect();
+        let want = eval("scaled_dot_product_attention", &base, &ra).unwrap();
+        let got = &gpu["output"];
+        assert_eq!(got.shape, want.shape);
+        let want32: Vec<f32> = want.data.iter().map(|&v| v as f32).collect();
+        assert!(worst(&got.data, &want32, ABS, REL).is_none(), "D = {d}: forward off the reference");
+        let loss = |ins: &BTreeMap<String, RefTensor>| -> f64 {
+            let o = eval("scaled_dot_product_attention", ins, &ra).unwrap();
+            o.data.iter().zip(&gout.data).map(|(a, g)| a * *g as f64).sum()
+        };
+        for name in ["query", "key", "value"] {
+            let mut x = base.clone();
+            let fd: Vec<f32> = (0..x[name].data.len())
+                .map(|i| {
+                    let x0 = base[name].data[i];
+                    x.get_mut(name).unwrap().data[i] = x0 + 1e-5;
+                    let lp = loss(&x);
+                    x.get_mut(name).unwrap().data[i] = x0 - 1e-5;
+                    let lm = loss(&x);
+                    x.get_mut(name).unwrap().data[i] = x0;
+                    ((lp - lm) / 2e-5) as f32
+                })
+                .collect();
+            let g = &gpu[&format!("grad_{name}")];
+            assert!(worst(&g.data, &fd, 1e-4, 1e-3).is_none(), "D = {d}: grad_{name} off the finite differences");
+        }
+    }
+}

@@ -292,13 +292,8 @@ fn the_normal_loss_reaches_the_stereo_branch_through_d2n_and_the_warp() {
     // And sampling gives unit normals.
     let n = dev
         .no_grad(|| {
-            branch.sample(
-                &normal::NormalParams { unet: np.unet.frozen(), vae: np.vae.clone() },
-                &Tensor::zeros(&dev, x0.shape()).unwrap(),
-                &cond.detach(),
-                &ctx,
-                1,
-            )
+            let p = normal::NormalParams { unet: np.unet.frozen(), vae: np.vae.clone() };
+            branch.decode_normals(&p, &branch.sample(&p, &Tensor::zeros(&dev, x0.shape()).unwrap(), &cond.detach(), &ctx, 1)?)
         })
         .unwrap();
     let v = n.to_vec().unwrap();
@@ -307,4 +302,73 @@ fn the_normal_loss_reaches_the_stereo_branch_through_d2n_and_the_warp() {
         let len = (v[i].powi(2) + v[hw + i].powi(2) + v[2 * hw + i].powi(2)).sqrt();
         assert!((len - 1.0).abs() < 1e-4, "normal {i} has length {len}");
     }
+    // The one-step objective (the angular loss after the decoder, plus the latent term) reaches
+    // every stereo parameter the same way.
+    let sp2 = Params::init(&dev, net.specs(), 3).unwrap();
+    let d = net.forward(&sp2, &l, &r).unwrap().d_init;
+    let (warped, _) = r.warp_right_to_left(&d).unwrap();
+    let cond = branch.condition(&np, &l, &d.d2n(32.0, 1e-3, 3).unwrap(), &warped).unwrap();
+    let loss = branch.one_step_loss(&np, [&target, &x0], &cond, &ctx, [1.0, 0.1]).unwrap();
+    loss.backward().unwrap();
+    let grads: Vec<Tensor> = sp2.iter().filter_map(|(_, t)| t.grad()).collect();
+    assert_eq!(grads.len(), sp2.len(), "every stereo parameter is reached by the one-step loss");
+    let vals = dev.read(&grads.iter().collect::<Vec<_>>()).unwrap();
+    let nonzero = vals.iter().filter(|g| g.iter().any(|v| *v != 0.0 && v.is_finite())).count();
+    assert!(nonzero * 10 >= vals.len() * 9, "only {nonzero} of {} stereo gradients are non-zero", vals.len());
+}
+
+/// F.cosine_similarity over dim 1 and the angular loss 1 - mean cos: forward against an f64
+/// reference and the gradient against central differences of it, on odd shapes with size-1 dims.
+#[test]
+fn angular_loss_matches_an_f64_reference_and_its_differences() {
+    let dev = device();
+    let reference = |x: &[f64], y: &[f64], [n, c, hw]: [usize; 3]| -> f64 {
+        let mut total = 0.0;
+        for b in 0..n {
+            for i in 0..hw {
+                let at = |v: &[f64], k: usize| v[(b * c + k) * hw + i];
+                let dot: f64 = (0..c).map(|k| at(x, k) * at(y, k)).sum();
+                let nx = (0..c).map(|k| at(x, k).powi(2)).sum::<f64>().sqrt().max(1e-8);
+                let ny = (0..c).map(|k| at(y, k).powi(2)).sum::<f64>().sqrt().max(1e-8);
+                total += 1.0 - dot / (nx * ny);
+            }
+        }
+        total / (n * hw) as f64
+    };
+    for shape in [[2usize, 3, 5, 7], [1, 3, 1, 4], [3, 1, 2, 1]] {
+        let [n, c, h, w] = shape;
+        let len = n * c * h * w;
+        let val = |seed: u64| -> Vec<f64> {
+            // A fixed pseudo-random sequence (splitmix-like), centred on 0.
+            let mut z = seed.wrapping_mul(0x9e3779b97f4a7c15);
+            (0..len)
+                .map(|_| {
+                    z = z.wrapping_add(0x9e3779b97f4a7c15);
+                    let v = (z ^ (z >> 31)).wrapping_mul(0xbf58476d1ce4e5b9);
+                    (v >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+                })
+                .collect()
+        };
+        let (x, y) = (val(1), val(2));
+        let f32s = |v: &[f64]| v.iter().map(|a| *a as f32).collect::<Vec<_>>();
+        let xt = Tensor::from_slice(&dev, &f32s(&x), &shape).unwrap().requires_grad_(true);
+        let yt = Tensor::from_slice(&dev, &f32s(&y), &shape).unwrap();
+        let cos = loss::cosine_similarity(&xt, &yt, 1e-8).unwrap();
+        assert_eq!(cos.shape(), [n, h, w]);
+        let l = loss::angular_loss(&xt, &yt).unwrap();
+        let want = reference(&x, &y, [n, c, h * w]);
+        let got = l.item().unwrap() as f64;
+        assert!((got - want).abs() < 1e-5, "{shape:?}: loss {got}, reference {want}");
+        l.backward().unwrap();
+        let g = xt.grad().unwrap().to_vec().unwrap();
+        for i in (0..len).step_by(3) {
+            let (mut a, mut b) = (x.clone(), x.clone());
+            a[i] += 1e-5;
+            b[i] -= 1e-5;
+            let fd = (reference(&a, &y, [n, c, h * w]) - reference(&b, &y, [n, c, h * w])) / 2e-5;
+            assert!((g[i] as f64 - fd).abs() < 1e-4 + 1e-3 * fd.abs(), "{shape:?}: d/dx[{i}] {} vs {fd}", g[i]);
+        }
+    }
+    let bad = loss::angular_loss(&Tensor::zeros(&dev, &[1, 3, 2, 2]).unwrap(), &Tensor::zeros(&dev, &[1, 3, 2, 3]).unwrap());
+    assert!(matches!(bad, Err(Error::Shape { .. })));
 }

@@ -3,7 +3,7 @@
 //! stopping).
 mod common;
 use common::device;
-use geostereo::cli::predict::{predict, PredictArgs};
+use geostereo::cli::predict::{predict, PredictArgs, Sampling};
 use geostereo::data::synthetic;
 use geostereo::io::pfm::{self, FloatImage};
 use geostereo::io::{image as img, safetensors as st};
@@ -40,7 +40,7 @@ fn predict_writes_every_output_for_an_odd_sized_pair_and_refuses_bad_input() {
         z_far: 100.0,
         ascii_ply: true,
         stereo_only: false,
-        normal_steps: 1,
+        sampling: geostereo::cli::predict::Sampling::OneStep,
     };
     let r = predict(&dev, &args("out")).unwrap();
     assert_eq!(r.stages.len(), 3);
@@ -171,8 +171,10 @@ fn the_bundled_model_is_used_by_default_and_matches_synthetic_disparity() {
 }
 
 /// The paper's stages end to end on a tiny model: stereo -> vae -> normal -> joint, each
-/// writing a model folder the next starts from; the joint stage resumes exactly; predict uses
-/// the folder's normal branch (normals.* from it, normals_init.* = N_init).
+/// writing a model folder the next starts from, the normal and joint stages with the one-step
+/// objective and the decoder trained (the encoder frozen); the joint stage resumes exactly;
+/// predict uses the folder's normal branch (normals.* from it, normals_init.* = N_init):
+/// deterministic in the default one-step mode, seeded in DDIM mode.
 #[test]
 fn stages_chain_into_a_model_folder_that_predict_uses() {
     let dev = device();
@@ -195,9 +197,10 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
     let write = |name: &str, text: String| std::fs::write(d.join(name), text).unwrap();
     write("stereo.json", cfg("stereo", "", r#""model": {"branch": "light", "size": "tiny"},"#, 2));
     write("vae.json", cfg("vae", r#""init": "stereo","#, &format!("{normal},"), 2));
-    write("normal.json", cfg("normal", r#""init": "vae","#, &format!("{normal},"), 2));
-    write("joint4.json", cfg("joint", r#""init": "normal","#, "", 4));
-    write("joint2.json", cfg("joint", r#""init": "normal","#, "", 2));
+    let one_step = r#""one_step": true, "train_decoder": true, "latent_weight": 0.1,"#;
+    write("normal.json", cfg("normal", r#""init": "vae","#, &format!("{normal}, {one_step}"), 2));
+    write("joint4.json", cfg("joint", r#""init": "normal","#, one_step, 4));
+    write("joint2.json", cfg("joint", r#""init": "normal","#, one_step, 2));
     let run = |c: &str, out: &str, resume: bool| train(&dev, &TrainArgs { config: d.join(c), out: d.join(out), resume }).unwrap();
     run("stereo.json", "stereo", false);
     run("vae.json", "vae", false);
@@ -212,7 +215,18 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
         assert!(d.join("normal").join(f).is_file(), "normal stage: {f} missing");
     }
     let log = std::fs::read_to_string(d.join("normal/train.log")).unwrap();
-    assert!(log.contains("val_normal_deg") && log.contains("val_n_init_deg"), "{log}");
+    assert!(log.contains("val_normal_deg") && log.contains("val_n_init_deg") && log.contains("val_vae_reconstruction_deg"), "{log}");
+    // The normal stage trained the decoder and left the encoder as the vae stage wrote it.
+    let vae_file = "normal/vae/diffusion_pytorch_model.safetensors";
+    let (v0, _) = st::read(d.join("vae").join(vae_file)).unwrap();
+    let (v1, _) = st::read(d.join("normal").join(vae_file)).unwrap();
+    assert_eq!(v0.keys().collect::<Vec<_>>(), v1.keys().collect::<Vec<_>>());
+    for (k, t) in &v0 {
+        if k.starts_with("encoder.") {
+            assert_eq!(t, &v1[k], "the normal stage changed the encoder's {k}");
+        }
+    }
+    assert!(v0.iter().any(|(k, t)| k.starts_with("decoder.") && t != &v1[k]), "the normal stage did not train the decoder");
     run("joint4.json", "joint", false);
     run("joint2.json", "split", false);
     run("joint4.json", "split", true);
@@ -240,17 +254,28 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
         z_far: 100.0,
         ascii_ply: false,
         stereo_only: false,
-        normal_steps: 2,
+        sampling: Sampling::OneStep,
     };
-    predict(&dev, &a).unwrap();
-    let n = pfm::read(d.join("out/normals.pfm")).unwrap();
-    let n0 = pfm::read(d.join("out/normals_init.pfm")).unwrap();
-    assert_eq!((n.channels, n.height, n.width), (3, 37, 53));
-    assert_ne!(n.data, n0.data, "normals.pfm should be the normal branch's, not N_init");
-    for i in 0..37 * 53 {
-        let len = (0..3).map(|c| n.data[c * 37 * 53 + i].powi(2)).sum::<f32>().sqrt();
-        assert!((len - 1.0).abs() < 1e-3, "normal {i} has length {len}");
-    }
+    let normals = |sampling: Sampling, out: &str| {
+        predict(&dev, &PredictArgs { sampling, out: d.join(out), ..a.clone() }).unwrap();
+        let n = pfm::read(d.join(out).join("normals.pfm")).unwrap();
+        let n0 = pfm::read(d.join(out).join("normals_init.pfm")).unwrap();
+        assert_eq!((n.channels, n.height, n.width), (3, 37, 53));
+        assert_ne!(n.data, n0.data, "normals.pfm should be the normal branch's, not N_init");
+        for i in 0..37 * 53 {
+            let len = (0..3).map(|c| n.data[c * 37 * 53 + i].powi(2)).sum::<f32>().sqrt();
+            assert!((len - 1.0).abs() < 1e-3, "normal {i} has length {len}");
+        }
+        n.data
+    };
+    // The default mode has no noise: two runs (on a device that has run other work in between)
+    // give the same bits; DDIM's output depends on its seed.
+    let one = normals(Sampling::OneStep, "one-a");
+    let ddim7 = normals(Sampling::Ddim { steps: 2, seed: 7 }, "ddim7");
+    let ddim8 = normals(Sampling::Ddim { steps: 2, seed: 8 }, "ddim8");
+    assert_eq!(one, normals(Sampling::OneStep, "one-b"), "the one-step mode is not deterministic");
+    assert_ne!(ddim7, ddim8, "DDIM sampling ignored its seed");
+    assert_ne!(one, ddim7);
     std::fs::remove_dir_all(&d).unwrap();
 }
 

@@ -12,7 +12,8 @@ const USAGE: &str = "usage:
   geostereo kernel --list
   geostereo kernel OP --in in.safetensors --out out.safetensors [--attr KEY=VALUE ...] [--grad-out g.safetensors]
   geostereo predict --left L.png --right R.png [--weights W] [--intrinsics K.txt|calib.txt] [--out DIR] [--z-far METRES] [--ascii]
-                    [--normal-steps 2] [--stereo-only]
+                    [--normal-steps N [--normal-seed S]] [--stereo-only]
+      the normal branch predicts in one deterministic step; --normal-steps N samples the paper's DDIM over N steps from noise seeded by S
       disparity.pfm/.png, normals.pfm/.png (the normal branch of W's folder when it has one; normals_init.* = N_init),
       and with intrinsics depth.pfm and points.ply (bundled model by default)
   geostereo eval --data DIR|synthetic:N[:KIND] [--weights W] [--stereo-only] [--json]
@@ -145,8 +146,9 @@ fn predict(args: &[String]) -> Result<(), Fail> {
         z_far: f32::INFINITY,
         ascii_ply: false,
         stereo_only: false,
-        normal_steps: geostereo::cli::predict::NORMAL_STEPS,
+        sampling: predict::Sampling::OneStep,
     };
+    let (mut steps, mut seed) = (None, None);
     let (mut left, mut right) = (None, None);
     let mut it = args.iter();
     while let Some(flag) = it.next() {
@@ -165,11 +167,15 @@ fn predict(args: &[String]) -> Result<(), Fail> {
             "--weights" => a.weights = Some(v.into()),
             "--intrinsics" => a.intrinsics = Some(v.into()),
             "--normal-steps" => {
-                a.normal_steps = v
-                    .parse::<usize>()
-                    .ok()
-                    .filter(|n| *n > 0)
-                    .ok_or_else(|| Fail::Usage(format!("predict: --normal-steps {v} is not a positive integer")))?
+                steps = Some(
+                    v.parse::<usize>()
+                        .ok()
+                        .filter(|n| *n > 0)
+                        .ok_or_else(|| Fail::Usage(format!("predict: --normal-steps {v} is not a positive integer")))?,
+                )
+            }
+            "--normal-seed" => {
+                seed = Some(v.parse::<u64>().map_err(|_| Fail::Usage(format!("predict: --normal-seed {v} is not a non-negative integer")))?)
             }
             "--out" => a.out = v.into(),
             "--z-far" => {
@@ -182,6 +188,11 @@ fn predict(args: &[String]) -> Result<(), Fail> {
             other => return Err(Fail::Usage(format!("predict: unknown flag {other}\n{USAGE}"))),
         }
     }
+    a.sampling = match (steps, seed) {
+        (Some(steps), seed) => predict::Sampling::Ddim { steps, seed: seed.unwrap_or(predict::NOISE_SEED) },
+        (None, Some(_)) => return Err(Fail::Usage("predict: --normal-seed needs --normal-steps (the default one-step mode uses no noise)".into())),
+        (None, None) => predict::Sampling::OneStep,
+    };
     a.left = left.ok_or_else(|| Fail::Usage("predict: --left is required".into()))?.into();
     a.right = right.ok_or_else(|| Fail::Usage("predict: --right is required".into()))?.into();
     let dev = Device::new()?;

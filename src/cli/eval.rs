@@ -5,6 +5,7 @@ use crate::data::middlebury;
 use crate::data::scene::Generator;
 use crate::error::{Error, Result};
 use crate::eval::metrics::{self, DisparityMetrics, NormalMetrics};
+use crate::eval::pseudo_normals;
 use crate::io::pfm::FloatImage;
 use crate::Device;
 use std::path::{Path, PathBuf};
@@ -27,6 +28,9 @@ pub struct SceneResult {
     pub n_init: Option<NormalMetrics>,
     /// The normal branch's normals against the ground truth (a model with a normal branch).
     pub normals: Option<NormalMetrics>,
+    /// The normal columns are against pseudo ground truth (`eval::pseudo_normals`: plane fits
+    /// of the ground-truth disparity, on its locally planar pixels only).
+    pub pseudo_normals: bool,
 }
 
 fn scenes(data: &str, max_disp: f32) -> Result<Vec<middlebury::StereoSample>> {
@@ -82,9 +86,19 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
         let d = &inf.disparity;
         let all = metrics::disparity(d, &gt.data, None);
         let noc = s.nonoccluded.as_ref().map(|m| metrics::disparity(d, &gt.data, Some(m)));
-        let n_init = s.normals.as_ref().map(|g| metrics::normals(&inf.n_init, &g.data, None));
-        let normals = s.normals.as_ref().zip(inf.normals.as_ref()).map(|(g, n)| metrics::normals(n, &g.data, None));
-        out.push(SceneResult { name: s.name.clone(), all, noc, n_init, normals });
+        // Ground-truth normals, else pseudo ground truth from the disparity where the scene has intrinsics.
+        let pseudo = match (&s.normals, &s.intrinsics) {
+            (None, Some(k)) => Some(pseudo_normals::from_disparity(&gt.data, gt.height, gt.width, k)),
+            _ => None,
+        };
+        let (gt_n, mask) = match (&s.normals, &pseudo) {
+            (Some(g), _) => (Some(&g.data), None),
+            (None, Some((n, m))) => (Some(n), Some(m.as_slice())),
+            _ => (None, None),
+        };
+        let n_init = gt_n.map(|g| metrics::normals(&inf.n_init, g, mask));
+        let normals = gt_n.zip(inf.normals.as_ref()).map(|(g, n)| metrics::normals(n, g, mask));
+        out.push(SceneResult { name: s.name.clone(), all, noc, n_init, normals, pseudo_normals: pseudo.is_some() });
     }
     if out.is_empty() {
         return Err(Error::Format { path: a.data.clone(), msg: "no scene with a ground-truth disparity".into() });
@@ -94,8 +108,8 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
 
 pub fn table(rs: &[SceneResult]) -> String {
     let mut s = format!(
-        "{:<20} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>9} {:>9} {:>9} {:>8}\n",
-        "scene", "EPE all", "D1 all", "bad2", "EPE noc", "D1 noc", "bad2", "Ninit", "N mean", "N median", "N <30"
+        "{:<20} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>9} {:>9} {:>9} {:>8} {:>8}\n",
+        "scene", "EPE all", "D1 all", "bad2", "EPE noc", "D1 noc", "bad2", "Ninit", "N mean", "N median", "N <11.25", "N <30"
     );
     let f = |m: Option<&DisparityMetrics>| {
         m.map_or(format!("{:>9} {:>8} {:>8}", "-", "-", "-"), |m| format!("{:>9.3} {:>7.2}% {:>7.2}%", m.epe, m.d1, m.bad2))
@@ -103,15 +117,26 @@ pub fn table(rs: &[SceneResult]) -> String {
     let deg = |m: Option<f64>| m.map_or(format!("{:>9}", "-"), |v| format!("{v:>8.2}°"));
     for r in rs {
         let n = r.normals.as_ref();
+        let pct = |v: Option<f64>| v.map_or(format!("{:>8}", "-"), |v| format!("{v:>7.1}%"));
         s += &format!(
-            "{:<20} {} {} {} {} {} {}\n",
+            "{:<20} {} {} {} {} {} {} {}\n",
             r.name,
             f(Some(&r.all)),
             f(r.noc.as_ref()),
             deg(r.n_init.map(|m| m.mean)),
             deg(n.map(|m| m.mean)),
             deg(n.map(|m| m.median)),
-            n.map_or(format!("{:>8}", "-"), |m| format!("{:>7.1}%", m.within_30))
+            pct(n.map(|m| m.within_11_25)),
+            pct(n.map(|m| m.within_30))
+        );
+    }
+    if let Some(r) = rs.iter().find(|r| r.pseudo_normals) {
+        let px = r.n_init.map_or(0, |m| m.pixels);
+        s += &format!(
+            "normals of {} scored against pseudo ground truth: plane fits of its disparity in {w}x{w} windows, {px} planar pixels (RMS residual <= {} px)\n",
+            if rs.len() > 1 { "real scenes" } else { r.name.as_str() },
+            pseudo_normals::MAX_RMS,
+            w = pseudo_normals::WINDOW
         );
     }
     if rs.len() > 1 {
@@ -152,12 +177,13 @@ pub fn json(rs: &[SceneResult]) -> String {
                 })
             };
             format!(
-                "{{\"scene\": {}, \"all\": {}, \"noc\": {}, \"n_init\": {}, \"normals\": {}}}",
+                "{{\"scene\": {}, \"all\": {}, \"noc\": {}, \"n_init\": {}, \"normals\": {}, \"pseudo_normals\": {}}}",
                 serde_json::Value::from(r.name.clone()),
                 m(&r.all),
                 r.noc.as_ref().map_or("null".into(), m),
                 nm(r.n_init),
-                nm(r.normals)
+                nm(r.normals),
+                r.pseudo_normals
             )
         })
         .collect();

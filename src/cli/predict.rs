@@ -6,6 +6,7 @@ use crate::error::{Error, Result};
 use crate::geometry::{depth_from_disparity, point_cloud, Intrinsics};
 use crate::io::image;
 use crate::io::pfm::{self, FloatImage};
+pub use crate::models::diffusion::normal::Sampling;
 use crate::models::diffusion::normal::{geometry, NormalBranch, NormalParams};
 use crate::models::stereo::StereoBranch;
 use crate::nn::Params;
@@ -15,6 +16,7 @@ use crate::Device;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+#[derive(Debug, Clone)]
 pub struct PredictArgs {
     pub left: PathBuf,
     pub right: PathBuf,
@@ -26,8 +28,8 @@ pub struct PredictArgs {
     pub ascii_ply: bool,
     /// Skip the normal branch (normals are N_init).
     pub stereo_only: bool,
-    /// DDIM steps of the normal branch.
-    pub normal_steps: usize,
+    /// How the normal branch samples (default: the deterministic one step).
+    pub sampling: Sampling,
 }
 
 /// The bundled default model (trained by this engine, see assets/model/README.md).
@@ -45,18 +47,16 @@ fn to_tensor(dev: &Device, im: &FloatImage) -> Result<Tensor> {
     Tensor::from_slice(dev, &im.data, &[1, im.channels, im.height, im.width])
 }
 
-/// The seed of the normal branch's sampling noise: a prediction is reproducible.
+/// The seed of the normal branch's sampling noise in DDIM mode unless asked otherwise.
 pub const NOISE_SEED: u64 = 0x5a3d;
-/// DDIM steps of the normal branch unless asked otherwise (what the bundled model was validated with).
-pub const NORMAL_STEPS: usize = 2;
 
 /// A loaded model: the stereo branch and, when the model folder has one, the normal branch.
 pub struct Model {
     pub stereo: StereoBranch,
     pub stereo_params: Params,
     pub normal: Option<(NormalBranch, NormalParams)>,
-    /// DDIM steps of the normal branch.
-    pub normal_steps: usize,
+    /// How the normal branch turns its conditioning into normals.
+    pub sampling: Sampling,
 }
 
 /// The stereo weights at `weights` and the normal branch of the folder they are in
@@ -73,7 +73,7 @@ pub fn load_model(dev: &Device, weights: &Path, with_normal: bool) -> Result<Mod
     } else {
         None
     };
-    Ok(Model { stereo, stereo_params: p.frozen(), normal, normal_steps: NORMAL_STEPS })
+    Ok(Model { stereo, stereo_params: p.frozen(), normal, sampling: Sampling::OneStep })
 }
 
 /// What a model predicts for one pair, each (C, H, W) row-major at the input's size.
@@ -95,17 +95,25 @@ pub fn forward(dev: &Device, m: &Model, l: &Tensor, r: &Tensor) -> Result<Vec<Te
             let n_init = geometry(r, &d, max_disp)?.0;
             return Ok(vec![d, n_init]);
         };
-        let (normals, n_init) = b.predict(np, [l, r, &d], max_disp, m.normal_steps, NOISE_SEED)?;
+        let (normals, n_init) = b.predict(np, [l, r, &d], max_disp, m.sampling)?;
         Ok(vec![d, n_init, normals])
     })
 }
 
 /// Runs a model on a pair of equal size: padded with replicated borders to the model's stride,
-/// run in inference mode, cropped back. The normal branch samples from fixed-seed noise, so a
-/// prediction is reproducible.
+/// run in inference mode, cropped back. The normal branch is deterministic in its default
+/// one-step mode and seeded in DDIM mode, so a prediction is reproducible.
 pub fn infer(dev: &Device, m: &Model, left: &FloatImage, right: &FloatImage) -> Result<Inference> {
     let (h, w) = (left.height, left.width);
-    let mult = m.stereo.config().size_multiple().max(8);
+    let normal_mult = m.normal.as_ref().map_or(1, |(b, _)| b.size_multiple());
+    let lcm = |a: usize, b: usize| {
+        let (mut x, mut y) = (a, b);
+        while y != 0 {
+            (x, y) = (y, x % y);
+        }
+        a / x * b
+    };
+    let mult = lcm(m.stereo.config().size_multiple().max(8), normal_mult);
     let (ph, pw) = (h.next_multiple_of(mult), w.next_multiple_of(mult));
     let pad = |x: Tensor| x.pad(&[0, (pw - w) as i64, 0, (ph - h) as i64], PadMode::Replicate, 0.0);
     let (l, r) = (pad(to_tensor(dev, left)?)?, pad(to_tensor(dev, right)?)?);
@@ -140,7 +148,7 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
     let k = a.intrinsics.as_ref().map(Intrinsics::load).transpose()?;
     let wpath = a.weights.clone().unwrap_or_else(|| PathBuf::from(BUNDLED));
     let mut model = load_model(dev, &wpath, !a.stereo_only)?;
-    model.normal_steps = a.normal_steps;
+    model.sampling = a.sampling;
     lap("read inputs and model", &mut stages);
 
     let (h, w) = (left.height, left.width);

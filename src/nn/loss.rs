@@ -29,3 +29,18 @@ pub fn smooth_l1_loss(input: &Tensor, target: &Tensor, beta: f32) -> Result<Tens
     let m = a.clamp(None, Some(beta))?;
     m.pow_scalar(2.0)?.mul_scalar(0.5 / beta)?.add(&a.sub(&m)?)?.mean()
 }
+
+/// F.cosine_similarity(x1, x2, dim=1, eps): x1 . x2 / (max(||x1||, eps) max(||x2||, eps)), the
+/// channel dimension reduced (kept out of the result, as PyTorch does).
+pub fn cosine_similarity(x1: &Tensor, x2: &Tensor, eps: f32) -> Result<Tensor> {
+    same_shape("cosine_similarity", x1, x2)?;
+    let norm = |x: &Tensor| x.pow_scalar(2.0)?.sum_dims(&[1], false)?.sqrt()?.clamp(Some(eps), None);
+    x1.mul(x2)?.sum_dims(&[1], false)?.div(&norm(x1)?.mul(&norm(x2)?)?)
+}
+
+/// The angular loss of normal estimation: mean over pixels of 1 - cos(input, target), the
+/// channel dimension (dim 1) holding the vectors; neither needs to be normalized.
+pub fn angular_loss(input: &Tensor, target: &Tensor) -> Result<Tensor> {
+    same_shape("angular_loss", input, target)?;
+    cosine_similarity(input, target, 1e-8)?.mul_scalar(-1.0)?.add_scalar(1.0)?.mean()
+}

@@ -120,6 +120,14 @@ fn lanes_unrolled(g: &Geo) -> Option<&'static Unrolled> {
     UNROLLED.iter().find(|u| u.d4 == g.d / 4)
 }
 
+/// The unrolled head dim to pad D = Dv up to when D itself is not one (at most 1.5 x the work).
+fn padded_head_dim(g: &Geo) -> Option<usize> {
+    if !lanes_ok(g) || g.d != g.dv || lanes_unrolled(g).is_some() {
+        return None;
+    }
+    UNROLLED.iter().map(|u| 4 * u.d4).find(|&dp| dp > g.d && 2 * dp <= 3 * g.d)
+}
+
 impl Geo {
     /// Lanes grid: 8 rows of one head per workgroup, heads folded over y and z.
     fn lanes_grid(&self, rows: usize, per_group: usize) -> [u32; 3] {
@@ -339,6 +347,15 @@ impl Tensor {
             causal: is_causal,
             mask: attn_mask.map(|m| m.shape().to_vec()),
         };
+        // A head dim between the unrolled ones (24 = 96 channels / 4 heads) would take the generic
+        // lanes kernel, many times slower: zero-padding q, k and v to the next unrolled dim is
+        // exact (the padded lanes add 0 to q . k and give 0 outputs, sliced off) with the scale of
+        // the true dim, and runs the unrolled kernel.
+        if let Some(dp) = padded_head_dim(&g) {
+            let pad = |t: &Tensor| t.to_dtype(DType::F32)?.pad(&[0, (dp - g.d) as i64], super::PadMode::Constant, 0.0);
+            let out = pad(self)?.scaled_dot_product_attention(&pad(key)?, &pad(value)?, attn_mask, is_causal, Some(g.scale))?;
+            return out.slice(3, 0, g.dv as i64, 1);
+        }
         // f16 storage runs on its own kernel when q, k and v are all f16 and the subgroup kernel
         // applies; otherwise f16 operands are widened to f32 first.
         let all16 = [self, key, value].iter().all(|t| t.dtype() == DType::F16);

@@ -462,6 +462,15 @@ impl Tensor {
             out,
             spec: Conv2dSpec { stride, padding: pad, dilation, groups },
         };
+        // The subgroup kernel needs the reduction Cin KH KW to be a multiple of 4; an RGB input
+        // layer (3 x 3 x 3 = 27) would take the portable kernel, several times slower on CPUs.
+        // Zero input channels (with zero weights) up to the next such Cin are exact and take it.
+        let taps = w[2] * w[3];
+        if self.device().simd_subgroups() && groups == 1 && taps > 1 && !(w[1] * taps).is_multiple_of(4) {
+            let cp = (w[1]..w[1] + 4).find(|c| (c * taps).is_multiple_of(4)).expect("within 3 channels");
+            let zeros = |t: &Tensor| t.to_dtype(DType::F32)?.pad(&[0, 0, 0, 0, 0, (cp - w[1]) as i64], super::PadMode::Constant, 0.0);
+            return zeros(&input)?.conv2d(&zeros(weight)?, bias, stride, Padding::Explicit(pad), dilation, 1);
+        }
         // A pointwise conv is a batched matmul: (Cout, Cin) @ (N, Cin, H W), on the tuned matmul.
         if w[2] == 1 && w[3] == 1 && stride == [1, 1] && pad == [0, 0] && groups == 1 {
             let y = weight.reshape(&[w[0], w[1]])?.matmul(&input.reshape(&[xs[0], xs[1], xs[2] * xs[3]])?)?;

@@ -106,9 +106,23 @@ pub struct TrainConfig {
     /// Random crops: the scene is rendered up to (1 + crop) times larger and a window taken.
     #[serde(default)]
     pub crop: f32,
-    /// DDIM steps when validating the normal branch.
+    /// DDIM steps when validating the normal branch (the DDPM objective; the one-step objective
+    /// validates its one step).
     #[serde(default = "one_step")]
     pub sample_steps: usize,
+    /// The normal and joint stages train the deterministic one-step prediction (zero latent at
+    /// the last timestep) with `pixel_weight` x the angular loss after the decoder plus
+    /// `latent_weight` x the latent x0 term; false: eq. 9 at a random timestep on noised latents.
+    #[serde(default)]
+    pub one_step: bool,
+    #[serde(default = "one")]
+    pub pixel_weight: f32,
+    #[serde(default = "one")]
+    pub latent_weight: f32,
+    /// The normal and joint stages also train the autoencoder's decoder (the encoder, which
+    /// makes the conditioning and the latent targets, stays frozen). Needs `one_step`.
+    #[serde(default)]
+    pub train_decoder: bool,
 }
 
 fn stereo_stage() -> Stage {
@@ -148,6 +162,12 @@ impl TrainConfig {
         }
         if !(0.0..=4.0).contains(&c.crop) || c.sample_steps == 0 {
             return bad(format!("crop must be within [0, 4] and sample_steps positive, got {} and {}", c.crop, c.sample_steps));
+        }
+        if c.train_decoder && !c.one_step {
+            return bad("train_decoder needs one_step (only the pixel loss reaches the decoder)".into());
+        }
+        if !(c.pixel_weight >= 0.0 && c.latent_weight >= 0.0 && c.pixel_weight + c.latent_weight > 0.0) {
+            return bad(format!("pixel_weight and latent_weight must be >= 0, not both 0, got {} and {}", c.pixel_weight, c.latent_weight));
         }
         if Generator::named(&c.data).is_none() {
             return bad(format!("unknown data '{}' (generators: {})", c.data, Generator::NAMES.join(", ")));
@@ -345,14 +365,29 @@ pub(crate) fn run(dev: &Device, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn 
     log.line(format!("train {:?}: {count} trained params, {} steps from step {first}, config {}", c.stage, c.steps, a.config.display()));
     let t0 = Instant::now();
     let mut ema = None;
+    let profile_step: Option<usize> = std::env::var("GEOSTEREO_PROFILE_STEP").ok().and_then(|v| v.parse().ok());
     while (stage.groups()[0].opt.step as usize) < c.steps {
         let step = stage.groups()[0].opt.step as usize;
         for g in stage.groups().iter_mut() {
             g.opt.lr = lr_at(c, step) * g.lr_scale;
         }
+        // GEOSTEREO_PROFILE_STEP=k: the per-kernel profile of the k-th step of this run (from 0;
+        // 1 skips the pipeline compilation of the first), printed to stderr.
+        let profiled = profile_step == Some(step - first) && dev.has_timestamps();
+        if profiled {
+            dev.set_profiling(true)?;
+        }
         let total = stage.step(dev, c, step)?;
         let groups = stage.groups();
         let v = realize(dev, &groups.iter().map(|g| &g.params).collect::<Vec<_>>(), &total)?;
+        if profiled {
+            let p = dev.take_profile();
+            dev.set_profiling(false)?;
+            eprintln!("\nprofile of step {step}: {:.1} ms of kernels", p.total_ms());
+            for k in p.kernels.iter().take(25) {
+                eprintln!("    {:<40} {:>5} calls {:>10.3} ms {:>5.1}%", k.label, k.calls, k.total_ms, 100.0 * k.total_ms / p.total_ms().max(1e-9));
+            }
+        }
         if !v.is_finite() {
             return Err(Error::NonFinite { what: format!("the training loss at step {step}") });
         }

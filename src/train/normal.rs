@@ -1,15 +1,19 @@
 //! The normal branch's stages: `vae` (autoencoder from scratch: L1 reconstruction of normal maps
-//! and, weighted by `image_weight`, of left images), `normal` (the U-Net's latent x0 loss, eq. 9, with the stereo branch and the
-//! autoencoder frozen) and `joint` (stereo branch and U-Net together: L = L_disp + lambda_norm
-//! L_norm, the conditioning computed from the stereo branch's D_final with its gradient, so the
-//! normal loss reaches the stereo branch through D2N and the warp). The autoencoder stays frozen
-//! after its stage, as SD's VAE does in latent diffusion.
+//! and, weighted by `image_weight`, of left images), `normal` (the U-Net, with the stereo branch
+//! and the encoder frozen) and `joint` (stereo branch and U-Net together: L = L_disp +
+//! lambda_norm L_norm, the conditioning computed from the stereo branch's D_final with its
+//! gradient, so the normal loss reaches the stereo branch through D2N and the warp).
+//! L_norm is either the paper's latent x0 loss (eq. 9) at a random timestep, or (`one_step`) the
+//! deterministic one-step objective that inference runs: the zero latent at the last timestep,
+//! an angular loss after the decoder plus the latent x0 term; with `train_decoder` the decoder
+//! trains too, so the branch is not bounded by the autoencoder's reconstruction. The encoder
+//! stays frozen after its stage, as SD's VAE does in latent diffusion.
 use super::checkpoint::{self, Group};
 use super::{pair, tensors, val_pair, Stage, TrainArgs, TrainConfig, Trainer};
 use crate::data::texture::Rng;
 use crate::error::{Error, Result};
 use crate::eval::metrics;
-use crate::models::diffusion::normal::{gaussian, geometry, l2_normalize, NormalBranch, NormalParams};
+use crate::models::diffusion::normal::{gaussian, geometry, NormalBranch, NormalParams, Sampling};
 use crate::models::geostereo::{self, NormalSpec};
 use crate::models::stereo::StereoBranch;
 use crate::nn::{loss, Params};
@@ -39,8 +43,27 @@ impl NormalStage {
         self.groups.iter().find(|g| g.prefix == prefix).map_or(&self.frozen[i], |g| &g.params)
     }
 
+    /// The autoencoder's parameters: the frozen ones with the trained ones (all of them in the
+    /// vae stage, the decoder's with `train_decoder`) over them.
+    fn vae(&self) -> Params {
+        let mut p = self.frozen[2].clone();
+        for (k, t) in self.groups.iter().filter(|g| g.prefix == "vae.").flat_map(|g| g.params.iter()) {
+            p.set(k, t.clone());
+        }
+        p
+    }
+
     fn normal_params(&self) -> NormalParams {
-        NormalParams { unet: self.part("unet.").clone(), vae: self.part("vae.").clone() }
+        NormalParams { unet: self.part("unet.").clone(), vae: self.vae() }
+    }
+
+    /// How validation samples: as inference does for the stage's objective.
+    fn sampling(&self, c: &TrainConfig, k: usize) -> Sampling {
+        if c.one_step {
+            Sampling::OneStep
+        } else {
+            Sampling::Ddim { steps: c.sample_steps, seed: 0x5a3d + k as u64 }
+        }
     }
 
     /// The disparity range of the scenes: the stereo branch's (64 without one).
@@ -104,11 +127,15 @@ impl Trainer for NormalStage {
                         dev.no_grad(mk)?
                     }
                 };
-                let x0 = dev.no_grad(|| self.branch.vae.encode(&np.vae, &nrm))?;
-                let t = Rng::new(c.seed ^ (i as u64).wrapping_mul(31) ^ 0x7157).below(self.branch.scheduler.num_train_timesteps);
-                let eps = gaussian(dev, x0.shape(), c.seed.wrapping_mul(7919) ^ i as u64)?;
+                let x0 = dev.no_grad(|| self.branch.vae.encode(&np.vae.frozen(), &nrm))?;
                 let ctx = self.branch.context(dev, 1)?;
-                let l_norm = self.branch.x0_loss(&np, &x0, &eps, t, &cond, &ctx)?;
+                let l_norm = if c.one_step {
+                    self.branch.one_step_loss(&np, [&nrm, &x0], &cond, &ctx, [c.pixel_weight, c.latent_weight])?
+                } else {
+                    let t = Rng::new(c.seed ^ (i as u64).wrapping_mul(31) ^ 0x7157).below(self.branch.scheduler.num_train_timesteps);
+                    let eps = gaussian(dev, x0.shape(), c.seed.wrapping_mul(7919) ^ i as u64)?;
+                    self.branch.x0_loss(&np, &x0, &eps, t, &cond, &ctx)?
+                };
                 match l_disp {
                     Some(ld) => ld.add(&l_norm.mul_scalar(c.lambda_norm)?)?,
                     None => l_norm,
@@ -121,21 +148,23 @@ impl Trainer for NormalStage {
     }
 
     fn validate(&mut self, dev: &Device, c: &TrainConfig) -> Result<Vec<(&'static str, f64)>> {
-        let np = NormalParams { unet: self.part("unet.").frozen(), vae: self.part("vae.").frozen() };
+        let np = NormalParams { unet: self.part("unet.").frozen(), vae: self.vae().frozen() };
         let sp = self.part("stereo.").frozen();
         let n = c.val_pairs.max(1);
-        let (mut epe, mut init_err, mut err) = (0.0, 0.0, 0.0);
+        let (mut epe, mut init_err, mut err, mut rec_err) = (0.0, 0.0, 0.0, 0.0);
         for k in 0..n {
             let s = val_pair(c, self.max_disp(), k);
             let [l, r, _, nrm] = tensors(dev, &s, 0.0, 0)?;
+            // The autoencoder's own reconstruction of the ground truth: the bound of the branch
+            // while the decoder is the autoencoder's.
+            let rec = dev.no_grad(|| self.branch.decode_normals(&np, &self.branch.vae.encode(&np.vae, &nrm)?))?;
+            rec_err += metrics::normals(&rec.to_vec()?, &s.normals, None).mean;
             if self.stage == Stage::Vae {
-                let rec = dev.no_grad(|| self.branch.vae.decode(&np.vae, &self.branch.vae.encode(&np.vae, &nrm)?))?;
-                err += metrics::normals(&l2_normalize(&rec, 1e-6)?.to_vec()?, &s.normals, None).mean;
                 continue;
             }
             let (pred, n_init, d) = dev.no_grad(|| -> Result<(Tensor, Tensor, Tensor)> {
                 let d = self.stereo().forward(&sp, &l, &r)?.d_final;
-                let (pred, n_init) = self.branch.predict(&np, [&l, &r, &d], self.max_disp(), c.sample_steps, 0x5a3d + k as u64)?;
+                let (pred, n_init) = self.branch.predict(&np, [&l, &r, &d], self.max_disp(), self.sampling(c, k))?;
                 Ok((pred, n_init, d))
             })?;
             let v = dev.read(&[&pred, &n_init, &d])?;
@@ -145,8 +174,13 @@ impl Trainer for NormalStage {
         }
         let f = n as f64;
         Ok(match self.stage {
-            Stage::Vae => vec![("val_normal_reconstruction_deg", err / f)],
-            _ => vec![("val_epe", epe / f), ("val_n_init_deg", init_err / f), ("val_normal_deg", err / f)],
+            Stage::Vae => vec![("val_normal_reconstruction_deg", rec_err / f)],
+            _ => vec![
+                ("val_epe", epe / f),
+                ("val_n_init_deg", init_err / f),
+                ("val_normal_deg", err / f),
+                ("val_vae_reconstruction_deg", rec_err / f),
+            ],
         })
     }
 
@@ -160,7 +194,7 @@ impl Trainer for NormalStage {
                     .map_err(|e| Error::Io { path: src.display().to_string(), msg: e.to_string() })?;
             }
         }
-        geostereo::save_part(&dir, "vae", &self.spec.vae, self.part("vae."))?;
+        geostereo::save_part(&dir, "vae", &self.spec.vae, &self.vae())?;
         if self.stage != Stage::Vae {
             geostereo::save_part(&dir, "unet", &self.spec.unet, self.part("unet."))?;
             geostereo::save_normal(&dir, &self.spec, &self.normal_params())?;
@@ -222,18 +256,31 @@ pub fn train(dev: &Device, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
     };
     let mut groups = Vec::new();
     let mut frozen = [Params::default(), Params::default(), Params::default()];
-    let trained: &[&str] = match c.stage {
-        Stage::Vae => &["vae."],
-        Stage::Normal => &["unet."],
-        _ => &["stereo.", "unet."],
+    let trained: &[&str] = match (c.stage, c.train_decoder) {
+        (Stage::Vae, _) => &["vae."],
+        (Stage::Normal, false) => &["unet."],
+        (Stage::Normal, true) => &["unet.", "vae."],
+        (_, false) => &["stereo.", "unet."],
+        (_, true) => &["stereo.", "unet.", "vae."],
     };
     for (i, p) in [sp, unet, vae].into_iter().enumerate() {
         let prefix = PARTS[i];
-        if trained.contains(&prefix) {
-            groups.push(Group::new(prefix, p, c, (prefix == "stereo.").then(|| cfg_json.clone())));
-        } else {
+        if !trained.contains(&prefix) {
             frozen[i] = p.frozen();
+            continue;
         }
+        let p = if prefix == "vae." && c.stage != Stage::Vae {
+            // Only the decoder trains; the encoder (conditioning, latent targets) stays frozen.
+            frozen[i] = p.frozen();
+            let mut dec = Params::default();
+            for (k, t) in p.iter().filter(|(k, _)| k.starts_with("decoder.")) {
+                dec.set(k, t.clone());
+            }
+            dec
+        } else {
+            p
+        };
+        groups.push(Group::new(prefix, p, c, (prefix == "stereo.").then(|| cfg_json.clone())));
     }
     let mut s = NormalStage { stage: c.stage, stereo, branch, spec, frozen, groups, init_stereo: c.stereo_weights() };
     super::run(dev, c, a, &mut s)

@@ -29,6 +29,14 @@ impl Autoencoder {
             Autoencoder::Tiny(v) => v.decode(p, &z.mul_scalar(1.0 / v.config.scaling_factor as f32)?),
         }
     }
+    /// The image-to-latent downscale (2 per down block after the first, in both autoencoders).
+    pub fn downscale(&self) -> usize {
+        let n = match self {
+            Autoencoder::Kl(v) => v.config.block_out_channels.len(),
+            Autoencoder::Tiny(v) => v.config.encoder_block_out_channels.len(),
+        };
+        1 << n.saturating_sub(1)
+    }
     pub fn latent_channels(&self) -> usize {
         match self {
             Autoencoder::Kl(v) => v.config.latent_channels,
@@ -58,6 +66,16 @@ pub fn gaussian(dev: &crate::Device, shape: &[usize], seed: u64) -> Result<Tenso
     Tensor::from_slice(dev, &(0..n).map(|_| r.normal()).collect::<Vec<_>>(), shape)
 }
 
+/// How the branch turns its conditioning into a normal latent at inference.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Sampling {
+    /// One x0 prediction from the zero latent at the last timestep: deterministic, no seed
+    /// (the single-step fine-tunings of diffusion estimators: E2E-FT, Lotus). The default.
+    OneStep,
+    /// The paper's DDIM sampling over `steps` steps from noise seeded by `seed`.
+    Ddim { steps: usize, seed: u64 },
+}
+
 pub struct NormalBranch {
     pub unet: UNet,
     pub vae: Autoencoder,
@@ -83,6 +101,12 @@ impl NormalBranch {
             );
         }
         Ok(NormalBranch { unet, vae, scheduler })
+    }
+
+    /// The multiple of the image size the branch needs: the autoencoder's downscale times the
+    /// U-Net's (2 per down block after the first).
+    pub fn size_multiple(&self) -> usize {
+        self.vae.downscale() << self.unet.config.block_out_channels.len().saturating_sub(1)
     }
 
     /// The cross-attention context: GeoStereo has no text, so one zero token (as Marigold's empty
@@ -114,31 +138,68 @@ impl NormalBranch {
         loss::mse_loss(&self.denoise(p, &x_t, t as f32, cond, context)?, x0)
     }
 
-    /// The branch at inference: N_init and the warp from `disparity`, the conditioning latents,
-    /// DDIM sampling from noise seeded by `seed` over `steps` steps. Returns (normals, N_init).
-    pub fn predict(
+    /// The timestep of the one-step mode: the first of a 1-step trailing schedule (T - 1, where
+    /// zero terminal SNR makes x_T pure noise, so its mean, the zero latent, is the input).
+    pub fn one_step_timestep(&self) -> Result<usize> {
+        Ok(self.scheduler.timesteps(1)?[0])
+    }
+
+    /// The one-step x0 prediction: the U-Net's output for the zero latent at `one_step_timestep`.
+    /// Deterministic: what inference runs by default and what the one-step objective trains.
+    pub fn one_step_latent(&self, p: &NormalParams, cond: &Tensor, context: &Tensor) -> Result<Tensor> {
+        let [b, c, h, w] = crate::ops::dims4("normal branch", "conditioning latents", cond)?;
+        let zero = Tensor::zeros(cond.device(), &[b, c / 3, h, w])?;
+        self.denoise(p, &zero, self.one_step_timestep()? as f32, cond, context)
+    }
+
+    /// The one-step objective: `pixel_weight` x the angular loss (1 - cos) of the decoded unit
+    /// normals against `normals` (B, 3, H, W), plus `latent_weight` x the latent x0 term of eq. 9
+    /// against `x0`, the encoding of the ground truth. The pixel term reaches the decoder, so a
+    /// decoder trained with it is no longer bounded by the autoencoder's reconstruction.
+    pub fn one_step_loss(
         &self,
         p: &NormalParams,
-        [left, right, disparity]: [&Tensor; 3],
-        max_disp: f32,
-        steps: usize,
-        seed: u64,
-    ) -> Result<(Tensor, Tensor)> {
+        [normals, x0]: [&Tensor; 2],
+        cond: &Tensor,
+        context: &Tensor,
+        [pixel_weight, latent_weight]: [f32; 2],
+    ) -> Result<Tensor> {
+        let z = self.one_step_latent(p, cond, context)?;
+        let mut total = loss::mse_loss(&z, x0)?.mul_scalar(latent_weight)?;
+        if pixel_weight > 0.0 {
+            let ang = loss::angular_loss(&self.vae.decode(&p.vae, &z)?, normals)?;
+            total = total.add(&ang.mul_scalar(pixel_weight)?)?;
+        }
+        Ok(total)
+    }
+
+    /// The branch at inference: N_init and the warp from `disparity`, the conditioning latents,
+    /// then the normal latent as `sampling` says, decoded. Returns (normals, N_init).
+    pub fn predict(&self, p: &NormalParams, [left, right, disparity]: [&Tensor; 3], max_disp: f32, sampling: Sampling) -> Result<(Tensor, Tensor)> {
         let (n_init, warped) = geometry(right, disparity, max_disp)?;
         let cond = self.condition(p, left, &n_init, &warped)?;
         let [b, c, h, w] = crate::ops::dims4("normal branch", "conditioning latents", &cond)?;
-        let x_t = gaussian(cond.device(), &[b, c / 3, h, w], seed)?;
-        Ok((self.sample(p, &x_t, &cond, &self.context(cond.device(), b)?, steps)?, n_init))
+        let ctx = self.context(cond.device(), b)?;
+        let z = match sampling {
+            Sampling::OneStep => self.one_step_latent(p, &cond, &ctx)?,
+            Sampling::Ddim { steps, seed } => self.sample(p, &gaussian(cond.device(), &[b, c / 3, h, w], seed)?, &cond, &ctx, steps)?,
+        };
+        Ok((self.decode_normals(p, &z)?, n_init))
     }
 
-    /// DDIM sampling from `x_t` (noise, or zeros for the single x0 step of E2E-FT) over `steps`
-    /// steps, then decoding: unit normals (B, 3, H, W).
+    /// DDIM sampling from `x_t` over `steps` steps: the clean normal latent.
     pub fn sample(&self, p: &NormalParams, x_t: &Tensor, cond: &Tensor, context: &Tensor, steps: usize) -> Result<Tensor> {
         let mut x = x_t.clone();
         for t in self.scheduler.timesteps(steps)? {
             let out = self.denoise(p, &x, t as f32, cond, context)?;
             x = self.scheduler.step(&out, t, &x, steps)?.0;
         }
-        l2_normalize(&self.vae.decode(&p.vae, &x)?.clamp(Some(-1.0), Some(1.0))?, 1e-6)
+        Ok(x)
+    }
+
+    /// Unit normals (B, 3, H, W) from a normal latent: decoded and L2-normalized (not clamped
+    /// first, so inference sees exactly what the pixel loss trained).
+    pub fn decode_normals(&self, p: &NormalParams, z: &Tensor) -> Result<Tensor> {
+        l2_normalize(&self.vae.decode(&p.vae, z)?, 1e-6)
     }
 }
