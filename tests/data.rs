@@ -238,7 +238,7 @@ fn pseudo_normals_from_the_disparity_match_the_exact_normals() {
             }
         }
         let (_, m2) = pseudo_normals::from_disparity(&step, p.height, p.width, &p.intrinsics);
-        let r = (pseudo_normals::WINDOW / 2) as usize;
+        let r = pseudo_normals::WINDOW / 2;
         for v in 0..p.height {
             for u in p.width / 2 - r..p.width / 2 + r {
                 assert_eq!(m2[v * p.width + u], 0.0, "window across the step kept at ({u}, {v})");

@@ -41,6 +41,7 @@ fn predict_writes_every_output_for_an_odd_sized_pair_and_refuses_bad_input() {
         ascii_ply: true,
         stereo_only: false,
         sampling: geostereo::cli::predict::Sampling::OneStep,
+        normal_downscale: None,
     };
     let r = predict(&dev, &args("out")).unwrap();
     assert_eq!(r.stages.len(), 3);
@@ -109,18 +110,22 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
     let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
     net.save(&Params::init(&dev, net.specs(), 3).unwrap(), d.join("w.safetensors")).unwrap();
     let w = Some(d.join("w.safetensors"));
-    let r = eval(&dev, &EvalArgs { data: "synthetic:2".into(), weights: w.clone(), stereo_only: false }).unwrap();
+    let r = eval(&dev, &EvalArgs { data: "synthetic:2".into(), weights: w.clone(), stereo_only: false, normal_downscale: None }).unwrap();
     assert_eq!(r.len(), 2);
     assert!(r.iter().all(|s| s.all.pixels == 256 * 384 && s.noc.is_some_and(|n| n.pixels < s.all.pixels)));
     assert!(table(&r).contains("synthetic-1") && json(&r).starts_with("[{\"scene\": \"synthetic-0\""));
     // The bundled Motorcycle scene reads as a Middlebury folder; it has no mask0nocc.png, so the
     // non-occluded pixels come from the disparity's z-buffer (most of them, not all).
     let mb = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/example/motorcycle");
-    let r = eval(&dev, &EvalArgs { data: mb.display().to_string(), weights: w.clone(), stereo_only: false }).unwrap();
+    let r =
+        eval(&dev, &EvalArgs { data: mb.display().to_string(), weights: w.clone(), stereo_only: false, normal_downscale: None }).unwrap();
     assert_eq!(r[0].name, "motorcycle");
     assert!(r[0].noc.is_some_and(|n| n.pixels < r[0].all.pixels && n.pixels > r[0].all.pixels * 3 / 4));
     assert!(r[0].all.pixels > 300_000 && r[0].all.epe.is_finite());
-    assert!(matches!(eval(&dev, &EvalArgs { data: d.display().to_string(), weights: w, stereo_only: false }), Err(Error::Format { .. })));
+    assert!(matches!(
+        eval(&dev, &EvalArgs { data: d.display().to_string(), weights: w, stereo_only: false, normal_downscale: None }),
+        Err(Error::Format { .. })
+    ));
     std::fs::remove_dir_all(&d).unwrap();
 }
 
@@ -139,8 +144,16 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
     assert!((k.fx - p.intrinsics.fx).abs() < 1e-9 && (k.baseline - p.intrinsics.baseline).abs() < 1e-12);
     let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
     net.save(&Params::init(&dev, net.specs(), 3).unwrap(), d.join("w.safetensors")).unwrap();
-    let r = eval(&dev, &EvalArgs { data: d.join("set").display().to_string(), weights: Some(d.join("w.safetensors")), stereo_only: false })
-        .unwrap();
+    let r = eval(
+        &dev,
+        &EvalArgs {
+            data: d.join("set").display().to_string(),
+            weights: Some(d.join("w.safetensors")),
+            stereo_only: false,
+            normal_downscale: None,
+        },
+    )
+    .unwrap();
     assert_eq!(r.len(), 2);
     assert!(r
         .iter()
@@ -162,12 +175,22 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
 fn the_bundled_model_is_used_by_default_and_matches_synthetic_disparity() {
     use geostereo::cli::eval::{eval, EvalArgs};
     let dev = device();
-    let r = eval(&dev, &EvalArgs { data: "synthetic:3".into(), weights: None, stereo_only: false }).unwrap();
+    let r = eval(&dev, &EvalArgs { data: "synthetic:3".into(), weights: None, stereo_only: false, normal_downscale: None }).unwrap();
     let mean = |f: &dyn Fn(&geostereo::cli::eval::SceneResult) -> f64| r.iter().map(f).sum::<f64>() / r.len() as f64;
     let epe = mean(&|s| s.noc.unwrap().epe);
     assert!(epe < 1.0, "the bundled model's non-occluded EPE on synthetic scenes is {epe} px");
     let (n_init, n) = (mean(&|s| s.n_init.unwrap().mean), mean(&|s| s.normals.expect("the normal branch ran").mean));
-    assert!(n < 30.0 && n < n_init, "normal branch {n} degrees, N_init {n_init} degrees");
+    // Two baselines the branch must beat: N_init (what it refines) and the camera-facing constant.
+    let facing: f64 = (0..3u64)
+        .map(|k| {
+            let p = geostereo::data::scene::Generator::named("scenes").unwrap().pair(256, 384, 64.0, 0x5eed_0000 + k);
+            let hw = p.height * p.width;
+            let c: Vec<f32> = (0..3 * hw).map(|i| if i >= 2 * hw { -1.0 } else { 0.0 }).collect();
+            geostereo::eval::metrics::normals(&c, &p.normals, None).mean
+        })
+        .sum::<f64>()
+        / 3.0;
+    assert!(n < n_init && n < facing, "normal branch {n} degrees, N_init {n_init}, the camera-facing constant {facing}");
 }
 
 /// The paper's stages end to end on a tiny model: stereo -> vae -> normal -> joint, each
@@ -255,9 +278,10 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
         ascii_ply: false,
         stereo_only: false,
         sampling: Sampling::OneStep,
+        normal_downscale: None,
     };
-    let normals = |sampling: Sampling, out: &str| {
-        predict(&dev, &PredictArgs { sampling, out: d.join(out), ..a.clone() }).unwrap();
+    let normals_at = |sampling: Sampling, normal_downscale: Option<usize>, out: &str| {
+        predict(&dev, &PredictArgs { sampling, normal_downscale, out: d.join(out), ..a.clone() }).unwrap();
         let n = pfm::read(d.join(out).join("normals.pfm")).unwrap();
         let n0 = pfm::read(d.join(out).join("normals_init.pfm")).unwrap();
         assert_eq!((n.channels, n.height, n.width), (3, 37, 53));
@@ -268,6 +292,7 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
         }
         n.data
     };
+    let normals = |sampling: Sampling, out: &str| normals_at(sampling, None, out);
     // The default mode has no noise: two runs (on a device that has run other work in between)
     // give the same bits; DDIM's output depends on its seed.
     let one = normals(Sampling::OneStep, "one-a");
@@ -276,6 +301,8 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
     assert_eq!(one, normals(Sampling::OneStep, "one-b"), "the one-step mode is not deterministic");
     assert_ne!(ddim7, ddim8, "DDIM sampling ignored its seed");
     assert_ne!(one, ddim7);
+    // The branch on the pair at half size (its normals upsampled back): full-size unit normals.
+    assert_ne!(one, normals_at(Sampling::OneStep, Some(2), "half"));
     std::fs::remove_dir_all(&d).unwrap();
 }
 
@@ -300,7 +327,7 @@ fn training_configs_name_what_is_missing() {
         }
     }
     use geostereo::cli::eval::{eval, EvalArgs};
-    let e = eval(&device(), &EvalArgs { data: "synthetic:2:clouds".into(), weights: None, stereo_only: true });
+    let e = eval(&device(), &EvalArgs { data: "synthetic:2:clouds".into(), weights: None, stereo_only: true, normal_downscale: None });
     assert!(matches!(e, Err(Error::Argument { msg, .. }) if msg.contains("clouds")));
     std::fs::remove_dir_all(&d).unwrap();
 }

@@ -12,11 +12,12 @@ const USAGE: &str = "usage:
   geostereo kernel --list
   geostereo kernel OP --in in.safetensors --out out.safetensors [--attr KEY=VALUE ...] [--grad-out g.safetensors]
   geostereo predict --left L.png --right R.png [--weights W] [--intrinsics K.txt|calib.txt] [--out DIR] [--z-far METRES] [--ascii]
-                    [--normal-steps N [--normal-seed S]] [--stereo-only]
-      the normal branch predicts in one deterministic step; --normal-steps N samples the paper's DDIM over N steps from noise seeded by S
+                    [--normal-steps N [--normal-seed S]] [--normal-downscale auto|1|2|4|8] [--stereo-only]
+      the normal branch predicts in one deterministic step; --normal-steps N samples the paper's DDIM over N steps from noise seeded by S;
+      it runs on the pair downscaled by --normal-downscale (auto: to a larger side <= 400 px), its normals upsampled back
       disparity.pfm/.png, normals.pfm/.png (the normal branch of W's folder when it has one; normals_init.* = N_init),
       and with intrinsics depth.pfm and points.ply (bundled model by default)
-  geostereo eval --data DIR|synthetic:N[:KIND] [--weights W] [--stereo-only] [--json]
+  geostereo eval --data DIR|synthetic:N[:KIND] [--weights W] [--stereo-only] [--normal-downscale auto|1|2|4|8] [--json]
       EPE, D1, bad-2 (all / non-occluded) on Middlebury or KITTI folders or generated scenes
   geostereo synth --out DIR --count N [--kind scenes|easy|hard|plane-box] [--height 256] [--width 384] [--max-disp 64] [--seed 0]
       writes N generated scenes (Middlebury layout plus normals0.pfm) for eval and other tools
@@ -135,6 +136,19 @@ fn kernel(args: &[String]) -> Result<(), Fail> {
     Ok(())
 }
 
+/// `--normal-downscale auto|1|2|4|8`: None is auto.
+fn downscale(cmd: &str, v: &str) -> Result<Option<usize>, Fail> {
+    match v {
+        "auto" => Ok(None),
+        _ => v
+            .parse::<usize>()
+            .ok()
+            .filter(|k| [1, 2, 4, 8].contains(k))
+            .map(Some)
+            .ok_or_else(|| Fail::Usage(format!("{cmd}: --normal-downscale {v} is not auto, 1, 2, 4 or 8"))),
+    }
+}
+
 fn predict(args: &[String]) -> Result<(), Fail> {
     use geostereo::cli::predict::{self, PredictArgs};
     let mut a = PredictArgs {
@@ -147,6 +161,7 @@ fn predict(args: &[String]) -> Result<(), Fail> {
         ascii_ply: false,
         stereo_only: false,
         sampling: predict::Sampling::OneStep,
+        normal_downscale: None,
     };
     let (mut steps, mut seed) = (None, None);
     let (mut left, mut right) = (None, None);
@@ -174,6 +189,7 @@ fn predict(args: &[String]) -> Result<(), Fail> {
                         .ok_or_else(|| Fail::Usage(format!("predict: --normal-steps {v} is not a positive integer")))?,
                 )
             }
+            "--normal-downscale" => a.normal_downscale = downscale("predict", &v)?,
             "--normal-seed" => {
                 seed = Some(v.parse::<u64>().map_err(|_| Fail::Usage(format!("predict: --normal-seed {v} is not a non-negative integer")))?)
             }
@@ -190,7 +206,9 @@ fn predict(args: &[String]) -> Result<(), Fail> {
     }
     a.sampling = match (steps, seed) {
         (Some(steps), seed) => predict::Sampling::Ddim { steps, seed: seed.unwrap_or(predict::NOISE_SEED) },
-        (None, Some(_)) => return Err(Fail::Usage("predict: --normal-seed needs --normal-steps (the default one-step mode uses no noise)".into())),
+        (None, Some(_)) => {
+            return Err(Fail::Usage("predict: --normal-seed needs --normal-steps (the default one-step mode uses no noise)".into()))
+        }
         (None, None) => predict::Sampling::OneStep,
     };
     a.left = left.ok_or_else(|| Fail::Usage("predict: --left is required".into()))?.into();
@@ -208,7 +226,7 @@ fn predict(args: &[String]) -> Result<(), Fail> {
 
 fn eval(args: &[String]) -> Result<(), Fail> {
     use geostereo::cli::eval;
-    let mut a = eval::EvalArgs { data: String::new(), weights: None, stereo_only: false };
+    let mut a = eval::EvalArgs { data: String::new(), weights: None, stereo_only: false, normal_downscale: None };
     let mut as_json = false;
     let mut it = args.iter();
     while let Some(flag) = it.next() {
@@ -224,6 +242,7 @@ fn eval(args: &[String]) -> Result<(), Fail> {
         match flag.as_str() {
             "--data" => a.data = v,
             "--weights" => a.weights = Some(v.into()),
+            "--normal-downscale" => a.normal_downscale = downscale("eval", &v)?,
             other => return Err(Fail::Usage(format!("eval: unknown flag {other}\n{USAGE}"))),
         }
     }

@@ -17,6 +17,8 @@ pub struct EvalArgs {
     pub weights: Option<PathBuf>,
     /// Evaluate the stereo branch alone (normals: N_init only).
     pub stereo_only: bool,
+    /// The normal branch's input downscale, as predict's (None: auto).
+    pub normal_downscale: Option<usize>,
 }
 
 pub struct SceneResult {
@@ -78,7 +80,8 @@ fn scenes(data: &str, max_disp: f32) -> Result<Vec<middlebury::StereoSample>> {
 
 pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
     let w = a.weights.clone().unwrap_or_else(|| PathBuf::from(BUNDLED));
-    let m = load_model(dev, &w, !a.stereo_only)?;
+    let mut m = load_model(dev, &w, !a.stereo_only)?;
+    m.normal_downscale = a.normal_downscale;
     let mut out = Vec::new();
     for s in scenes(&a.data, m.stereo.config().max_disp() as f32)? {
         let Some(gt) = &s.disparity else { continue };

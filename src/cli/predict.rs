@@ -7,7 +7,7 @@ use crate::geometry::{depth_from_disparity, point_cloud, Intrinsics};
 use crate::io::image;
 use crate::io::pfm::{self, FloatImage};
 pub use crate::models::diffusion::normal::Sampling;
-use crate::models::diffusion::normal::{geometry, NormalBranch, NormalParams};
+use crate::models::diffusion::normal::{geometry, l2_normalize, NormalBranch, NormalParams};
 use crate::models::stereo::StereoBranch;
 use crate::nn::Params;
 use crate::ops::PadMode;
@@ -30,6 +30,8 @@ pub struct PredictArgs {
     pub stereo_only: bool,
     /// How the normal branch samples (default: the deterministic one step).
     pub sampling: Sampling,
+    /// The normal branch's input downscale (a power of 2); None: `auto_downscale` of the size.
+    pub normal_downscale: Option<usize>,
 }
 
 /// The bundled default model (trained by this engine, see assets/model/README.md).
@@ -57,6 +59,24 @@ pub struct Model {
     pub normal: Option<(NormalBranch, NormalParams)>,
     /// How the normal branch turns its conditioning into normals.
     pub sampling: Sampling,
+    /// The normal branch runs on the pair downscaled by this power of 2 (2x2 box filter; the
+    /// disparity divided by it) and its normals are upsampled back (bilinear, renormalized); None:
+    /// `auto_downscale` of the input size. N_init is always computed at the full size.
+    pub normal_downscale: Option<usize>,
+}
+
+/// The largest side the normal branch runs at by default: it was trained on crops of about 100 x
+/// 200 and is as accurate at half the size of synthetic 256 x 384 scenes (see the README), at a
+/// quarter of the cost.
+pub const AUTO_MAX_SIDE: usize = 400;
+
+/// The smallest power of 2 that brings the larger side of (h, w) to at most `AUTO_MAX_SIDE`.
+pub fn auto_downscale(h: usize, w: usize) -> usize {
+    let mut k = 1;
+    while h.max(w) > AUTO_MAX_SIDE * k && k < 8 {
+        k *= 2;
+    }
+    k
 }
 
 /// The stereo weights at `weights` and the normal branch of the folder they are in
@@ -73,7 +93,7 @@ pub fn load_model(dev: &Device, weights: &Path, with_normal: bool) -> Result<Mod
     } else {
         None
     };
-    Ok(Model { stereo, stereo_params: p.frozen(), normal, sampling: Sampling::OneStep })
+    Ok(Model { stereo, stereo_params: p.frozen(), normal, sampling: Sampling::OneStep, normal_downscale: None })
 }
 
 /// What a model predicts for one pair, each (C, H, W) row-major at the input's size.
@@ -88,6 +108,12 @@ pub struct Inference {
 /// The model's graph on a padded pair (1, 3, H, W) (H, W multiples of the stride), recorded in
 /// inference mode: [D_final clamped at 0, N_init, the normal branch's normals (with one)].
 pub fn forward(dev: &Device, m: &Model, l: &Tensor, r: &Tensor) -> Result<Vec<Tensor>> {
+    let [_, _, h, w] = crate::ops::dims4("predict", "left image", l)?;
+    forward_at(dev, m, l, r, m.normal_downscale.unwrap_or_else(|| auto_downscale(h, w)))
+}
+
+/// `forward` with the normal branch's downscale `k` given.
+fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, k: usize) -> Result<Vec<Tensor>> {
     let max_disp = m.stereo.config().max_disp() as f32;
     dev.no_grad(|| {
         let d = m.stereo.forward(&m.stereo_params, l, r)?.d_final.clamp(Some(0.0), None)?;
@@ -95,17 +121,22 @@ pub fn forward(dev: &Device, m: &Model, l: &Tensor, r: &Tensor) -> Result<Vec<Te
             let n_init = geometry(r, &d, max_disp)?.0;
             return Ok(vec![d, n_init]);
         };
-        let (normals, n_init) = b.predict(np, [l, r, &d], max_disp, m.sampling)?;
-        Ok(vec![d, n_init, normals])
+        let [_, _, h, w] = crate::ops::dims4("predict", "left image", l)?;
+        if k == 1 {
+            let (normals, n_init) = b.predict(np, [l, r, &d], max_disp, m.sampling)?;
+            return Ok(vec![d, n_init, normals]);
+        }
+        let pool = |x: &Tensor| x.avg_pool2d([k, k], None, [0, 0], false, true, None);
+        let ds = pool(&d)?.mul_scalar(1.0 / k as f32)?;
+        let (small, _) = b.predict(np, [&pool(l)?, &pool(r)?, &ds], max_disp / k as f32, m.sampling)?;
+        let normals = l2_normalize(&small.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?, 1e-6)?;
+        Ok(vec![d.clone(), geometry(r, &d, max_disp)?.0, normals])
     })
 }
 
-/// Runs a model on a pair of equal size: padded with replicated borders to the model's stride,
-/// run in inference mode, cropped back. The normal branch is deterministic in its default
-/// one-step mode and seeded in DDIM mode, so a prediction is reproducible.
-pub fn infer(dev: &Device, m: &Model, left: &FloatImage, right: &FloatImage) -> Result<Inference> {
-    let (h, w) = (left.height, left.width);
-    let normal_mult = m.normal.as_ref().map_or(1, |(b, _)| b.size_multiple());
+/// The multiple of the input size that `forward` needs: the stereo branch's and, with a normal
+/// branch, its own times its downscale `k`.
+pub fn size_multiple(m: &Model, k: usize) -> usize {
     let lcm = |a: usize, b: usize| {
         let (mut x, mut y) = (a, b);
         while y != 0 {
@@ -113,12 +144,26 @@ pub fn infer(dev: &Device, m: &Model, left: &FloatImage, right: &FloatImage) -> 
         }
         a / x * b
     };
-    let mult = lcm(m.stereo.config().size_multiple().max(8), normal_mult);
+    let stereo = m.stereo.config().size_multiple().max(8);
+    match &m.normal {
+        Some((b, _)) => lcm(stereo, b.size_multiple() * k),
+        None => stereo,
+    }
+}
+
+/// Runs a model on a pair of equal size: padded with replicated borders to the model's stride,
+/// run in inference mode, cropped back. The normal branch is deterministic in its default
+/// one-step mode and seeded in DDIM mode, so a prediction is reproducible.
+pub fn infer(dev: &Device, m: &Model, left: &FloatImage, right: &FloatImage) -> Result<Inference> {
+    let (h, w) = (left.height, left.width);
+    // The downscale follows the input's size, not the padded one's.
+    let k = m.normal_downscale.unwrap_or_else(|| auto_downscale(h, w));
+    let mult = size_multiple(m, k);
     let (ph, pw) = (h.next_multiple_of(mult), w.next_multiple_of(mult));
     let pad = |x: Tensor| x.pad(&[0, (pw - w) as i64, 0, (ph - h) as i64], PadMode::Replicate, 0.0);
     let (l, r) = (pad(to_tensor(dev, left)?)?, pad(to_tensor(dev, right)?)?);
     let crop = |x: Tensor| x.slice(2, 0, h as i64, 1)?.slice(3, 0, w as i64, 1);
-    let outs = dev.no_grad(|| -> Result<Vec<Tensor>> { forward(dev, m, &l, &r)?.into_iter().map(crop).collect() })?;
+    let outs = dev.no_grad(|| -> Result<Vec<Tensor>> { forward_at(dev, m, &l, &r, k)?.into_iter().map(crop).collect() })?;
     let mut v = dev.read(&outs.iter().collect::<Vec<_>>())?.into_iter();
     Ok(Inference { disparity: v.next().expect("disparity"), n_init: v.next().expect("N_init"), normals: v.next() })
 }
@@ -149,6 +194,7 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
     let wpath = a.weights.clone().unwrap_or_else(|| PathBuf::from(BUNDLED));
     let mut model = load_model(dev, &wpath, !a.stereo_only)?;
     model.sampling = a.sampling;
+    model.normal_downscale = a.normal_downscale;
     lap("read inputs and model", &mut stages);
 
     let (h, w) = (left.height, left.width);

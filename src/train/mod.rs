@@ -123,6 +123,9 @@ pub struct TrainConfig {
     /// makes the conditioning and the latent targets, stays frozen). Needs `one_step`.
     #[serde(default)]
     pub train_decoder: bool,
+    /// The joint stage: the stereo branch's learning rate relative to `lr` (the U-Net's).
+    #[serde(default = "one")]
+    pub stereo_lr_scale: f32,
 }
 
 fn stereo_stage() -> Stage {
@@ -157,8 +160,17 @@ impl TrainConfig {
         if c.format != "geostereo-train" || c.version != 1 {
             return bad(format!("format must be geostereo-train version 1, got {} version {}", c.format, c.version));
         }
-        if c.steps == 0 || c.lr.is_nan() || c.lr <= 0.0 || c.height == 0 || c.width == 0 || c.val_every == 0 || c.checkpoint_every == 0 {
-            return bad("steps, lr, height, width, val_every and checkpoint_every must be positive".into());
+        if c.steps == 0
+            || c.lr.is_nan()
+            || c.lr <= 0.0
+            || c.stereo_lr_scale.is_nan()
+            || c.stereo_lr_scale <= 0.0
+            || c.height == 0
+            || c.width == 0
+            || c.val_every == 0
+            || c.checkpoint_every == 0
+        {
+            return bad("steps, lr, stereo_lr_scale, height, width, val_every and checkpoint_every must be positive".into());
         }
         if !(0.0..=4.0).contains(&c.crop) || c.sample_steps == 0 {
             return bad(format!("crop must be within [0, 4] and sample_steps positive, got {} and {}", c.crop, c.sample_steps));
@@ -385,7 +397,13 @@ pub(crate) fn run(dev: &Device, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn 
             dev.set_profiling(false)?;
             eprintln!("\nprofile of step {step}: {:.1} ms of kernels", p.total_ms());
             for k in p.kernels.iter().take(25) {
-                eprintln!("    {:<40} {:>5} calls {:>10.3} ms {:>5.1}%", k.label, k.calls, k.total_ms, 100.0 * k.total_ms / p.total_ms().max(1e-9));
+                eprintln!(
+                    "    {:<40} {:>5} calls {:>10.3} ms {:>5.1}%",
+                    k.label,
+                    k.calls,
+                    k.total_ms,
+                    100.0 * k.total_ms / p.total_ms().max(1e-9)
+                );
             }
         }
         if !v.is_finite() {

@@ -280,7 +280,11 @@ pub fn train(dev: &Device, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
         } else {
             p
         };
-        groups.push(Group::new(prefix, p, c, (prefix == "stereo.").then(|| cfg_json.clone())));
+        let mut g = Group::new(prefix, p, c, (prefix == "stereo.").then(|| cfg_json.clone()));
+        if prefix == "stereo." {
+            g.lr_scale = c.stereo_lr_scale;
+        }
+        groups.push(g);
     }
     let mut s = NormalStage { stage: c.stage, stereo, branch, spec, frozen, groups, init_stereo: c.stereo_weights() };
     super::run(dev, c, a, &mut s)

@@ -175,7 +175,13 @@ impl NormalBranch {
 
     /// The branch at inference: N_init and the warp from `disparity`, the conditioning latents,
     /// then the normal latent as `sampling` says, decoded. Returns (normals, N_init).
-    pub fn predict(&self, p: &NormalParams, [left, right, disparity]: [&Tensor; 3], max_disp: f32, sampling: Sampling) -> Result<(Tensor, Tensor)> {
+    pub fn predict(
+        &self,
+        p: &NormalParams,
+        [left, right, disparity]: [&Tensor; 3],
+        max_disp: f32,
+        sampling: Sampling,
+    ) -> Result<(Tensor, Tensor)> {
         let (n_init, warped) = geometry(right, disparity, max_disp)?;
         let cond = self.condition(p, left, &n_init, &warped)?;
         let [b, c, h, w] = crate::ops::dims4("normal branch", "conditioning latents", &cond)?;
