@@ -44,7 +44,9 @@ fn branch(dev: &Device, name: &'static str, b: &str, size: &str, hw: (usize, usi
 fn bundled(dev: &Device, hw: (usize, usize), weights: Option<&std::path::Path>) -> Case {
     let path = weights.unwrap_or(std::path::Path::new(geostereo::cli::predict::BUNDLED));
     let m = Rc::new(geostereo::cli::predict::load_model(dev, path, true).expect("the model loads"));
-    let mult = m.normal.as_ref().map_or(32, |(b, _)| b.size_multiple().max(32));
+    // Padded as `infer` pads (the downscale of the unpadded size).
+    let k = m.normal_downscale.unwrap_or_else(|| geostereo::cli::predict::auto_downscale(hw.0, hw.1));
+    let mult = geostereo::cli::predict::size_multiple(&m, k);
     let (h, w) = (hw.0.next_multiple_of(mult), hw.1.next_multiple_of(mult));
     let img = |seed| rand(dev, &[1, 3, h, w], seed, false).add_scalar(0.5).expect("an image");
     let np = m.stereo_params.num_elements() + m.normal.as_ref().map_or(0, |(_, p)| p.unet.num_elements() + p.vae.num_elements());
@@ -58,7 +60,7 @@ fn bundled(dev: &Device, hw: (usize, usize), weights: Option<&std::path::Path>) 
         flops: 0.0,
         bytes: 0.0,
         inputs: vec![img(1), img(2)],
-        run: Box::new(move |x| geostereo::cli::predict::forward(x[0].device(), &m, &x[0], &x[1])),
+        run: Box::new(move |x| geostereo::cli::predict::forward_at(x[0].device(), &m, &x[0], &x[1], k)),
     }
 }
 

@@ -284,11 +284,7 @@ fn the_normal_loss_reaches_the_stereo_branch_through_d2n_and_the_warp() {
     let ctx = Tensor::zeros(&dev, &[1, 2, 8]).unwrap();
     let loss = branch.x0_loss(&np, &x0, &noise, 999, &cond, &ctx).unwrap();
     loss.backward().unwrap();
-    let stereo_grads: Vec<Tensor> = sp.iter().filter_map(|(_, t)| t.grad()).collect();
-    assert_eq!(stereo_grads.len(), sp.len(), "every stereo parameter is reached by the normal loss");
-    let vals = dev.read(&stereo_grads.iter().collect::<Vec<_>>()).unwrap();
-    let nonzero = vals.iter().filter(|g| g.iter().any(|v| *v != 0.0 && v.is_finite())).count();
-    assert!(nonzero * 10 >= vals.len() * 9, "only {nonzero} of {} stereo gradients are non-zero", vals.len());
+    assert_reaches_every_parameter(&dev, &sp, "the x0 loss");
     // And sampling gives unit normals.
     let n = dev
         .no_grad(|| {
@@ -310,11 +306,16 @@ fn the_normal_loss_reaches_the_stereo_branch_through_d2n_and_the_warp() {
     let cond = branch.condition(&np, &l, &d.d2n(32.0, 1e-3, 3).unwrap(), &warped).unwrap();
     let loss = branch.one_step_loss(&np, [&target, &x0], &cond, &ctx, [1.0, 0.1]).unwrap();
     loss.backward().unwrap();
-    let grads: Vec<Tensor> = sp2.iter().filter_map(|(_, t)| t.grad()).collect();
-    assert_eq!(grads.len(), sp2.len(), "every stereo parameter is reached by the one-step loss");
+    assert_reaches_every_parameter(&dev, &sp2, "the one-step loss");
+}
+
+/// After a backward: every parameter has a gradient and at least 90 % of them are non-zero.
+fn assert_reaches_every_parameter(dev: &Device, p: &Params, what: &str) {
+    let grads: Vec<Tensor> = p.iter().filter_map(|(_, t)| t.grad()).collect();
+    assert_eq!(grads.len(), p.len(), "{what} does not reach every stereo parameter");
     let vals = dev.read(&grads.iter().collect::<Vec<_>>()).unwrap();
     let nonzero = vals.iter().filter(|g| g.iter().any(|v| *v != 0.0 && v.is_finite())).count();
-    assert!(nonzero * 10 >= vals.len() * 9, "only {nonzero} of {} stereo gradients are non-zero", vals.len());
+    assert!(nonzero * 10 >= vals.len() * 9, "{what}: only {nonzero} of {} stereo gradients are non-zero", vals.len());
 }
 
 /// F.cosine_similarity over dim 1 and the angular loss 1 - mean cos: forward against an f64

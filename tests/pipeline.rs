@@ -181,15 +181,17 @@ fn the_bundled_model_is_used_by_default_and_matches_synthetic_disparity() {
     assert!(epe < 1.0, "the bundled model's non-occluded EPE on synthetic scenes is {epe} px");
     let (n_init, n) = (mean(&|s| s.n_init.unwrap().mean), mean(&|s| s.normals.expect("the normal branch ran").mean));
     // Two baselines the branch must beat: N_init (what it refines) and the camera-facing constant.
-    let facing: f64 = (0..3u64)
-        .map(|k| {
-            let p = geostereo::data::scene::Generator::named("scenes").unwrap().pair(256, 384, 64.0, 0x5eed_0000 + k);
-            let hw = p.height * p.width;
+    let samples = geostereo::cli::eval::scenes("synthetic:3", 64.0).unwrap();
+    let facing = samples
+        .iter()
+        .map(|s| {
+            let g = s.normals.as_ref().unwrap();
+            let hw = g.height * g.width;
             let c: Vec<f32> = (0..3 * hw).map(|i| if i >= 2 * hw { -1.0 } else { 0.0 }).collect();
-            geostereo::eval::metrics::normals(&c, &p.normals, None).mean
+            geostereo::eval::metrics::normals(&c, &g.data, None).mean
         })
         .sum::<f64>()
-        / 3.0;
+        / samples.len() as f64;
     assert!(n < n_init && n < facing, "normal branch {n} degrees, N_init {n_init}, the camera-facing constant {facing}");
 }
 

@@ -35,7 +35,8 @@ pub struct SceneResult {
     pub pseudo_normals: bool,
 }
 
-fn scenes(data: &str, max_disp: f32) -> Result<Vec<middlebury::StereoSample>> {
+/// The samples `eval` scores for `data` (see `EvalArgs::data`); generated scenes for `max_disp`.
+pub fn scenes(data: &str, max_disp: f32) -> Result<Vec<middlebury::StereoSample>> {
     if let Some(spec) = data.strip_prefix("synthetic:") {
         let (n, kind) = spec.split_once(':').unwrap_or((spec, "scenes"));
         let n: usize = n.parse().map_err(|_| Error::Argument { op: "eval".into(), msg: format!("synthetic:{n} needs a count") })?;

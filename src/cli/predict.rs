@@ -112,8 +112,11 @@ pub fn forward(dev: &Device, m: &Model, l: &Tensor, r: &Tensor) -> Result<Vec<Te
     forward_at(dev, m, l, r, m.normal_downscale.unwrap_or_else(|| auto_downscale(h, w)))
 }
 
-/// `forward` with the normal branch's downscale `k` given.
-fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, k: usize) -> Result<Vec<Tensor>> {
+/// `forward` with the normal branch's downscale `k` given (`infer` takes it from the unpadded size).
+pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, k: usize) -> Result<Vec<Tensor>> {
+    if !k.is_power_of_two() {
+        return Err(Error::Argument { op: "predict".into(), msg: format!("the normal branch's downscale must be a power of 2, got {k}") });
+    }
     let max_disp = m.stereo.config().max_disp() as f32;
     dev.no_grad(|| {
         let d = m.stereo.forward(&m.stereo_params, l, r)?.d_final.clamp(Some(0.0), None)?;

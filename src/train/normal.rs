@@ -37,24 +37,19 @@ struct NormalStage {
 const PARTS: [&str; 3] = ["stereo.", "unet.", "vae."];
 
 impl NormalStage {
-    /// The current parameters of part `prefix`: the trained group's, else the frozen copy.
-    fn part(&self, prefix: &str) -> &Params {
+    /// The current parameters of part `prefix`: the frozen copy with the trained group's tensors
+    /// over it (a whole part, or only the decoder of the autoencoder with `train_decoder`).
+    fn part(&self, prefix: &str) -> Params {
         let i = PARTS.iter().position(|p| *p == prefix).expect("a part");
-        self.groups.iter().find(|g| g.prefix == prefix).map_or(&self.frozen[i], |g| &g.params)
-    }
-
-    /// The autoencoder's parameters: the frozen ones with the trained ones (all of them in the
-    /// vae stage, the decoder's with `train_decoder`) over them.
-    fn vae(&self) -> Params {
-        let mut p = self.frozen[2].clone();
-        for (k, t) in self.groups.iter().filter(|g| g.prefix == "vae.").flat_map(|g| g.params.iter()) {
+        let mut p = self.frozen[i].clone();
+        for (k, t) in self.groups.iter().filter(|g| g.prefix == prefix).flat_map(|g| g.params.iter()) {
             p.set(k, t.clone());
         }
         p
     }
 
     fn normal_params(&self) -> NormalParams {
-        NormalParams { unet: self.part("unet.").clone(), vae: self.vae() }
+        NormalParams { unet: self.part("unet."), vae: self.part("vae.") }
     }
 
     /// How validation samples: as inference does for the stage's objective.
@@ -110,7 +105,7 @@ impl Trainer for NormalStage {
                 let joint = self.stage == Stage::Joint;
                 let sp = self.part("stereo.");
                 let (d, l_disp) = if joint {
-                    let out = self.stereo().forward(sp, &l, &r)?;
+                    let out = self.stereo().forward(&sp, &l, &r)?;
                     let ld = out.loss(&gt, c.lambda_init, c.gamma)?;
                     (out.d_final, Some(ld))
                 } else {
@@ -127,7 +122,7 @@ impl Trainer for NormalStage {
                         dev.no_grad(mk)?
                     }
                 };
-                let x0 = dev.no_grad(|| self.branch.vae.encode(&np.vae.frozen(), &nrm))?;
+                let x0 = dev.no_grad(|| self.branch.vae.encode(&np.vae, &nrm))?;
                 let ctx = self.branch.context(dev, 1)?;
                 let l_norm = if c.one_step {
                     self.branch.one_step_loss(&np, [&nrm, &x0], &cond, &ctx, [c.pixel_weight, c.latent_weight])?
@@ -148,7 +143,7 @@ impl Trainer for NormalStage {
     }
 
     fn validate(&mut self, dev: &Device, c: &TrainConfig) -> Result<Vec<(&'static str, f64)>> {
-        let np = NormalParams { unet: self.part("unet.").frozen(), vae: self.vae().frozen() };
+        let np = NormalParams { unet: self.part("unet.").frozen(), vae: self.part("vae.").frozen() };
         let sp = self.part("stereo.").frozen();
         let n = c.val_pairs.max(1);
         let (mut epe, mut init_err, mut err, mut rec_err) = (0.0, 0.0, 0.0, 0.0);
@@ -194,9 +189,9 @@ impl Trainer for NormalStage {
                     .map_err(|e| Error::Io { path: src.display().to_string(), msg: e.to_string() })?;
             }
         }
-        geostereo::save_part(&dir, "vae", &self.spec.vae, &self.vae())?;
+        geostereo::save_part(&dir, "vae", &self.spec.vae, &self.part("vae."))?;
         if self.stage != Stage::Vae {
-            geostereo::save_part(&dir, "unet", &self.spec.unet, self.part("unet."))?;
+            geostereo::save_part(&dir, "unet", &self.spec.unet, &self.part("unet."))?;
             geostereo::save_normal(&dir, &self.spec, &self.normal_params())?;
         }
         Ok(())

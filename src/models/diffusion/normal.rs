@@ -165,12 +165,15 @@ impl NormalBranch {
         [pixel_weight, latent_weight]: [f32; 2],
     ) -> Result<Tensor> {
         let z = self.one_step_latent(p, cond, context)?;
-        let mut total = loss::mse_loss(&z, x0)?.mul_scalar(latent_weight)?;
-        if pixel_weight > 0.0 {
-            let ang = loss::angular_loss(&self.vae.decode(&p.vae, &z)?, normals)?;
-            total = total.add(&ang.mul_scalar(pixel_weight)?)?;
+        let latent = || loss::mse_loss(&z, x0)?.mul_scalar(latent_weight);
+        if pixel_weight == 0.0 {
+            return latent();
         }
-        Ok(total)
+        let pixel = loss::angular_loss(&self.vae.decode(&p.vae, &z)?, normals)?.mul_scalar(pixel_weight)?;
+        if latent_weight == 0.0 {
+            return Ok(pixel);
+        }
+        pixel.add(&latent()?)
     }
 
     /// The branch at inference: N_init and the warp from `disparity`, the conditioning latents,
