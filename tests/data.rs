@@ -114,6 +114,43 @@ fn ray_traced_scenes_warp_onto_the_left_views() {
     for seed in 0..6 {
         assert_right_warps_onto_left(&dev, &scene::scene(48, 96, 40.0, seed, &lambertian()), &format!("scene {seed}"));
     }
+    // Dense scenes: clutter, thin rods, patterns, a drawn disparity range and aspect ratio.
+    let dense = SceneConfig {
+        specular: 0.0,
+        reflective: 0.0,
+        transparent: 0.0,
+        low_light: 0.0,
+        weak_texture: 0.0,
+        supersample: 1,
+        ..SceneConfig::dense()
+    };
+    for seed in 0..3 {
+        assert_right_warps_onto_left(&dev, &scene::scene(48, 96, 40.0, seed, &dense), &format!("dense scene {seed}"));
+    }
+}
+
+/// The options that are off by default draw from their own stream: the default mix renders
+/// exactly what it rendered before they existed (evaluation sets stay comparable), and the
+/// dense mix has what it says.
+#[test]
+fn dense_scenes_add_clutter_without_changing_the_default_mix() {
+    let base = SceneConfig::default();
+    let off = SceneConfig { thin: 0.0, pattern: 0.0, min_range: 1.0, stretch: 0.0, ..SceneConfig::default() };
+    for seed in 0..3 {
+        let (a, b) = (scene::scene(32, 48, 40.0, seed, &base), scene::scene(32, 48, 40.0, seed, &off));
+        assert!(a.left == b.left && a.disparity == b.disparity, "seed {seed}");
+    }
+    // A drawn range: some dense scenes' largest disparity well below the maximum, none above;
+    // a drawn aspect: fy differs from fx.
+    let (mut low, mut stretched) = (0, 0);
+    for seed in 0..8 {
+        let p = scene::scene(48, 96, 64.0, seed, &SceneConfig::dense());
+        let top = p.disparity.iter().cloned().fold(0.0f32, f32::max);
+        assert!(top <= 64.0, "seed {seed}: disparity {top} above the maximum");
+        low += (top < 40.0) as usize;
+        stretched += ((p.intrinsics.fy / p.intrinsics.fx - 1.0).abs() > 1e-3) as usize;
+    }
+    assert!(low >= 1 && stretched >= 6, "{low} scenes with a reduced range, {stretched} stretched, of 8");
 }
 
 /// Every generator: disparities within (0, max_disp], both disparities consistent, unit normals
@@ -155,7 +192,9 @@ fn ray_traced_ground_truth_is_exact() {
                     agree += (dot > 0.999) as usize;
                 }
             }
-            assert!(smooth > h * w / 3, "{name} {seed}: only {smooth} smooth pixels");
+            // Dense scenes are mostly edges and thin structures at this size.
+            let least = if name == "dense" { h * w / 8 } else { h * w / 3 };
+            assert!(smooth > least, "{name} {seed}: only {smooth} smooth pixels");
             assert!(agree as f64 > 0.97 * smooth as f64, "{name} {seed}: normals agree at {agree} of {smooth} smooth pixels");
         }
     }

@@ -373,3 +373,57 @@ fn angular_loss_matches_an_f64_reference_and_its_differences() {
     let bad = loss::angular_loss(&Tensor::zeros(&dev, &[1, 3, 2, 2]).unwrap(), &Tensor::zeros(&dev, &[1, 3, 2, 3]).unwrap());
     assert!(matches!(bad, Err(Error::Shape { .. })));
 }
+
+/// Why training from scratch sat at the mean disparity, pinned at a small size: an untrained
+/// aggregation's soft-argmin predicts about the mean whatever the features, and the loss's
+/// gradient towards matching is weak there; the cost skip (the correlation and the ZNCC group
+/// added to the logits) makes the branch follow the matching cost from the first step. The same
+/// short run from scratch on fresh ray-traced scenes: with the skip the held-out EPE falls well
+/// below the best constant's, without it it does not get there.
+#[test]
+fn the_cost_skip_lets_a_branch_train_from_scratch() {
+    use geostereo::data::scene::{scene, SceneConfig};
+    use geostereo::models::stereo::LightConfig;
+    let dev = device();
+    let steps = steps(100);
+    let (h, w) = (48, 96);
+    let held_out: Vec<_> = (0..3).map(|k| scene(h, w, 32.0, 1000 + k, &SceneConfig::easy())).collect();
+    let run = |cfg: LightConfig| -> (f64, f64) {
+        let net = StereoBranch::new(&StereoConfig::Light(cfg));
+        let mut params = Params::init(&dev, net.specs(), 11).unwrap();
+        let mut opt = AdamW::new(2e-3);
+        for step in 0..steps {
+            let (l, r, gt) = pair_tensors(&dev, &scene(h, w, 32.0, step as u64, &SceneConfig::easy()));
+            let total = train::step(&net, &mut params, &mut opt, [&l, &r, &gt], 1.0, 0.9, 1.0).unwrap();
+            train::realize(&dev, &[&params], &total).unwrap();
+        }
+        let (mut epe, mut constant) = (0.0, 0.0);
+        for p in &held_out {
+            let (l, r, _) = pair_tensors(&dev, p);
+            let d = dev.no_grad(|| net.forward(&params.frozen(), &l, &r)).unwrap().d_final.to_vec().unwrap();
+            epe += metrics::disparity(&d, &p.disparity, Some(&p.visible)).epe / 3.0;
+            let mut v: Vec<f32> = p.disparity.iter().zip(&p.visible).filter(|(_, m)| **m > 0.5).map(|(d, _)| *d).collect();
+            v.sort_by(|a, b| a.total_cmp(b));
+            constant += metrics::disparity(&vec![v[v.len() / 2]; d.len()], &p.disparity, Some(&p.visible)).epe / 3.0;
+        }
+        (epe, constant)
+    };
+    let base = LightConfig::tiny();
+    let (plain, constant) = run(base.clone());
+    let (skip, _) = run(LightConfig { cost_skip: true, zncc_window: 8, instance_features: true, ..base });
+    eprintln!(
+        "after {steps} steps from scratch: held-out EPE plain {plain:.2}, with the cost skip {skip:.2}, best constant {constant:.2} px"
+    );
+    assert!(skip < 0.7 * constant, "with the cost skip {skip} px, want < 0.7 x the best constant's {constant}");
+    assert!(skip < 0.7 * plain, "with the cost skip {skip} px, want < 0.7 x the plain branch's {plain}");
+}
+
+#[test]
+fn the_stereo_downscale_covers_the_asked_disparity_range() {
+    use geostereo::cli::predict::stereo_downscale;
+    for (branch, want, k) in [(64, 64, 1), (64, 1, 1), (64, 65, 2), (64, 192, 4), (64, 256, 4), (64, 257, 8), (192, 192, 1)] {
+        assert_eq!(stereo_downscale(branch, want).unwrap(), k, "branch {branch}, --max-disp {want}");
+    }
+    let e = stereo_downscale(64, 600).unwrap_err().to_string();
+    assert!(e.contains("--max-disp 600") && e.contains("64"), "{e}");
+}

@@ -42,6 +42,7 @@ fn predict_writes_every_output_for_an_odd_sized_pair_and_refuses_bad_input() {
         stereo_only: false,
         sampling: geostereo::cli::predict::Sampling::OneStep,
         normal_downscale: None,
+        max_disp: None,
     };
     let r = predict(&dev, &args("out")).unwrap();
     assert_eq!(r.stages.len(), 3);
@@ -110,20 +111,27 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
     let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
     net.save(&Params::init(&dev, net.specs(), 3).unwrap(), d.join("w.safetensors")).unwrap();
     let w = Some(d.join("w.safetensors"));
-    let r = eval(&dev, &EvalArgs { data: "synthetic:2".into(), weights: w.clone(), stereo_only: false, normal_downscale: None }).unwrap();
+    let r = eval(
+        &dev,
+        &EvalArgs { data: "synthetic:2".into(), weights: w.clone(), stereo_only: false, normal_downscale: None, max_disp: None },
+    )
+    .unwrap();
     assert_eq!(r.len(), 2);
     assert!(r.iter().all(|s| s.all.pixels == 256 * 384 && s.noc.is_some_and(|n| n.pixels < s.all.pixels)));
     assert!(table(&r).contains("synthetic-1") && json(&r).starts_with("[{\"scene\": \"synthetic-0\""));
     // The bundled Motorcycle scene reads as a Middlebury folder; it has no mask0nocc.png, so the
     // non-occluded pixels come from the disparity's z-buffer (most of them, not all).
     let mb = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/example/motorcycle");
-    let r =
-        eval(&dev, &EvalArgs { data: mb.display().to_string(), weights: w.clone(), stereo_only: false, normal_downscale: None }).unwrap();
+    let r = eval(
+        &dev,
+        &EvalArgs { data: mb.display().to_string(), weights: w.clone(), stereo_only: false, normal_downscale: None, max_disp: None },
+    )
+    .unwrap();
     assert_eq!(r[0].name, "motorcycle");
     assert!(r[0].noc.is_some_and(|n| n.pixels < r[0].all.pixels && n.pixels > r[0].all.pixels * 3 / 4));
     assert!(r[0].all.pixels > 300_000 && r[0].all.epe.is_finite());
     assert!(matches!(
-        eval(&dev, &EvalArgs { data: d.display().to_string(), weights: w, stereo_only: false, normal_downscale: None }),
+        eval(&dev, &EvalArgs { data: d.display().to_string(), weights: w, stereo_only: false, normal_downscale: None, max_disp: None }),
         Err(Error::Format { .. })
     ));
     std::fs::remove_dir_all(&d).unwrap();
@@ -151,6 +159,7 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
             weights: Some(d.join("w.safetensors")),
             stereo_only: false,
             normal_downscale: None,
+            max_disp: None,
         },
     )
     .unwrap();
@@ -175,7 +184,8 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
 fn the_bundled_model_is_used_by_default_and_matches_synthetic_disparity() {
     use geostereo::cli::eval::{eval, EvalArgs};
     let dev = device();
-    let r = eval(&dev, &EvalArgs { data: "synthetic:3".into(), weights: None, stereo_only: false, normal_downscale: None }).unwrap();
+    let r = eval(&dev, &EvalArgs { data: "synthetic:3".into(), weights: None, stereo_only: false, normal_downscale: None, max_disp: None })
+        .unwrap();
     let mean = |f: &dyn Fn(&geostereo::cli::eval::SceneResult) -> f64| r.iter().map(f).sum::<f64>() / r.len() as f64;
     let epe = mean(&|s| s.noc.unwrap().epe);
     assert!(epe < 1.0, "the bundled model's non-occluded EPE on synthetic scenes is {epe} px");
@@ -281,6 +291,7 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
         stereo_only: false,
         sampling: Sampling::OneStep,
         normal_downscale: None,
+        max_disp: None,
     };
     let normals_at = |sampling: Sampling, normal_downscale: Option<usize>, out: &str| {
         predict(&dev, &PredictArgs { sampling, normal_downscale, out: d.join(out), ..a.clone() }).unwrap();
@@ -320,6 +331,8 @@ fn training_configs_name_what_is_missing() {
         ("stereo", r#""stage": "stereo""#, "needs a model"),
         ("data", r#""model": {"branch": "light", "size": "tiny"}, "data": "clouds""#, "unknown data 'clouds'"),
         ("crop", r#""model": {"branch": "light", "size": "tiny"}, "crop": -1"#, "crop must be within"),
+        ("erase", r#""model": {"branch": "light", "size": "tiny"}, "erase": 1.5"#, "erase must be within [0, 1]"),
+        ("schedule", r#""model": {"branch": "light", "size": "tiny"}, "schedule": "cosine""#, "unknown variant `cosine`"),
     ] {
         let p = d.join(format!("{name}.json"));
         std::fs::write(&p, format!("{{{base}, {extra}}}")).unwrap();
@@ -329,7 +342,72 @@ fn training_configs_name_what_is_missing() {
         }
     }
     use geostereo::cli::eval::{eval, EvalArgs};
-    let e = eval(&device(), &EvalArgs { data: "synthetic:2:clouds".into(), weights: None, stereo_only: true, normal_downscale: None });
+    let e = eval(
+        &device(),
+        &EvalArgs { data: "synthetic:2:clouds".into(), weights: None, stereo_only: true, normal_downscale: None, max_disp: None },
+    );
     assert!(matches!(e, Err(Error::Argument { msg, .. }) if msg.contains("clouds")));
     std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// The one-cycle schedule is PyTorch's OneCycleLR (linear, div_factor 25, final_div_factor 1e4):
+/// values worked out from its formula for 100 steps, pct_start 0.1, max_lr 1.
+#[test]
+fn the_one_cycle_schedule_is_pytorchs_one_cycle_lr() {
+    use geostereo::train::one_cycle;
+    // Phase 1 ends at pct_start * total - 1 = 9: 0.04 -> 1; phase 2 from 9 to 99: 1 -> 4e-6.
+    for (step, want) in [(0, 0.04), (3, 0.04 + 0.96 / 3.0), (9, 1.0), (54, 0.500002), (99, 4e-6)] {
+        let got = one_cycle(1.0, 100, 0.1, step) as f64;
+        assert!((got - want).abs() <= 1e-6 * want.max(1.0), "step {step}: {got} vs {want}");
+    }
+}
+
+/// The augmentations do what they say: no-op at zero, jitter drawn per image, erased patches
+/// filled with the image's mean colour, rows shifted by whole and half pixels.
+#[test]
+fn augmentations_change_only_what_they_should() {
+    use geostereo::train::augment::{erase, jitter, shift_rows, Augment};
+    let (h, w) = (20, 30);
+    let img: Vec<f32> = (0..3 * h * w).map(|i| ((i * 37) % 101) as f32 / 100.0).collect();
+    let (l, r) = Augment::default().apply(&img, &img, h, w, 5);
+    assert!(l == img && r == img, "all-zero augmentation changed the images");
+    let a = Augment { jitter: 0.2, colour: 0.2, ..Default::default() };
+    let (l, r) = a.apply(&img, &img, h, w, 5);
+    assert!(l != r, "jitter must differ between the views of a pair");
+    assert_eq!(a.apply(&img, &img, h, w, 5), (l.clone(), r), "the same step must give the same draws");
+    assert!(l.iter().all(|v| (0.0..=1.0).contains(v)));
+    // Colour 0 is brightness and contrast only: one affine map for all three channels.
+    let j = jitter(&img, 0.3, 0.0, 9);
+    let (x0, x1) = ((img[1], j[1]), (img[2], j[2]));
+    let slope = (x1.1 - x0.1) / (x1.0 - x0.0);
+    for (c, i) in [(0, 5), (1, h * w + 7), (2, 2 * h * w + 11)] {
+        let (a, b) = (img[i], j[i]);
+        if (0.05..0.95).contains(&b) && (0.05..0.95).contains(&x0.1) {
+            assert!((b - x0.1 - slope * (a - x0.0)).abs() < 1e-4, "channel {c}: not the same affine map");
+        }
+    }
+    // Erasing: probability 1 fills at least one rectangle with the mean colour, the rest is kept.
+    let mut e = img.clone();
+    erase(&mut e, h, w, 1.0, 3);
+    let n = h * w;
+    let mean: Vec<f32> = (0..3).map(|k| img[k * n..(k + 1) * n].iter().sum::<f32>() / n as f32).collect();
+    let changed: Vec<usize> = (0..3 * n).filter(|&i| e[i] != img[i]).collect();
+    assert!(!changed.is_empty(), "erase with p = 1 changed nothing");
+    assert!(changed.iter().all(|&i| e[i] == mean[i / n]), "erased pixels must hold the mean colour");
+    let mut kept = img.clone();
+    erase(&mut kept, h, w, 0.0, 3);
+    assert_eq!(kept, img);
+    // Shifts: by 2 rows exactly (edge rows repeated), by half a row the average of two rows.
+    let s = shift_rows(&img, h, w, 2.0);
+    for k in 0..3 {
+        for y in 0..h {
+            for x in 0..w {
+                let src = y.saturating_sub(2);
+                assert_eq!(s[k * n + y * w + x], img[k * n + src * w + x], "shift 2 at ({k}, {y}, {x})");
+            }
+        }
+    }
+    let half = shift_rows(&img, h, w, -0.5);
+    let i = 4 * w + 3;
+    assert!((half[i] - 0.5 * (img[i] + img[i + w])).abs() < 1e-6);
 }

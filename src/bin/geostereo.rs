@@ -12,14 +12,15 @@ const USAGE: &str = "usage:
   geostereo kernel --list
   geostereo kernel OP --in in.safetensors --out out.safetensors [--attr KEY=VALUE ...] [--grad-out g.safetensors]
   geostereo predict --left L.png --right R.png [--weights W] [--intrinsics K.txt|calib.txt] [--out DIR] [--z-far METRES] [--ascii]
-                    [--normal-steps N [--normal-seed S]] [--normal-downscale auto|1|2|4|8] [--stereo-only]
+                    [--normal-steps N [--normal-seed S]] [--normal-downscale auto|1|2|4|8] [--max-disp PX] [--stereo-only]
+      --max-disp beyond the stereo branch's range runs it on the pair downscaled by a power of 2 (at most 8);
       the normal branch predicts in one deterministic step; --normal-steps N samples the paper's DDIM over N steps from noise seeded by S;
       it runs on the pair downscaled by --normal-downscale (auto: to a larger side <= 400 px), its normals upsampled back
       disparity.pfm/.png, normals.pfm/.png (the normal branch of W's folder when it has one; normals_init.* = N_init),
       and with intrinsics depth.pfm and points.ply (bundled model by default)
-  geostereo eval --data DIR|synthetic:N[:KIND] [--weights W] [--stereo-only] [--normal-downscale auto|1|2|4|8] [--json]
-      EPE, D1, bad-2 (all / non-occluded) on Middlebury or KITTI folders or generated scenes
-  geostereo synth --out DIR --count N [--kind scenes|easy|hard|plane-box] [--height 256] [--width 384] [--max-disp 64] [--seed 0]
+  geostereo eval --data DIR|synthetic:N[:KIND] [--weights W] [--stereo-only] [--normal-downscale auto|1|2|4|8] [--max-disp PX] [--json]
+      EPE, D1, bad-2 (all / non-occluded) on Middlebury or KITTI folders or generated scenes (rendered up to --max-disp)
+  geostereo synth --out DIR --count N [--kind scenes|easy|hard|dense|plane-box] [--height 256] [--width 384] [--max-disp 64] [--seed 0]
       writes N generated scenes (Middlebury layout plus normals0.pfm) for eval and other tools
   geostereo train --config train.json [--out DIR] [--resume]
       trains a stereo branch on seeded synthetic pairs; checkpoint.safetensors, stereo.safetensors, train.log in DIR
@@ -149,6 +150,11 @@ fn downscale(cmd: &str, v: &str) -> Result<Option<usize>, Fail> {
     }
 }
 
+/// `--max-disp N`: a positive number of pixels.
+fn max_disp(cmd: &str, v: &str) -> Result<usize, Fail> {
+    v.parse::<usize>().ok().filter(|n| *n > 0).ok_or_else(|| Fail::Usage(format!("{cmd}: --max-disp {v} is not a positive integer")))
+}
+
 fn predict(args: &[String]) -> Result<(), Fail> {
     use geostereo::cli::predict::{self, PredictArgs};
     let mut a = PredictArgs {
@@ -162,6 +168,7 @@ fn predict(args: &[String]) -> Result<(), Fail> {
         stereo_only: false,
         sampling: predict::Sampling::OneStep,
         normal_downscale: None,
+        max_disp: None,
     };
     let (mut steps, mut seed) = (None, None);
     let (mut left, mut right) = (None, None);
@@ -190,6 +197,7 @@ fn predict(args: &[String]) -> Result<(), Fail> {
                 )
             }
             "--normal-downscale" => a.normal_downscale = downscale("predict", &v)?,
+            "--max-disp" => a.max_disp = Some(max_disp("predict", &v)?),
             "--normal-seed" => {
                 seed = Some(v.parse::<u64>().map_err(|_| Fail::Usage(format!("predict: --normal-seed {v} is not a non-negative integer")))?)
             }
@@ -226,7 +234,7 @@ fn predict(args: &[String]) -> Result<(), Fail> {
 
 fn eval(args: &[String]) -> Result<(), Fail> {
     use geostereo::cli::eval;
-    let mut a = eval::EvalArgs { data: String::new(), weights: None, stereo_only: false, normal_downscale: None };
+    let mut a = eval::EvalArgs::default();
     let mut as_json = false;
     let mut it = args.iter();
     while let Some(flag) = it.next() {
@@ -243,6 +251,7 @@ fn eval(args: &[String]) -> Result<(), Fail> {
             "--data" => a.data = v,
             "--weights" => a.weights = Some(v.into()),
             "--normal-downscale" => a.normal_downscale = downscale("eval", &v)?,
+            "--max-disp" => a.max_disp = Some(max_disp("eval", &v)?),
             other => return Err(Fail::Usage(format!("eval: unknown flag {other}\n{USAGE}"))),
         }
     }

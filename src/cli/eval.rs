@@ -10,6 +10,7 @@ use crate::io::pfm::FloatImage;
 use crate::Device;
 use std::path::{Path, PathBuf};
 
+#[derive(Debug, Clone, Default)]
 pub struct EvalArgs {
     /// A Middlebury scene folder, a folder of them, a KITTI root (image_2 / image_3), or
     /// `synthetic:N[:KIND]` for N held-out generated scenes (KIND: scenes, easy, hard, plane-box).
@@ -19,6 +20,9 @@ pub struct EvalArgs {
     pub stereo_only: bool,
     /// The normal branch's input downscale, as predict's (None: auto).
     pub normal_downscale: Option<usize>,
+    /// The largest disparity, as predict's `--max-disp`; generated scenes are rendered with
+    /// disparities up to it (None: the stereo branch's range).
+    pub max_disp: Option<usize>,
 }
 
 pub struct SceneResult {
@@ -83,8 +87,12 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
     let w = a.weights.clone().unwrap_or_else(|| PathBuf::from(BUNDLED));
     let mut m = load_model(dev, &w, !a.stereo_only)?;
     m.normal_downscale = a.normal_downscale;
+    let branch_max = m.stereo.config().max_disp();
+    if let Some(md) = a.max_disp {
+        m.stereo_downscale = super::predict::stereo_downscale(branch_max, md)?;
+    }
     let mut out = Vec::new();
-    for s in scenes(&a.data, m.stereo.config().max_disp() as f32)? {
+    for s in scenes(&a.data, a.max_disp.unwrap_or(branch_max) as f32)? {
         let Some(gt) = &s.disparity else { continue };
         let inf = infer(dev, &m, &s.left, &s.right)?;
         let d = &inf.disparity;

@@ -32,6 +32,9 @@ pub struct PredictArgs {
     pub sampling: Sampling,
     /// The normal branch's input downscale (a power of 2); None: `auto_downscale` of the size.
     pub normal_downscale: Option<usize>,
+    /// The largest disparity expected, in input pixels; beyond the stereo branch's range the
+    /// stereo branch runs on a downscaled pair (`stereo_downscale`). None: the branch's range.
+    pub max_disp: Option<usize>,
 }
 
 /// The bundled default model (trained by this engine, see assets/model/README.md).
@@ -63,6 +66,22 @@ pub struct Model {
     /// disparity divided by it) and its normals are upsampled back (bilinear, renormalized); None:
     /// `auto_downscale` of the input size. N_init is always computed at the full size.
     pub normal_downscale: Option<usize>,
+    /// The stereo branch runs on the pair downscaled by this power of 2 (2x2 box filter), its
+    /// disparity upsampled back (bilinear) and multiplied by it: k times the branch's range.
+    pub stereo_downscale: usize,
+}
+
+/// The smallest power of 2 (at most 8) by which a pair must be downscaled so that disparities
+/// up to `max_disp` input pixels fall in a branch's range `branch_max_disp`.
+pub fn stereo_downscale(branch_max_disp: usize, max_disp: usize) -> Result<usize> {
+    let k = max_disp.div_ceil(branch_max_disp.max(1)).max(1).next_power_of_two();
+    if k > 8 {
+        return Err(Error::Argument {
+            op: "predict".into(),
+            msg: format!("--max-disp {max_disp} is more than 8 times the stereo branch's range of {branch_max_disp} px"),
+        });
+    }
+    Ok(k)
 }
 
 /// The largest side the normal branch runs at by default: it was trained on crops of about 100 x
@@ -93,7 +112,7 @@ pub fn load_model(dev: &Device, weights: &Path, with_normal: bool) -> Result<Mod
     } else {
         None
     };
-    Ok(Model { stereo, stereo_params: p.frozen(), normal, sampling: Sampling::OneStep, normal_downscale: None })
+    Ok(Model { stereo, stereo_params: p.frozen(), normal, sampling: Sampling::OneStep, normal_downscale: None, stereo_downscale: 1 })
 }
 
 /// What a model predicts for one pair, each (C, H, W) row-major at the input's size.
@@ -117,21 +136,31 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, k: usize) -> 
     if !k.is_power_of_two() {
         return Err(Error::Argument { op: "predict".into(), msg: format!("the normal branch's downscale must be a power of 2, got {k}") });
     }
-    let max_disp = m.stereo.config().max_disp() as f32;
+    let s = m.stereo_downscale;
+    if !s.is_power_of_two() {
+        return Err(Error::Argument { op: "predict".into(), msg: format!("the stereo branch's downscale must be a power of 2, got {s}") });
+    }
+    let max_disp = (m.stereo.config().max_disp() * s) as f32;
+    let [_, _, h, w] = crate::ops::dims4("predict", "left image", l)?;
+    let pool = |x: &Tensor, k: usize| x.avg_pool2d([k, k], None, [0, 0], false, true, None);
     dev.no_grad(|| {
-        let d = m.stereo.forward(&m.stereo_params, l, r)?.d_final.clamp(Some(0.0), None)?;
+        let d = if s == 1 {
+            m.stereo.forward(&m.stereo_params, l, r)?.d_final
+        } else {
+            let small = m.stereo.forward(&m.stereo_params, &pool(l, s)?, &pool(r, s)?)?.d_final;
+            small.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?.mul_scalar(s as f32)?
+        };
+        let d = d.clamp(Some(0.0), None)?;
         let Some((b, np)) = &m.normal else {
             let n_init = geometry(r, &d, max_disp)?.0;
             return Ok(vec![d, n_init]);
         };
-        let [_, _, h, w] = crate::ops::dims4("predict", "left image", l)?;
         if k == 1 {
             let (normals, n_init) = b.predict(np, [l, r, &d], max_disp, m.sampling)?;
             return Ok(vec![d, n_init, normals]);
         }
-        let pool = |x: &Tensor| x.avg_pool2d([k, k], None, [0, 0], false, true, None);
-        let ds = pool(&d)?.mul_scalar(1.0 / k as f32)?;
-        let (small, _) = b.predict(np, [&pool(l)?, &pool(r)?, &ds], max_disp / k as f32, m.sampling)?;
+        let ds = pool(&d, k)?.mul_scalar(1.0 / k as f32)?;
+        let (small, _) = b.predict(np, [&pool(l, k)?, &pool(r, k)?, &ds], max_disp / k as f32, m.sampling)?;
         let normals = l2_normalize(&small.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?, 1e-6)?;
         Ok(vec![d.clone(), geometry(r, &d, max_disp)?.0, normals])
     })
@@ -147,7 +176,7 @@ pub fn size_multiple(m: &Model, k: usize) -> usize {
         }
         a / x * b
     };
-    let stereo = m.stereo.config().size_multiple().max(8);
+    let stereo = m.stereo.config().size_multiple().max(8) * m.stereo_downscale;
     match &m.normal {
         Some((b, _)) => lcm(stereo, b.size_multiple() * k),
         None => stereo,
@@ -198,10 +227,13 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
     let mut model = load_model(dev, &wpath, !a.stereo_only)?;
     model.sampling = a.sampling;
     model.normal_downscale = a.normal_downscale;
+    if let Some(md) = a.max_disp {
+        model.stereo_downscale = stereo_downscale(model.stereo.config().max_disp(), md)?;
+    }
     lap("read inputs and model", &mut stages);
 
     let (h, w) = (left.height, left.width);
-    let max_disp = model.stereo.config().max_disp() as f32;
+    let max_disp = (model.stereo.config().max_disp() * model.stereo_downscale) as f32;
     let inf = infer(dev, &model, &left, &right)?;
     lap(if model.normal.is_some() { "stereo branch, D2N, warp and normal branch" } else { "stereo branch and D2N" }, &mut stages);
 

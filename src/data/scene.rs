@@ -28,6 +28,16 @@ pub struct SceneConfig {
     pub transparent: f32,
     /// Supersampling per axis for the colours (anti-aliased edges, as a camera integrates).
     pub supersample: usize,
+    /// Per object: probability that it is a thin structure (a rod or wire: a long cylinder of a
+    /// few pixels' radius).
+    pub thin: f32,
+    /// Per surface: probability of a procedural pattern (stripes, checks, dots over noise).
+    pub pattern: f32,
+    /// Per scene: the disparity range is a uniform fraction in [min_range, 1] of the maximum
+    /// (a range of baselines and depths; 1 keeps every scene's range at the maximum).
+    pub min_range: f32,
+    /// Per scene: fy = fx (1 + U(-stretch, stretch)), an anisotropic image scale.
+    pub stretch: f32,
 }
 
 impl Default for SceneConfig {
@@ -42,6 +52,10 @@ impl Default for SceneConfig {
             reflective: 0.1,
             transparent: 0.1,
             supersample: 2,
+            thin: 0.0,
+            pattern: 0.0,
+            min_range: 1.0,
+            stretch: 0.0,
         }
     }
 }
@@ -50,6 +64,22 @@ impl SceneConfig {
     /// Easy scenes: Lambertian, well lit, textured.
     pub fn easy() -> SceneConfig {
         SceneConfig { low_light: 0.0, weak_texture: 0.0, specular: 0.0, reflective: 0.0, transparent: 0.0, ..Default::default() }
+    }
+    /// Dense scenes closer to real ones: 10 to 30 objects (clutter), thin structures, patterns,
+    /// a range of disparity ranges and aspect ratios; the hard cases as in the default mix but
+    /// fewer mirrors and transparent surfaces (they hurt in published data ablations).
+    pub fn dense() -> SceneConfig {
+        SceneConfig {
+            min_objects: 10,
+            max_objects: 30,
+            reflective: 0.04,
+            transparent: 0.04,
+            thin: 0.25,
+            pattern: 0.2,
+            min_range: 0.35,
+            stretch: 0.1,
+            ..Default::default()
+        }
     }
 }
 
@@ -245,10 +275,22 @@ impl Scene {
     /// The scene of `seed` for a `height` x `width` view, disparities within [2, max_disp - 4].
     pub fn new(height: usize, width: usize, max_disp: f32, seed: u64, cfg: &SceneConfig) -> Scene {
         let mut rng = Rng::new(splitmix(seed ^ 0x5ce2e));
+        // The draws of the options that are off by default come from their own stream, so the
+        // default mix renders the same scenes as before they existed.
+        let mut extra = Rng::new(splitmix(seed ^ 0xde25e));
+        let range = if cfg.min_range < 1.0 { extra.range(cfg.min_range.max(0.0), 1.0) as f64 } else { 1.0 };
+        let aspect = if cfg.stretch > 0.0 { 1.0 + extra.range(-cfg.stretch, cfg.stretch) as f64 } else { 1.0 };
         let (hf, wf) = (height as f64, width as f64);
-        let k = Intrinsics { fx: 0.8 * wf, fy: 0.8 * wf, cx: (wf - 1.0) / 2.0, cy: (hf - 1.0) / 2.0, baseline: 0.1, doffs: 0.0 };
+        let k = Intrinsics {
+            fx: 0.8 * wf,
+            fy: 0.8 * wf * aspect,
+            cx: (wf - 1.0) / 2.0,
+            cy: (hf - 1.0) / 2.0,
+            baseline: 0.1 * range,
+            doffs: 0.0,
+        };
         let fb = k.fx * k.baseline;
-        let (lo, hi) = (2.0f64, (max_disp as f64 - 4.0).max(3.0));
+        let (lo, hi) = (2.0f64, (max_disp as f64 * range - 4.0).max(3.0));
         let weak = rng.chance(cfg.weak_texture);
         let contrast = |rng: &mut Rng| if weak { rng.range(0.05, 0.2) } else { 1.0 };
         // Background: disparity d0 + a u + b v with corners within [lo, 0.55 hi], i.e. the plane
@@ -262,7 +304,7 @@ impl Scene {
         let c = contrast(&mut rng);
         let mut objects = vec![Object {
             shape: Shape::Plane { n: n / len, offset: fb / len, e1, e2: n.cross(e1) / len },
-            albedo: Albedo::random(&mut rng, cfg.photo, c),
+            albedo: Albedo::random(&mut rng, cfg.photo, c, cfg.pattern),
             tex_scale: k.fx / zc / rng.range(0.6, 2.0) as f64,
             specular: 0.0,
             shininess: 1.0,
@@ -290,6 +332,13 @@ impl Scene {
                     (Shape::Cylinder { c: centre, axes, r, hh }, (r * r + hh * hh).sqrt())
                 }
             };
+            // A thin structure instead: a rod whose radius is 1-4 % of its length, any orientation.
+            let (shape, bound) = if extra.chance(cfg.thin) {
+                let (r, hh) = (extra.range(0.02, 0.08) as f64, extra.range(1.2, 3.0) as f64);
+                (Shape::Cylinder { c: centre, axes, r: r * hh, hh }, (r * r * hh * hh + hh * hh).sqrt())
+            } else {
+                (shape, bound)
+            };
             // Scale so that the nearest point stays within the disparity range.
             let s = size.min((z - zmin) / bound);
             let shape = match shape {
@@ -302,7 +351,7 @@ impl Scene {
             let specular = if rng.chance(cfg.specular) { rng.range(0.3, 0.9) } else { 0.0 };
             objects.push(Object {
                 shape,
-                albedo: Albedo::random(&mut rng, cfg.photo, c),
+                albedo: Albedo::random(&mut rng, cfg.photo, c, cfg.pattern),
                 tex_scale: k.fx / z / rng.range(0.5, 2.0) as f64,
                 specular,
                 shininess: rng.range(10.0, 80.0),
@@ -436,8 +485,8 @@ pub fn scene(height: usize, width: usize, max_disp: f32, seed: u64, cfg: &SceneC
     Scene::new(height, width, max_disp, seed, cfg).render()
 }
 
-/// The named generators: `scenes` (the training mix), `easy` (no hard cases), `hard` (every hard
-/// case likely), `plane-box` (the closed-form scene).
+/// The named generators: `scenes` (the first training mix), `easy` (no hard cases), `hard` (every
+/// hard case likely), `dense` (`SceneConfig::dense`), `plane-box` (the closed-form scene).
 #[derive(Debug, Clone)]
 pub enum Generator {
     PlaneAndBox,
@@ -445,7 +494,7 @@ pub enum Generator {
 }
 
 impl Generator {
-    pub const NAMES: [&'static str; 4] = ["scenes", "easy", "hard", "plane-box"];
+    pub const NAMES: [&'static str; 5] = ["scenes", "easy", "hard", "dense", "plane-box"];
 
     pub fn named(name: &str) -> Option<Generator> {
         Some(match name {
@@ -459,6 +508,7 @@ impl Generator {
                 transparent: 0.3,
                 ..Default::default()
             }),
+            "dense" => Generator::Scenes(SceneConfig::dense()),
             "plane-box" => Generator::PlaneAndBox,
             _ => return None,
         })

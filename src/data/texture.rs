@@ -160,12 +160,35 @@ pub(crate) enum Albedo {
         contrast: f32,
         tint: [f32; 3],
     },
+    /// Two colours in a pattern (`kind` 0 stripes, 1 checks, 2 dots) of period `period` texels,
+    /// rotated by `rot`, with a value noise's detail over it (aperiodic, as printed and woven
+    /// surfaces are not quite).
+    Pattern {
+        noise: Box<Noise>,
+        kind: usize,
+        period: f32,
+        rot: [f32; 2],
+        colours: [[f32; 3]; 2],
+    },
 }
 
 impl Albedo {
-    /// A random albedo: a photograph with probability `p_photo`, else value noise; `contrast`
-    /// scales the texture about its mean (weak texture below 0.2).
-    pub fn random(rng: &mut Rng, p_photo: f32, contrast: f32) -> Albedo {
+    /// A random albedo: a procedural pattern with probability `p_pattern`, else a photograph
+    /// with probability `p_photo`, else value noise; `contrast` scales the texture about its
+    /// mean (weak texture below 0.2).
+    pub fn random(rng: &mut Rng, p_photo: f32, contrast: f32, p_pattern: f32) -> Albedo {
+        // No draw when patterns are off: the other albedos stay what they were.
+        if p_pattern > 0.0 && rng.chance(p_pattern) {
+            let a = rng.range(0.0, std::f32::consts::TAU);
+            let colour = |rng: &mut Rng| [0; 3].map(|_| 0.5 + (rng.next() - 0.5) * contrast);
+            return Albedo::Pattern {
+                noise: Box::new(Noise::new(rng)),
+                kind: rng.below(3),
+                period: rng.range(3.0, 24.0),
+                rot: [a.cos(), a.sin()],
+                colours: [colour(rng), colour(rng)],
+            };
+        }
         if rng.chance(p_photo) {
             let a = rng.range(0.0, std::f32::consts::TAU);
             Albedo::Photo {
@@ -195,6 +218,19 @@ impl Albedo {
                 let c = photos()[*index].at(u, v);
                 let mean = (c[0] + c[1] + c[2]) / 3.0;
                 [0, 1, 2].map(|k| ((mean + (c[k] - mean) * 0.8 - 0.45) * contrast + 0.45).clamp(0.0, 1.0) * tint[k])
+            }
+            Albedo::Pattern { noise, kind, period, rot, colours } => {
+                let (u, v) = ((rot[0] * x - rot[1] * y) / period, (rot[1] * x + rot[0] * y) / period);
+                let t = match kind {
+                    0 => (u.fract().abs() < 0.5) as u8 as f32,
+                    1 => ((u.floor() + v.floor()).rem_euclid(2.0) < 1.0) as u8 as f32,
+                    _ => {
+                        let (du, dv) = (u.rem_euclid(1.0) - 0.5, v.rem_euclid(1.0) - 0.5);
+                        (du * du + dv * dv < 0.09) as u8 as f32
+                    }
+                };
+                let n = noise.at(x, y);
+                [0, 1, 2].map(|k| (colours[0][k] * (1.0 - t) + colours[1][k] * t + 0.6 * (n[k] - noise.base[k])).clamp(0.0, 1.0))
             }
         }
     }

@@ -8,6 +8,7 @@
 //! right image), periodic validation on held-out scenes, atomic checkpoints (weights + AdamW
 //! moments + step) that resume exactly (the data of step i depends only on (seed, i)), and a
 //! model folder (see `models::geostereo`) at the end, which the next stage starts from.
+pub mod augment;
 pub mod checkpoint;
 pub mod normal;
 
@@ -97,9 +98,29 @@ pub struct TrainConfig {
     /// Colour jitter amplitude (brightness and contrast, per image).
     #[serde(default)]
     pub jitter: f32,
+    /// Per-channel gain and gamma amplitude, per image (`augment::jitter`).
+    #[serde(default)]
+    pub colour: f32,
+    /// Probability of erasing one or two patches of the right view (`augment::erase`).
+    #[serde(default)]
+    pub erase: f32,
+    /// The right view's vertical shift, at most this many pixels (imperfect rectification).
+    #[serde(default)]
+    pub y_shift: f32,
+    /// The learning-rate schedule: `step` (constant, a tenth from 80 % of the steps) or
+    /// `one-cycle` (PyTorch's OneCycleLR, linear: `warmup` of the steps from lr / 25 up to lr,
+    /// then down to lr / 25e4).
+    #[serde(default)]
+    pub schedule: Schedule,
+    /// The one-cycle schedule's warm-up, a fraction of the steps (OneCycleLR's pct_start).
+    #[serde(default = "warmup")]
+    pub warmup: f32,
     /// The scene generator: scenes | easy | hard | plane-box.
     #[serde(default = "scenes")]
     pub data: String,
+    /// The validation scenes' generator (default: `data`'s), so runs on different data compare.
+    #[serde(default)]
+    pub val_data: Option<String>,
     /// Overrides the generator's mix (for `scenes`).
     #[serde(default)]
     pub scene: Option<SceneConfig>,
@@ -128,6 +149,17 @@ pub struct TrainConfig {
     pub stereo_lr_scale: f32,
 }
 
+#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Schedule {
+    #[default]
+    Step,
+    OneCycle,
+}
+
+fn warmup() -> f32 {
+    0.05
+}
 fn stereo_stage() -> Stage {
     Stage::Stereo
 }
@@ -175,14 +207,23 @@ impl TrainConfig {
         if !(0.0..=4.0).contains(&c.crop) || c.sample_steps == 0 {
             return bad(format!("crop must be within [0, 4] and sample_steps positive, got {} and {}", c.crop, c.sample_steps));
         }
+        let fraction = |v: f32| (0.0..=1.0).contains(&v);
+        if !(fraction(c.warmup) && fraction(c.erase) && c.colour >= 0.0 && c.jitter >= 0.0 && (0.0..=16.0).contains(&c.y_shift)) {
+            return bad(format!(
+                "warmup and erase must be within [0, 1], colour and jitter >= 0, y_shift within [0, 16]; got {}, {}, {}, {}, {}",
+                c.warmup, c.erase, c.colour, c.jitter, c.y_shift
+            ));
+        }
         if c.train_decoder && !c.one_step {
             return bad("train_decoder needs one_step (only the pixel loss reaches the decoder)".into());
         }
         if !(c.pixel_weight >= 0.0 && c.latent_weight >= 0.0 && c.pixel_weight + c.latent_weight > 0.0) {
             return bad(format!("pixel_weight and latent_weight must be >= 0, not both 0, got {} and {}", c.pixel_weight, c.latent_weight));
         }
-        if Generator::named(&c.data).is_none() {
-            return bad(format!("unknown data '{}' (generators: {})", c.data, Generator::NAMES.join(", ")));
+        for d in std::iter::once(&c.data).chain(&c.val_data) {
+            if Generator::named(d).is_none() {
+                return bad(format!("unknown data '{d}' (generators: {})", Generator::NAMES.join(", ")));
+            }
         }
         let needs = match c.stage {
             Stage::Stereo => (c.model.is_none() && c.init.is_none()).then_some("a model (or an init folder)"),
@@ -232,28 +273,33 @@ impl TrainConfig {
     }
 }
 
-/// The learning rate at `step`: constant, then a tenth from 80 % of the steps on.
+/// The learning rate at `step` (from 0) under the config's schedule.
 pub fn lr_at(c: &TrainConfig, step: usize) -> f32 {
-    if step * 5 >= c.steps * 4 {
-        c.lr * 0.1
-    } else {
-        c.lr
+    match c.schedule {
+        Schedule::Step if step * 5 >= c.steps * 4 => c.lr * 0.1,
+        Schedule::Step => c.lr,
+        Schedule::OneCycle => one_cycle(c.lr, c.steps, c.warmup, step),
     }
 }
 
-fn jitter(img: &[f32], amp: f32, seed: u64) -> Vec<f32> {
-    if amp == 0.0 {
-        return img.to_vec();
+/// torch.optim.lr_scheduler.OneCycleLR(max_lr, total_steps, pct_start, anneal_strategy='linear',
+/// div_factor=25, final_div_factor=1e4, three_phase=False) at `step`.
+pub fn one_cycle(max_lr: f32, total_steps: usize, pct_start: f32, step: usize) -> f32 {
+    let (initial, max) = (max_lr as f64 / 25.0, max_lr as f64);
+    let min = initial / 1e4;
+    let warm_end = pct_start as f64 * total_steps as f64 - 1.0;
+    let last = total_steps as f64 - 1.0;
+    let s = step as f64;
+    let anneal = |a: f64, b: f64, pct: f64| (b - a) * pct + a;
+    let lr = if s <= warm_end { anneal(initial, max, s / warm_end) } else { anneal(max, min, (s - warm_end) / (last - warm_end)) };
+    lr as f32
+}
+
+impl TrainConfig {
+    /// The training augmentation of this config.
+    pub fn augment(&self) -> augment::Augment {
+        augment::Augment { jitter: self.jitter, colour: self.colour, erase: self.erase, y_shift: self.y_shift }
     }
-    let mut s = seed.wrapping_mul(0x9e3779b97f4a7c15) | 1;
-    let mut r = || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
-    };
-    let (b, c) = (r() * amp, 1.0 + r() * amp);
-    img.iter().map(|v| ((v - 0.5) * c + 0.5 + b).clamp(0.0, 1.0)).collect()
 }
 
 /// Training pair `i` (the same for a given seed whatever the resume point): rendered up to
@@ -272,17 +318,56 @@ fn pair(c: &TrainConfig, max_disp: f32, i: u64) -> Pair {
     p.crop(x0, y0, c.height, c.width)
 }
 
-/// A held-out validation scene (never a training seed), whole, at the training size.
-fn val_pair(c: &TrainConfig, max_disp: f32, k: usize) -> Pair {
-    c.generator().pair(c.height, c.width, max_disp, u64::MAX - k as u64)
+/// Training pairs rendered ahead on a worker thread while the device runs the step: pair i is a
+/// function of (seed, i) only, so the data is the same as rendering it in the step. A request out
+/// of order (a resume) restarts the worker there.
+pub(crate) struct Prefetch {
+    next: usize,
+    rx: Option<std::sync::mpsc::Receiver<Pair>>,
 }
 
-/// The pair's tensors: jittered left and right (1, 3, H, W), disparity (1, 1, H, W), normals (1, 3, H, W).
-fn tensors(dev: &Device, s: &Pair, amp: f32, step: usize) -> Result<[Tensor; 4]> {
+impl Prefetch {
+    /// Pairs rendered ahead of the one in use.
+    const AHEAD: usize = 2;
+
+    pub(crate) fn new() -> Prefetch {
+        Prefetch { next: 0, rx: None }
+    }
+
+    /// Training pair `i` (as `pair(c, max_disp, i)`).
+    pub(crate) fn get(&mut self, c: &TrainConfig, max_disp: f32, i: usize) -> Result<Pair> {
+        if self.rx.is_none() || self.next != i {
+            let (tx, rx) = std::sync::mpsc::sync_channel(Self::AHEAD);
+            let c = c.clone();
+            // The worker stops when its receiver is dropped (the send fails).
+            std::thread::spawn(move || (i..).all(|k| tx.send(pair(&c, max_disp, k as u64)).is_ok()));
+            self.rx = Some(rx);
+        }
+        self.next = i + 1;
+        let rx = self.rx.as_ref().expect("started above");
+        rx.recv().map_err(|_| Error::Argument {
+            op: "train data".into(),
+            msg: format!("the worker rendering the pairs stopped before pair {i}"),
+        })
+    }
+}
+
+/// A held-out validation scene (never a training seed), whole, at the training size.
+fn val_pair(c: &TrainConfig, max_disp: f32, k: usize) -> Pair {
+    let gen = match &c.val_data {
+        Some(d) => Generator::named(d).expect("checked at load"),
+        None => c.generator(),
+    };
+    gen.pair(c.height, c.width, max_disp, u64::MAX - k as u64)
+}
+
+/// The pair's tensors: augmented left and right (1, 3, H, W), disparity (1, 1, H, W), normals (1, 3, H, W).
+fn tensors(dev: &Device, s: &Pair, aug: &augment::Augment, step: usize) -> Result<[Tensor; 4]> {
     let (h, w) = (s.height, s.width);
+    let (l, r) = aug.apply(&s.left, &s.right, h, w, step);
     Ok([
-        Tensor::from_slice(dev, &jitter(&s.left, amp, 2 * step as u64), &[1, 3, h, w])?,
-        Tensor::from_slice(dev, &jitter(&s.right, amp, 2 * step as u64 + 1), &[1, 3, h, w])?,
+        Tensor::from_slice(dev, &l, &[1, 3, h, w])?,
+        Tensor::from_slice(dev, &r, &[1, 3, h, w])?,
         Tensor::from_slice(dev, &s.disparity, &[1, 1, h, w])?,
         Tensor::from_slice(dev, &s.normals, &[1, 3, h, w])?,
     ])
@@ -439,6 +524,7 @@ pub(crate) fn run(dev: &Device, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn 
 struct StereoStage {
     net: StereoBranch,
     groups: Vec<Group>,
+    data: Prefetch,
     /// The normal branch of the init folder, carried into the output folder unchanged.
     carry: Option<PathBuf>,
 }
@@ -448,8 +534,8 @@ impl Trainer for StereoStage {
         &mut self.groups
     }
     fn step(&mut self, dev: &Device, c: &TrainConfig, i: usize) -> Result<Tensor> {
-        let s = pair(c, self.net.config().max_disp() as f32, i as u64);
-        let [l, r, gt, _] = tensors(dev, &s, c.jitter, i)?;
+        let s = self.data.get(c, self.net.config().max_disp() as f32, i)?;
+        let [l, r, gt, _] = tensors(dev, &s, &c.augment(), i)?;
         let g = &mut self.groups[0];
         step(&self.net, &mut g.params, &mut g.opt, [&l, &r, &gt], c.lambda_init, c.gamma, c.clip)
     }
@@ -484,7 +570,7 @@ pub fn train(dev: &Device, a: &TrainArgs) -> Result<()> {
                 }
             };
             let group = Group::new("", params, &c, Some(net.config().to_json()));
-            run(dev, &c, a, &mut StereoStage { net, groups: vec![group], carry })
+            run(dev, &c, a, &mut StereoStage { net, groups: vec![group], data: Prefetch::new(), carry })
         }
         Stage::Vae | Stage::Normal | Stage::Joint => normal::train(dev, &c, a),
     }

@@ -9,7 +9,7 @@
 //! trains too, so the branch is not bounded by the autoencoder's reconstruction. The encoder
 //! stays frozen after its stage, as SD's VAE does in latent diffusion.
 use super::checkpoint::{self, Group};
-use super::{pair, tensors, val_pair, Stage, TrainArgs, TrainConfig, Trainer};
+use super::{tensors, val_pair, Prefetch, Stage, TrainArgs, TrainConfig, Trainer};
 use crate::data::texture::Rng;
 use crate::error::{Error, Result};
 use crate::eval::metrics;
@@ -32,6 +32,7 @@ struct NormalStage {
     groups: Vec<Group>,
     /// The stereo weights this stage started from (copied into its model folder).
     init_stereo: Option<PathBuf>,
+    data: Prefetch,
 }
 
 const PARTS: [&str; 3] = ["stereo.", "unet.", "vae."];
@@ -87,8 +88,8 @@ impl Trainer for NormalStage {
     }
 
     fn step(&mut self, dev: &Device, c: &TrainConfig, i: usize) -> Result<Tensor> {
-        let s = pair(c, self.max_disp(), i as u64);
-        let [l, r, gt, nrm] = tensors(dev, &s, c.jitter, i)?;
+        let s = self.data.get(c, self.max_disp(), i)?;
+        let [l, r, gt, nrm] = tensors(dev, &s, &c.augment(), i)?;
         let np = self.normal_params();
         let total = match self.stage {
             Stage::Vae => {
@@ -149,7 +150,7 @@ impl Trainer for NormalStage {
         let (mut epe, mut init_err, mut err, mut rec_err) = (0.0, 0.0, 0.0, 0.0);
         for k in 0..n {
             let s = val_pair(c, self.max_disp(), k);
-            let [l, r, _, nrm] = tensors(dev, &s, 0.0, 0)?;
+            let [l, r, _, nrm] = tensors(dev, &s, &Default::default(), 0)?;
             // The autoencoder's own reconstruction of the ground truth: the bound of the branch
             // while the decoder is the autoencoder's.
             let rec = dev.no_grad(|| self.branch.decode_normals(&np, &self.branch.vae.encode(&np.vae, &nrm)?))?;
@@ -281,6 +282,7 @@ pub fn train(dev: &Device, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
         }
         groups.push(g);
     }
-    let mut s = NormalStage { stage: c.stage, stereo, branch, spec, frozen, groups, init_stereo: c.stereo_weights() };
+    let mut s =
+        NormalStage { stage: c.stage, stereo, branch, spec, frozen, groups, init_stereo: c.stereo_weights(), data: Prefetch::new() };
     super::run(dev, c, a, &mut s)
 }

@@ -4,7 +4,7 @@
 //! upsampling. No iterative refinement: D_final is the upsampled D_init.
 use super::{normalize_image, SpxHead, StereoOutput};
 use crate::error::Result;
-use crate::nn::{Act, Conv2d, ConvBlock, Params, Specs};
+use crate::nn::{Act, Conv2d, ConvBlock, Init, Params, Specs};
 use crate::tensor::Tensor;
 use serde::{Deserialize, Serialize};
 
@@ -25,6 +25,20 @@ pub struct LightConfig {
     pub strips: Vec<usize>,
     /// GroupNorm groups (at most).
     pub norm_groups: usize,
+    /// Instance norm (one group per channel) in the feature extractor (backbone and FPN), so
+    /// that the matching features do not depend on a view's global contrast and colour.
+    #[serde(default)]
+    pub instance_features: bool,
+    /// The correlation volume, scaled by a learned temperature, is added to the aggregated
+    /// logits: the soft-argmin follows the matching cost from the first step (an untrained
+    /// aggregation alone predicts the mean disparity, and training from scratch sat there).
+    #[serde(default)]
+    pub cost_skip: bool,
+    /// A classical cost group beside the learned correlation: ZNCC of the grey images over
+    /// `zncc_window` x `zncc_window` windows on the 1/4 grid (0: none). It needs no training to
+    /// transfer to real textures.
+    #[serde(default)]
+    pub zncc_window: usize,
 }
 
 impl LightConfig {
@@ -37,6 +51,9 @@ impl LightConfig {
             aggregation: vec![16, 24],
             strips: vec![7],
             norm_groups: 4,
+            instance_features: false,
+            cost_skip: false,
+            zncc_window: 0,
         }
     }
     pub fn small() -> LightConfig {
@@ -48,6 +65,9 @@ impl LightConfig {
             aggregation: vec![48, 64, 96],
             strips: vec![7, 11, 21],
             norm_groups: 8,
+            instance_features: true,
+            cost_skip: true,
+            zncc_window: 8,
         }
     }
     pub(crate) fn validate(&self) -> std::result::Result<(), String> {
@@ -59,6 +79,9 @@ impl LightConfig {
         }
         if self.backbone.iter().chain(&self.aggregation).any(|&c| c == 0) || self.strips.iter().any(|k| k % 2 == 0) {
             return Err("widths must be positive and strip lengths odd".into());
+        }
+        if self.zncc_window != 0 && (self.zncc_window < 4 || !self.zncc_window.is_multiple_of(2)) {
+            return Err(format!("zncc_window {} must be 0 (none) or even and at least 4", self.zncc_window));
         }
         Ok(())
     }
@@ -145,30 +168,38 @@ pub struct Light {
     up: Vec<(ConvBlock, Msca)>,
     head: Conv2d,
     spx: SpxHead,
+    /// The learned temperatures of the cost skip: (correlation, ZNCC).
+    skip: Option<(String, Option<String>)>,
 }
+
+/// The skip's starting temperature: cosines in [-1, 1] times 10 make a peaked softmax over D.
+const SKIP_TEMPERATURE: f32 = 10.0;
 
 impl Light {
     pub fn new(config: LightConfig) -> Light {
         let mut s = Specs::default();
         let c = &config;
         let g = c.norm_groups;
+        // GroupNorm with at most usize::MAX groups is one group per channel: instance norm.
+        let gf = if c.instance_features { usize::MAX } else { g };
         let b = &c.backbone;
-        let stem = ConvBlock::new(&mut s, "backbone.stem", 3, b[0], 3, 2, g, Act::Relu6);
+        let stem = ConvBlock::new(&mut s, "backbone.stem", 3, b[0], 3, 2, gf, Act::Relu6);
         let stages = (1..b.len())
             .map(|i| {
                 let n = format!("backbone.stage{i}");
                 (
-                    InvertedResidual::new(&mut s, &format!("{n}.0"), b[i - 1], b[i], 2, c.expand, g),
-                    InvertedResidual::new(&mut s, &format!("{n}.1"), b[i], b[i], 1, c.expand, g),
+                    InvertedResidual::new(&mut s, &format!("{n}.0"), b[i - 1], b[i], 2, c.expand, gf),
+                    InvertedResidual::new(&mut s, &format!("{n}.1"), b[i], b[i], 1, c.expand, gf),
                 )
             })
             .collect();
         // Laterals of the 1/4 .. coarsest stages (backbone[1..]).
         let lateral = (1..b.len()).map(|i| Conv2d::new(&mut s, &format!("fpn.lateral{i}"), b[i], c.fpn, 1, 1)).collect();
-        let smooth = ConvBlock::new(&mut s, "fpn.smooth", c.fpn, c.fpn, 3, 1, g, Act::LeakyRelu);
+        let smooth = ConvBlock::new(&mut s, "fpn.smooth", c.fpn, c.fpn, 3, 1, gf, Act::LeakyRelu);
         let d = c.max_disp / 4;
         let a = &c.aggregation;
-        let agg_in = ConvBlock::new(&mut s, "aggregation.input", d + c.fpn, a[0], 3, 1, g, Act::LeakyRelu);
+        let volumes = if c.zncc_window > 0 { 2 * d } else { d };
+        let agg_in = ConvBlock::new(&mut s, "aggregation.input", volumes + c.fpn, a[0], 3, 1, g, Act::LeakyRelu);
         let down = (1..a.len())
             .map(|i| {
                 let n = format!("aggregation.down{i}");
@@ -190,7 +221,26 @@ impl Light {
             .collect();
         let head = Conv2d::new(&mut s, "aggregation.head", a[0], d, 3, 1);
         let spx = SpxHead::new(&mut s, "spx", c.fpn);
-        Light { config, specs: s, stem, stages, lateral, smooth, agg_in, down, up, head, spx }
+        let temperature = |s: &mut Specs, n: &str| s.add(format!("aggregation.{n}"), vec![1], Init::Const(SKIP_TEMPERATURE));
+        let skip = c.cost_skip.then(|| {
+            let corr = temperature(&mut s, "corr_temperature");
+            (corr, (c.zncc_window > 0).then(|| temperature(&mut s, "zncc_temperature")))
+        });
+        Light { config, specs: s, stem, stages, lateral, smooth, agg_in, down, up, head, spx, skip }
+    }
+
+    /// ZNCC of `zncc_window`-sized windows of the grey images, centred on the 1/4 grid:
+    /// (B, D, H / 4, W / 4) in [-1, 1] (0 where the window is flat or w < d).
+    fn zncc(&self, left: &Tensor, right: &Tensor, d: usize) -> Result<Tensor> {
+        let k = self.config.zncc_window;
+        let windows = |img: &Tensor| -> Result<Tensor> {
+            let [b, _, h, w] = crate::ops::dims4("light", "image", img)?;
+            let grey = img.mean_dims(&[1], true)?;
+            let x = grey.unfold([k, k], [1, 1], [(k - 4) / 2, (k - 4) / 2], [4, 4])?.reshape(&[b, k * k, h / 4, w / 4])?;
+            x.sub(&x.mean_dims(&[1], true)?)
+        };
+        let [b, _, h, w] = crate::ops::dims4("light", "left", left)?;
+        windows(left)?.group_corr(&windows(right)?, 1, d, true)?.reshape(&[b, d, h / 4, w / 4])
     }
 
     /// The 1/4 FPN features of a batch of images.
@@ -214,7 +264,9 @@ impl Light {
         let (fl, fr) = super::pair_features(left, right, |x| self.features(p, x))?;
         let [b, _, h, w] = crate::ops::dims4("light", "features", &fl)?;
         let corr = fl.group_corr(&fr, 1, d, true)?.reshape(&[b, d, h, w])?;
-        let mut x = self.agg_in.forward(p, &Tensor::cat(&[corr, fl.clone()], 1)?)?;
+        let zncc = if self.config.zncc_window > 0 { Some(self.zncc(left, right, d)?) } else { None };
+        let volumes: Vec<Tensor> = [Some(corr.clone()), zncc.clone(), Some(fl.clone())].into_iter().flatten().collect();
+        let mut x = self.agg_in.forward(p, &Tensor::cat(&volumes, 1)?)?;
         let mut skips = Vec::new();
         for (conv, msca) in &self.down {
             skips.push(x.clone());
@@ -225,7 +277,14 @@ impl Light {
             let up = conv.forward(p, &x)?.interpolate(Some(&skip.shape()[2..]), None, "bilinear", Some(false))?;
             x = msca.forward(p, &skip.add(&up)?)?;
         }
-        let d_init_low = self.head.forward(p, &x)?.soft_argmin()?;
+        let mut logits = self.head.forward(p, &x)?;
+        if let Some((tc, tz)) = &self.skip {
+            logits = logits.add(&corr.mul(p.get(tc)?)?)?;
+            if let (Some(tz), Some(z)) = (tz, &zncc) {
+                logits = logits.add(&z.mul(p.get(tz)?)?)?;
+            }
+        }
+        let d_init_low = logits.soft_argmin()?;
         let d_init = self.spx.upsample(p, &fl, &d_init_low)?;
         Ok(StereoOutput { d_init_low, d_final: d_init.clone(), d_init, iterates: Vec::new() })
     }
