@@ -410,3 +410,24 @@ fn a_long_chain_reuses_buffers_within_one_submission() {
     let held = dev.mem_stats().peak_in_use_bytes - before;
     assert!(held <= 4 * 4 * n as u64, "the chain held {} MiB at its peak (4 MiB per intermediate)", held >> 20);
 }
+
+/// The subgroup-tiled kernels are written for exactly 8 lanes: on any other adapter (lavapipe
+/// with LP_NATIVE_VECTOR_WIDTH=128 has 4, GPUs 16 to 64) they are off by default and turning
+/// them on is refused with the reason; where they apply, both settings work.
+#[test]
+fn subgroup_kernels_are_refused_where_the_subgroup_size_is_not_8() {
+    let dev = device();
+    let (lo, hi) = dev.subgroup_sizes();
+    let fits = lo == 8 && hi == 8 && dev.features().contains(wgpu::Features::SUBGROUP);
+    eprintln!("{}: subgroups of {lo} to {hi} lanes, tiled kernels {}", dev.adapter_name(), if fits { "allowed" } else { "refused" });
+    if fits {
+        dev.set_simd_subgroups(true).unwrap();
+        dev.set_simd_subgroups(false).unwrap();
+        dev.set_simd_subgroups(std::env::var_os("GEOSTEREO_NO_SUBGROUPS").is_none() && dev.is_cpu()).unwrap();
+    } else {
+        assert!(!dev.simd_subgroups(), "the tiled kernels must be off by default on this adapter");
+        let e = dev.set_simd_subgroups(true).unwrap_err().to_string();
+        assert!(e.contains("cannot run on") && (e.contains("exactly 8") || e.contains("SUBGROUP")), "{e}");
+        dev.set_simd_subgroups(false).unwrap();
+    }
+}

@@ -43,3 +43,42 @@ fn every_family_has_forward_and_backward_entry_points() {
         assert!(fwd && bwd, "{name}: entry points {entries:?}");
     }
 }
+
+/// What Metal, DX12 and Vulkan drivers get: every module translates with naga to MSL (2.4),
+/// HLSL (SM 6.2) and SPIR-V (1.3), and the plain modules (the ones created on devices without
+/// the SUBGROUP feature) validate without the subgroup capabilities.
+#[test]
+fn every_shader_translates_to_msl_hlsl_and_spirv() {
+    use naga::valid::{Capabilities, ValidationFlags, Validator};
+    let subgroup_caps = Capabilities::SUBGROUP | Capabilities::SUBGROUP_BARRIER | Capabilities::SUBGROUP_VERTEX_STAGE;
+    let mut failures = Vec::new();
+    for (name, src) in shaders::all() {
+        let module = naga::front::wgsl::parse_str(src).unwrap();
+        let plain = !name.contains("+subgroups");
+        let caps = if plain { Capabilities::all() - subgroup_caps } else { Capabilities::all() };
+        let info = match Validator::new(ValidationFlags::all(), caps).validate(&module) {
+            Ok(i) => i,
+            Err(e) => {
+                failures.push(format!("{name} (capabilities {caps:?}): {}", e.emit_to_string(src)));
+                continue;
+            }
+        };
+        // The overrides at their defaults, as wgpu resolves them at pipeline creation.
+        let (module, info) = naga::back::pipeline_constants::process_overrides(&module, &info, None, &Default::default()).unwrap();
+        let (module, info) = (module.as_ref(), info.as_ref());
+        let msl = naga::back::msl::Options { lang_version: (2, 4), ..Default::default() };
+        if let Err(e) = naga::back::msl::write_string(module, info, &msl, &Default::default()) {
+            failures.push(format!("{name} to MSL: {e}"));
+        }
+        let hlsl = naga::back::hlsl::Options { shader_model: naga::back::hlsl::ShaderModel::V6_2, ..Default::default() };
+        let mut out = String::new();
+        if let Err(e) = naga::back::hlsl::Writer::new(&mut out, &hlsl, &Default::default()).write(module, info, None) {
+            failures.push(format!("{name} to HLSL: {e}"));
+        }
+        let spv = naga::back::spv::Options { lang_version: (1, 3), ..Default::default() };
+        if let Err(e) = naga::back::spv::write_vec(module, info, &spv, None) {
+            failures.push(format!("{name} to SPIR-V: {e}"));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+}

@@ -60,9 +60,12 @@ fn backends_from_env() -> Result<wgpu::Backends> {
             "vulkan" => Ok(wgpu::Backends::VULKAN),
             "metal" => Ok(wgpu::Backends::METAL),
             "dx12" => Ok(wgpu::Backends::DX12),
-            "gl" => Ok(wgpu::Backends::GL),
+            "gl" => Err(Error::Device(
+                "GEOSTEREO_BACKEND=gl: this build has no GL backend (wgpu's gles feature is not compiled in; use vulkan, metal or dx12)"
+                    .into(),
+            )),
             "all" => Ok(wgpu::Backends::all()),
-            other => Err(Error::Device(format!("GEOSTEREO_BACKEND={other} is not one of vulkan, metal, dx12, gl, all"))),
+            other => Err(Error::Device(format!("GEOSTEREO_BACKEND={other} is not one of vulkan, metal, dx12, all"))),
         },
         // Explicit per platform so that nothing silently falls back to GL.
         Err(_) => Ok(if cfg!(target_os = "macos") {
@@ -73,6 +76,18 @@ fn backends_from_env() -> Result<wgpu::Backends> {
             wgpu::Backends::VULKAN
         }),
     }
+}
+
+/// Why the subgroup-tiled kernels (`_sg` entry points: matmul, conv2d, attention) cannot run on
+/// an adapter, None where they can: they are written for subgroups of exactly 8 lanes (one
+/// workgroup of 8 = one subgroup), so any other size, or a size the driver may vary, would
+/// compute wrong results.
+pub(crate) fn simd_refusal(info: &wgpu::AdapterInfo, features: wgpu::Features) -> Option<String> {
+    if !features.contains(wgpu::Features::SUBGROUP) {
+        return Some("no SUBGROUP feature".into());
+    }
+    let (lo, hi) = (info.subgroup_min_size, info.subgroup_max_size);
+    (lo != 8 || hi != 8).then(|| format!("its subgroups have {lo} to {hi} lanes, the kernels need exactly 8"))
 }
 
 fn type_rank(t: wgpu::DeviceType) -> u32 {
@@ -86,7 +101,7 @@ fn type_rank(t: wgpu::DeviceType) -> u32 {
 }
 
 impl Device {
-    /// Picks an adapter (GEOSTEREO_ADAPTER = name substring, GEOSTEREO_BACKEND = vulkan|metal|dx12|gl|all)
+    /// Picks an adapter (GEOSTEREO_ADAPTER = name substring, GEOSTEREO_BACKEND = vulkan|metal|dx12|all)
     /// and opens it with its real limits.
     pub fn new() -> Result<Device> {
         let backends = backends_from_env()?;
@@ -121,11 +136,10 @@ impl Device {
             trace: wgpu::Trace::Off,
         }))
         .map_err(|e| Error::Device(format!("request_device on {}: {e}", info.name)))?;
-        // CPU adapters (lavapipe) run a workgroup of 8 as one SIMD register: with subgroups of at
-        // least 8 lanes the subgroup-tiled kernels apply. GEOSTEREO_NO_SUBGROUPS=1 turns them off.
-        let simd = features.contains(wgpu::Features::SUBGROUP)
+        // CPU adapters (lavapipe) run a workgroup of 8 as one SIMD register: with subgroups of
+        // exactly 8 lanes the subgroup-tiled kernels apply. GEOSTEREO_NO_SUBGROUPS=1 turns them off.
+        let simd = simd_refusal(&info, features).is_none()
             && info.device_type == wgpu::DeviceType::Cpu
-            && info.subgroup_min_size >= 8
             && std::env::var_os("GEOSTEREO_NO_SUBGROUPS").is_none();
         let errors = Arc::new(Mutex::new(Vec::new()));
         let sink = errors.clone();
@@ -252,13 +266,21 @@ impl Device {
     }
 
     /// Chooses between the subgroup-tiled CPU kernels and the portable ones (on by default on CPU
-    /// adapters with SUBGROUP; turning it on elsewhere is refused).
+    /// adapters with 8-lane subgroups; turning it on where they would compute wrong results, any
+    /// other subgroup size or no SUBGROUP feature, is refused).
     pub fn set_simd_subgroups(&self, on: bool) -> Result<()> {
-        if on && !self.inner.features.contains(wgpu::Features::SUBGROUP) {
-            return Err(Error::Device(format!("{} has no SUBGROUP feature", self.inner.info.name)));
+        if on {
+            if let Some(why) = simd_refusal(&self.inner.info, self.inner.features) {
+                return Err(Error::Device(format!("the subgroup-tiled kernels cannot run on {}: {why}", self.inner.info.name)));
+            }
         }
         self.inner.simd_subgroups.set(on);
         Ok(())
+    }
+
+    /// The adapter's subgroup sizes (min, max) as it reports them.
+    pub fn subgroup_sizes(&self) -> (u32, u32) {
+        (self.inner.info.subgroup_min_size, self.inner.info.subgroup_max_size)
     }
 
     pub fn simd_subgroups(&self) -> bool {

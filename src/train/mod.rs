@@ -121,6 +121,10 @@ pub struct TrainConfig {
     /// The validation scenes' generator (default: `data`'s), so runs on different data compare.
     #[serde(default)]
     pub val_data: Option<String>,
+    /// Real pairs (Middlebury-layout folders, relative to the config file) whose non-occluded
+    /// EPE and D1 the stereo stage reports at each validation: reported only, never a criterion.
+    #[serde(default)]
+    pub report: Vec<PathBuf>,
     /// Overrides the generator's mix (for `scenes`).
     #[serde(default)]
     pub scene: Option<SceneConfig>,
@@ -235,7 +239,7 @@ impl TrainConfig {
             return bad(format!("the {:?} stage needs {n}", c.stage).to_lowercase());
         }
         let base = path.parent().unwrap_or(Path::new("."));
-        for p in [&mut c.init, &mut c.init_stereo].into_iter().flatten() {
+        for p in [&mut c.init, &mut c.init_stereo].into_iter().flatten().chain(c.report.iter_mut()) {
             if p.is_relative() {
                 *p = base.join(&*p);
             }
@@ -386,6 +390,29 @@ pub fn validate(dev: &Device, net: &StereoBranch, p: &Params, c: &TrainConfig, n
         total += crate::eval::metrics::disparity(&d, &s.disparity, Some(&s.visible)).epe;
     }
     Ok(total / n.max(1) as f64)
+}
+
+/// Mean non-occluded EPE and D1 (%) of the stereo branch over real pairs, as `geostereo eval`
+/// computes them (the pair padded to the branch's stride, the result cropped back).
+pub fn report(dev: &Device, net: &StereoBranch, p: &Params, folders: &[PathBuf]) -> Result<(f64, f64)> {
+    let model = crate::cli::predict::Model {
+        stereo: StereoBranch::new(&net.config()),
+        stereo_params: p.frozen(),
+        normal: None,
+        sampling: crate::cli::predict::Sampling::OneStep,
+        normal_downscale: None,
+        stereo_downscale: 1,
+    };
+    let (mut epe, mut d1) = (0.0, 0.0);
+    for f in folders {
+        let s = crate::data::middlebury::read_middlebury(f)?;
+        let gt =
+            s.disparity.as_ref().ok_or_else(|| Error::Format { path: f.display().to_string(), msg: "no ground-truth disparity".into() })?;
+        let inf = crate::cli::predict::infer(dev, &model, &s.left, &s.right)?;
+        let m = crate::eval::metrics::disparity(&inf.disparity, &gt.data, s.nonoccluded.as_deref());
+        (epe, d1) = (epe + m.epe / folders.len() as f64, d1 + m.d1 / folders.len() as f64);
+    }
+    Ok((epe, d1))
 }
 
 /// One training step of a stereo branch, recorded (nothing runs): forward, `StereoOutput::loss`,
@@ -540,7 +567,12 @@ impl Trainer for StereoStage {
         step(&self.net, &mut g.params, &mut g.opt, [&l, &r, &gt], c.lambda_init, c.gamma, c.clip)
     }
     fn validate(&mut self, dev: &Device, c: &TrainConfig) -> Result<Vec<(&'static str, f64)>> {
-        Ok(vec![("val_epe", validate(dev, &self.net, &self.groups[0].params, c, c.val_pairs)?)])
+        let mut m = vec![("val_epe", validate(dev, &self.net, &self.groups[0].params, c, c.val_pairs)?)];
+        if !c.report.is_empty() {
+            let (epe, d1) = report(dev, &self.net, &self.groups[0].params, &c.report)?;
+            m.extend([("report_noc_epe", epe), ("report_noc_d1", d1)]);
+        }
+        Ok(m)
     }
     fn export(&mut self, out: &Path) -> Result<()> {
         checkpoint::export_stereo(&out.join("checkpoint.safetensors"), "", &out.join("stereo.safetensors"))?;
