@@ -411,3 +411,27 @@ fn augmentations_change_only_what_they_should() {
     let i = 4 * w + 3;
     assert!((half[i] - 0.5 * (img[i] + img[i + w])).abs() < 1e-6);
 }
+
+/// Disparities beyond the stereo branch's range (the bundled one covers 64 px): with --max-disp
+/// the branch runs on the pair downscaled by a power of 2 and the disparity is scaled back, so
+/// pairs with disparities up to 120 px are far better than without.
+#[test]
+fn max_disp_beyond_the_branch_range_runs_it_on_a_downscaled_pair() {
+    use geostereo::cli::eval::{eval, EvalArgs};
+    use geostereo::data::scene::Generator;
+    let d = tmp("maxdisp");
+    // The plane-and-box scene: a box at 84-120 px in front of a plane of up to 72 px.
+    let gen = Generator::named("plane-box").unwrap();
+    geostereo::data::write::write_synthetic(&d, &gen, 3, 128, 256, 124.0, 5).unwrap();
+    let dev = device();
+    let mean_epe = |max_disp: Option<usize>| {
+        let r = eval(&dev, &EvalArgs { data: d.display().to_string(), stereo_only: true, max_disp, ..Default::default() }).unwrap();
+        r.iter().map(|s| s.noc.as_ref().unwrap().epe).sum::<f64>() / r.len() as f64
+    };
+    let (native, scaled) = (mean_epe(None), mean_epe(Some(128)));
+    eprintln!("disparities up to 120 px: EPE noc {native:.2} px at the branch's range, {scaled:.2} px with --max-disp 128");
+    assert!(scaled < 0.5 * native, "--max-disp 128 gave {scaled} px, the branch's own range {native} px");
+    let e = eval(&dev, &EvalArgs { data: d.display().to_string(), stereo_only: true, max_disp: Some(4096), ..Default::default() });
+    assert!(matches!(e, Err(Error::Argument { msg, .. }) if msg.contains("--max-disp 4096")));
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -64,9 +64,22 @@ pub(crate) fn bucket(bytes: u64) -> u64 {
     base + steps * quarter
 }
 
+/// Bytes a storage buffer holds past its tensor, so that a view at any 4-byte offset inside the
+/// tensor can be rounded up to 16 bytes (the vec4 kernels bind whole vec4s) and stay inside.
+pub(crate) const VIEW_SLACK: u64 = 16;
+
+/// The buffer size for a request of `bytes` on a device whose buffers hold at most `max_buffer`
+/// bytes: the bucket of `bytes` plus `VIEW_SLACK` for storage, never over the limit (requests
+/// over it are refused before: `Tensor::check_size`), never under the request.
+pub(crate) fn bucket_within(bytes: u64, kind: BufKind, max_buffer: u64) -> u64 {
+    let want = if kind == BufKind::Storage { bytes + VIEW_SLACK } else { bytes };
+    let cap = max_buffer / 16 * 16;
+    bucket(want).min(cap).max(bytes.div_ceil(4) * 4)
+}
+
 impl Pool {
     pub(crate) fn take(&mut self, device: &wgpu::Device, bytes: u64, kind: BufKind) -> (wgpu::Buffer, u64) {
-        let size = bucket(bytes);
+        let size = bucket_within(bytes, kind, device.limits().max_buffer_size);
         let buf = match self.free.get_mut(&(size, kind)).and_then(|v| v.pop()) {
             Some(b) => b,
             None => {
@@ -125,7 +138,31 @@ impl Drop for PooledBuffer {
 
 #[cfg(test)]
 mod tests {
-    use super::bucket;
+    use super::{bucket, bucket_within, BufKind, VIEW_SLACK};
+
+    /// Fake limits: DX12 reports max_buffer_size = i32::MAX; a 1.75-2 GiB tensor used to get a
+    /// 2 GiB bucket, over the limit. Views at any 4-byte offset rounded up to 16 bytes stay inside.
+    #[test]
+    fn buckets_stay_within_the_buffer_limit_and_hold_rounded_views() {
+        for max in [i32::MAX as u64, 1 << 28, (1 << 20) + 4] {
+            // Requests are whole f32 / f16 pairs (multiples of 4 bytes) within the limit.
+            for n in [4u64, 100, 4096, (max / 8) * 7, max / 4 * 4 - 64, max / 4 * 4 - 4, max / 4 * 4] {
+                for kind in [BufKind::Storage, BufKind::Staging] {
+                    let b = bucket_within(n, kind, max);
+                    assert!(b >= n && b <= max, "max {max}, {n} bytes -> bucket {b}");
+                    assert!(b.is_multiple_of(4), "{b}");
+                }
+                let b = bucket_within(n, BufKind::Storage, max);
+                if n + VIEW_SLACK <= max / 16 * 16 {
+                    for off in (0..64).step_by(4).filter(|o| *o < n) {
+                        let size = n - off;
+                        assert!(off + size.div_ceil(16) * 16 <= b, "max {max}, {n} bytes: view at {off} overruns {b}");
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     fn buckets_cover_the_request_with_bounded_slack() {
         for n in [1u64, 255, 256, 257, 4095, 4096, 4097, 5000, 1 << 20, (1 << 20) + 1, 123_456_789] {

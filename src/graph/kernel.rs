@@ -18,6 +18,30 @@ impl BufView {
     pub fn window(&self, offset: u64, size: u64) -> BufView {
         BufView { buffer: self.buffer.clone(), offset: self.offset + offset, size }
     }
+    /// This view with its size rounded up to whole vec4s, for the kernels that bind
+    /// array<vec4<f32>>: storage buffers hold `VIEW_SLACK` bytes past their tensor for this; it
+    /// is clamped to the buffer in any case.
+    pub fn padded16(&self) -> BufView {
+        let room = self.buffer.size().saturating_sub(self.offset);
+        self.window(0, (self.size.div_ceil(16) * 16).min(room))
+    }
+}
+
+/// A dispatch's bindings against the device's limits: each storage binding within
+/// max_storage_buffer_binding_size, and their count within max_storage_buffers_per_shader_stage.
+pub(crate) fn check_bindings(label: &str, sizes: &[u64], limits: &wgpu::Limits) -> Result<()> {
+    let max = limits.max_storage_buffer_binding_size;
+    if let Some(&big) = sizes.iter().find(|&&s| s > max) {
+        return Err(Error::Limit { op: label.into(), limit: "max_storage_buffer_binding_size", requested: big, max });
+    }
+    let most = limits.max_storage_buffers_per_shader_stage;
+    if sizes.len() as u64 > most as u64 {
+        return Err(Error::Device(format!(
+            "{label}: the kernel binds {} storage buffers but this device allows {most} per shader stage (max_storage_buffers_per_shader_stage)",
+            sizes.len()
+        )));
+    }
+    Ok(())
 }
 
 pub(crate) struct Dispatch {
@@ -76,12 +100,7 @@ impl EncodeCtx {
         params: &P,
         groups: [u32; 3],
     ) -> Result<()> {
-        let max = self.max_binding();
-        for b in buffers {
-            if b.size > max {
-                return Err(Error::Limit { op: label.into(), limit: "max_storage_buffer_binding_size", requested: b.size, max });
-            }
-        }
+        check_bindings(label, &buffers.iter().map(|b| b.size).collect::<Vec<_>>(), &self.dev.limits)?;
         if groups.contains(&0) {
             return Ok(());
         }
@@ -148,5 +167,23 @@ impl Kernel for Alias {
     }
     fn accepts_f16(&self) -> bool {
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::check_bindings;
+
+    /// Fake limits: a device with 8 storage buffers per stage (the WebGPU default) refuses a
+    /// kernel binding more, by name and count; bindings over the size limit are refused too.
+    #[test]
+    fn bindings_are_checked_against_the_limits() {
+        let limits =
+            wgpu::Limits { max_storage_buffers_per_shader_stage: 8, max_storage_buffer_binding_size: 1 << 20, ..Default::default() };
+        check_bindings("matmul", &[16; 8], &limits).unwrap();
+        let e = check_bindings("attention", &[16; 15], &limits).unwrap_err().to_string();
+        assert!(e.contains("attention") && e.contains("15 storage buffers") && e.contains("allows 8"), "{e}");
+        let e = check_bindings("conv2d", &[16, (1 << 20) + 4], &limits).unwrap_err().to_string();
+        assert!(e.contains("max_storage_buffer_binding_size") && e.contains("1048580"), "{e}");
     }
 }

@@ -140,11 +140,6 @@ impl Geo {
     }
 }
 
-/// vec4 bindings must cover whole vec4s; pool buffers are sized in 256-byte steps, so round up.
-fn v4(v: &BufView) -> BufView {
-    v.window(0, v.size.div_ceil(16) * 16)
-}
-
 impl Kernel for Sdpa {
     fn name(&self) -> &'static str {
         "scaled_dot_product_attention"
@@ -154,7 +149,7 @@ impl Kernel for Sdpa {
         let d = ctx.temp(16);
         let b = bufs(ins, g.mask.is_some(), [Some(out), None, None], &d);
         if lanes_ok(g) {
-            let (q4, k4, vv4, o4) = (v4(&ins[0]), v4(&ins[1]), v4(&ins[2]), v4(out));
+            let (q4, k4, vv4, o4) = (ins[0].padded16(), ins[1].padded16(), ins[2].padded16(), out.padded16());
             // f16 storage was chosen at record time for the subgroup kernel: it must run there.
             if let Some(u) = lanes_unrolled(g).filter(|_| self.f16 || ctx.simd_subgroups()) {
                 let all = [b[0], b[1], b[2], b[3], b[4], b[5], b[6], &q4, &k4, &vv4, &o4, &q4, &k4, &vv4];
@@ -205,7 +200,10 @@ impl Kernel for Sdpa {
         }
         let mut out = vec![gq, gk, gv];
         if g.mask.is_some() {
-            out.push(None); // the mask is not differentiated
+            // The mask's gradient is the scores' gradient, summed over its broadcast dims: dS = P *
+            // (dO V^T - rowsum(dO * O)), materialized (the mask is (L, S)-sized anyway).
+            let m = &inputs[3];
+            out.push(if m.requires_grad() { Some(mask_grad(&g, &super::cast::widen_all(inputs)?, output, grad)?) } else { None });
         }
         Ok(out)
     }
@@ -227,7 +225,23 @@ impl Kernel for SdpaRowStats {
         let d = ctx.temp(16);
         if let Some(u) = lanes_unrolled(g) {
             // The unrolled entries read O in the `v4` slot and dO in the `o4` slot.
-            let b = [&ins[0], &ins[1], &ins[2], &d, &d, out, &d, &v4(&ins[0]), &v4(&ins[1]), &v4(o), &v4(go), &d, &d, &d, &d];
+            let b = [
+                &ins[0],
+                &ins[1],
+                &ins[2],
+                &d,
+                &d,
+                out,
+                &d,
+                &ins[0].padded16(),
+                &ins[1].padded16(),
+                &o.padded16(),
+                &go.padded16(),
+                &d,
+                &d,
+                &d,
+                &d,
+            ];
             if ctx.simd_subgroups() {
                 return ctx.dispatch(
                     self.name(),
@@ -268,8 +282,23 @@ impl Kernel for SdpaBackward {
         let rows = if self.kv { g.s } else { g.l };
         if let Some(u) = lanes_unrolled(g) {
             // Lanes own rows (query rows for dQ, key rows for dK and dV).
-            let b =
-                [&ins[0], &ins[1], &ins[2], &d, &d, stats, out, &v4(&ins[0]), &v4(&ins[1]), &v4(&ins[2]), &v4(go), &d, &d, &d, &v4(out)];
+            let b = [
+                &ins[0],
+                &ins[1],
+                &ins[2],
+                &d,
+                &d,
+                stats,
+                out,
+                &ins[0].padded16(),
+                &ins[1].padded16(),
+                &ins[2].padded16(),
+                &go.padded16(),
+                &d,
+                &d,
+                &d,
+                &out.padded16(),
+            ];
             if ctx.simd_subgroups() {
                 let entry = if self.kv { u.sg[4] } else { u.sg[3] };
                 return ctx.dispatch(
@@ -292,6 +321,16 @@ impl Kernel for SdpaBackward {
     fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
         arg_err("sdpa_backward", "second-order gradients are not supported")
     }
+}
+
+/// The gradient of an additive attention mask, shaped as the mask: dS = P (dP - rowsum(dO O))
+/// with P = softmax(q k^T scale + mask) and dP = dO V^T, summed to the mask's shape.
+fn mask_grad(g: &Geo, ins: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Tensor> {
+    let (q, k, v, m) = (&ins[0], &ins[1], &ins[2], &ins[3]);
+    let p = q.matmul(&k.transpose(2, 3)?)?.mul_scalar(g.scale)?.add(m)?.softmax(-1)?;
+    let dp = grad.matmul(&v.transpose(2, 3)?)?;
+    let rows = grad.mul(output)?.sum_dims(&[-1], true)?;
+    p.mul(&dp.sub(&rows)?)?.sum_to_shape(m.shape())
 }
 
 impl Tensor {
@@ -325,7 +364,7 @@ impl Tensor {
             let sc = scale.unwrap_or(1.0 / (q[3] as f32).sqrt());
             let mut scores = self.to_dtype(DType::F32)?.matmul(&key.to_dtype(DType::F32)?.transpose(2, 3)?)?.mul_scalar(sc)?;
             if let Some(m) = attn_mask {
-                scores = scores.add(&m.to_dtype(DType::F32)?.detach())?; // as the kernels: no mask gradient
+                scores = scores.add(&m.to_dtype(DType::F32)?)?;
             }
             return scores.softmax(-1)?.matmul(&value.to_dtype(DType::F32)?);
         }

@@ -113,7 +113,7 @@ impl Kernel for Conv2d {
         // f16 storage was chosen at record time for the subgroup kernel: it must run there.
         if (self.f16 || ctx.simd_subgroups()) && kdim.is_multiple_of(4) && g.out[0] * g.spec.groups <= 65535 {
             // Implicit GEMM (shaders/gen/conv2d_sg.py): 32 output channels x 64 pixels per workgroup.
-            let wv = ins[1].window(0, ins[1].size.div_ceil(16) * 16);
+            let wv = ins[1].padded16();
             let groups = [cout_g.div_ceil(32) as u32, npix.div_ceil(64) as u32, (g.out[0] * g.spec.groups) as u32];
             if self.f16 {
                 // Bindings 7 and 8 are the f16 views of input and weight; 6 belongs to backward_weight_sg.
@@ -244,7 +244,7 @@ impl Kernel for ConvBackwardWeight {
         if self.fast {
             let g = &self.geo;
             let kd = g.wt[1] * g.wt[2] * g.wt[3];
-            let gv = ins[0].window(0, ins[0].size.div_ceil(16) * 16);
+            let gv = ins[0].padded16();
             let groups = [(g.wt[0] / g.spec.groups).div_ceil(32) as u32, kd.div_ceil(64) as u32, (g.spec.groups * self.nchunks) as u32];
             let bufs = [&ins[1], &dummy, &dummy, out, &dummy, &gv];
             return ctx.dispatch(
@@ -301,7 +301,11 @@ impl Kernel for ConvTranspose2d {
         let g = &self.geo;
         let s = g.spec;
         let gx = if inputs[0].requires_grad() {
-            Some(grad.conv2d(&inputs[1], None, s.stride, Padding::Explicit(s.padding), s.dilation, s.groups)?)
+            // With output_padding >= stride (allowed while below the dilation) the conv covers
+            // extra rows or columns of the gradient that no input pixel reached: cropped.
+            let x = inputs[0].shape();
+            let full = grad.conv2d(&inputs[1], None, s.stride, Padding::Explicit(s.padding), s.dilation, s.groups)?;
+            Some(full.slice(2, 0, x[2] as i64, 1)?.slice(3, 0, x[3] as i64, 1)?)
         } else {
             None
         };

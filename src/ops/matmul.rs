@@ -36,11 +36,6 @@ impl Matmul {
     }
 }
 
-/// vec4 bindings must cover whole vec4s; pool buffers are sized in 256-byte steps, so round up.
-fn vec4_view(v: &BufView) -> BufView {
-    v.window(0, v.size.div_ceil(16) * 16)
-}
-
 impl Kernel for Matmul {
     fn name(&self) -> &'static str {
         if self.bias {
@@ -66,15 +61,15 @@ impl Kernel for Matmul {
         };
         let dummy;
         let bias = if self.bias {
-            vec4_view(&ins[2])
+            ins[2].padded16()
         } else {
             dummy = ctx.temp(16);
             dummy
         };
         let c = [("HAS_BIAS", if self.bias { 1.0 } else { 0.0 })];
-        let bufs = [&vec4_view(&ins[0]), &vec4_view(&ins[1]), &vec4_view(out), &bias];
+        let bufs = [&ins[0].padded16(), &ins[1].padded16(), &out.padded16(), &bias];
         if self.f16 {
-            let bufs = [&vec4_view(&ins[0]), &vec4_view(&ins[1]), &vec4_view(out), &bias, &vec4_view(&ins[0]), &vec4_view(&ins[1])];
+            let bufs = [&ins[0].padded16(), &ins[1].padded16(), &out.padded16(), &bias, &ins[0].padded16(), &ins[1].padded16()];
             let groups = [m.div_ceil(32) as u32, n.div_ceil(64) as u32, nb as u32];
             return ctx.dispatch(self.name(), "matmul+subgroups", "forward_sg_f16", &c, &bufs, &p, groups);
         }
@@ -112,6 +107,14 @@ impl Tensor {
     pub fn matmul(&self, other: &Tensor) -> Result<Tensor> {
         if self.rank() == 0 || other.rank() == 0 {
             return shape_err("matmul", "both arguments need at least one dim");
+        }
+        // Two vectors: their dot product, a 0-d tensor (torch.dot).
+        if self.rank() == 1 && other.rank() == 1 {
+            let (n, m) = (self.numel(), other.numel());
+            if n != m {
+                return shape_err("matmul", format!("inconsistent tensor size: vectors of {n} and {m} elements"));
+            }
+            return self.reshape(&[1, n])?.matmul(&other.reshape(&[n, 1])?)?.reshape(&[]);
         }
         // 1-D promotion, as torch.matmul does, then squeeze the added dim.
         if self.rank() == 1 {
