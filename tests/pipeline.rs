@@ -55,6 +55,33 @@ fn predict_writes_every_output_for_an_odd_sized_pair_and_refuses_bad_input() {
     assert_eq!((n.channels, n.height, n.width), (3, 37, 53));
     let ply = std::fs::read_to_string(d.join("out/points.ply")).unwrap();
     assert!(ply.starts_with("ply\nformat ascii"));
+    // The content, computed here from disparity.pfm and K.txt (f 500, baseline 0.1 m, no doffs):
+    // depth = f B / d where d > 0; one vertex per pixel with a finite depth within z_far, at
+    // ((u - cx) z / f, (v - cy) z / f, z), in row-major order.
+    let depth = pfm::read(d.join("out/depth.pfm")).unwrap();
+    let mut want_vertices = Vec::new();
+    for (i, (&dv, &z)) in disp.data.iter().zip(&depth.data).enumerate() {
+        if dv > 0.0 {
+            let want = 500.0 * 0.1 / dv as f64;
+            assert!((z as f64 - want).abs() <= 1e-5 * want, "depth[{i}] = {z}, f B / d = {want}");
+            if want <= 100.0 {
+                let (u, v) = ((i % 53) as f64, (i / 53) as f64);
+                want_vertices.push([(u - 26.0) * want / 500.0, (v - 18.0) * want / 500.0, want]);
+            }
+        } else {
+            assert!(z.is_infinite(), "depth[{i}] = {z} where the disparity is {dv}");
+        }
+    }
+    let count: usize = ply.lines().find_map(|l| l.strip_prefix("element vertex ")).unwrap().trim().parse().unwrap();
+    assert_eq!(count, want_vertices.len(), "PLY vertices vs pixels with a depth within z_far");
+    let body: Vec<&str> = ply.lines().skip_while(|l| *l != "end_header").skip(1).collect();
+    assert_eq!(body.len(), count);
+    for (line, want) in body.iter().zip(&want_vertices).step_by(97) {
+        let xyz: Vec<f64> = line.split_whitespace().take(3).map(|t| t.parse().unwrap()).collect();
+        for c in 0..3 {
+            assert!((xyz[c] - want[c]).abs() <= 1e-4 * want[2].abs().max(1.0), "vertex {line} vs {want:?}");
+        }
+    }
 
     // Mismatched sizes, a missing image, a missing weights file: errors, no output folder.
     img::write_rgb(d.join("small.png"), &FloatImage { channels: 3, height: 30, width: 53, data: vec![0.5; 3 * 30 * 53] }).unwrap();

@@ -7,7 +7,24 @@ use std::path::Path;
 fn open(path: &Path) -> Result<image::DynamicImage> {
     let ps = path.display().to_string();
     let bytes = std::fs::read(path).map_err(|e| Error::Io { path: ps.clone(), msg: e.to_string() })?;
-    image::load_from_memory(&bytes).map_err(|e| Error::Format { path: ps, msg: format!("not a readable image: {e}") })
+    decode(&ps, &bytes)
+}
+
+/// The largest image side and decoded size accepted: a header may claim any size, and the decoder
+/// allocates what it claims.
+const MAX_SIDE: u32 = 16384;
+const MAX_DECODED_BYTES: u64 = 1 << 30;
+
+/// Decodes image bytes (`ps` names them in errors) within `MAX_SIDE` and `MAX_DECODED_BYTES`.
+pub fn decode(ps: &str, bytes: &[u8]) -> Result<image::DynamicImage> {
+    let fail = |e: image::ImageError| Error::Format { path: ps.to_string(), msg: format!("not a readable image: {e}") };
+    let mut r = image::ImageReader::new(std::io::Cursor::new(bytes)).with_guessed_format().map_err(|e| fail(e.into()))?;
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(MAX_SIDE);
+    limits.max_image_height = Some(MAX_SIDE);
+    limits.max_alloc = Some(MAX_DECODED_BYTES);
+    r.limits(limits);
+    r.decode().map_err(fail)
 }
 
 /// An RGB (or gray, or RGBA: alpha dropped) 8- or 16-bit image as (3, H, W) in [0, 1].

@@ -16,18 +16,21 @@ pub fn parse(ps: &str, b: &[u8]) -> Result<(Vec<usize>, Vec<f32>)> {
     if b.len() < 10 || &b[..6] != b"\x93NUMPY" {
         return Err(bad("not a .npy file (no \\x93NUMPY magic)".into()));
     }
-    let (hlen, start) = match b[6] {
+    let (hlen, start): (usize, usize) = match b[6] {
         1 => (u16::from_le_bytes([b[8], b[9]]) as usize, 10),
         2 | 3 if b.len() >= 12 => (u32::from_le_bytes([b[8], b[9], b[10], b[11]]) as usize, 12),
         v => return Err(bad(format!("unsupported .npy version {v}"))),
     };
-    let header = b.get(start..start + hlen).and_then(|h| std::str::from_utf8(h).ok()).ok_or_else(|| bad("truncated .npy header".into()))?;
+    let header = b
+        .get(start..start.saturating_add(hlen))
+        .and_then(|h| std::str::from_utf8(h).ok())
+        .ok_or_else(|| bad("truncated .npy header".into()))?;
     let field = |key: &str| -> Option<&str> {
         let i = header.find(&format!("'{key}'"))? + key.len() + 2;
         Some(header[i..].trim_start().strip_prefix(':')?.trim_start())
     };
     let descr = field("descr").and_then(|s| s.split('\'').nth(1)).ok_or_else(|| bad("no descr in the .npy header".into()))?;
-    let width = match descr {
+    let width: usize = match descr {
         "<f4" => 4,
         "<f8" => 8,
         other => return Err(bad(format!("dtype {other} is not supported (little-endian float32 or float64)"))),
@@ -45,8 +48,13 @@ pub fn parse(ps: &str, b: &[u8]) -> Result<(Vec<usize>, Vec<f32>)> {
         .filter(|s| !s.is_empty())
         .map(|s| s.parse().map_err(|_| bad(format!("bad shape entry '{s}'"))))
         .collect::<Result<_>>()?;
-    let n: usize = shape.iter().product();
-    let data = b.get(start + hlen..).filter(|d| d.len() >= n * width).ok_or_else(|| bad(format!("data is short for shape {shape:?}")))?;
+    // The shape is untrusted: its byte count is checked against the data before any allocation.
+    let bytes = shape.iter().try_fold(width, |acc, &d| acc.checked_mul(d)).ok_or_else(|| bad(format!("shape {shape:?} is too large")))?;
+    let n = bytes / width;
+    let data = b
+        .get(start.saturating_add(hlen)..)
+        .filter(|d| d.len() >= bytes)
+        .ok_or_else(|| bad(format!("data is short for shape {shape:?}")))?;
     let vals = data
         .chunks_exact(width)
         .take(n)

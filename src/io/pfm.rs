@@ -43,7 +43,7 @@ pub fn parse(ps: &str, bytes: &[u8]) -> Result<FloatImage> {
         tokens.push(std::str::from_utf8(&bytes[start..i]).map_err(|_| bad(ps, "not a PFM file (header is not text)"))?.to_string());
     }
     i += 1; // the single whitespace byte after the scale
-    let channels = match tokens[0].as_str() {
+    let channels: usize = match tokens[0].as_str() {
         "Pf" => 1,
         "PF" => 3,
         other => return Err(bad(ps, format!("not a PFM file (magic '{other}', expected PF or Pf)"))),
@@ -56,7 +56,9 @@ pub fn parse(ps: &str, bytes: &[u8]) -> Result<FloatImage> {
     if scale == 0.0 || !scale.is_finite() {
         return Err(bad(ps, "PFM scale must be a non-zero number"));
     }
-    let n = channels * width * height;
+    // Sizes from the header are untrusted: checked against the data before anything is allocated.
+    let n = channels.checked_mul(width).and_then(|v| v.checked_mul(height)).filter(|n| n.checked_mul(4).is_some());
+    let n = n.ok_or_else(|| bad(ps, format!("PFM header size {width}x{height}x{channels} is too large")))?;
     let data = bytes
         .get(i..)
         .filter(|d| d.len() >= 4 * n)

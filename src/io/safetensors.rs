@@ -45,9 +45,20 @@ fn read_typed(path: impl AsRef<Path>) -> Result<(Typed, BTreeMap<String, String>
     let p = path.as_ref();
     let ps = p.display().to_string();
     let bytes = std::fs::read(p).map_err(|e| Error::Io { path: ps.clone(), msg: e.to_string() })?;
-    let (_, meta) = SafeTensors::read_metadata(&bytes)
+    parse_typed(&ps, &bytes)
+}
+
+/// Every tensor and the metadata of safetensors bytes; `ps` names them in errors. The safetensors
+/// crate checks the header (its length, offsets within the data, shapes against the sizes).
+pub fn parse(ps: &str, bytes: &[u8]) -> Result<(BTreeMap<String, HostTensor>, BTreeMap<String, String>)> {
+    parse_typed(ps, bytes).map(|(t, m)| (t.into_iter().map(|(k, (h, _))| (k, h)).collect(), m))
+}
+
+fn parse_typed(ps: &str, bytes: &[u8]) -> Result<(Typed, BTreeMap<String, String>)> {
+    let ps = ps.to_string();
+    let (_, meta) = SafeTensors::read_metadata(bytes)
         .map_err(|e| Error::Format { path: ps.clone(), msg: format!("not a valid safetensors file: {e}") })?;
-    let st = SafeTensors::deserialize(&bytes)
+    let st = SafeTensors::deserialize(bytes)
         .map_err(|e| Error::Format { path: ps.clone(), msg: format!("not a valid safetensors file: {e}") })?;
     let mut out = BTreeMap::new();
     for (name, view) in st.tensors() {
