@@ -98,6 +98,10 @@ fn f64_reference_matches_pytorch() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+/// Inputs larger than this are checked on an evenly spread sample of this many elements (the
+/// first and the last included); the parity test checks every element against PyTorch.
+const MAX_FD_ELEMENTS: usize = 512;
+
 /// Central differences of L(x) = sum(reference(x) * grad_output) in f64, against the GPU's
 /// backward kernels. The tolerance is looser than parity: the GPU side is f32.
 #[test]
@@ -128,20 +132,28 @@ fn every_backward_matches_finite_differences() {
         for name in fx.inputs.keys().filter(|n| !fx.nograd.contains(n)) {
             let mut ins = base.clone();
             let n = ins[name].data.len();
-            let mut fd = vec![0f32; n];
-            for (i, slot) in fd.iter_mut().enumerate() {
+            // Large inputs (the many-tile matmul) get an evenly spread sample of their elements:
+            // each difference costs two reference evaluations.
+            let picks: Vec<usize> = if n <= MAX_FD_ELEMENTS {
+                (0..n).collect()
+            } else {
+                (0..MAX_FD_ELEMENTS).map(|j| j * (n - 1) / (MAX_FD_ELEMENTS - 1)).collect()
+            };
+            let mut fd = Vec::with_capacity(picks.len());
+            for &i in &picks {
                 let x0 = base[name].data[i];
                 ins.get_mut(name).unwrap().data[i] = x0 + h;
                 let lp = loss(&ins);
                 ins.get_mut(name).unwrap().data[i] = x0 - h;
                 let lm = loss(&ins);
                 ins.get_mut(name).unwrap().data[i] = x0;
-                *slot = ((lp - lm) / (2.0 * h)) as f32;
+                fd.push(((lp - lm) / (2.0 * h)) as f32);
             }
-            checked += n;
+            checked += picks.len();
             let g = &gpu[&format!("grad_{name}")];
-            if let Some((i, ex, v)) = worst(&g.data, &fd, 1e-4, 1e-3) {
-                failures.push(format!("{}: grad_{name}[{i}] = {v}, finite difference {} (excess {ex:e})", fx.name, fd[i]));
+            let got: Vec<f32> = picks.iter().map(|&i| g.data[i]).collect();
+            if let Some((j, ex, v)) = worst(&got, &fd, 1e-4, 1e-3) {
+                failures.push(format!("{}: grad_{name}[{}] = {v}, finite difference {} (excess {ex:e})", fx.name, picks[j], fd[j]));
             }
         }
     }

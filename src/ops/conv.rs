@@ -342,6 +342,10 @@ impl Tensor {
         dilation: [usize; 2],
     ) -> Result<Tensor> {
         let op = "conv_transpose2d";
+        if let Some(y) = super::unbatched(self, 4, |x| x.conv_transpose2d(weight, bias, stride, padding, output_padding, groups, dilation))?
+        {
+            return Ok(y);
+        }
         let (x, w) = (self.shape(), weight.shape());
         if x.len() != 4 || w.len() != 4 {
             return shape_err(op, format!("input and weight must be 4-D, got {x:?} and {w:?}"));
@@ -409,6 +413,9 @@ impl Tensor {
         groups: usize,
     ) -> Result<Tensor> {
         let op = "conv2d";
+        if let Some(y) = super::unbatched(self, 4, |x| x.conv2d(weight, bias, stride, padding.clone(), dilation, groups))? {
+            return Ok(y);
+        }
         let (x, w) = (self.shape(), weight.shape());
         if x.len() != 4 {
             return shape_err(op, format!("input must be 4-D (N, C, H, W), got {x:?}"));

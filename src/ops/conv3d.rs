@@ -20,6 +20,9 @@ impl Tensor {
         groups: usize,
     ) -> Result<Tensor> {
         let op = "conv3d";
+        if let Some(y) = super::unbatched(self, 5, |x| x.conv3d(weight, bias, stride, padding, dilation, groups))? {
+            return Ok(y);
+        }
         let (x, w) = (self.shape().to_vec(), weight.shape().to_vec());
         if x.len() != 5 || w.len() != 5 {
             return shape_err(op, format!("input must be (N, C, D, H, W) and weight (Cout, Cin/groups, KD, KH, KW); got {x:?} and {w:?}"));
@@ -86,6 +89,10 @@ impl Tensor {
         dilation: [usize; 3],
     ) -> Result<Tensor> {
         let op = "conv_transpose3d";
+        if let Some(y) = super::unbatched(self, 5, |x| x.conv_transpose3d(weight, bias, stride, padding, output_padding, groups, dilation))?
+        {
+            return Ok(y);
+        }
         let (x, w) = (self.shape().to_vec(), weight.shape().to_vec());
         if x.len() != 5 || w.len() != 5 {
             return shape_err(op, format!("input must be (N, C, D, H, W) and weight (Cin, Cout/groups, KD, KH, KW); got {x:?} and {w:?}"));
@@ -157,6 +164,9 @@ impl Tensor {
     /// so the op is a depthwise conv3d with a constant kernel (whose backward gives the gradient).
     pub fn avg_pool3d(&self, kernel_size: [usize; 3], stride: Option<[usize; 3]>, padding: [usize; 3]) -> Result<Tensor> {
         let op = "avg_pool3d";
+        if let Some(y) = super::unbatched(self, 5, |x| x.avg_pool3d(kernel_size, stride, padding))? {
+            return Ok(y);
+        }
         let x = self.shape().to_vec();
         if x.len() != 5 {
             return shape_err(op, format!("input must be (N, C, D, H, W), got {x:?}"));

@@ -485,6 +485,11 @@ impl Tensor {
         self.reshape(&s)
     }
 
+    /// A leading dim of 1 (torch's `unsqueeze(0)`), a view.
+    pub fn unsqueeze0(&self) -> Result<Tensor> {
+        self.reshape(&[&[1], self.shape()].concat())
+    }
+
     pub fn reshape(&self, shape: &[usize]) -> Result<Tensor> {
         if numel(shape) != self.numel() {
             return shape_err("reshape", format!("shape {shape:?} is invalid for input of size {}", self.numel()));

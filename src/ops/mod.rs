@@ -33,6 +33,20 @@ pub(crate) fn pack8(v: &[usize]) -> [u32; 8] {
 
 pub(crate) const MAX_RANK: usize = 8;
 
+/// PyTorch's unbatched form of a batched op: an input one dim short of `batched_rank` runs as a
+/// batch of one and the batch dim is dropped again. None when the input is not unbatched.
+pub(crate) fn unbatched(
+    x: &crate::Tensor,
+    batched_rank: usize,
+    f: impl FnOnce(&crate::Tensor) -> crate::Result<crate::Tensor>,
+) -> crate::Result<Option<crate::Tensor>> {
+    if x.rank() + 1 != batched_rank {
+        return Ok(None);
+    }
+    let y = f(&x.unsqueeze0()?)?;
+    Ok(Some(y.reshape(&y.shape()[1..])?))
+}
+
 pub(crate) fn check_rank(op: &str, shape: &[usize]) -> crate::Result<()> {
     if shape.len() > MAX_RANK {
         return crate::error::shape_err(op, format!("rank {} is over the supported {MAX_RANK}", shape.len()));

@@ -69,7 +69,11 @@ impl Tensor {
         let name = if log { "log_softmax" } else { "softmax" };
         super::check_rank(name, self.shape())?;
         if self.rank() == 0 {
-            return arg_err(name, "needs a tensor of rank >= 1");
+            // As PyTorch: a 0-d tensor is softmaxed over itself (dim 0 or -1).
+            if !(dim == 0 || dim == -1) {
+                return arg_err(name, format!("dim {dim} is out of range for a 0-d tensor (expected 0 or -1)"));
+            }
+            return self.reshape(&[1])?.softmax_impl(0, log)?.reshape(&[]);
         }
         let d = norm_dim(name, dim, self.rank())?;
         Tensor::record(Rc::new(Softmax { shape: self.shape().to_vec(), dim: d, log }), vec![self.clone()], self.shape().to_vec())

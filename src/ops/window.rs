@@ -154,6 +154,11 @@ impl Tensor {
         count_include_pad: bool,
         divisor_override: Option<usize>,
     ) -> Result<Tensor> {
+        if let Some(y) =
+            super::unbatched(self, 4, |x| x.avg_pool2d(kernel_size, stride, padding, ceil_mode, count_include_pad, divisor_override))?
+        {
+            return Ok(y);
+        }
         let x = super::dims4("avg_pool2d", "input", self)?;
         let mut p = sliding("avg_pool2d", x, kernel_size, stride.unwrap_or(kernel_size), padding, [1, 1], ceil_mode)?;
         if divisor_override == Some(0) {
@@ -173,6 +178,9 @@ impl Tensor {
         dilation: [usize; 2],
         ceil_mode: bool,
     ) -> Result<Tensor> {
+        if let Some(y) = super::unbatched(self, 4, |x| x.max_pool2d(kernel_size, stride, padding, dilation, ceil_mode))? {
+            return Ok(y);
+        }
         let x = super::dims4("max_pool2d", "input", self)?;
         let p = sliding("max_pool2d", x, kernel_size, stride.unwrap_or(kernel_size), padding, dilation, ceil_mode)?;
         self.window(Kind::Max, x, p, vec![x[0], x[1], p.oh as usize, p.ow as usize])
@@ -180,6 +188,9 @@ impl Tensor {
 
     /// torch.nn.functional.adaptive_avg_pool2d(input, output_size)
     pub fn adaptive_avg_pool2d(&self, output_size: [usize; 2]) -> Result<Tensor> {
+        if let Some(y) = super::unbatched(self, 4, |x| x.adaptive_avg_pool2d(output_size))? {
+            return Ok(y);
+        }
         let x = super::dims4("adaptive_avg_pool2d", "input", self)?;
         if output_size.contains(&0) || x[2] == 0 || x[3] == 0 {
             return shape_err("adaptive_avg_pool2d", format!("output_size {output_size:?} for input {x:?}"));

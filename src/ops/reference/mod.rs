@@ -701,6 +701,23 @@ fn sdpa(q: &RefTensor, k: &RefTensor, v: &RefTensor, mask: Option<&RefTensor>, c
 
 /// Evaluates `op` in f64. `inputs` are named as in the kernel runner.
 pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefTensor> {
+    // PyTorch's unbatched forms: the input one dim short runs as a batch of one; a 0-d softmax
+    // runs on one element.
+    let batched = match op {
+        "conv2d" | "conv_transpose2d" | "avg_pool2d" | "max_pool2d" | "adaptive_avg_pool2d" => Some(4),
+        "conv3d" | "conv_transpose3d" | "avg_pool3d" => Some(5),
+        "softmax" | "log_softmax" => Some(1),
+        _ => None,
+    };
+    if let (Some(r), Some(inp)) = (batched, x.get("input")) {
+        if inp.shape.len() + 1 == r {
+            let mut y = x.clone();
+            let lead = if r == 1 { vec![1] } else { [&[1][..], &inp.shape[..]].concat() };
+            y.insert("input".into(), RefTensor::new(lead, inp.data.clone()));
+            let out = eval(op, &y, a)?;
+            return Ok(RefTensor::new(out.shape[1..].to_vec(), out.data));
+        }
+    }
     let t = |n: &str| x.get(n).ok_or_else(|| crate::Error::Argument { op: op.into(), msg: format!("missing {n}") });
     let input = || t("input");
     Ok(match op {
