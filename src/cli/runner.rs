@@ -276,6 +276,14 @@ pub static OPS: &[OpSpec] = &[
     binary_spec!("minimum", minimum),
     OpSpec {
         multi: None,
+        name: "smooth_l1_loss",
+        inputs: &["input", "target"],
+        optional: &[],
+        attrs: &[a("beta", "1.0")],
+        run: |x| crate::nn::loss::smooth_l1_loss(x.t("input")?, x.t("target")?, x.f("beta")?),
+    },
+    OpSpec {
+        multi: None,
         name: "sum",
         inputs: &["input"],
         optional: &[],

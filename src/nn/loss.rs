@@ -25,6 +25,12 @@ pub fn mse_loss(input: &Tensor, target: &Tensor) -> Result<Tensor> {
 /// written as 0.5 m^2 / beta + (|x| - m) with m = min(|x|, beta).
 pub fn smooth_l1_loss(input: &Tensor, target: &Tensor, beta: f32) -> Result<Tensor> {
     same_shape("smooth_l1_loss", input, target)?;
+    if beta.is_nan() || beta < 0.0 {
+        return crate::error::arg_err("smooth_l1_loss", format!("beta must be >= 0, got {beta}"));
+    }
+    if beta == 0.0 {
+        return input.sub(target)?.abs()?.mean(); // PyTorch: beta 0 is the L1 loss
+    }
     let a = input.sub(target)?.abs()?;
     let m = a.clamp(None, Some(beta))?;
     m.pow_scalar(2.0)?.mul_scalar(0.5 / beta)?.add(&a.sub(&m)?)?.mean()

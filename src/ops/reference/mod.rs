@@ -763,6 +763,24 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         }
         "mul" => broadcast(input()?, t("other")?, |p, q| p * q)?,
         "div" => broadcast(input()?, t("other")?, |p, q| p / q)?,
+        "smooth_l1_loss" => {
+            let (x, y, beta) = (input()?, t("target")?, a.f("beta")? as f64);
+            let n = x.data.len().max(1) as f64;
+            let sum: f64 = x
+                .data
+                .iter()
+                .zip(&y.data)
+                .map(|(p, q)| {
+                    let d = (p - q).abs();
+                    if d < beta {
+                        0.5 * d * d / beta
+                    } else {
+                        d - 0.5 * beta
+                    }
+                })
+                .sum();
+            RefTensor::new(vec![], vec![sum / n])
+        }
         "maximum" => broadcast(input()?, t("other")?, f64::max)?,
         "minimum" => broadcast(input()?, t("other")?, f64::min)?,
         "sum" => reduce(input()?, &a.ints("dim")?, a.b("keepdim")?, 0.0, |p, q| p + q, false)?,
