@@ -185,3 +185,19 @@ fn predict_refuses_bad_sampling_flags() {
     }
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// `geostereo CMD --help` prints that command's usage on stdout and exits 0 (it used to be read
+/// as a flag without a value).
+#[test]
+fn help_prints_each_commands_usage() {
+    for cmd in ["predict", "eval", "train", "synth", "kernel"] {
+        for flag in ["--help", "-h"] {
+            let o = bin().args([cmd, flag]).output().unwrap();
+            let out = String::from_utf8_lossy(&o.stdout);
+            assert!(o.status.success(), "{cmd} {flag}: {:?}", o.status);
+            assert!(out.starts_with("usage:") && out.contains(&format!("geostereo {cmd}")), "{cmd} {flag}: {out}");
+        }
+    }
+    let o = bin().args(["predict", "--left", "a.png", "--help"]).output().unwrap();
+    assert!(o.status.success() && String::from_utf8_lossy(&o.stdout).contains("--max-disp"));
+}

@@ -171,3 +171,42 @@ fn metrics_match_hand_computed_values() {
     assert!((n.mean - 45.0).abs() < 1e-4 && (n.median - 45.0).abs() < 1e-4);
     assert!((n.within_11_25 - 100.0 / 3.0).abs() < 1e-9 && (n.within_30 - 100.0 / 3.0).abs() < 1e-9);
 }
+
+/// Images as they come: JPEG (the camera and phone format), 8- and 16-bit PNG, grayscale (as
+/// three equal channels) and RGBA (alpha dropped) all read as (3, H, W) in [0, 1]; anything
+/// else is an error naming the file.
+#[test]
+fn images_read_as_they_come() {
+    let d = tmp("formats");
+    let (w, h) = (16u32, 8u32);
+    let rgb = ::image::RgbImage::from_fn(w, h, |x, y| ::image::Rgb([(x * 15) as u8, (y * 30) as u8, 128]));
+    rgb.save(d.join("a.jpg")).unwrap();
+    let jpg = img::read_rgb(d.join("a.jpg")).unwrap();
+    assert_eq!((jpg.channels, jpg.height, jpg.width), (3, 8, 16));
+    let n = (w * h) as usize;
+    // JPEG is lossy: within a few levels of the original on this smooth image.
+    let worst = (0..n).map(|i| (jpg.data[i] - (i as u32 % w * 15) as f32 / 255.0).abs()).fold(0.0f32, f32::max);
+    assert!(worst < 12.0 / 255.0, "JPEG red channel off by {worst}");
+    // Grayscale: three equal channels.
+    ::image::GrayImage::from_fn(w, h, |x, _| ::image::Luma([(x * 16) as u8])).save(d.join("g.png")).unwrap();
+    let g = img::read_rgb(d.join("g.png")).unwrap();
+    assert!((0..n).all(|i| g.data[i] == g.data[n + i]
+        && g.data[i] == g.data[2 * n + i]
+        && (g.data[i] - (i as u32 % w * 16) as f32 / 255.0).abs() < 1e-6));
+    // RGBA: alpha dropped, colour kept.
+    ::image::RgbaImage::from_fn(w, h, |_, _| ::image::Rgba([10, 20, 30, 0])).save(d.join("a.png")).unwrap();
+    let a = img::read_rgb(d.join("a.png")).unwrap();
+    assert!([(0, 10.0), (n, 20.0), (2 * n, 30.0)].iter().all(|&(i, v)| (a.data[i] - v / 255.0).abs() < 1e-6));
+    // 16-bit: full precision.
+    ::image::ImageBuffer::<::image::Rgb<u16>, _>::from_fn(w, h, |_, _| ::image::Rgb([65535u16, 32768, 1])).save(d.join("s.png")).unwrap();
+    let s = img::read_rgb(d.join("s.png")).unwrap();
+    assert!((s.data[0] - 1.0).abs() < 1e-7);
+    assert!((s.data[n] - 32768.0 / 65535.0).abs() < 1e-6 && (s.data[2 * n] - 1.0 / 65535.0).abs() < 1e-7);
+    // Not an image this build reads: a clear error naming the file.
+    std::fs::write(d.join("x.gif"), b"GIF89a\x01\x00\x01\x00\x00\x00\x00;").unwrap();
+    match img::read_rgb(d.join("x.gif")) {
+        Err(Error::Format { path, msg }) => assert!(path.ends_with("x.gif") && msg.contains("not a readable image"), "{msg}"),
+        other => panic!("{:?}", other.map(|_| ())),
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -5,6 +5,7 @@ use geostereo::cli::runner;
 use geostereo::io::safetensors as st;
 use geostereo::{Device, Error};
 use std::collections::BTreeMap;
+use std::io::Write;
 use std::process::ExitCode;
 
 const USAGE: &str = "usage:
@@ -393,6 +394,17 @@ fn weights(args: &[String]) -> Result<(), Fail> {
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    // `geostereo CMD --help` (or -h) anywhere: the usage, on stdout, exit 0 (the flag parsers
+    // would read it as a flag missing its value).
+    if args.len() > 1 && args[1..].iter().any(|a| a == "--help" || a == "-h") {
+        let cmd = format!("geostereo {}", args[0]);
+        let lines: Vec<&str> = USAGE.lines().skip_while(|l| !l.trim_start().starts_with(&cmd)).collect();
+        let mut shown: Vec<&str> = lines.iter().take(1).copied().collect();
+        shown.extend(lines.iter().skip(1).take_while(|l| !l.trim_start().starts_with("geostereo ")));
+        let text = if shown.is_empty() { USAGE.to_string() } else { format!("usage:\n{}", shown.join("\n")) };
+        let _ = writeln!(std::io::stdout(), "{text}"); // a closed pipe (| head) is not an error
+        return ExitCode::SUCCESS;
+    }
     let r = match args.first().map(|s| s.as_str()) {
         Some("info") => info(&args[1..]),
         Some("kernel") => kernel(&args[1..]),

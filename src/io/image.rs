@@ -1,4 +1,5 @@
-//! Images in and out: RGB images as (3, H, W) floats in [0, 1], KITTI's 16-bit disparity PNGs,
+//! Images in and out: PNG (8 / 16 bit) and JPEG as (3, H, W) floats in [0, 1] (grayscale as three
+//! channels, alpha dropped), KITTI's 16-bit disparity PNGs,
 //! and the visualizations (colour-mapped disparity, normal maps as round(255 (n + 1) / 2)).
 use super::pfm::FloatImage;
 use crate::error::{Error, Result};
