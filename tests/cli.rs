@@ -201,3 +201,35 @@ fn help_prints_each_commands_usage() {
     let o = bin().args(["predict", "--left", "a.png", "--help"]).output().unwrap();
     assert!(o.status.success() && String::from_utf8_lossy(&o.stdout).contains("--max-disp"));
 }
+
+/// predict, train, eval and synth as processes: bad input is exit code 2, one line on stderr
+/// naming the problem, and no output written.
+#[test]
+fn commands_refuse_bad_input_as_processes() {
+    let d = tmp("procs");
+    let out = d.join("out");
+    let o = out.to_str().unwrap().to_string();
+    std::fs::write(d.join("bad.json"), r#"{"format": "geostereo-train", "version": 1, "height": 8}"#).unwrap();
+    std::fs::write(d.join("not.png"), b"not an image").unwrap();
+    let (bad, notpng) = (d.join("bad.json").display().to_string(), d.join("not.png").display().to_string());
+    let im0 = "assets/example/motorcycle/im0.png";
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["predict", "--left", "absent.png", "--right", im0, "--out", &o], "absent.png"),
+        (vec!["predict", "--left", &notpng, "--right", im0, "--out", &o], "not a readable image"),
+        (vec!["predict", "--left", im0, "--right", im0, "--out", &o, "--max-disp", "0"], "--max-disp 0"),
+        (vec!["train", "--config", &bad, "--out", &o], "bad.json"),
+        (vec!["train", "--config", "absent.json", "--out", &o], "absent.json"),
+        (vec!["eval", "--data", "synthetic:x"], "synthetic:x needs a count"),
+        (vec!["eval", "--data", "absent-folder"], "absent-folder"),
+        (vec!["synth", "--out", &o, "--count", "2", "--kind", "clouds"], "unknown kind clouds"),
+        (vec!["synth", "--out", &o, "--count", "two"], "--count two"),
+    ];
+    for (args, needle) in cases {
+        let r = bin().args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle) && err.trim().lines().count() == 1, "{args:?}: {err:?}");
+        assert!(!out.exists(), "{args:?} wrote {o}");
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}
