@@ -71,6 +71,13 @@ pub struct Model {
     pub stereo_downscale: usize,
 }
 
+impl Model {
+    /// A stereo branch alone with its weights (frozen), at its own range, normals from N_init.
+    pub fn stereo_only(stereo: StereoBranch, p: &Params) -> Model {
+        Model { stereo, stereo_params: p.frozen(), normal: None, sampling: Sampling::OneStep, normal_downscale: None, stereo_downscale: 1 }
+    }
+}
+
 /// The smallest power of 2 (at most 8) by which a pair must be downscaled so that disparities
 /// up to `max_disp` input pixels fall in a branch's range `branch_max_disp`.
 pub fn stereo_downscale(branch_max_disp: usize, max_disp: usize) -> Result<usize> {
@@ -112,7 +119,7 @@ pub fn load_model(dev: &Device, weights: &Path, with_normal: bool) -> Result<Mod
     } else {
         None
     };
-    Ok(Model { stereo, stereo_params: p.frozen(), normal, sampling: Sampling::OneStep, normal_downscale: None, stereo_downscale: 1 })
+    Ok(Model { normal, ..Model::stereo_only(stereo, &p) })
 }
 
 /// What a model predicts for one pair, each (C, H, W) row-major at the input's size.

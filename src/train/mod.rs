@@ -3,10 +3,10 @@
 //! `vae` (the normal branch's autoencoder: L1 reconstruction of normal maps and images),
 //! `normal` (the U-Net's latent x0 loss, conditioned on the frozen stereo branch's N_init and
 //! warped right view) and `joint` (L = L_disp + lambda_norm L_norm, the normal loss reaching the
-//! stereo branch through D2N and the warp). Each stage: AdamW, constant learning rate then x0.1
-//! at 80 % of the steps, gradient clipping, random crops and colour jitter (asymmetric on the
-//! right image), periodic validation on held-out scenes, atomic checkpoints (weights + AdamW
-//! moments + step) that resume exactly (the data of step i depends only on (seed, i)), and a
+//! stereo branch through D2N and the warp). Each stage: AdamW, a step or one-cycle learning-rate
+//! schedule, gradient clipping, random crops and the augmentations of `augment` (drawn per
+//! image), periodic validation on held-out scenes, atomic checkpoints (weights + AdamW moments +
+//! step) that resume exactly (the data of step i depends only on (seed, i)), and a
 //! model folder (see `models::geostereo`) at the end, which the next stage starts from.
 pub mod augment;
 pub mod checkpoint;
@@ -395,14 +395,7 @@ pub fn validate(dev: &Device, net: &StereoBranch, p: &Params, c: &TrainConfig, n
 /// Mean non-occluded EPE and D1 (%) of the stereo branch over real pairs, as `geostereo eval`
 /// computes them (the pair padded to the branch's stride, the result cropped back).
 pub fn report(dev: &Device, net: &StereoBranch, p: &Params, folders: &[PathBuf]) -> Result<(f64, f64)> {
-    let model = crate::cli::predict::Model {
-        stereo: StereoBranch::new(&net.config()),
-        stereo_params: p.frozen(),
-        normal: None,
-        sampling: crate::cli::predict::Sampling::OneStep,
-        normal_downscale: None,
-        stereo_downscale: 1,
-    };
+    let model = crate::cli::predict::Model::stereo_only(StereoBranch::new(&net.config()), p);
     let (mut epe, mut d1) = (0.0, 0.0);
     for f in folders {
         let s = crate::data::middlebury::read_middlebury(f)?;
