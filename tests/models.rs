@@ -5,6 +5,7 @@ use common::device;
 use geostereo::data::synthetic;
 use geostereo::eval::metrics;
 use geostereo::io::safetensors as st;
+use geostereo::models::diffusion::{self, normal};
 use geostereo::models::stereo::{StereoBranch, StereoConfig};
 use geostereo::nn::{loss, Params};
 use geostereo::optim::{clip_grad_norm, AdamW};
@@ -246,14 +247,9 @@ fn every_parameter_of_both_branches_gets_a_gradient() {
     }
 }
 
-/// The paper's coupling: the normal branch's latent x0 loss, conditioned on N_init = D2N(D_init) and
-/// I_{r->l} = warp(I_r, D_init), sends gradients into the stereo branch's parameters.
-#[test]
-fn the_normal_loss_reaches_the_stereo_branch_through_d2n_and_the_warp() {
-    use geostereo::models::diffusion::{self, normal};
-    let dev = device();
-    let fx = repo("tests/fixtures/diffusion");
-    let (tiny, vae_p) = diffusion::load_tiny_vae(&dev, fx.join("tiny_vae")).unwrap();
+/// A small normal branch: the tiny autoencoder of `vae_dir` (frozen) and a random 2-level U-Net.
+fn tiny_normal_branch(dev: &Device, vae_dir: PathBuf) -> (normal::NormalBranch, normal::NormalParams) {
+    let (tiny, vae_p) = diffusion::load_tiny_vae(dev, vae_dir).unwrap();
     let unet_cfg = serde_json::json!({"_class_name": "UNet2DConditionModel", "in_channels": 16, "out_channels": 4,
         "block_out_channels": [16, 32], "down_block_types": ["CrossAttnDownBlock2D", "DownBlock2D"],
         "up_block_types": ["UpBlock2D", "CrossAttnUpBlock2D"], "layers_per_block": 1, "cross_attention_dim": 8,
@@ -265,9 +261,18 @@ fn the_normal_loss_reaches_the_stereo_branch_through_d2n_and_the_warp() {
         "beta_end": 0.012, "prediction_type": "sample", "timestep_spacing": "trailing", "rescale_betas_zero_snr": true}),
     )
     .unwrap();
-    let unet_p = Params::init(&dev, &unet.specs, 4).unwrap();
+    let unet_p = Params::init(dev, &unet.specs, 4).unwrap();
     let branch = normal::NormalBranch::new(unet, normal::Autoencoder::Tiny(Box::new(tiny)), sched).unwrap();
     let np = normal::NormalParams { unet: unet_p, vae: vae_p.frozen() };
+    (branch, np)
+}
+
+/// The paper's coupling: the normal branch's latent x0 loss, conditioned on N_init = D2N(D_init) and
+/// I_{r->l} = warp(I_r, D_init), sends gradients into the stereo branch's parameters.
+#[test]
+fn the_normal_loss_reaches_the_stereo_branch_through_d2n_and_the_warp() {
+    let dev = device();
+    let (branch, np) = tiny_normal_branch(&dev, repo("tests/fixtures/diffusion/tiny_vae"));
 
     let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
     let sp = Params::init(&dev, net.specs(), 2).unwrap();
@@ -307,6 +312,45 @@ fn the_normal_loss_reaches_the_stereo_branch_through_d2n_and_the_warp() {
     let loss = branch.one_step_loss(&np, [&target, &x0], &cond, &ctx, [1.0, 0.1]).unwrap();
     loss.backward().unwrap();
     assert_reaches_every_parameter(&dev, &sp2, "the one-step loss");
+}
+
+/// The residual parameterization: x0 = E(N_init) + U-Net output. With a zero output layer the
+/// one-step branch is exactly the autoencoder's reconstruction of N_init (what a residual normal
+/// stage starts from), where the plain branch gives the decoded zero latent.
+#[test]
+fn a_residual_branch_with_a_zero_output_layer_reconstructs_n_init() {
+    let dev = device();
+    // The bundled model's autoencoder: trained, so its reconstruction of N_init is not a constant.
+    let (mut branch, mut np) = tiny_normal_branch(&dev, repo("assets/model/normal/vae"));
+    let pair = synthetic::plane_and_box(32, 64, 32.0, 6);
+    let (l, r, gt) = pair_tensors(&dev, &pair);
+    let n_init = gt.d2n(32.0, 1e-3, 3).unwrap();
+    let (warped, _) = r.warp_right_to_left(&gt).unwrap();
+    let run = |branch: &normal::NormalBranch, np: &normal::NormalParams| {
+        dev.no_grad(|| {
+            let cond = branch.condition(np, &l, &n_init, &warped)?;
+            let ctx = branch.context(&dev, 1)?;
+            branch.decode_normals(np, &branch.one_step_latent(np, &cond, &ctx)?)?.to_vec()
+        })
+        .unwrap()
+    };
+    let reconstruction = dev.no_grad(|| branch.decode_normals(&np, &branch.vae.encode(&np.vae, &n_init)?)?.to_vec()).unwrap();
+    let max_diff = |a: &[f32], b: &[f32]| a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0f32, f32::max);
+    branch.residual = true;
+    let random = run(&branch, &np);
+    assert!(max_diff(&random, &reconstruction) > 5e-3, "the U-Net's output should move the residual branch");
+    for k in ["conv_out.weight", "conv_out.bias"] {
+        let z = Tensor::zeros(&dev, np.unet.get(k).unwrap().shape()).unwrap();
+        np.unet.set(k, z);
+    }
+    let zero = run(&branch, &np);
+    assert!(max_diff(&zero, &reconstruction) < 1e-5, "zero output layer: {}", max_diff(&zero, &reconstruction));
+    // The plain branch with the same zero output decodes the zero latent.
+    branch.residual = false;
+    let plain = run(&branch, &np);
+    assert!(max_diff(&plain, &reconstruction) > 0.1, "the plain branch should not reconstruct N_init");
+    let zero_latent = dev.no_grad(|| branch.decode_normals(&np, &Tensor::zeros(&dev, &[1, 4, 8, 16])?)?.to_vec()).unwrap();
+    assert!(max_diff(&plain, &zero_latent) < 1e-5, "plain: {}", max_diff(&plain, &zero_latent));
 }
 
 /// After a backward: every parameter has a gradient and at least 90 % of them are non-zero.

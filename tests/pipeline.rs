@@ -260,11 +260,21 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
     write("stereo.json", cfg("stereo", "", r#""model": {"branch": "light", "size": "tiny"},"#, 2));
     write("vae.json", cfg("vae", r#""init": "stereo","#, &format!("{normal},"), 2));
     let one_step = r#""one_step": true, "train_decoder": true, "latent_weight": 0.1,"#;
-    write("normal.json", cfg("normal", r#""init": "vae","#, &format!("{normal}, {one_step}"), 2));
+    // The normal stage's U-Net predicts x0 over the N_init latent; the joint stage keeps that.
+    let residual = normal.replace(r#""scheduler":"#, r#""residual": true, "scheduler":"#);
+    write("normal.json", cfg("normal", r#""init": "vae","#, &format!("{residual}, {one_step}"), 2));
     write("joint4.json", cfg("joint", r#""init": "normal","#, one_step, 4));
     write("joint2.json", cfg("joint", r#""init": "normal","#, one_step, 2));
     let run = |c: &str, out: &str, resume: bool| train(&dev, &TrainArgs { config: d.join(c), out: d.join(out), resume }).unwrap();
     run("stereo.json", "stereo", false);
+    // A stereo stage's checkpoint loads as stereo weights (AdamW's moments skipped): the same
+    // weights as the exported file at the end of the stage.
+    let (_, ck) = geostereo::models::geostereo::load_stereo(&dev, &d.join("stereo/checkpoint.safetensors")).unwrap();
+    let (_, w) = geostereo::models::geostereo::load_stereo(&dev, &d.join("stereo/stereo.safetensors")).unwrap();
+    assert_eq!(ck.len(), w.len());
+    for (k, t) in w.iter() {
+        assert_eq!(ck.get(k).unwrap().to_vec().unwrap(), t.to_vec().unwrap(), "checkpoint vs weights: {k}");
+    }
     run("vae.json", "vae", false);
     assert!(d.join("vae/stereo.safetensors").is_file() && d.join("vae/normal/vae/config.json").is_file());
     run("normal.json", "normal", false);
@@ -290,6 +300,10 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
     }
     assert!(v0.iter().any(|(k, t)| k.starts_with("decoder.") && t != &v1[k]), "the normal stage did not train the decoder");
     run("joint4.json", "joint", false);
+    for stage in ["normal", "joint"] {
+        let options = std::fs::read_to_string(d.join(stage).join("normal/geostereo.json")).unwrap();
+        assert!(options.contains(r#""residual": true"#), "{stage}: {options}");
+    }
     run("joint2.json", "split", false);
     run("joint4.json", "split", true);
     for f in ["stereo.safetensors", "normal/unet/diffusion_pytorch_model.safetensors"] {

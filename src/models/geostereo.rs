@@ -8,6 +8,7 @@
 //! normal/vae/config.json                    AutoencoderTiny or AutoencoderKL
 //! normal/vae/diffusion_pytorch_model.safetensors
 //! normal/scheduler/scheduler_config.json    DDIMScheduler (prediction_type "sample")
+//! normal/geostereo.json                     optional: {"residual": true} (x0 over the N_init latent)
 //! ```
 use super::diffusion::normal::{Autoencoder, NormalBranch, NormalParams};
 use super::diffusion::{config, Ddim, TinyVae, TinyVaeConfig, UNet, UNetConfig, Vae, VaeConfig};
@@ -25,7 +26,12 @@ pub struct NormalSpec {
     pub unet: Value,
     pub vae: Value,
     pub scheduler: Value,
+    /// x0 is predicted as a residual over the N_init latent (`NormalBranch::residual`).
+    pub residual: bool,
 }
+
+/// `normal/geostereo.json`: what the diffusers configs cannot say.
+const OPTIONS: &str = "geostereo.json";
 
 impl NormalSpec {
     /// Builds the networks; `what` names the source in errors.
@@ -35,14 +41,26 @@ impl NormalSpec {
             Some("AutoencoderKL") => Autoencoder::Kl(Box::new(Vae::new(VaeConfig::from_json(&format!("{what}: vae"), &self.vae)?))),
             _ => Autoencoder::Tiny(Box::new(TinyVae::new(TinyVaeConfig::from_json(&format!("{what}: vae"), &self.vae)?))),
         };
-        NormalBranch::new(unet, vae, Ddim::from_json(&format!("{what}: scheduler"), &self.scheduler)?)
+        let mut b = NormalBranch::new(unet, vae, Ddim::from_json(&format!("{what}: scheduler"), &self.scheduler)?)?;
+        b.residual = self.residual;
+        Ok(b)
     }
 
     pub fn read(dir: &Path) -> Result<NormalSpec> {
+        let options = dir.join(OPTIONS);
+        let residual = match options.is_file() {
+            true => {
+                let v = config::read_json(&options)?;
+                let j = config::Json { what: &options.display().to_string(), v: &v };
+                j.bool("residual", false)?
+            }
+            false => false,
+        };
         Ok(NormalSpec {
             unet: config::read_json(&dir.join("unet/config.json"))?,
             vae: config::read_json(&dir.join("vae/config.json"))?,
             scheduler: config::read_json(&dir.join("scheduler/scheduler_config.json"))?,
+            residual,
         })
     }
 }
@@ -55,10 +73,15 @@ pub fn vae_specs(b: &NormalBranch) -> &Specs {
     }
 }
 
-/// A stereo branch from a weights file whose metadata carries its config.
+/// A stereo branch from a weights file whose metadata carries its config, or from a stereo
+/// stage's training checkpoint (its AdamW moments skipped), so a run can be evaluated mid-way.
 pub fn load_stereo(dev: &Device, path: &Path) -> Result<(StereoBranch, Params)> {
     let what = path.display().to_string();
-    let (host, meta) = safetensors::read(path)?;
+    let (mut host, meta) = safetensors::read(path)?;
+    if meta.contains_key("geostereo.step") {
+        // A stereo stage's training checkpoint: the weights beside AdamW's moments.
+        host.retain(|k, _| !k.starts_with("adamw."));
+    }
     let cfg = meta.get("geostereo.config").ok_or_else(|| Error::Format {
         path: what.clone(),
         msg: "no geostereo.config in the metadata (not a stereo weights file written by this engine)".into(),
@@ -96,5 +119,6 @@ pub fn save_part(dir: &Path, part: &str, config: &Value, p: &Params) -> Result<(
 pub fn save_normal(dir: &Path, spec: &NormalSpec, p: &NormalParams) -> Result<()> {
     save_part(dir, "unet", &spec.unet, &p.unet)?;
     save_part(dir, "vae", &spec.vae, &p.vae)?;
-    write_json(&dir.join("scheduler/scheduler_config.json"), &spec.scheduler)
+    write_json(&dir.join("scheduler/scheduler_config.json"), &spec.scheduler)?;
+    write_json(&dir.join(OPTIONS), &serde_json::json!({ "residual": spec.residual }))
 }

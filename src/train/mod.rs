@@ -44,6 +44,10 @@ pub struct NormalJson {
     pub unet: serde_json::Value,
     pub vae: serde_json::Value,
     pub scheduler: serde_json::Value,
+    /// The U-Net predicts x0 over the N_init latent (its conv_out starts at zero, so the
+    /// untrained branch is the autoencoder's reconstruction of N_init).
+    #[serde(default)]
+    pub residual: bool,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -266,7 +270,12 @@ impl TrainConfig {
     }
 
     pub fn normal_spec(&self) -> Option<NormalSpec> {
-        self.normal.as_ref().map(|n| NormalSpec { unet: n.unet.clone(), vae: n.vae.clone(), scheduler: n.scheduler.clone() })
+        self.normal.as_ref().map(|n| NormalSpec {
+            unet: n.unet.clone(),
+            vae: n.vae.clone(),
+            scheduler: n.scheduler.clone(),
+            residual: n.residual,
+        })
     }
 
     fn generator(&self) -> Generator {

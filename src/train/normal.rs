@@ -186,8 +186,8 @@ impl Trainer for NormalStage {
             checkpoint::export_stereo(&out.join("checkpoint.safetensors"), "stereo.", &out.join("stereo.safetensors"))?;
         } else if let Some(src) = self.init_stereo.as_ref().filter(|w| w.is_file()) {
             if *src != out.join("stereo.safetensors") {
-                std::fs::copy(src, out.join("stereo.safetensors"))
-                    .map_err(|e| Error::Io { path: src.display().to_string(), msg: e.to_string() })?;
+                // Also turns a stereo stage's checkpoint into a weights file.
+                checkpoint::export_stereo(src, "", &out.join("stereo.safetensors"))?;
             }
         }
         geostereo::save_part(&dir, "vae", &self.spec.vae, &self.part("vae."))?;
@@ -239,7 +239,14 @@ pub fn train(dev: &Device, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
             spec.vae = crate::models::diffusion::config::read_json(&dir.join("vae/config.json"))?;
             let b = spec.build(&what)?;
             let v = geostereo::load_params(dev, &dir.join("vae"), geostereo::vae_specs(&b))?;
-            let u = Params::init(dev, &b.unet.specs, c.seed)?;
+            let mut u = Params::init(dev, &b.unet.specs, c.seed)?;
+            if b.residual {
+                // A zero output layer: the untrained residual branch is E(N_init) decoded.
+                for k in ["conv_out.weight", "conv_out.bias"] {
+                    let z = Tensor::zeros(dev, u.get(k)?.shape())?;
+                    u.set(k, z);
+                }
+            }
             (spec, b, u, v)
         }
         _ => {

@@ -80,6 +80,11 @@ pub struct NormalBranch {
     pub unet: UNet,
     pub vae: Autoencoder,
     pub scheduler: Ddim,
+    /// The U-Net predicts x0 as a residual over the N_init latent (x0 = E(N_init) + U-Net output),
+    /// so a branch whose U-Net outputs zero is the autoencoder's reconstruction of N_init and
+    /// training refines N_init instead of learning normals from nothing. Stored as
+    /// `normal/geostereo.json` in a model folder.
+    pub residual: bool,
 }
 
 /// Parameters of the branch: the U-Net's and the autoencoder's, each under their own names.
@@ -100,7 +105,7 @@ impl NormalBranch {
                 ),
             );
         }
-        Ok(NormalBranch { unet, vae, scheduler })
+        Ok(NormalBranch { unet, vae, scheduler, residual: false })
     }
 
     /// The multiple of the image size the branch needs: the autoencoder's downscale times the
@@ -125,9 +130,15 @@ impl NormalBranch {
         Tensor::cat(&[l, n, w], 1)
     }
 
-    /// The U-Net's output for the noisy normal latent `x_t` at `t` under `cond`.
+    /// The x0 prediction for the noisy normal latent `x_t` at `t` under `cond`: the U-Net's output,
+    /// plus the N_init latent (the middle third of `cond`) when the branch is `residual`.
     pub fn denoise(&self, p: &NormalParams, x_t: &Tensor, t: f32, cond: &Tensor, context: &Tensor) -> Result<Tensor> {
-        self.unet.forward(&p.unet, &Tensor::cat(&[x_t.clone(), cond.clone()], 1)?, &[t], context)
+        let out = self.unet.forward(&p.unet, &Tensor::cat(&[x_t.clone(), cond.clone()], 1)?, &[t], context)?;
+        if !self.residual {
+            return Ok(out);
+        }
+        let c = self.vae.latent_channels() as i64;
+        out.add(&cond.slice(1, c, 2 * c, 1)?)
     }
 
     /// The latent x0 loss of the paper (eq. 9): || x0 - mu(x_t, t, cond) ||^2 with
