@@ -42,17 +42,18 @@ fn branch(dev: &Device, name: &'static str, b: &str, size: &str, hw: (usize, usi
 /// The bundled model, or the model at `weights` (stereo and normal branch, as `geostereo predict`
 /// runs it) at `hw`, padded as predict pads: the Motorcycle example's size unless `--quick`.
 fn bundled(dev: &Device, hw: (usize, usize), weights: Option<&std::path::Path>) -> Case {
-    let path = weights.unwrap_or(std::path::Path::new(geostereo::cli::predict::BUNDLED));
-    let m = Rc::new(geostereo::cli::predict::load_model(dev, path, true).expect("the model loads"));
-    // Padded as `infer` pads (the downscale of the unpadded size).
-    let k = m.normal_downscale.unwrap_or_else(|| geostereo::cli::predict::auto_downscale(hw.0, hw.1));
-    let mult = geostereo::cli::predict::size_multiple(&m, k);
+    use geostereo::pipeline::{self, Model, Options, Plan, Sampling};
+    let path = weights.unwrap_or(std::path::Path::new(pipeline::BUNDLED));
+    let m = Rc::new(Model::load(dev, path, true).expect("the model loads"));
+    // Planned and padded as `pipeline::infer` does (the downscales of the unpadded size).
+    let plan = Plan::new(&m, &Options::default(), hw.0, hw.1).expect("a plan");
+    let mult = pipeline::size_multiple(&m, &plan);
     let (h, w) = (hw.0.next_multiple_of(mult), hw.1.next_multiple_of(mult));
     let img = |seed| rand(dev, &[1, 3, h, w], seed, false).add_scalar(0.5).expect("an image");
-    let np = m.stereo_params.num_elements() + m.normal.as_ref().map_or(0, |(_, p)| p.unet.num_elements() + p.vae.num_elements());
-    let steps = match m.sampling {
-        geostereo::cli::predict::Sampling::OneStep => "one-step normal branch".to_string(),
-        geostereo::cli::predict::Sampling::Ddim { steps, .. } => format!("{steps} DDIM steps"),
+    let np = m.num_parameters();
+    let steps = match plan.sampling {
+        Sampling::OneStep => "one-step normal branch".to_string(),
+        Sampling::Ddim { steps, .. } => format!("{steps} DDIM steps"),
     };
     Case {
         name: "geostereo_bundled",
@@ -60,7 +61,7 @@ fn bundled(dev: &Device, hw: (usize, usize), weights: Option<&std::path::Path>) 
         flops: 0.0,
         bytes: 0.0,
         inputs: vec![img(1), img(2)],
-        run: Box::new(move |x| geostereo::cli::predict::forward_at(x[0].device(), &m, &x[0], &x[1], k)),
+        run: Box::new(move |x| pipeline::forward_at(x[0].device(), &m, &x[0], &x[1], &plan)),
     }
 }
 

@@ -2,7 +2,9 @@
 //!
 //! Layers, bottom up (see ARCHITECTURE.md): `gpu` (adapter, pool, pipelines, profiler) ->
 //! `tensor` and `graph` (lazy recording, batched execution, autodiff) -> `ops` (one file per
-//! kernel family, WGSL in shaders/) -> `io`, and the CLI runner in `cli`.
+//! kernel family, WGSL in shaders/) -> `nn`, `models` (the two branches) -> `train` and
+//! `pipeline` (`GeoStereo::load(dir)?.predict(&left, &right, &Options::default())`), with `io`
+//! beside them; `cli` only parses files and flags around them.
 //!
 //! ```
 //! use geostereo::{Device, Tensor};
@@ -32,9 +34,11 @@ pub mod models;
 pub mod nn;
 pub mod ops;
 pub mod optim;
+pub mod pipeline;
 pub mod tensor;
 pub mod train;
 
 pub use error::{Error, Result};
 pub use gpu::{Device, MemStats};
+pub use pipeline::{GeoStereo, Options, Prediction};
 pub use tensor::{DType, Tensor};

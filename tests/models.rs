@@ -464,7 +464,7 @@ fn the_cost_skip_lets_a_branch_train_from_scratch() {
 
 #[test]
 fn the_stereo_downscale_covers_the_asked_disparity_range() {
-    use geostereo::cli::predict::stereo_downscale;
+    use geostereo::pipeline::stereo_downscale;
     for (branch, want, k) in [(64, 64, 1), (64, 1, 1), (64, 65, 2), (64, 192, 4), (64, 256, 4), (64, 257, 8), (192, 192, 1)] {
         assert_eq!(stereo_downscale(branch, want).unwrap(), k, "branch {branch}, --max-disp {want}");
     }

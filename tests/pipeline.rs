@@ -3,12 +3,13 @@
 //! stopping).
 mod common;
 use common::device;
-use geostereo::cli::predict::{predict, PredictArgs, Sampling};
+use geostereo::cli::predict::{predict, PredictArgs};
 use geostereo::data::synthetic;
 use geostereo::io::pfm::{self, FloatImage};
 use geostereo::io::{image as img, safetensors as st};
 use geostereo::models::stereo::{StereoBranch, StereoConfig};
 use geostereo::nn::Params;
+use geostereo::pipeline::{Options, Sampling};
 use geostereo::train::{train, TrainArgs};
 use geostereo::Error;
 use std::path::PathBuf;
@@ -37,15 +38,12 @@ fn predict_writes_every_output_for_an_odd_sized_pair_and_refuses_bad_input() {
         weights: Some(d.join("w.safetensors")),
         intrinsics: Some(d.join("K.txt")),
         out: d.join(out),
-        z_far: 100.0,
         ascii_ply: true,
-        stereo_only: false,
-        sampling: geostereo::cli::predict::Sampling::OneStep,
-        normal_downscale: None,
-        max_disp: None,
+        options: Options { z_far: 100.0, ..Default::default() },
     };
     let r = predict(&dev, &args("out")).unwrap();
-    assert_eq!(r.stages.len(), 3);
+    let stages: Vec<&str> = r.stages.iter().map(|s| s.0).collect();
+    assert_eq!(stages, ["read inputs and model", "stereo branch and D2N", "depth and point cloud", "write outputs"]);
     for f in ["disparity.pfm", "disparity.png", "normals.pfm", "normals.png", "depth.pfm", "points.ply"] {
         assert!(d.join("out").join(f).is_file(), "{f} missing");
     }
@@ -286,6 +284,9 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
     ] {
         assert!(d.join("normal").join(f).is_file(), "normal stage: {f} missing");
     }
+    // The residual stage's zero output layer trains (a zero-initialized parameter stays a leaf).
+    let (u, _) = st::read(d.join("normal/normal/unet/diffusion_pytorch_model.safetensors")).unwrap();
+    assert!(u["conv_out.weight"].data.iter().any(|v| *v != 0.0), "the residual U-Net's conv_out did not train");
     let log = std::fs::read_to_string(d.join("normal/train.log")).unwrap();
     assert!(log.contains("val_normal_deg") && log.contains("val_n_init_deg") && log.contains("val_vae_reconstruction_deg"), "{log}");
     // The normal stage trained the decoder and left the encoder as the vae stage wrote it.
@@ -327,15 +328,12 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
         weights: Some(d.join("joint/stereo.safetensors")),
         intrinsics: None,
         out: d.join("out"),
-        z_far: 100.0,
         ascii_ply: false,
-        stereo_only: false,
-        sampling: Sampling::OneStep,
-        normal_downscale: None,
-        max_disp: None,
+        options: Options { z_far: 100.0, ..Default::default() },
     };
     let normals_at = |sampling: Sampling, normal_downscale: Option<usize>, out: &str| {
-        predict(&dev, &PredictArgs { sampling, normal_downscale, out: d.join(out), ..a.clone() }).unwrap();
+        let options = Options { sampling, normal_downscale, ..a.options.clone() };
+        predict(&dev, &PredictArgs { options, out: d.join(out), ..a.clone() }).unwrap();
         let n = pfm::read(d.join(out).join("normals.pfm")).unwrap();
         let n0 = pfm::read(d.join(out).join("normals_init.pfm")).unwrap();
         assert_eq!((n.channels, n.height, n.width), (3, 37, 53));
@@ -475,4 +473,62 @@ fn max_disp_beyond_the_branch_range_runs_it_on_a_downscaled_pair() {
     let e = eval(&dev, &EvalArgs { data: d.display().to_string(), stereo_only: true, max_disp: Some(4096), ..Default::default() });
     assert!(matches!(e, Err(Error::Argument { msg, .. }) if msg.contains("--max-disp 4096")));
     std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// The library API: `GeoStereo` on the bundled model predicts what the CLI writes (the same
+/// disparity, normals, N_init, depth and points), and refuses bad arrays with errors that name
+/// them, as the Python package's callers get them.
+#[test]
+fn the_library_api_predicts_what_the_cli_writes_and_names_bad_input() {
+    use geostereo::geometry::Intrinsics;
+    use geostereo::{GeoStereo, Options};
+    let dev = device();
+    let d = tmp("api");
+    let p = synthetic::plane_and_box(45, 70, 32.0, 8);
+    let im = |data: &[f32]| FloatImage { channels: 3, height: 45, width: 70, data: data.to_vec() };
+    // Through PNG, so that both paths see the same 8-bit images.
+    img::write_rgb(d.join("l.png"), &im(&p.left)).unwrap();
+    img::write_rgb(d.join("r.png"), &im(&p.right)).unwrap();
+    std::fs::write(d.join("K.txt"), "500 0 35 0 500 22 0 0 1\n0.1\n").unwrap();
+    let a = PredictArgs {
+        left: d.join("l.png"),
+        right: d.join("r.png"),
+        weights: None,
+        intrinsics: Some(d.join("K.txt")),
+        out: d.join("out"),
+        ascii_ply: false,
+        options: Options::default(),
+    };
+    predict(&dev, &a).unwrap();
+    let model = GeoStereo::load_on(&dev, geostereo::pipeline::BUNDLED).unwrap();
+    let (l, r) = (img::read_rgb(d.join("l.png")).unwrap(), img::read_rgb(d.join("r.png")).unwrap());
+    let o = Options { intrinsics: Some(Intrinsics::load(d.join("K.txt")).unwrap()), ..Default::default() };
+    let got = model.predict(&l, &r, &o).unwrap();
+    assert!(got.from_normal_branch);
+    for (name, mine) in [("disparity", &got.disparity), ("normals", &got.normals), ("normals_init", &got.normals_init)] {
+        assert_eq!(pfm::read(d.join("out").join(format!("{name}.pfm"))).unwrap().data, mine.data, "{name}");
+    }
+    assert_eq!(pfm::read(d.join("out/depth.pfm")).unwrap().data, got.depth.as_ref().unwrap().data);
+    let ply = std::fs::read(d.join("out/points.ply")).unwrap();
+    let header = String::from_utf8_lossy(&ply[..ply.len().min(400)]).to_string();
+    let points = got.points.as_ref().unwrap();
+    assert!(header.contains(&format!("element vertex {}\n", points.xyz.len())), "{header}");
+    assert!(!points.xyz.is_empty());
+
+    let err = |left: &FloatImage, right: &FloatImage| model.predict(left, right, &Options::default()).unwrap_err().to_string();
+    let mut nan = l.clone();
+    nan.data[7] = f32::NAN;
+    let e = err(&nan, &r);
+    assert!(e.contains("the left image") && e.contains("value 7") && e.contains("non-finite"), "{e}");
+    let small = FloatImage { channels: 3, height: 40, width: 70, data: vec![0.5; 3 * 40 * 70] };
+    let e = err(&l, &small);
+    assert!(e.contains("the left image is 70x45 but the right image is 70x40"), "{e}");
+    let grey = FloatImage { channels: 1, height: 45, width: 70, data: vec![0.5; 45 * 70] };
+    let e = err(&l, &grey);
+    assert!(e.contains("the right image must be 3 x H x W"), "{e}");
+    let short = FloatImage { data: vec![0.5; 10], ..l.clone() };
+    let e = err(&short, &r);
+    assert!(e.contains("the left image must be 3 x H x W") && e.contains("got 3 x 45 x 70 (10 values)"), "{e}");
+    let e = GeoStereo::load_on(&dev, d.join("nowhere")).err().unwrap().to_string();
+    assert!(e.contains("nowhere") && e.contains("no such weights file"), "{e}");
 }

@@ -164,19 +164,15 @@ fn predict(args: &[String]) -> Result<(), Fail> {
         weights: None,
         intrinsics: None,
         out: "out".into(),
-        z_far: f32::INFINITY,
         ascii_ply: false,
-        stereo_only: false,
-        sampling: predict::Sampling::OneStep,
-        normal_downscale: None,
-        max_disp: None,
+        options: Default::default(),
     };
     let (mut steps, mut seed) = (None, None);
     let (mut left, mut right) = (None, None);
     let mut it = args.iter();
     while let Some(flag) = it.next() {
         if flag == "--stereo-only" {
-            a.stereo_only = true;
+            a.options.stereo_only = true;
             continue;
         }
         if flag == "--ascii" {
@@ -197,14 +193,14 @@ fn predict(args: &[String]) -> Result<(), Fail> {
                         .ok_or_else(|| Fail::Usage(format!("predict: --normal-steps {v} is not a positive integer")))?,
                 )
             }
-            "--normal-downscale" => a.normal_downscale = downscale("predict", &v)?,
-            "--max-disp" => a.max_disp = Some(max_disp("predict", &v)?),
+            "--normal-downscale" => a.options.normal_downscale = downscale("predict", &v)?,
+            "--max-disp" => a.options.max_disp = Some(max_disp("predict", &v)?),
             "--normal-seed" => {
                 seed = Some(v.parse::<u64>().map_err(|_| Fail::Usage(format!("predict: --normal-seed {v} is not a non-negative integer")))?)
             }
             "--out" => a.out = v.into(),
             "--z-far" => {
-                a.z_far = v
+                a.options.z_far = v
                     .parse()
                     .ok()
                     .filter(|z: &f32| *z > 0.0)
@@ -213,7 +209,7 @@ fn predict(args: &[String]) -> Result<(), Fail> {
             other => return Err(Fail::Usage(format!("predict: unknown flag {other}\n{USAGE}"))),
         }
     }
-    a.sampling = match (steps, seed) {
+    a.options.sampling = match (steps, seed) {
         (Some(steps), seed) => predict::Sampling::Ddim { steps, seed: seed.unwrap_or(predict::NOISE_SEED) },
         (None, Some(_)) => {
             return Err(Fail::Usage("predict: --normal-seed needs --normal-steps (the default one-step mode uses no noise)".into()))

@@ -1,12 +1,12 @@
 //! `geostereo eval`: disparity metrics of a stereo model on Middlebury-layout scene folders,
 //! KITTI 2015-layout folders or generated synthetic scenes, as a table or JSON.
-use super::predict::{infer, load_model, BUNDLED};
 use crate::data::middlebury;
 use crate::data::scene::Generator;
 use crate::error::{Error, Result};
 use crate::eval::metrics::{self, DisparityMetrics, NormalMetrics};
 use crate::eval::pseudo_normals;
 use crate::io::pfm::FloatImage;
+use crate::pipeline::{infer, weights_or_bundled, Model, Options};
 use crate::Device;
 use std::path::{Path, PathBuf};
 
@@ -84,17 +84,13 @@ pub fn scenes(data: &str, max_disp: f32) -> Result<Vec<middlebury::StereoSample>
 }
 
 pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
-    let w = a.weights.clone().unwrap_or_else(|| PathBuf::from(BUNDLED));
-    let mut m = load_model(dev, &w, !a.stereo_only)?;
-    m.normal_downscale = a.normal_downscale;
+    let m = Model::load(dev, &weights_or_bundled(a.weights.as_ref()), !a.stereo_only)?;
+    let o = Options { stereo_only: a.stereo_only, normal_downscale: a.normal_downscale, max_disp: a.max_disp, ..Default::default() };
     let branch_max = m.stereo.config().max_disp();
-    if let Some(md) = a.max_disp {
-        m.stereo_downscale = super::predict::stereo_downscale(branch_max, md)?;
-    }
     let mut out = Vec::new();
     for s in scenes(&a.data, a.max_disp.unwrap_or(branch_max) as f32)? {
         let Some(gt) = &s.disparity else { continue };
-        let inf = infer(dev, &m, &s.left, &s.right)?;
+        let inf = infer(dev, &m, &s.left, &s.right, &o)?;
         let d = &inf.disparity;
         let all = metrics::disparity(d, &gt.data, None);
         let noc = s.nonoccluded.as_ref().map(|m| metrics::disparity(d, &gt.data, Some(m)));

@@ -203,7 +203,7 @@ impl Kernel for Sdpa {
             // The mask's gradient is the scores' gradient, summed over its broadcast dims: dS = P *
             // (dO V^T - rowsum(dO * O)), materialized (the mask is (L, S)-sized anyway).
             let m = &inputs[3];
-            out.push(if m.requires_grad() { Some(mask_grad(&g, &super::cast::widen_all(inputs)?, output, grad)?) } else { None });
+            out.push(if m.requires_grad() { Some(mask_grad(g, &super::cast::widen_all(inputs)?, output, grad)?) } else { None });
         }
         Ok(out)
     }

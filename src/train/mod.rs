@@ -404,13 +404,13 @@ pub fn validate(dev: &Device, net: &StereoBranch, p: &Params, c: &TrainConfig, n
 /// Mean non-occluded EPE and D1 (%) of the stereo branch over real pairs, as `geostereo eval`
 /// computes them (the pair padded to the branch's stride, the result cropped back).
 pub fn report(dev: &Device, net: &StereoBranch, p: &Params, folders: &[PathBuf]) -> Result<(f64, f64)> {
-    let model = crate::cli::predict::Model::stereo_only(StereoBranch::new(&net.config()), p);
+    let model = crate::pipeline::Model::stereo_only(StereoBranch::new(&net.config()), p);
     let (mut epe, mut d1) = (0.0, 0.0);
     for f in folders {
         let s = crate::data::middlebury::read_middlebury(f)?;
         let gt =
             s.disparity.as_ref().ok_or_else(|| Error::Format { path: f.display().to_string(), msg: "no ground-truth disparity".into() })?;
-        let inf = crate::cli::predict::infer(dev, &model, &s.left, &s.right)?;
+        let inf = crate::pipeline::infer(dev, &model, &s.left, &s.right, &Default::default())?;
         let m = crate::eval::metrics::disparity(&inf.disparity, &gt.data, s.nonoccluded.as_deref());
         (epe, d1) = (epe + m.epe / folders.len() as f64, d1 + m.d1 / folders.len() as f64);
     }

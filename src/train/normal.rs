@@ -243,7 +243,7 @@ pub fn train(dev: &Device, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
             if b.residual {
                 // A zero output layer: the untrained residual branch is E(N_init) decoded.
                 for k in ["conv_out.weight", "conv_out.bias"] {
-                    let z = Tensor::zeros(dev, u.get(k)?.shape())?;
+                    let z = Tensor::zeros(dev, u.get(k)?.shape())?.requires_grad_(true);
                     u.set(k, z);
                 }
             }
