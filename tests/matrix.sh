@@ -7,6 +7,8 @@
 #   sg16       lavapipe at 512 bits (Mesa >= 25, hosts with AVX-512): 16-lane subgroups
 # Mesa 25 comes from Debian bookworm-backports, unpacked into target/mesa25 (it does not replace
 # the system's driver); without AVX-512 or that suite sg16 is reported as skipped.
+# Then the Python package: built by pip from the repository (maturin, release) into a venv in
+# target/pyenv, its pytest suite run against the CLI that `cargo test` built.
 # Prints a table of configuration x suite x result and the time each took.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -53,6 +55,17 @@ if grep -q avx512f /proc/cpuinfo && mesa25; then
 else
   ROWS+=("$(printf '%-10s %-40s %-5s' sg16 "${suite_args[*]}" skipped) (needs AVX-512 and Debian bookworm-backports)")
 fi
+
+python_package() { # pip install . into target/pyenv, then pytest
+  local venv=target/pyenv
+  [ -x "$venv/bin/python" ] || python3 -m venv "$venv" || return 1
+  "$venv/bin/pip" install -q --upgrade maturin pytest pillow numpy || return 1
+  "$venv/bin/pip" install -q . || return 1
+  GEOSTEREO_CLI="${GEOSTEREO_CLI:-$PWD/target/debug/geostereo}" "$venv/bin/python" -m pytest -q python/tests
+}
+t0=$SECONDS
+if python_package; then r=pass; else r=FAIL; fail=1; fi
+ROWS+=("$(printf '%-10s %-40s %-5s %5d s' python "pip install . && pytest python/tests" "$r" $((SECONDS - t0)))")
 
 echo
 echo "configuration  suites                                   result  time"
