@@ -35,6 +35,7 @@ pub mod nn;
 pub mod ops;
 pub mod optim;
 pub mod pipeline;
+pub mod progress;
 pub mod tensor;
 pub mod train;
 

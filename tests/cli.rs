@@ -233,3 +233,28 @@ fn commands_refuse_bad_input_as_processes() {
     }
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// Progress off a terminal (CI logs, a redirected stderr): plain lines, the first and the last,
+/// no carriage returns; GEOSTEREO_PROGRESS=off silences them.
+#[test]
+fn progress_is_plain_lines_off_a_terminal() {
+    let d = tmp("progress");
+    let synth = |progress: Option<&str>| {
+        let mut c = bin();
+        c.args(["synth", "--out", d.join("s").to_str().unwrap(), "--count", "3", "--height", "32", "--width", "48"]);
+        if let Some(p) = progress {
+            c.env("GEOSTEREO_PROGRESS", p);
+        }
+        let o = c.output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stderr).unwrap()
+    };
+    let err = synth(None);
+    assert!(err.contains("synth 0/3 scene-0000\n") && err.contains("synth 3/3 done\n"), "{err}");
+    assert!(!err.contains('\r'), "{err:?}");
+    let quiet = synth(Some("off"));
+    assert!(!quiet.contains("synth"), "{quiet}");
+    let o = bin().args(["eval", "--data", d.join("s").to_str().unwrap(), "--stereo-only"]).output().unwrap();
+    let err = String::from_utf8(o.stderr).unwrap();
+    assert!(o.status.success() && err.contains("eval 3/3 done\n") && !err.contains('\r'), "{err}");
+}

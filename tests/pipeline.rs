@@ -216,7 +216,7 @@ fn the_bundled_model_is_used_by_default_and_matches_synthetic_disparity() {
     assert!(epe < 1.0, "the bundled model's non-occluded EPE on synthetic scenes is {epe} px");
     let (n_init, n) = (mean(&|s| s.n_init.unwrap().mean), mean(&|s| s.normals.expect("the normal branch ran").mean));
     // Two baselines the branch must beat: N_init (what it refines) and the camera-facing constant.
-    let samples = geostereo::cli::eval::scenes("synthetic:3", 64.0).unwrap();
+    let samples: Vec<_> = geostereo::cli::eval::Scenes::open("synthetic:3", 64.0).unwrap().iter().map(Result::unwrap).collect();
     let facing = samples
         .iter()
         .map(|s| {

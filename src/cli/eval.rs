@@ -39,48 +39,90 @@ pub struct SceneResult {
     pub pseudo_normals: bool,
 }
 
-/// The samples `eval` scores for `data` (see `EvalArgs::data`); generated scenes for `max_disp`.
-pub fn scenes(data: &str, max_disp: f32) -> Result<Vec<middlebury::StereoSample>> {
-    if let Some(spec) = data.strip_prefix("synthetic:") {
-        let (n, kind) = spec.split_once(':').unwrap_or((spec, "scenes"));
-        let n: usize = n.parse().map_err(|_| Error::Argument { op: "eval".into(), msg: format!("synthetic:{n} needs a count") })?;
-        let gen = Generator::named(kind).ok_or_else(|| Error::Argument {
-            op: "eval".into(),
-            msg: format!("unknown synthetic kind '{kind}' (kinds: {})", Generator::NAMES.join(", ")),
-        })?;
-        return Ok((0..n)
-            .map(|k| {
-                let p = gen.pair(256, 384, max_disp, 0x5eed_0000 + k as u64);
-                let im = |d: Vec<f32>| FloatImage { channels: 3, height: p.height, width: p.width, data: d };
-                middlebury::StereoSample {
+/// The scenes `eval` scores: listed up front, each read (or rendered) only when asked for, so
+/// memory stays flat in the number of scenes.
+pub enum Scenes {
+    /// `count` generated scenes of `gen` with disparities up to `max_disp`.
+    Synthetic {
+        gen: Generator,
+        count: usize,
+        max_disp: f32,
+    },
+    Kitti {
+        root: PathBuf,
+        names: Vec<String>,
+    },
+    Middlebury(Vec<PathBuf>),
+}
+
+impl Scenes {
+    /// The scenes of `data` (see `EvalArgs::data`); generated scenes for `max_disp`.
+    pub fn open(data: &str, max_disp: f32) -> Result<Scenes> {
+        if let Some(spec) = data.strip_prefix("synthetic:") {
+            let (n, kind) = spec.split_once(':').unwrap_or((spec, "scenes"));
+            let count: usize = n.parse().map_err(|_| Error::Argument { op: "eval".into(), msg: format!("synthetic:{n} needs a count") })?;
+            let gen = Generator::named(kind).ok_or_else(|| Error::Argument {
+                op: "eval".into(),
+                msg: format!("unknown synthetic kind '{kind}' (kinds: {})", Generator::NAMES.join(", ")),
+            })?;
+            return Ok(Scenes::Synthetic { gen, count, max_disp });
+        }
+        let dir = Path::new(data);
+        if dir.join("image_2").is_dir() {
+            return Ok(Scenes::Kitti { root: dir.to_path_buf(), names: middlebury::kitti_names(dir)? });
+        }
+        if dir.join("im0.png").is_file() {
+            return Ok(Scenes::Middlebury(vec![dir.to_path_buf()]));
+        }
+        let rd = std::fs::read_dir(dir).map_err(|e| Error::Io { path: data.to_string(), msg: e.to_string() })?;
+        let mut subs: Vec<PathBuf> = rd.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.join("im0.png").is_file()).collect();
+        subs.sort();
+        if subs.is_empty() {
+            return Err(Error::Format {
+                path: data.to_string(),
+                msg: "neither a Middlebury scene (im0.png), a folder of scenes, nor a KITTI root (image_2)".into(),
+            });
+        }
+        Ok(Scenes::Middlebury(subs))
+    }
+
+    pub fn len(&self) -> usize {
+        match self {
+            Scenes::Synthetic { count, .. } => *count,
+            Scenes::Kitti { names, .. } => names.len(),
+            Scenes::Middlebury(dirs) => dirs.len(),
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Scene `k`, read from disk or rendered now.
+    pub fn get(&self, k: usize) -> Result<middlebury::StereoSample> {
+        match self {
+            Scenes::Synthetic { gen, max_disp, .. } => {
+                let p = gen.pair(256, 384, *max_disp, 0x5eed_0000 + k as u64);
+                let im = |c: usize, d: &[f32]| FloatImage { channels: c, height: p.height, width: p.width, data: d.to_vec() };
+                Ok(middlebury::StereoSample {
                     name: format!("synthetic-{k}"),
-                    left: im(p.left.clone()),
-                    right: im(p.right.clone()),
-                    disparity: Some(FloatImage { channels: 1, height: p.height, width: p.width, data: p.disparity.clone() }),
+                    left: im(3, &p.left),
+                    right: im(3, &p.right),
+                    disparity: Some(im(1, &p.disparity)),
                     nonoccluded: Some(p.visible.clone()),
-                    normals: Some(FloatImage { channels: 3, height: p.height, width: p.width, data: p.normals.clone() }),
+                    normals: Some(im(3, &p.normals)),
                     intrinsics: Some(p.intrinsics),
-                }
-            })
-            .collect());
+                })
+            }
+            Scenes::Kitti { root, names } => middlebury::read_kitti_pair(root, &names[k]),
+            Scenes::Middlebury(dirs) => middlebury::read_middlebury(&dirs[k]),
+        }
     }
-    let dir = Path::new(data);
-    if dir.join("image_2").is_dir() {
-        return middlebury::read_kitti(dir);
+
+    /// Every scene in order, one at a time.
+    pub fn iter(&self) -> impl Iterator<Item = Result<middlebury::StereoSample>> + '_ {
+        (0..self.len()).map(|k| self.get(k))
     }
-    if dir.join("im0.png").is_file() {
-        return Ok(vec![middlebury::read_middlebury(dir)?]);
-    }
-    let rd = std::fs::read_dir(dir).map_err(|e| Error::Io { path: data.to_string(), msg: e.to_string() })?;
-    let mut subs: Vec<PathBuf> = rd.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.join("im0.png").is_file()).collect();
-    subs.sort();
-    if subs.is_empty() {
-        return Err(Error::Format {
-            path: data.to_string(),
-            msg: "neither a Middlebury scene (im0.png), a folder of scenes, nor a KITTI root (image_2)".into(),
-        });
-    }
-    subs.iter().map(middlebury::read_middlebury).collect()
 }
 
 pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
@@ -88,7 +130,11 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
     let o = Options { stereo_only: a.stereo_only, normal_downscale: a.normal_downscale, max_disp: a.max_disp, ..Default::default() };
     let branch_max = m.stereo.config().max_disp();
     let mut out = Vec::new();
-    for s in scenes(&a.data, a.max_disp.unwrap_or(branch_max) as f32)? {
+    let scenes = Scenes::open(&a.data, a.max_disp.unwrap_or(branch_max) as f32)?;
+    let mut progress = crate::progress::Progress::new("eval", scenes.len() as u64, 0);
+    for (k, s) in scenes.iter().enumerate() {
+        let s = s?;
+        progress.set(k as u64, &s.name);
         let Some(gt) = &s.disparity else { continue };
         let inf = infer(dev, &m, &s.left, &s.right, &o)?;
         let d = &inf.disparity;
@@ -108,6 +154,8 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
         let normals = gt_n.zip(inf.normals.as_ref()).map(|(g, n)| metrics::normals(n, g, mask));
         out.push(SceneResult { name: s.name.clone(), all, noc, n_init, normals, pseudo_normals: pseudo.is_some() });
     }
+    progress.set(scenes.len() as u64, "done");
+    progress.finish();
     if out.is_empty() {
         return Err(Error::Format { path: a.data.clone(), msg: "no scene with a ground-truth disparity".into() });
     }

@@ -7,6 +7,7 @@ use crate::io::image;
 use crate::io::pfm;
 use crate::pipeline::{weights_or_bundled, GeoStereo, Model, Options};
 pub use crate::pipeline::{Sampling, NOISE_SEED};
+use crate::progress::spinner;
 use crate::Device;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -48,10 +49,17 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
         });
     }
     let options = Options { intrinsics: a.intrinsics.as_ref().map(Intrinsics::load).transpose()?, ..a.options.clone() };
+    let spin = spinner("loading the model");
     let model = GeoStereo::new(dev, Model::load(dev, &weights_or_bundled(a.weights.as_ref()), !options.stereo_only)?);
     let mut stages = vec![("read inputs and model", t.elapsed().as_secs_f64())];
+    if let Some(s) = &spin {
+        s.set_message(if model.model().normal.is_some() && !options.stereo_only { "stereo and normal branches" } else { "stereo branch" });
+    }
     let p = model.predict(&left, &right, &options)?;
     stages.extend(p.timings.iter().copied());
+    if let Some(s) = &spin {
+        s.set_message("writing outputs");
+    }
 
     let t = Instant::now();
     std::fs::create_dir_all(&a.out).map_err(|e| Error::Io { path: a.out.display().to_string(), msg: e.to_string() })?;
@@ -74,5 +82,8 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
         points.write_ply(out("points.ply"), a.ascii_ply)?;
     }
     stages.push(("write outputs", t.elapsed().as_secs_f64()));
+    if let Some(s) = spin {
+        s.finish_and_clear();
+    }
     Ok(Report { stages, files })
 }

@@ -106,37 +106,35 @@ pub fn read_middlebury(dir: impl AsRef<Path>) -> Result<StereoSample> {
 /// The scenes of a KITTI 2015 training folder (`image_2`, `image_3`, `disp_occ_0`, `disp_noc_0`).
 pub fn read_kitti(root: impl AsRef<Path>) -> Result<Vec<StereoSample>> {
     let root = root.as_ref();
+    kitti_names(root)?.iter().map(|n| read_kitti_pair(root, n)).collect()
+}
+
+/// The `*_10.png` pair names of a KITTI 2015 root (image_2 / image_3), sorted; nothing is read.
+pub fn kitti_names(root: &Path) -> Result<Vec<String>> {
     let dir = root.join("image_2");
     let rd = std::fs::read_dir(&dir).map_err(|e| Error::Io { path: dir.display().to_string(), msg: e.to_string() })?;
     let mut names: Vec<String> =
         rd.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| n.ends_with("_10.png")).collect();
     names.sort();
-    let mut out = Vec::new();
-    for n in names {
-        let p = |sub: &str| -> PathBuf { root.join(sub).join(&n) };
-        let (left, right) = (image::read_rgb(p("image_2"))?, image::read_rgb(p("image_3"))?);
-        check_pair(&n, &left, &right)?;
-        let disparity = if p("disp_occ_0").is_file() { Some(image::read_kitti_disparity(p("disp_occ_0"))?) } else { None };
-        let nonoccluded = if p("disp_noc_0").is_file() {
-            Some(image::read_kitti_disparity(p("disp_noc_0"))?.data.iter().map(|v| v.is_finite() as u8 as f32).collect())
-        } else {
-            None
-        };
-        out.push(StereoSample {
-            name: n.trim_end_matches(".png").to_string(),
-            left,
-            right,
-            disparity,
-            nonoccluded,
-            normals: None,
-            intrinsics: None,
-        });
-    }
-    if out.is_empty() {
+    if names.is_empty() {
         return Err(Error::Format {
             path: dir.display().to_string(),
             msg: "no *_10.png pairs (expected KITTI 2015's image_2 / image_3 layout)".into(),
         });
     }
-    Ok(out)
+    Ok(names)
+}
+
+/// One KITTI 2015 pair `name` (e.g. 000000_10.png) of `root` with its ground truth where present.
+pub fn read_kitti_pair(root: &Path, n: &str) -> Result<StereoSample> {
+    let p = |sub: &str| -> PathBuf { root.join(sub).join(n) };
+    let (left, right) = (image::read_rgb(p("image_2"))?, image::read_rgb(p("image_3"))?);
+    check_pair(n, &left, &right)?;
+    let disparity = if p("disp_occ_0").is_file() { Some(image::read_kitti_disparity(p("disp_occ_0"))?) } else { None };
+    let nonoccluded = if p("disp_noc_0").is_file() {
+        Some(image::read_kitti_disparity(p("disp_noc_0"))?.data.iter().map(|v| v.is_finite() as u8 as f32).collect())
+    } else {
+        None
+    };
+    Ok(StereoSample { name: n.trim_end_matches(".png").to_string(), left, right, disparity, nonoccluded, normals: None, intrinsics: None })
 }

@@ -8,7 +8,9 @@ use std::path::Path;
 
 /// Scenes `seed .. seed + count` of `gen` of size `height` x `width` into `dir/scene-NNNN/`.
 pub fn write_synthetic(dir: &Path, gen: &Generator, count: usize, height: usize, width: usize, max_disp: f32, seed: u64) -> Result<()> {
+    let mut progress = crate::progress::Progress::new("synth", count as u64, 0);
     for k in 0..count {
+        progress.set(k as u64, &format!("scene-{k:04}"));
         let p = gen.pair(height, width, max_disp, seed + k as u64);
         let d = dir.join(format!("scene-{k:04}"));
         std::fs::create_dir_all(&d).map_err(|e| Error::Io { path: d.display().to_string(), msg: e.to_string() })?;
@@ -31,5 +33,6 @@ pub fn write_synthetic(dir: &Path, gen: &Generator, count: usize, height: usize,
         );
         crate::io::safetensors::write_atomic(&d.join("calib.txt"), calib.as_bytes())?;
     }
+    progress.set(count as u64, "done");
     Ok(())
 }

@@ -461,8 +461,12 @@ impl Log {
             .map_err(|e| Error::Io { path: path.display().to_string(), msg: e.to_string() })?;
         Ok(Log(f))
     }
-    pub(crate) fn line(&mut self, s: String) {
-        eprintln!("{s}");
+    /// Appends `s` to train.log and prints it (above the progress bar when there is one).
+    pub(crate) fn line(&mut self, s: String, progress: Option<&crate::progress::Progress>) {
+        match progress {
+            Some(p) => p.println(&s),
+            None => eprintln!("{s}"),
+        }
         let _ = writeln!(self.0, "{s}");
     }
 }
@@ -488,7 +492,11 @@ pub(crate) fn run(dev: &Device, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn 
     let mut log = Log::open(&a.out)?;
     let count: usize = stage.groups().iter().map(|g| g.params.num_elements()).sum();
     let first = stage.groups()[0].opt.step as usize;
-    log.line(format!("train {:?}: {count} trained params, {} steps from step {first}, config {}", c.stage, c.steps, a.config.display()));
+    log.line(
+        format!("train {:?}: {count} trained params, {} steps from step {first}, config {}", c.stage, c.steps, a.config.display()),
+        None,
+    );
+    let mut progress = crate::progress::Progress::new("step", c.steps as u64, first as u64);
     let t0 = Instant::now();
     let mut ema = None;
     let profile_step: Option<usize> = std::env::var("GEOSTEREO_PROFILE_STEP").ok().and_then(|v| v.parse().ok());
@@ -527,25 +535,28 @@ pub(crate) fn run(dev: &Device, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn 
         let done = step + 1;
         let rate = (done - first) as f64 / t0.elapsed().as_secs_f64().max(1e-9);
         let eta = (c.steps - done) as f64 / rate.max(1e-9);
-        eprint!("\rstep {done}/{} loss {:.4} {:.2} it/s ETA {:.0} s   ", c.steps, ema.unwrap_or(v), rate, eta);
+        progress.set(done as u64, &format!("loss {:.4} {rate:.2} it/s ETA {eta:.0} s", ema.unwrap_or(v)));
         if done.is_multiple_of(c.val_every) || done == c.steps {
             let m = stage.validate(dev, c)?;
-            eprintln!();
             let metrics: Vec<String> = m.iter().map(|(k, v)| format!("{k} {v:.3}")).collect();
-            log.line(format!(
-                "step {done} loss {:.4} lr {:.2e} {} ({:.1} s)",
-                ema.unwrap_or(v),
-                lr_at(c, step),
-                metrics.join(" "),
-                t0.elapsed().as_secs_f64()
-            ));
+            log.line(
+                format!(
+                    "step {done} loss {:.4} lr {:.2e} {} ({:.1} s)",
+                    ema.unwrap_or(v),
+                    lr_at(c, step),
+                    metrics.join(" "),
+                    t0.elapsed().as_secs_f64()
+                ),
+                Some(&progress),
+            );
         }
         if done.is_multiple_of(c.checkpoint_every) || done == c.steps {
             checkpoint::save(&ckpt, stage.groups())?;
         }
     }
+    progress.finish();
     stage.export(&a.out)?;
-    log.line(format!("done: model folder {}", a.out.display()));
+    log.line(format!("done: model folder {}", a.out.display()), None);
     Ok(())
 }
 
