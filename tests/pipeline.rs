@@ -39,6 +39,7 @@ fn predict_writes_every_output_for_an_odd_sized_pair_and_refuses_bad_input() {
         intrinsics: Some(d.join("K.txt")),
         out: d.join(out),
         ascii_ply: true,
+        overview: false,
         options: Options { z_far: 100.0, ..Default::default() },
     };
     let r = predict(&dev, &args("out")).unwrap();
@@ -138,25 +139,54 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
     let w = Some(d.join("w.safetensors"));
     let r = eval(
         &dev,
-        &EvalArgs { data: "synthetic:2".into(), weights: w.clone(), stereo_only: false, normal_downscale: None, max_disp: None },
+        &EvalArgs {
+            data: "synthetic:2".into(),
+            weights: w.clone(),
+            stereo_only: false,
+            normal_downscale: None,
+            max_disp: None,
+            out: Some(d.join("maps")),
+        },
     )
     .unwrap();
     assert_eq!(r.len(), 2);
     assert!(r.iter().all(|s| s.all.pixels == 256 * 384 && s.noc.is_some_and(|n| n.pixels < s.all.pixels)));
     assert!(table(&r).contains("synthetic-1") && json(&r).starts_with("[{\"scene\": \"synthetic-0\""));
+    // --out: the summary as printed, and each scene's maps at the scene's size.
+    assert_eq!(std::fs::read_to_string(d.join("maps/summary.txt")).unwrap(), table(&r));
+    assert_eq!(std::fs::read_to_string(d.join("maps/summary.json")).unwrap(), json(&r) + "\n");
+    for f in ["disparity", "disparity_error", "bad_pixels", "normal_init_error"] {
+        let m = img::read_rgb(d.join(format!("maps/synthetic-1/{f}.png"))).unwrap();
+        assert_eq!((m.height, m.width), (256, 384), "{f}");
+    }
+    // The D1 outliers are red exactly where the metric counts them (an untrained branch has many).
+    let bad = img::read_rgb(d.join("maps/synthetic-0/bad_pixels.png")).unwrap();
+    let hw = 256 * 384;
+    let red = (0..hw).filter(|&i| bad.data[i] == 1.0 && bad.data[2 * hw + i] < 0.5).count();
+    assert_eq!(red as f64, (r[0].all.d1 / 100.0 * r[0].all.pixels as f64).round(), "red pixels vs D1 all");
     // The bundled Motorcycle scene reads as a Middlebury folder; it has no mask0nocc.png, so the
     // non-occluded pixels come from the disparity's z-buffer (most of them, not all).
     let mb = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/example/motorcycle");
     let r = eval(
         &dev,
-        &EvalArgs { data: mb.display().to_string(), weights: w.clone(), stereo_only: false, normal_downscale: None, max_disp: None },
+        &EvalArgs {
+            data: mb.display().to_string(),
+            weights: w.clone(),
+            stereo_only: false,
+            normal_downscale: None,
+            max_disp: None,
+            out: None,
+        },
     )
     .unwrap();
     assert_eq!(r[0].name, "motorcycle");
     assert!(r[0].noc.is_some_and(|n| n.pixels < r[0].all.pixels && n.pixels > r[0].all.pixels * 3 / 4));
     assert!(r[0].all.pixels > 300_000 && r[0].all.epe.is_finite());
     assert!(matches!(
-        eval(&dev, &EvalArgs { data: d.display().to_string(), weights: w, stereo_only: false, normal_downscale: None, max_disp: None }),
+        eval(
+            &dev,
+            &EvalArgs { data: d.display().to_string(), weights: w, stereo_only: false, normal_downscale: None, max_disp: None, out: None }
+        ),
         Err(Error::Format { .. })
     ));
     std::fs::remove_dir_all(&d).unwrap();
@@ -185,6 +215,7 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
             stereo_only: false,
             normal_downscale: None,
             max_disp: None,
+            out: None,
         },
     )
     .unwrap();
@@ -209,8 +240,11 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
 fn the_bundled_model_is_used_by_default_and_matches_synthetic_disparity() {
     use geostereo::cli::eval::{eval, EvalArgs};
     let dev = device();
-    let r = eval(&dev, &EvalArgs { data: "synthetic:3".into(), weights: None, stereo_only: false, normal_downscale: None, max_disp: None })
-        .unwrap();
+    let r = eval(
+        &dev,
+        &EvalArgs { data: "synthetic:3".into(), weights: None, stereo_only: false, normal_downscale: None, max_disp: None, out: None },
+    )
+    .unwrap();
     let mean = |f: &dyn Fn(&geostereo::cli::eval::SceneResult) -> f64| r.iter().map(f).sum::<f64>() / r.len() as f64;
     let epe = mean(&|s| s.noc.unwrap().epe);
     assert!(epe < 1.0, "the bundled model's non-occluded EPE on synthetic scenes is {epe} px");
@@ -329,6 +363,7 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
         intrinsics: None,
         out: d.join("out"),
         ascii_ply: false,
+        overview: false,
         options: Options { z_far: 100.0, ..Default::default() },
     };
     let normals_at = |sampling: Sampling, normal_downscale: Option<usize>, out: &str| {
@@ -383,7 +418,14 @@ fn training_configs_name_what_is_missing() {
     use geostereo::cli::eval::{eval, EvalArgs};
     let e = eval(
         &device(),
-        &EvalArgs { data: "synthetic:2:clouds".into(), weights: None, stereo_only: true, normal_downscale: None, max_disp: None },
+        &EvalArgs {
+            data: "synthetic:2:clouds".into(),
+            weights: None,
+            stereo_only: true,
+            normal_downscale: None,
+            max_disp: None,
+            out: None,
+        },
     );
     assert!(matches!(e, Err(Error::Argument { msg, .. }) if msg.contains("clouds")));
     std::fs::remove_dir_all(&d).unwrap();
@@ -497,9 +539,15 @@ fn the_library_api_predicts_what_the_cli_writes_and_names_bad_input() {
         intrinsics: Some(d.join("K.txt")),
         out: d.join("out"),
         ascii_ply: false,
+        overview: true,
         options: Options::default(),
     };
     predict(&dev, &a).unwrap();
+    // The overview: left | disparity | normals | N_init, the left image first.
+    let ov = img::read_rgb(d.join("out/overview.png")).unwrap();
+    assert_eq!((ov.height, ov.width), (45, 4 * 70));
+    let l8 = img::read_rgb(d.join("l.png")).unwrap();
+    assert_eq!(ov.data[..70], l8.data[..70]);
     let model = GeoStereo::load_on(&dev, geostereo::pipeline::BUNDLED).unwrap();
     let (l, r) = (img::read_rgb(d.join("l.png")).unwrap(), img::read_rgb(d.join("r.png")).unwrap());
     let o = Options { intrinsics: Some(Intrinsics::load(d.join("K.txt")).unwrap()), ..Default::default() };

@@ -12,15 +12,16 @@ const USAGE: &str = "usage:
   geostereo info [--json]
   geostereo kernel --list
   geostereo kernel OP --in in.safetensors --out out.safetensors [--attr KEY=VALUE ...] [--grad-out g.safetensors]
-  geostereo predict --left L.png --right R.png [--weights W] [--intrinsics K.txt|calib.txt] [--out DIR] [--z-far METRES] [--ascii]
+  geostereo predict --left L.png --right R.png [--weights W] [--intrinsics K.txt|calib.txt] [--out DIR] [--z-far METRES] [--ascii] [--overview]
                     [--normal-steps N [--normal-seed S]] [--normal-downscale auto|1|2|4|8] [--max-disp PX] [--stereo-only]
       --max-disp beyond the stereo branch's range runs it on the pair downscaled by a power of 2 (at most 8);
       the normal branch predicts in one deterministic step; --normal-steps N samples the paper's DDIM over N steps from noise seeded by S;
       it runs on the pair downscaled by --normal-downscale (auto: to a larger side <= 400 px), its normals upsampled back
       disparity.pfm/.png, normals.pfm/.png (the normal branch of W's folder when it has one; normals_init.* = N_init),
-      and with intrinsics depth.pfm and points.ply (bundled model by default)
-  geostereo eval --data DIR|synthetic:N[:KIND] [--weights W] [--stereo-only] [--normal-downscale auto|1|2|4|8] [--max-disp PX] [--json]
-      EPE, D1, bad-2 (all / non-occluded) on Middlebury or KITTI folders or generated scenes (rendered up to --max-disp)
+      and with intrinsics depth.pfm and points.ply (bundled model by default); --overview: overview.png (left | disparity | normals | N_init)
+  geostereo eval --data DIR|synthetic:N[:KIND] [--weights W] [--stereo-only] [--normal-downscale auto|1|2|4|8] [--max-disp PX] [--json] [--out DIR]
+      EPE, D1, bad-2 (all / non-occluded) on Middlebury or KITTI folders or generated scenes (rendered up to --max-disp);
+      --out DIR: per-scene error maps (disparity error, D1 outliers, normal angular errors) and summary.txt / summary.json
   geostereo synth --out DIR --count N [--kind scenes|easy|hard|dense|plane-box] [--height 256] [--width 384] [--max-disp 64] [--seed 0]
       writes N generated scenes (Middlebury layout plus normals0.pfm) for eval and other tools
   geostereo train --config train.json [--out DIR] [--resume]
@@ -165,6 +166,7 @@ fn predict(args: &[String]) -> Result<(), Fail> {
         intrinsics: None,
         out: "out".into(),
         ascii_ply: false,
+        overview: false,
         options: Default::default(),
     };
     let (mut steps, mut seed) = (None, None);
@@ -177,6 +179,10 @@ fn predict(args: &[String]) -> Result<(), Fail> {
         }
         if flag == "--ascii" {
             a.ascii_ply = true;
+            continue;
+        }
+        if flag == "--overview" {
+            a.overview = true;
             continue;
         }
         let v = it.next().cloned().ok_or_else(|| Fail::Usage(format!("predict: {flag} needs a value")))?;
@@ -249,6 +255,7 @@ fn eval(args: &[String]) -> Result<(), Fail> {
             "--weights" => a.weights = Some(v.into()),
             "--normal-downscale" => a.normal_downscale = downscale("eval", &v)?,
             "--max-disp" => a.max_disp = Some(max_disp("eval", &v)?),
+            "--out" => a.out = Some(v.into()),
             other => return Err(Fail::Usage(format!("eval: unknown flag {other}\n{USAGE}"))),
         }
     }

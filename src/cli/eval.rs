@@ -6,7 +6,7 @@ use crate::error::{Error, Result};
 use crate::eval::metrics::{self, DisparityMetrics, NormalMetrics};
 use crate::eval::pseudo_normals;
 use crate::io::pfm::FloatImage;
-use crate::pipeline::{infer, weights_or_bundled, Model, Options};
+use crate::pipeline::{infer, weights_or_bundled, Inference, Model, Options};
 use crate::Device;
 use std::path::{Path, PathBuf};
 
@@ -23,6 +23,56 @@ pub struct EvalArgs {
     /// The largest disparity, as predict's `--max-disp`; generated scenes are rendered with
     /// disparities up to it (None: the stereo branch's range).
     pub max_disp: Option<usize>,
+    /// Writes per-scene pictures (`maps`) and the summary (table and JSON) into this folder.
+    pub out: Option<PathBuf>,
+}
+
+/// The largest disparity error and angular error the error maps show (the colour map's top).
+pub const MAP_MAX_PX: f32 = 4.0;
+pub const MAP_MAX_DEG: f32 = 60.0;
+
+/// One scene's pictures in `dir`: the predicted disparity, |d - gt| (0 .. `MAP_MAX_PX`, black
+/// where there is no ground truth), the D1 outliers in red over the grey left image, and the
+/// angular errors of N_init and the normal branch (0 .. `MAP_MAX_DEG`) where there are normals.
+fn maps(
+    dir: &Path,
+    s: &middlebury::StereoSample,
+    inf: &Inference,
+    gt: &FloatImage,
+    normals: Option<(&[f32], Option<&[f32]>)>,
+) -> Result<()> {
+    use crate::io::image::{disparity_rgb, write_disparity_png, write_rgb};
+    std::fs::create_dir_all(dir).map_err(|e| Error::Io { path: dir.display().to_string(), msg: e.to_string() })?;
+    let (h, w) = (gt.height, gt.width);
+    let one = |data: Vec<f32>| FloatImage { channels: 1, height: h, width: w, data };
+    write_disparity_png(dir.join("disparity.png"), &one(inf.disparity.clone()), None)?;
+    let err = metrics::disparity_error_map(&inf.disparity, &gt.data);
+    write_rgb(dir.join("disparity_error.png"), &disparity_rgb(&one(err.clone()), Some(MAP_MAX_PX)))?;
+    let hw = h * w;
+    let mut bad = vec![0.0; 3 * hw];
+    for i in 0..hw {
+        let grey = (0..3).map(|c| s.left.data[c * hw + i]).sum::<f32>() / 3.0 * 0.6;
+        let outlier = !err[i].is_nan() && metrics::is_d1_outlier(err[i] as f64, gt.data[i]);
+        let rgb = if outlier {
+            [1.0, 0.1, 0.1]
+        } else if err[i].is_nan() {
+            [0.0; 3]
+        } else {
+            [grey; 3]
+        };
+        for c in 0..3 {
+            bad[c * hw + i] = rgb[c];
+        }
+    }
+    write_rgb(dir.join("bad_pixels.png"), &FloatImage { channels: 3, height: h, width: w, data: bad })?;
+    if let Some((g, mask)) = normals {
+        let angle = |n: &[f32]| disparity_rgb(&one(metrics::angular_error_map(n, g, mask)), Some(MAP_MAX_DEG));
+        write_rgb(dir.join("normal_init_error.png"), &angle(&inf.n_init))?;
+        if let Some(n) = &inf.normals {
+            write_rgb(dir.join("normal_error.png"), &angle(n))?;
+        }
+    }
+    Ok(())
 }
 
 pub struct SceneResult {
@@ -150,6 +200,9 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
             (None, Some((n, m))) => (Some(n), Some(m.as_slice())),
             _ => (None, None),
         };
+        if let Some(out) = &a.out {
+            maps(&out.join(&s.name), &s, &inf, gt, gt_n.map(|g| (g.as_slice(), mask)))?;
+        }
         let n_init = gt_n.map(|g| metrics::normals(&inf.n_init, g, mask));
         let normals = gt_n.zip(inf.normals.as_ref()).map(|(g, n)| metrics::normals(n, g, mask));
         out.push(SceneResult { name: s.name.clone(), all, noc, n_init, normals, pseudo_normals: pseudo.is_some() });
@@ -158,6 +211,10 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
     progress.finish();
     if out.is_empty() {
         return Err(Error::Format { path: a.data.clone(), msg: "no scene with a ground-truth disparity".into() });
+    }
+    if let Some(dir) = &a.out {
+        crate::io::safetensors::write_atomic(&dir.join("summary.txt"), table(&out).as_bytes())?;
+        crate::io::safetensors::write_atomic(&dir.join("summary.json"), (json(&out) + "\n").as_bytes())?;
     }
     Ok(out)
 }

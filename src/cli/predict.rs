@@ -21,6 +21,8 @@ pub struct PredictArgs {
     pub intrinsics: Option<PathBuf>,
     pub out: PathBuf,
     pub ascii_ply: bool,
+    /// Also write overview.png: left | disparity | normals (| N_init beside the branch's).
+    pub overview: bool,
     /// How to run the model (its `intrinsics` come from the file above).
     pub options: Options,
 }
@@ -76,6 +78,12 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
     if p.from_normal_branch {
         pfm::write(out("normals_init.pfm"), &p.normals_init)?;
         image::write_normals_png(out("normals_init.png"), &p.normals_init)?;
+    }
+    if a.overview {
+        let (d, n) = (image::disparity_rgb(&p.disparity, Some(p.max_disp)), image::normals_rgb(&p.normals));
+        let n0 = image::normals_rgb(&p.normals_init);
+        let parts: Vec<&pfm::FloatImage> = if p.from_normal_branch { vec![&left, &d, &n, &n0] } else { vec![&left, &d, &n] };
+        image::write_rgb(out("overview.png"), &image::hconcat(&parts)?)?;
     }
     if let (Some(depth), Some(points)) = (&p.depth, &p.points) {
         pfm::write(out("depth.pfm"), depth)?;

@@ -88,22 +88,58 @@ fn colour(t: f32) -> [f32; 3] {
     [0, 1, 2].map(|c| MAP[i][c] * (1.0 - f) + MAP[i + 1][c] * f)
 }
 
-/// Colour-maps a disparity map (1, H, W) over [0, max] (max: the largest finite value when None);
-/// invalid (non-finite) pixels are black.
-pub fn write_disparity_png(path: impl AsRef<Path>, disp: &FloatImage, max: Option<f32>) -> Result<()> {
+/// A disparity map (1, H, W) colour-mapped over [0, max] (max: the largest finite value when
+/// None) as (3, H, W) in [0, 1]; invalid (non-finite) pixels are black. Error maps use it too.
+pub fn disparity_rgb(disp: &FloatImage, max: Option<f32>) -> FloatImage {
     let top = max.unwrap_or_else(|| disp.data.iter().filter(|v| v.is_finite()).fold(1e-6f32, |m, v| m.max(*v)));
-    let mut rgb = Vec::with_capacity(3 * disp.data.len());
-    for &d in &disp.data {
+    let hw = disp.data.len();
+    let mut data = vec![0.0; 3 * hw];
+    for (i, &d) in disp.data.iter().enumerate() {
         let c = if d.is_finite() { colour(d / top) } else { [0.0; 3] };
-        rgb.extend(c.map(|v| (v * 255.0).round() as u8));
+        for k in 0..3 {
+            data[k * hw + i] = c[k];
+        }
     }
-    write_rgb8(path.as_ref(), disp.width, disp.height, rgb)
+    FloatImage { channels: 3, height: disp.height, width: disp.width, data }
+}
+
+/// Unit normals (3, H, W) as colours (n + 1) / 2, R = x, G = y, B = z.
+pub fn normals_rgb(n: &FloatImage) -> FloatImage {
+    FloatImage { data: n.data.iter().map(|v| (v + 1.0) / 2.0).collect(), ..n.clone() }
+}
+
+/// RGB images (3, H, W) of one height side by side.
+pub fn hconcat(images: &[&FloatImage]) -> Result<FloatImage> {
+    let h = images.first().map_or(0, |i| i.height);
+    if let Some(bad) = images.iter().find(|i| i.height != h || i.channels != 3) {
+        return Err(Error::Shape {
+            op: "png".into(),
+            msg: format!("side-by-side images must be 3 x {h} x W, got {} x {} x {}", bad.channels, bad.height, bad.width),
+        });
+    }
+    let w: usize = images.iter().map(|i| i.width).sum();
+    let mut data = vec![0.0; 3 * h * w];
+    let mut x0 = 0;
+    for im in images {
+        for c in 0..3 {
+            for y in 0..h {
+                let src = &im.data[(c * h + y) * im.width..(c * h + y + 1) * im.width];
+                data[(c * h + y) * w + x0..(c * h + y) * w + x0 + im.width].copy_from_slice(src);
+            }
+        }
+        x0 += im.width;
+    }
+    Ok(FloatImage { channels: 3, height: h, width: w, data })
+}
+
+/// Colour-maps a disparity map (1, H, W) over [0, max] into a PNG (see `disparity_rgb`).
+pub fn write_disparity_png(path: impl AsRef<Path>, disp: &FloatImage, max: Option<f32>) -> Result<()> {
+    write_rgb(path, &disparity_rgb(disp, max))
 }
 
 /// Writes unit normals (3, H, W) as round(255 (n + 1) / 2) per component, R = x, G = y, B = z.
 pub fn write_normals_png(path: impl AsRef<Path>, n: &FloatImage) -> Result<()> {
-    let mapped = FloatImage { data: n.data.iter().map(|v| (v + 1.0) / 2.0).collect(), ..n.clone() };
-    write_rgb(path, &mapped)
+    write_rgb(path, &normals_rgb(n))
 }
 
 /// A normal map (3, H, W) from .pfm (3 channels), .npy ((H, W, 3) or (3, H, W)) or .png
