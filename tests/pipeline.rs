@@ -322,6 +322,13 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
     let (u, _) = st::read(d.join("normal/normal/unet/diffusion_pytorch_model.safetensors")).unwrap();
     assert!(u["conv_out.weight"].data.iter().any(|v| *v != 0.0), "the residual U-Net's conv_out did not train");
     let log = std::fs::read_to_string(d.join("normal/train.log")).unwrap();
+    // The learning curves beside the log: one 180-px panel per series (loss and 4 validation metrics).
+    let series = geostereo::train::plot::series(&log);
+    let names: Vec<&str> = series.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(names, ["loss", "val_epe", "val_n_init_deg", "val_normal_deg", "val_vae_reconstruction_deg"]);
+    assert!(series.iter().all(|(_, s)| s.iter().map(|p| p.0).collect::<Vec<_>>() == [2.0]), "{series:?}");
+    let curves = img::read_rgb(d.join("normal/learning_curves.png")).unwrap();
+    assert_eq!((curves.height, curves.width), (5 * 180, 720));
     assert!(log.contains("val_normal_deg") && log.contains("val_n_init_deg") && log.contains("val_vae_reconstruction_deg"), "{log}");
     // The normal stage trained the decoder and left the encoder as the vae stage wrote it.
     let vae_file = "normal/vae/diffusion_pytorch_model.safetensors";

@@ -11,6 +11,7 @@
 pub mod augment;
 pub mod checkpoint;
 pub mod normal;
+pub mod plot;
 
 use crate::data::scene::{Generator, SceneConfig};
 use crate::data::synthetic::Pair;
@@ -549,6 +550,7 @@ pub(crate) fn run(dev: &Device, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn 
                 ),
                 Some(&progress),
             );
+            plot::write(&a.out)?;
         }
         if done.is_multiple_of(c.checkpoint_every) || done == c.steps {
             checkpoint::save(&ckpt, stage.groups())?;
