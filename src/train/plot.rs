@@ -156,8 +156,8 @@ pub fn draw(series: &[(String, Vec<(f64, f64)>)]) -> FloatImage {
         cv.text(px0 as i64, (y0 + 6.0) as i64, name, 3, ink);
         cv.text(4, py0 as i64, &label(v1), 2, ink);
         cv.text(4, (py1 - 10.0) as i64, &label(v0), 2, ink);
-        cv.text(px0 as i64, (py1 + 8.0) as i64, &label(s0), 2, ink);
-        let last = label(s1);
+        cv.text(px0 as i64, (py1 + 8.0) as i64, &format!("{s0:.0}"), 2, ink);
+        let last = format!("{s1:.0}");
         cv.text((px1 - 8.0 * last.len() as f64) as i64, (py1 + 8.0) as i64, &last, 2, ink);
         for p in pts.windows(2) {
             cv.line(to(p[0]), to(p[1]), blue);
