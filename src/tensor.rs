@@ -1,6 +1,6 @@
 //! The tensor handle: shape, device, and either a pending graph node or a ready pooled buffer.
 //! Tensors are lazy: an op records a node; nothing runs until a result is read or `Device::run`
-//! realizes it. Layout is always contiguous row-major f32.
+//! realizes it. Layout is always contiguous row-major; the storage is f32 or f16 (`DType`).
 use crate::error::{shape_err, Error, Result};
 use crate::gpu::{BufKind, Device, PooledBuffer};
 use crate::graph::{exec, Kernel};
