@@ -182,6 +182,8 @@ pub struct Inference {
     pub n_init: Vec<f32>,
     /// The normal branch's normals (None without one, or when the plan skips it).
     pub normals: Option<Vec<f32>>,
+    /// The disparity range the plan covered, in input pixels.
+    pub max_disp: f32,
 }
 
 /// The model's graph on a padded pair (1, 3, H, W) (H, W multiples of `size_multiple`), recorded
@@ -280,7 +282,12 @@ pub fn infer(dev: &Device, m: &Model, left: &FloatImage, right: &FloatImage, o: 
     let crop = |x: Tensor| x.slice(2, 0, h as i64, 1)?.slice(3, 0, w as i64, 1);
     let outs = dev.no_grad(|| -> Result<Vec<Tensor>> { forward_at(dev, m, &l, &r, &plan)?.into_iter().map(crop).collect() })?;
     let mut v = dev.read(&outs.iter().collect::<Vec<_>>())?.into_iter();
-    Ok(Inference { disparity: v.next().expect("disparity"), n_init: v.next().expect("N_init"), normals: v.next() })
+    Ok(Inference {
+        disparity: v.next().expect("disparity"),
+        n_init: v.next().expect("N_init"),
+        normals: v.next(),
+        max_disp: plan.max_disp(m),
+    })
 }
 
 /// Everything predicted for one pair, at the input's size.
@@ -367,7 +374,7 @@ impl GeoStereo {
             }
             None => (None, None),
         };
-        let max_disp = Plan::new(&self.model, o, h, w)?.max_disp(&self.model);
+        let max_disp = inf.max_disp;
         Ok(Prediction {
             disparity: im(1, inf.disparity),
             normals,
