@@ -488,31 +488,36 @@ fn fmt_row(r: &Row) -> String {
     format!("{:<16} {:<32} {:>10.3} {:>10} {:>10} {:>8} {:>9.1}", r.name, r.shape, r.ms, gf, gb, pct, r.peak_mib)
 }
 
+/// geostereo-bench: each case's time, GFLOP/s, GB/s and share of this device's measured peak.
+#[derive(clap::Parser)]
+#[command(name = "geostereo-bench", version)]
+struct BenchArgs {
+    /// One JSON object instead of the table.
+    #[arg(long)]
+    json: bool,
+    /// A per-kernel profile (GPU timestamps) of each whole-model case.
+    #[arg(long)]
+    profile: bool,
+    /// Small shapes (CI).
+    #[arg(long)]
+    quick: bool,
+    /// Only the cases whose name contains this (the diffusion cases run only when named).
+    #[arg(long, value_name = "TEXT")]
+    filter: Option<String>,
+    /// Untimed runs before the timed ones (GPU timestamps do not include pipeline compilation,
+    /// so whole-model cases can take --warmup 0).
+    #[arg(long, value_name = "N", default_value_t = 2)]
+    warmup: usize,
+    /// Timed runs per case.
+    #[arg(long, value_name = "N", default_value_t = 5, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..))]
+    iters: usize,
+    /// The model of the whole-model cases (default: the bundled model).
+    #[arg(long, value_name = "PATH")]
+    weights: Option<std::path::PathBuf>,
+}
+
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let json = args.iter().any(|a| a == "--json");
-    let profile = args.iter().any(|a| a == "--profile");
-    let quick = args.iter().any(|a| a == "--quick");
-    let flag = |name: &str| args.iter().position(|a| a == name).and_then(|i| args.get(i + 1)).cloned();
-    let filter = flag("--filter");
-    // Warm-up runs before the timed ones (GPU timestamps do not include pipeline compilation, so
-    // whole-model cases can take --warmup 0).
-    let warmup: usize = match flag("--warmup").map(|s| s.parse()) {
-        None => 2,
-        Some(Ok(n)) => n,
-        _ => {
-            eprintln!("error: --warmup needs a non-negative integer");
-            std::process::exit(2);
-        }
-    };
-    let iters: usize = match flag("--iters").map(|s| s.parse()) {
-        None => 5,
-        Some(Ok(n)) if n > 0 => n,
-        _ => {
-            eprintln!("error: --iters needs a positive integer");
-            std::process::exit(2);
-        }
-    };
+    let BenchArgs { json, profile, quick, filter, warmup, iters, weights } = <BenchArgs as clap::Parser>::parse();
     let dev = match Device::new() {
         Ok(d) => d,
         Err(e) => {
@@ -552,7 +557,6 @@ fn main() {
     };
     let peak_gbs = c.bytes / measure(&dev, &c, iters, warmup).unwrap_or_else(|e| fail(e)).0 / 1e6;
     drop(c);
-    let weights = flag("--weights").map(std::path::PathBuf::from);
     let mut rows = Vec::new();
     let wanted = |name: &str| filter.as_ref().is_none_or(|f| name.contains(f.as_str()));
     // Kernel cases hold their inputs from the start; whole-branch cases are built one at a time.

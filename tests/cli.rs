@@ -150,7 +150,7 @@ fn module_runs_a_diffusers_folder_and_refuses_bad_calls() {
     assert_eq!(res["sample"].shape, io["decode.expected"].shape);
     std::fs::remove_file(&out).unwrap();
     for (args, word) in [
-        (vec!["unet-xl", "--model", f, "--in", i, "--out", o], "unknown module"),
+        (vec!["unet-xl", "--model", f, "--in", i, "--out", o], "invalid value 'unet-xl'"),
         (vec!["vae-decode", "--in", i, "--out", o], "--model"),
         (vec!["unet", "--model", f, "--in", i, "--out", o], "config of a AutoencoderTiny, not of a UNet2DConditionModel"),
         (vec!["tiny-vae-encode", "--model", f, "--in", i, "--out", o], "channels"),
@@ -174,8 +174,8 @@ fn predict_refuses_bad_sampling_flags() {
     let pair = ["predict", "--left", "assets/example/motorcycle/im0.png", "--right", "assets/example/motorcycle/im1.png", "--out", o];
     for (extra, needle) in [
         (&["--normal-seed", "3"][..], "--normal-seed needs --normal-steps"),
-        (&["--normal-steps", "0"][..], "--normal-steps 0 is not a positive integer"),
-        (&["--normal-steps", "2", "--normal-seed", "-1"][..], "--normal-seed -1"),
+        (&["--normal-steps", "0"][..], "'0' for '--normal-steps <N>': not a positive integer"),
+        (&["--normal-steps", "2", "--normal-seed", "-1"][..], "'-1' for '--normal-seed"),
     ] {
         let r = bin().args(pair).args(extra).output().unwrap();
         let err = String::from_utf8_lossy(&r.stderr);
@@ -195,7 +195,7 @@ fn help_prints_each_commands_usage() {
             let o = bin().args([cmd, flag]).output().unwrap();
             let out = String::from_utf8_lossy(&o.stdout);
             assert!(o.status.success(), "{cmd} {flag}: {:?}", o.status);
-            assert!(out.starts_with("usage:") && out.contains(&format!("geostereo {cmd}")), "{cmd} {flag}: {out}");
+            assert!(out.contains(&format!("Usage: geostereo {cmd}")), "{cmd} {flag}: {out}");
         }
     }
     let o = bin().args(["predict", "--left", "a.png", "--help"]).output().unwrap();
@@ -216,13 +216,13 @@ fn commands_refuse_bad_input_as_processes() {
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (vec!["predict", "--left", "absent.png", "--right", im0, "--out", &o], "absent.png"),
         (vec!["predict", "--left", &notpng, "--right", im0, "--out", &o], "not a readable image"),
-        (vec!["predict", "--left", im0, "--right", im0, "--out", &o, "--max-disp", "0"], "--max-disp 0"),
+        (vec!["predict", "--left", im0, "--right", im0, "--out", &o, "--max-disp", "0"], "'0' for '--max-disp <PX>'"),
         (vec!["train", "--config", &bad, "--out", &o], "bad.json"),
         (vec!["train", "--config", "absent.json", "--out", &o], "absent.json"),
         (vec!["eval", "--data", "synthetic:x"], "synthetic:x needs a count"),
         (vec!["eval", "--data", "absent-folder"], "absent-folder"),
-        (vec!["synth", "--out", &o, "--count", "2", "--kind", "clouds"], "unknown kind clouds"),
-        (vec!["synth", "--out", &o, "--count", "two"], "--count two"),
+        (vec!["synth", "--out", &o, "--count", "2", "--kind", "clouds"], "'clouds' for '--kind"),
+        (vec!["synth", "--out", &o, "--count", "two"], "'two' for '--count"),
     ];
     for (args, needle) in cases {
         let r = bin().args(&args).output().unwrap();

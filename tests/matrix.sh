@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test matrix (the README's test command; CI runs it): every suite as this device runs it by
 # default, then the kernel, stereo, graph and diffusion suites on the code paths that other
-# devices take:
+# devices take (after a lint stage: cargo fmt --check, clippy with warnings as errors):
 #   portable   GEOSTEREO_NO_SUBGROUPS=1: the kernels GPUs run (no subgroup-tiled variants)
 #   sg4        lavapipe at 128 bits: 4-lane subgroups, where the tiled kernels are refused
 #   sg16       lavapipe at 512 bits (Mesa >= 25, hosts with AVX-512): 16-lane subgroups
@@ -30,6 +30,13 @@ run() { # name, env assignments..., -- cargo args...
 suite_args=()
 for s in "${SUITES[@]}"; do suite_args+=(--test "$s"); done
 
+lint() { # formatting and clippy, warnings as errors
+  local t0=$SECONDS
+  if cargo fmt --all --check && cargo clippy --locked --all-targets --workspace -- -D warnings; then r=pass; else r=FAIL; fail=1; fi
+  ROWS+=("$(printf '%-10s %-40s %-5s %5d s' lint "cargo fmt --check, clippy -D warnings" "$r" $((SECONDS - t0)))")
+}
+
+lint
 run default -- 
 run portable GEOSTEREO_NO_SUBGROUPS=1 -- "${suite_args[@]}"
 run sg4 LP_NATIVE_VECTOR_WIDTH=128 -- "${suite_args[@]}"

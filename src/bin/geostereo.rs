@@ -1,36 +1,231 @@
-//! `geostereo`: info (adapter, limits, features), kernel (run one op on safetensors files),
-//! module (a diffusers-compatible U-Net, VAE or scheduler step), weights (the tensor list of a
-//! stereo branch).
-use geostereo::cli::runner;
+//! `geostereo`: the command-line tool. Each subcommand reads its files, calls the library and
+//! writes its outputs; parsing is clap's (typed values, `--help` everywhere), and every error is
+//! one line on stderr: exit 2 for a user's mistake, 1 for an engine or device failure.
+use clap::{Args, Parser, Subcommand};
+use geostereo::cli::{eval, module, predict as predict_cli, runner};
+use geostereo::data::scene::Generator;
 use geostereo::io::safetensors as st;
 use geostereo::{Device, Error};
 use std::collections::BTreeMap;
-use std::io::Write;
+use std::path::PathBuf;
 use std::process::ExitCode;
 
-const USAGE: &str = "usage:
-  geostereo info [--json]
-  geostereo kernel --list
-  geostereo kernel OP --in in.safetensors --out out.safetensors [--attr KEY=VALUE ...] [--grad-out g.safetensors]
-  geostereo predict --left L.png --right R.png [--weights W] [--intrinsics K.txt|calib.txt] [--out DIR] [--z-far METRES] [--ascii] [--overview]
-                    [--normal-steps N [--normal-seed S]] [--normal-downscale auto|1|2|4|8] [--max-disp PX] [--stereo-only]
-      --max-disp beyond the stereo branch's range runs it on the pair downscaled by a power of 2 (at most 8);
-      the normal branch predicts in one deterministic step; --normal-steps N samples the paper's DDIM over N steps from noise seeded by S;
-      it runs on the pair downscaled by --normal-downscale (auto: to a larger side <= 400 px), its normals upsampled back
-      disparity.pfm/.png, normals.pfm/.png (the normal branch of W's folder when it has one; normals_init.* = N_init),
-      and with intrinsics depth.pfm and points.ply (bundled model by default); --overview: overview.png (left | disparity | normals | N_init)
-  geostereo eval --data DIR|synthetic:N[:KIND] [--weights W] [--stereo-only] [--normal-downscale auto|1|2|4|8] [--max-disp PX] [--json] [--out DIR]
-      EPE, D1, bad-2 (all / non-occluded) on Middlebury or KITTI folders or generated scenes (rendered up to --max-disp);
-      --out DIR: per-scene error maps (disparity error, D1 outliers, normal angular errors) and summary.txt / summary.json
-  geostereo synth --out DIR --count N [--kind scenes|easy|hard|dense|plane-box] [--height 256] [--width 384] [--max-disp 64] [--seed 0]
-      writes N generated scenes (Middlebury layout plus normals0.pfm) for eval and other tools
-  geostereo train --config train.json [--out DIR] [--resume]
-      trains a stereo branch on seeded synthetic pairs; checkpoint.safetensors, stereo.safetensors, train.log in DIR
-  geostereo module unet|vae-encode|vae-decode|tiny-vae-encode|tiny-vae-decode --model DIR --in in.safetensors --out out.safetensors [--tile N]
-  geostereo module ddim --config scheduler_config.json --in in.safetensors --out out.safetensors [--steps N]
-      runs one diffusers-compatible module (inputs and outputs named as diffusers' arguments)
-  geostereo weights (--branch light|foundation --size tiny|small | --config FILE) [--config-out FILE]
-      lists the tensors (name, shape, dtype) of a stereo branch's weights file";
+#[derive(Parser)]
+#[command(name = "geostereo", version, about = "GeoStereo: stereo disparity, surface normals, depth and point clouds on wgpu")]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Prints the adapter, its backend, limits and features.
+    Info {
+        /// As one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Runs one kernel (forward, and backward with --grad-out) on tensors in a safetensors file.
+    Kernel(KernelCmd),
+    /// Predicts disparity, normals, depth and a point cloud from a rectified stereo pair.
+    Predict(PredictCmd),
+    /// EPE, D1 and bad-2 (all / non-occluded) and normal angular errors on a dataset.
+    Eval(EvalCmd),
+    /// Writes generated scenes (Middlebury layout plus normals0.pfm) for eval and other tools.
+    Synth(SynthCmd),
+    /// Trains a model stage from a JSON config (checkpoint.safetensors, train.log and the model in --out).
+    Train(TrainCmd),
+    /// Runs one diffusers-compatible module (inputs and outputs named as diffusers' arguments).
+    Module(ModuleCmd),
+    /// Lists the tensors (name, shape, dtype) of a stereo branch's weights file.
+    Weights(WeightsCmd),
+}
+
+#[derive(Args)]
+struct KernelCmd {
+    /// The op, with PyTorch's name (see --list).
+    #[arg(required_unless_present = "list")]
+    op: Option<String>,
+    /// Lists every op with its inputs and attributes.
+    #[arg(long, exclusive = true)]
+    list: bool,
+    /// Input tensors, named as PyTorch's arguments (input, other, weight, ...).
+    #[arg(long = "in", value_name = "FILE", required_unless_present = "list")]
+    input: Option<PathBuf>,
+    /// Where the outputs go (`output`, and the gradients `grad_<input>` with --grad-out).
+    #[arg(long, value_name = "FILE", required_unless_present = "list")]
+    out: Option<PathBuf>,
+    /// A keyword argument, as PyTorch spells it (dim=1, stride=2,2, ...).
+    #[arg(long = "attr", value_name = "KEY=VALUE", value_parser = key_value)]
+    attrs: Vec<(String, String)>,
+    /// The gradient of the output (one tensor named `output`): runs the backward pass too.
+    #[arg(long, value_name = "FILE")]
+    grad_out: Option<PathBuf>,
+}
+
+/// The normal branch's and the stereo branch's options shared by predict and eval.
+#[derive(Args)]
+struct ModelOpts {
+    /// A model folder, a stereo weights file or a training checkpoint (default: the bundled model).
+    #[arg(long, value_name = "PATH")]
+    weights: Option<PathBuf>,
+    /// The stereo branch alone (normals: N_init, the normals of the disparity).
+    #[arg(long)]
+    stereo_only: bool,
+    /// The normal branch runs on the pair downscaled by this factor (auto: to a larger side <= 400 px),
+    /// its normals upsampled back.
+    #[arg(long, value_name = "auto|1|2|4|8", default_value = "auto", value_parser = downscale)]
+    normal_downscale: Downscale,
+    /// The largest disparity; beyond the stereo branch's range the pair is downscaled by a power of 2 (at most 8).
+    #[arg(long, value_name = "PX", value_parser = positive)]
+    max_disp: Option<usize>,
+}
+
+#[derive(Args)]
+struct PredictCmd {
+    /// The left image (PNG 8/16 bit or JPEG; grey and RGBA are read as RGB).
+    #[arg(long, value_name = "FILE")]
+    left: PathBuf,
+    /// The right image, the same size as the left.
+    #[arg(long, value_name = "FILE")]
+    right: PathBuf,
+    /// Camera intrinsics (K.txt or Middlebury's calib.txt): adds depth.pfm and points.ply.
+    #[arg(long, value_name = "FILE")]
+    intrinsics: Option<PathBuf>,
+    /// The output folder: disparity.pfm/.png, normals.pfm/.png, normals_init.pfm/.png, depth.pfm, points.ply.
+    #[arg(long, value_name = "DIR", default_value = "out")]
+    out: PathBuf,
+    /// Points farther than this are left out of points.ply.
+    #[arg(long, value_name = "METRES", value_parser = positive_f32)]
+    z_far: Option<f32>,
+    /// points.ply as text instead of binary.
+    #[arg(long = "ascii")]
+    ascii_ply: bool,
+    /// Also writes overview.png (left | disparity | normals | N_init).
+    #[arg(long)]
+    overview: bool,
+    /// Samples the paper's DDIM over N steps from seeded noise (default: one deterministic x0 step).
+    #[arg(long, value_name = "N", value_parser = positive)]
+    normal_steps: Option<usize>,
+    /// The noise seed of --normal-steps.
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    normal_seed: Option<u64>,
+    #[command(flatten)]
+    model: ModelOpts,
+}
+
+#[derive(Args)]
+struct EvalCmd {
+    /// A Middlebury scene folder, a folder of them, a KITTI root (image_2 / image_3), or
+    /// synthetic:N[:KIND] for N held-out generated scenes.
+    #[arg(long, value_name = "DIR|synthetic:N[:KIND]")]
+    data: String,
+    /// Prints the summary as JSON.
+    #[arg(long)]
+    json: bool,
+    /// Writes per-scene error maps (disparity error, D1 outliers, normal angular errors) and summary.txt / .json.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    #[command(flatten)]
+    model: ModelOpts,
+}
+
+#[derive(Args)]
+struct SynthCmd {
+    /// The output folder (one Middlebury-style folder per scene).
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// How many scenes.
+    #[arg(long, value_name = "N")]
+    count: usize,
+    /// The scene generator.
+    #[arg(long, default_value = "scenes", value_parser = clap::builder::PossibleValuesParser::new(Generator::NAMES))]
+    kind: String,
+    #[arg(long, default_value_t = 256, value_parser = at_least_8)]
+    height: usize,
+    #[arg(long, default_value_t = 384, value_parser = at_least_8)]
+    width: usize,
+    /// The largest disparity rendered, in pixels.
+    #[arg(long, value_name = "PX", default_value_t = 64, value_parser = at_least_8)]
+    max_disp: usize,
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+}
+
+#[derive(Args)]
+struct TrainCmd {
+    /// The training config (JSON; see assets/training/*/train.json).
+    #[arg(long, value_name = "FILE")]
+    config: PathBuf,
+    /// The run folder.
+    #[arg(long, value_name = "DIR", default_value = "train-out")]
+    out: PathBuf,
+    /// Continues from --out's checkpoint.safetensors.
+    #[arg(long)]
+    resume: bool,
+}
+
+#[derive(Args)]
+struct ModuleCmd {
+    /// The module.
+    #[arg(value_parser = clap::builder::PossibleValuesParser::new(module::MODULES))]
+    name: String,
+    /// The diffusers folder (config.json and weights); for ddim, its scheduler_config.json.
+    #[arg(long, visible_alias = "config", value_name = "PATH")]
+    model: PathBuf,
+    #[arg(long = "in", value_name = "FILE")]
+    input: PathBuf,
+    #[arg(long, value_name = "FILE")]
+    out: PathBuf,
+    /// ddim's num_inference_steps when the inputs do not carry it.
+    #[arg(long, value_name = "N", value_parser = positive)]
+    steps: Option<usize>,
+    /// VAE tiling with tiles of N image pixels (diffusers' enable_tiling, overlap 0.25).
+    #[arg(long, value_name = "N", value_parser = positive)]
+    tile: Option<usize>,
+}
+
+#[derive(Args)]
+struct WeightsCmd {
+    /// A named branch (with --size).
+    #[arg(long, requires = "size", conflicts_with = "config", value_parser = ["light", "foundation"])]
+    branch: Option<String>,
+    #[arg(long, requires = "branch", value_parser = ["tiny", "small"])]
+    size: Option<String>,
+    /// A stereo config (JSON).
+    #[arg(long, value_name = "FILE", required_unless_present = "branch")]
+    config: Option<PathBuf>,
+    /// Writes the resolved config here.
+    #[arg(long, value_name = "FILE")]
+    config_out: Option<PathBuf>,
+}
+
+/// `--normal-downscale`: None is auto.
+#[derive(Clone, Copy)]
+struct Downscale(Option<usize>);
+
+fn downscale(v: &str) -> Result<Downscale, String> {
+    match v {
+        "auto" => Ok(Downscale(None)),
+        _ => v.parse().ok().filter(|k| [1, 2, 4, 8].contains(k)).map(|k| Downscale(Some(k))).ok_or_else(|| "not auto, 1, 2, 4 or 8".into()),
+    }
+}
+
+fn positive(v: &str) -> Result<usize, String> {
+    v.parse().ok().filter(|n| *n > 0).ok_or_else(|| "not a positive integer".into())
+}
+
+fn at_least_8(v: &str) -> Result<usize, String> {
+    v.parse().ok().filter(|n| *n >= 8).ok_or_else(|| "not an integer >= 8".into())
+}
+
+fn positive_f32(v: &str) -> Result<f32, String> {
+    v.parse().ok().filter(|z: &f32| *z > 0.0 && z.is_finite()).ok_or_else(|| "not a positive number".into())
+}
+
+fn key_value(v: &str) -> Result<(String, String), String> {
+    v.split_once('=').map(|(k, v)| (k.to_string(), v.to_string())).ok_or_else(|| "not KEY=VALUE".into())
+}
 
 /// A user mistake (exit 2) or an engine/device failure (exit 1).
 enum Fail {
@@ -47,36 +242,15 @@ impl From<Error> for Fail {
     }
 }
 
-fn json_str(s: &str) -> String {
-    let mut o = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => o += "\\\"",
-            '\\' => o += "\\\\",
-            '\n' => o += "\\n",
-            c if (c as u32) < 0x20 => o += &format!("\\u{:04x}", c as u32),
-            c => o.push(c),
-        }
-    }
-    o + "\""
-}
-
-fn info(args: &[String]) -> Result<(), Fail> {
-    let json = match args {
-        [] => false,
-        [j] if j == "--json" => true,
-        _ => return Err(Fail::Usage(format!("info: unexpected arguments {args:?}\n{USAGE}"))),
-    };
-    let dev = Device::new()?;
-    let r = dev.report();
+fn info(json: bool) -> Result<(), Fail> {
+    let r = Device::new()?.report();
     if json {
-        let limits: Vec<String> = r.limits.iter().map(|(k, v)| format!("{}: {v}", json_str(k))).collect();
-        let feats: Vec<String> = r.features.iter().map(|f| json_str(f)).collect();
-        println!(
-            "{{\"adapter\": {}, \"backend\": {}, \"device_type\": {}, \"driver\": {}, \"driver_info\": {}, \"limits\": {{{}}}, \"features\": [{}]}}",
-            json_str(&r.name), json_str(&r.backend), json_str(&r.device_type), json_str(&r.driver), json_str(&r.driver_info),
-            limits.join(", "), feats.join(", ")
-        );
+        let limits: serde_json::Map<String, serde_json::Value> = r.limits.iter().map(|(k, v)| (k.to_string(), (*v).into())).collect();
+        let o = serde_json::json!({
+            "adapter": r.name, "backend": r.backend, "device_type": r.device_type,
+            "driver": r.driver, "driver_info": r.driver_info, "limits": limits, "features": r.features,
+        });
+        println!("{o}");
     } else {
         println!("adapter:     {}", r.name);
         println!("backend:     {}", r.backend);
@@ -91,143 +265,68 @@ fn info(args: &[String]) -> Result<(), Fail> {
     Ok(())
 }
 
-fn kernel(args: &[String]) -> Result<(), Fail> {
-    if args.first().map(|s| s.as_str()) == Some("--list") {
+fn kernel(a: KernelCmd) -> Result<(), Fail> {
+    if a.list {
         print!("{}", runner::list());
         return Ok(());
     }
-    let Some(op) = args.first().filter(|a| !a.starts_with("--")) else {
-        return Err(Fail::Usage(format!("kernel: missing OP\n{USAGE}")));
-    };
-    let (mut input, mut output, mut grad) = (None, None, None);
-    let mut attrs = BTreeMap::new();
-    let mut it = args[1..].iter();
-    while let Some(flag) = it.next() {
-        let mut val = || it.next().cloned().ok_or_else(|| Fail::Usage(format!("kernel: {flag} needs a value")));
-        match flag.as_str() {
-            "--in" => input = Some(val()?),
-            "--out" => output = Some(val()?),
-            "--grad-out" => grad = Some(val()?),
-            "--attr" => {
-                let kv = val()?;
-                let (k, v) = kv.split_once('=').ok_or_else(|| Fail::Usage(format!("kernel: --attr {kv} is not KEY=VALUE")))?;
-                attrs.insert(k.to_string(), v.to_string());
-            }
-            other => return Err(Fail::Usage(format!("kernel: unknown flag {other}\n{USAGE}"))),
-        }
-    }
-    let input = input.ok_or_else(|| Fail::Usage("kernel: --in is required".into()))?;
-    let output = output.ok_or_else(|| Fail::Usage("kernel: --out is required".into()))?;
-    if runner::find(op).is_none() {
+    // clap guarantees op, --in and --out without --list.
+    let (op, input, output) = (a.op.unwrap_or_default(), a.input.unwrap_or_default(), a.out.unwrap_or_default());
+    if runner::find(&op).is_none() {
         return Err(Fail::Usage(format!("kernel: unknown op '{op}' (see `geostereo kernel --list`)")));
     }
+    let attrs: BTreeMap<String, String> = a.attrs.into_iter().collect();
     let (ins, _) = st::read(&input)?;
-    let g = match &grad {
+    let g = match &a.grad_out {
         Some(path) => {
             let (mut gs, _) = st::read(path)?;
-            let out = gs.remove("output").ok_or_else(|| Fail::Usage(format!("{path}: no tensor named 'output'")))?;
+            let p = path.display();
+            let out = gs.remove("output").ok_or_else(|| Fail::Usage(format!("{p}: no tensor named 'output'")))?;
             if let Some(extra) = gs.keys().next() {
-                return Err(Fail::Usage(format!("{path}: unexpected tensor '{extra}' (only 'output')")));
+                return Err(Fail::Usage(format!("{p}: unexpected tensor '{extra}' (only 'output')")));
             }
             Some(out)
         }
         None => None,
     };
     let dev = Device::new()?;
-    let result = runner::run_op(&dev, op, &ins, &attrs, g.as_ref())?;
+    let result = runner::run_op(&dev, &op, &ins, &attrs, g.as_ref())?;
     st::write(&output, &result, None)?;
     Ok(())
 }
 
-/// `--normal-downscale auto|1|2|4|8`: None is auto.
-fn downscale(cmd: &str, v: &str) -> Result<Option<usize>, Fail> {
-    match v {
-        "auto" => Ok(None),
-        _ => v
-            .parse::<usize>()
-            .ok()
-            .filter(|k| [1, 2, 4, 8].contains(k))
-            .map(Some)
-            .ok_or_else(|| Fail::Usage(format!("{cmd}: --normal-downscale {v} is not auto, 1, 2, 4 or 8"))),
-    }
-}
-
-/// `--max-disp N`: a positive number of pixels.
-fn max_disp(cmd: &str, v: &str) -> Result<usize, Fail> {
-    v.parse::<usize>().ok().filter(|n| *n > 0).ok_or_else(|| Fail::Usage(format!("{cmd}: --max-disp {v} is not a positive integer")))
-}
-
-fn predict(args: &[String]) -> Result<(), Fail> {
-    use geostereo::cli::predict::{self, PredictArgs};
-    let mut a = PredictArgs {
-        left: "".into(),
-        right: "".into(),
-        weights: None,
-        intrinsics: None,
-        out: "out".into(),
-        ascii_ply: false,
-        overview: false,
-        options: Default::default(),
-    };
-    let (mut steps, mut seed) = (None, None);
-    let (mut left, mut right) = (None, None);
-    let mut it = args.iter();
-    while let Some(flag) = it.next() {
-        if flag == "--stereo-only" {
-            a.options.stereo_only = true;
-            continue;
-        }
-        if flag == "--ascii" {
-            a.ascii_ply = true;
-            continue;
-        }
-        if flag == "--overview" {
-            a.overview = true;
-            continue;
-        }
-        let v = it.next().cloned().ok_or_else(|| Fail::Usage(format!("predict: {flag} needs a value")))?;
-        match flag.as_str() {
-            "--left" => left = Some(v),
-            "--right" => right = Some(v),
-            "--weights" => a.weights = Some(v.into()),
-            "--intrinsics" => a.intrinsics = Some(v.into()),
-            "--normal-steps" => {
-                steps = Some(
-                    v.parse::<usize>()
-                        .ok()
-                        .filter(|n| *n > 0)
-                        .ok_or_else(|| Fail::Usage(format!("predict: --normal-steps {v} is not a positive integer")))?,
-                )
-            }
-            "--normal-downscale" => a.options.normal_downscale = downscale("predict", &v)?,
-            "--max-disp" => a.options.max_disp = Some(max_disp("predict", &v)?),
-            "--normal-seed" => {
-                seed = Some(v.parse::<u64>().map_err(|_| Fail::Usage(format!("predict: --normal-seed {v} is not a non-negative integer")))?)
-            }
-            "--out" => a.out = v.into(),
-            "--z-far" => {
-                a.options.z_far = v
-                    .parse()
-                    .ok()
-                    .filter(|z: &f32| *z > 0.0)
-                    .ok_or_else(|| Fail::Usage(format!("predict: --z-far {v} is not a positive number")))?
-            }
-            other => return Err(Fail::Usage(format!("predict: unknown flag {other}\n{USAGE}"))),
-        }
-    }
-    a.options.sampling = match (steps, seed) {
-        (Some(steps), seed) => predict::Sampling::Ddim { steps, seed: seed.unwrap_or(predict::NOISE_SEED) },
+fn predict(a: PredictCmd) -> Result<(), Fail> {
+    let sampling = match (a.normal_steps, a.normal_seed) {
+        (Some(steps), seed) => predict_cli::Sampling::Ddim { steps, seed: seed.unwrap_or(predict_cli::NOISE_SEED) },
         (None, Some(_)) => {
             return Err(Fail::Usage("predict: --normal-seed needs --normal-steps (the default one-step mode uses no noise)".into()))
         }
-        (None, None) => predict::Sampling::OneStep,
+        (None, None) => predict_cli::Sampling::OneStep,
     };
-    a.left = left.ok_or_else(|| Fail::Usage("predict: --left is required".into()))?.into();
-    a.right = right.ok_or_else(|| Fail::Usage("predict: --right is required".into()))?.into();
+    let mut options = geostereo::Options {
+        stereo_only: a.model.stereo_only,
+        normal_downscale: a.model.normal_downscale.0,
+        max_disp: a.model.max_disp,
+        sampling,
+        ..Default::default()
+    };
+    if let Some(z) = a.z_far {
+        options.z_far = z;
+    }
+    let args = predict_cli::PredictArgs {
+        left: a.left,
+        right: a.right,
+        weights: a.model.weights,
+        intrinsics: a.intrinsics,
+        out: a.out,
+        ascii_ply: a.ascii_ply,
+        overview: a.overview,
+        options,
+    };
     let dev = Device::new()?;
-    let r = predict::predict(&dev, &a)?;
+    let r = predict_cli::predict(&dev, &args)?;
     for (stage, s) in &r.stages {
-        println!("{stage:<28} {:>8.3} s", s);
+        println!("{stage:<28} {s:>8.3} s");
     }
     for f in &r.files {
         println!("wrote {}", f.display());
@@ -235,193 +334,94 @@ fn predict(args: &[String]) -> Result<(), Fail> {
     Ok(())
 }
 
-fn eval(args: &[String]) -> Result<(), Fail> {
-    use geostereo::cli::eval;
-    let mut a = eval::EvalArgs::default();
-    let mut as_json = false;
-    let mut it = args.iter();
-    while let Some(flag) = it.next() {
-        if flag == "--stereo-only" {
-            a.stereo_only = true;
-            continue;
-        }
-        if flag == "--json" {
-            as_json = true;
-            continue;
-        }
-        let v = it.next().cloned().ok_or_else(|| Fail::Usage(format!("eval: {flag} needs a value")))?;
-        match flag.as_str() {
-            "--data" => a.data = v,
-            "--weights" => a.weights = Some(v.into()),
-            "--normal-downscale" => a.normal_downscale = downscale("eval", &v)?,
-            "--max-disp" => a.max_disp = Some(max_disp("eval", &v)?),
-            "--out" => a.out = Some(v.into()),
-            other => return Err(Fail::Usage(format!("eval: unknown flag {other}\n{USAGE}"))),
-        }
-    }
-    if a.data.is_empty() {
-        return Err(Fail::Usage("eval: --data is required".into()));
-    }
-    let dev = Device::new()?;
-    let r = eval::eval(&dev, &a)?;
-    print!("{}", if as_json { eval::json(&r) + "\n" } else { eval::table(&r) });
-    Ok(())
-}
-
-fn synth(args: &[String]) -> Result<(), Fail> {
-    let (mut out, mut count, mut h, mut w, mut md, mut seed) = (None, None, 256usize, 384usize, 64usize, 0u64);
-    let mut gen = geostereo::data::scene::Generator::named("scenes").expect("a named generator");
-    let mut it = args.iter();
-    while let Some(flag) = it.next() {
-        let v = it.next().cloned().ok_or_else(|| Fail::Usage(format!("synth: {flag} needs a value")))?;
-        let num = || v.parse::<u64>().map_err(|_| Fail::Usage(format!("synth: {flag} {v} is not a non-negative integer")));
-        match flag.as_str() {
-            "--out" => out = Some(v.clone()),
-            "--count" => count = Some(num()? as usize),
-            "--height" => h = num()? as usize,
-            "--width" => w = num()? as usize,
-            "--max-disp" => md = num()? as usize,
-            "--seed" => seed = num()?,
-            "--kind" => {
-                gen = geostereo::data::scene::Generator::named(&v).ok_or_else(|| {
-                    Fail::Usage(format!("synth: unknown kind {v} (kinds: {})", geostereo::data::scene::Generator::NAMES.join(", ")))
-                })?
-            }
-            other => return Err(Fail::Usage(format!("synth: unknown flag {other}\n{USAGE}"))),
-        }
-    }
-    let out = out.ok_or_else(|| Fail::Usage("synth: --out is required".into()))?;
-    let count = count.ok_or_else(|| Fail::Usage("synth: --count is required".into()))?;
-    if h < 8 || w < 8 || md < 8 {
-        return Err(Fail::Usage("synth: height, width and max-disp must be at least 8".into()));
-    }
-    geostereo::data::write::write_synthetic(std::path::Path::new(&out), &gen, count, h, w, md as f32, seed)?;
-    println!("wrote {count} scenes to {out}");
-    Ok(())
-}
-
-fn train(args: &[String]) -> Result<(), Fail> {
-    let mut a = geostereo::train::TrainArgs { config: "".into(), out: "train-out".into(), resume: false };
-    let mut config = None;
-    let mut it = args.iter();
-    while let Some(flag) = it.next() {
-        if flag == "--resume" {
-            a.resume = true;
-            continue;
-        }
-        let v = it.next().cloned().ok_or_else(|| Fail::Usage(format!("train: {flag} needs a value")))?;
-        match flag.as_str() {
-            "--config" => config = Some(v),
-            "--out" => a.out = v.into(),
-            other => return Err(Fail::Usage(format!("train: unknown flag {other}\n{USAGE}"))),
-        }
-    }
-    a.config = config.ok_or_else(|| Fail::Usage("train: --config is required".into()))?.into();
-    let dev = Device::new()?;
-    geostereo::train::train(&dev, &a)?;
-    Ok(())
-}
-
-fn module(args: &[String]) -> Result<(), Fail> {
-    use geostereo::cli::module;
-    let Some(name) = args.first().filter(|a| !a.starts_with("--")) else {
-        return Err(Fail::Usage(format!("module: missing the module name\n{USAGE}")));
+fn eval(a: EvalCmd) -> Result<(), Fail> {
+    let args = eval::EvalArgs {
+        data: a.data,
+        weights: a.model.weights,
+        stereo_only: a.model.stereo_only,
+        normal_downscale: a.model.normal_downscale.0,
+        max_disp: a.model.max_disp,
+        out: a.out,
     };
-    if !module::MODULES.contains(&name.as_str()) {
-        return Err(Fail::Usage(format!("module: unknown module '{name}' (modules: {})", module::MODULES.join(", "))));
-    }
-    let (mut model, mut input, mut output) = (None, None, None);
-    let mut opt = module::Options::default();
-    let mut it = args[1..].iter();
-    while let Some(flag) = it.next() {
-        let mut val = || it.next().cloned().ok_or_else(|| Fail::Usage(format!("module: {flag} needs a value")));
-        match flag.as_str() {
-            "--model" | "--config" => model = Some(val()?),
-            "--in" => input = Some(val()?),
-            "--out" => output = Some(val()?),
-            "--steps" | "--tile" => {
-                let v = val()?;
-                let n = v
-                    .parse::<usize>()
-                    .ok()
-                    .filter(|n| *n > 0)
-                    .ok_or_else(|| Fail::Usage(format!("module: {flag} {v} is not a positive integer")))?;
-                if flag == "--steps" {
-                    opt.steps = Some(n);
-                } else {
-                    opt.tile = Some(n);
-                }
-            }
-            other => return Err(Fail::Usage(format!("module: unknown flag {other}\n{USAGE}"))),
-        }
-    }
-    let want = if name == "ddim" { "--config" } else { "--model" };
-    let model = model.ok_or_else(|| Fail::Usage(format!("module: {want} is required")))?;
-    let input = input.ok_or_else(|| Fail::Usage("module: --in is required".into()))?;
-    let output = output.ok_or_else(|| Fail::Usage("module: --out is required".into()))?;
-    let (ins, _) = st::read(&input)?;
     let dev = Device::new()?;
-    let result = module::run(&dev, name, std::path::Path::new(&model), &ins, opt)?;
-    st::write(&output, &result, None)?;
+    let r = eval::eval(&dev, &args)?;
+    print!("{}", if a.json { eval::json(&r) + "\n" } else { eval::table(&r) });
     Ok(())
 }
 
-fn weights(args: &[String]) -> Result<(), Fail> {
+fn synth(a: SynthCmd) -> Result<(), Fail> {
+    let gen = Generator::named(&a.kind).ok_or_else(|| Fail::Usage(format!("synth: unknown kind {}", a.kind)))?;
+    geostereo::data::write::write_synthetic(&a.out, &gen, a.count, a.height, a.width, a.max_disp as f32, a.seed)?;
+    println!("wrote {} scenes to {}", a.count, a.out.display());
+    Ok(())
+}
+
+fn train(a: TrainCmd) -> Result<(), Fail> {
+    let dev = Device::new()?;
+    geostereo::train::train(&dev, &geostereo::train::TrainArgs { config: a.config, out: a.out, resume: a.resume })?;
+    Ok(())
+}
+
+fn run_module(a: ModuleCmd) -> Result<(), Fail> {
+    let (ins, _) = st::read(&a.input)?;
+    let dev = Device::new()?;
+    let result = module::run(&dev, &a.name, &a.model, &ins, module::Options { steps: a.steps, tile: a.tile })?;
+    st::write(&a.out, &result, None)?;
+    Ok(())
+}
+
+fn weights(a: WeightsCmd) -> Result<(), Fail> {
     use geostereo::models::stereo::{StereoBranch, StereoConfig};
-    let (mut branch, mut size, mut config, mut config_out) = (None, None, None, None);
-    let mut it = args.iter();
-    while let Some(flag) = it.next() {
-        let mut val = || it.next().cloned().ok_or_else(|| Fail::Usage(format!("weights: {flag} needs a value")));
-        match flag.as_str() {
-            "--branch" => branch = Some(val()?),
-            "--size" => size = Some(val()?),
-            "--config" => config = Some(val()?),
-            "--config-out" => config_out = Some(val()?),
-            other => return Err(Fail::Usage(format!("weights: unknown flag {other}\n{USAGE}"))),
+    let cfg = match (&a.config, &a.branch, &a.size) {
+        (Some(path), _, _) => {
+            let text = std::fs::read_to_string(path).map_err(|e| Fail::Usage(format!("{}: {e}", path.display())))?;
+            StereoConfig::from_json(&path.display().to_string(), &text)?
         }
-    }
-    let cfg = match (config, branch, size) {
-        (Some(path), None, None) => {
-            let text = std::fs::read_to_string(&path).map_err(|e| Fail::Usage(format!("{path}: {e}")))?;
-            StereoConfig::from_json(&path, &text)?
-        }
-        (None, Some(b), Some(s)) => StereoConfig::named(&b, &s)?,
-        _ => return Err(Fail::Usage(format!("weights: give --config FILE, or --branch and --size\n{USAGE}"))),
+        (None, Some(b), Some(s)) => StereoConfig::named(b, s)?,
+        _ => return Err(Fail::Usage("weights: give --config FILE, or --branch and --size".into())),
     };
-    if let Some(path) = config_out {
-        st::write_atomic(std::path::Path::new(&path), (cfg.to_json() + "\n").as_bytes())?;
+    if let Some(path) = &a.config_out {
+        st::write_atomic(path, (cfg.to_json() + "\n").as_bytes())?;
     }
     print!("{}", StereoBranch::new(&cfg).listing());
     Ok(())
 }
 
+/// clap's usage errors span several lines (the message, the usage, a hint); ours are one line.
+fn one_line(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let msg: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .take_while(|l| !l.starts_with("Usage:"))
+        .filter(|l| !l.is_empty() && !l.starts_with("For more information") && !l.starts_with("tip:"))
+        .collect();
+    let msg = msg.join(" ");
+    let msg = msg.strip_prefix("error: ").unwrap_or(&msg);
+    format!("{msg} (see --help)")
+}
+
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    // `geostereo CMD --help` (or -h) anywhere: the usage, on stdout, exit 0 (the flag parsers
-    // would read it as a flag missing its value).
-    if args.len() > 1 && args[1..].iter().any(|a| a == "--help" || a == "-h") {
-        let cmd = format!("geostereo {}", args[0]);
-        let lines: Vec<&str> = USAGE.lines().skip_while(|l| !l.trim_start().starts_with(&cmd)).collect();
-        let mut shown: Vec<&str> = lines.iter().take(1).copied().collect();
-        shown.extend(lines.iter().skip(1).take_while(|l| !l.trim_start().starts_with("geostereo ")));
-        let text = if shown.is_empty() { USAGE.to_string() } else { format!("usage:\n{}", shown.join("\n")) };
-        let _ = writeln!(std::io::stdout(), "{text}"); // a closed pipe (| head) is not an error
-        return ExitCode::SUCCESS;
-    }
-    let r = match args.first().map(|s| s.as_str()) {
-        Some("info") => info(&args[1..]),
-        Some("kernel") => kernel(&args[1..]),
-        Some("weights") => weights(&args[1..]),
-        Some("module") => module(&args[1..]),
-        Some("predict") => predict(&args[1..]),
-        Some("train") => train(&args[1..]),
-        Some("eval") => eval(&args[1..]),
-        Some("synth") => synth(&args[1..]),
-        Some("--help") | Some("-h") | Some("help") => {
-            println!("{USAGE}");
-            Ok(())
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) if !e.use_stderr() => {
+            let _ = e.print(); // --help, --version; a closed pipe (| head) is not an error
+            return ExitCode::SUCCESS;
         }
-        _ => Err(Fail::Usage(USAGE.into())),
+        Err(e) => {
+            eprintln!("error: {}", one_line(&e));
+            return ExitCode::from(2);
+        }
+    };
+    let r = match cli.cmd {
+        Cmd::Info { json } => info(json),
+        Cmd::Kernel(a) => kernel(a),
+        Cmd::Predict(a) => predict(a),
+        Cmd::Eval(a) => eval(a),
+        Cmd::Synth(a) => synth(a),
+        Cmd::Train(a) => train(a),
+        Cmd::Module(a) => run_module(a),
+        Cmd::Weights(a) => weights(a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
