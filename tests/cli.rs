@@ -45,7 +45,7 @@ fn info_prints_the_adapter_as_text_and_json() {
 fn kernel_list_names_every_op() {
     let out = bin().args(["kernel", "--list"]).output().unwrap();
     let text = String::from_utf8_lossy(&out.stdout);
-    for op in geostereo::cli::runner::OPS {
+    for op in geostereo::ops::registry::OPS {
         assert!(text.lines().any(|l| l.starts_with(op.name)), "{} missing from --list", op.name);
     }
 }

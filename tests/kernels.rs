@@ -2,9 +2,9 @@
 //! PyTorch fixtures in tests/fixtures/ops (made by tests/fixtures/generate.py), plus a
 //! finite-difference check of every backward against the f64 CPU reference.
 mod common;
+use common::reference::{eval, RefTensor};
 use common::{device, load_fixtures, worst};
-use geostereo::cli::runner::{self, resolve_attrs};
-use geostereo::ops::reference::{eval, RefTensor};
+use geostereo::ops::registry::{self, resolve_attrs};
 use std::collections::BTreeMap;
 
 /// f32 parity with PyTorch (computed in f64), as the issue sets it.
@@ -16,7 +16,7 @@ fn every_op_matches_pytorch_forward_and_backward() {
     let dev = device();
     let mut failures = Vec::new();
     for fx in load_fixtures() {
-        let got = match runner::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)) {
+        let got = match registry::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)) {
             Ok(g) => g,
             Err(e) => {
                 failures.push(format!("{}: {e}", fx.name));
@@ -60,7 +60,7 @@ fn portable_kernels_match_pytorch() {
     dev.set_simd_subgroups(false).unwrap();
     let mut n = 0;
     for fx in load_fixtures().into_iter().filter(|f| ["matmul", "linear", "conv2d", "conv_transpose2d"].contains(&f.op.as_str())) {
-        let got = runner::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
+        let got = registry::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
         assert!(worst(&got["output"].data, &fx.output.data, ABS, REL).is_none(), "{}", fx.name);
         for (k, want) in &fx.grads {
             assert!(worst(&got[&format!("grad_{k}")].data, &want.data, ABS, REL).is_none(), "{}: grad_{k}", fx.name);
@@ -73,7 +73,7 @@ fn portable_kernels_match_pytorch() {
 #[test]
 fn every_op_in_the_runner_has_fixtures() {
     let ops: std::collections::BTreeSet<String> = load_fixtures().into_iter().map(|f| f.op).collect();
-    let missing: Vec<&str> = runner::OPS.iter().map(|o| o.name).filter(|n| !ops.contains(*n)).collect();
+    let missing: Vec<&str> = registry::OPS.iter().map(|o| o.name).filter(|n| !ops.contains(*n)).collect();
     assert!(missing.is_empty(), "ops without PyTorch fixtures: {missing:?}");
 }
 
@@ -85,7 +85,7 @@ fn to_ref(h: &geostereo::io::safetensors::HostTensor) -> RefTensor {
 fn f64_reference_matches_pytorch() {
     let mut failures = Vec::new();
     for fx in load_fixtures() {
-        let spec = runner::find(&fx.op).unwrap();
+        let spec = registry::find(&fx.op).unwrap();
         let attrs = resolve_attrs(spec, &fx.attrs).unwrap();
         let ins: BTreeMap<String, RefTensor> = fx.inputs.iter().map(|(k, v)| (k.clone(), to_ref(v))).collect();
         let out = eval(&fx.op, &ins, &attrs).unwrap();
@@ -121,14 +121,14 @@ fn every_backward_matches_finite_differences() {
         if fx.op == "to" {
             continue;
         }
-        let spec = runner::find(&fx.op).unwrap();
+        let spec = registry::find(&fx.op).unwrap();
         let attrs = resolve_attrs(spec, &fx.attrs).unwrap();
         let gout: Vec<f64> = fx.grad_output.data.iter().map(|&v| v as f64).collect();
         let base: BTreeMap<String, RefTensor> = fx.inputs.iter().map(|(k, v)| (k.clone(), to_ref(v))).collect();
         let loss = |ins: &BTreeMap<String, RefTensor>| -> f64 {
             eval(&fx.op, ins, &attrs).unwrap().data.iter().zip(&gout).map(|(a, b)| a * b).sum()
         };
-        let gpu = runner::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
+        let gpu = registry::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
         for name in fx.inputs.keys().filter(|n| !fx.nograd.contains(n)) {
             let mut ins = base.clone();
             let n = ins[name].data.len();
@@ -190,8 +190,8 @@ fn attention_with_padded_head_dims_matches_the_f64_reference() {
             attrs.insert("is_causal".to_string(), "true".to_string());
         }
         let gout = HostTensor { shape: vec![b, h, l, d], data: rnd(b * h * l * d) };
-        let gpu = runner::run_op(&dev, "scaled_dot_product_attention", &ins, &attrs, Some(&gout)).unwrap();
-        let spec = runner::find("scaled_dot_product_attention").unwrap();
+        let gpu = registry::run_op(&dev, "scaled_dot_product_attention", &ins, &attrs, Some(&gout)).unwrap();
+        let spec = registry::find("scaled_dot_product_attention").unwrap();
         let ra = resolve_attrs(spec, &attrs).unwrap();
         let base: BTreeMap<String, RefTensor> = ins.iter().map(|(k, v)| (k.clone(), to_ref(v))).collect();
         let want = eval("scaled_dot_product_attention", &base, &ra).unwrap();

@@ -3,8 +3,8 @@
 //! on N_init and I_{r->l} reaching the disparity (finite differences of the f64 references).
 mod common;
 use common::device;
-use geostereo::cli::runner::{self, resolve_attrs};
-use geostereo::ops::reference::{eval, RefTensor};
+use common::reference::{eval, RefTensor};
+use geostereo::ops::registry::{self, resolve_attrs};
 use geostereo::Tensor;
 use std::collections::BTreeMap;
 
@@ -172,7 +172,7 @@ fn losses_on_n_init_and_the_warp_reach_the_disparity() {
 
     let attrs = |op: &str, kv: &[(&str, &str)]| {
         let m: BTreeMap<String, String> = kv.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect();
-        resolve_attrs(runner::find(op).unwrap(), &m).unwrap()
+        resolve_attrs(registry::find(op).unwrap(), &m).unwrap()
     };
     let (ad, aw) = (attrs("d2n", &[("max_disp", "24"), ("kernel_size", "3")]), attrs("warp_right_to_left", &[]));
     let f = |dv: &[f64]| -> f64 {

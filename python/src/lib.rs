@@ -308,7 +308,7 @@ fn kernel<'py>(
         }
     }
     let g = grad_output.filter(|g| !g.is_none()).map(|g| host("grad_output", g)).transpose()?;
-    let out = kernel_worker()?.call(py, move |dev| geostereo::cli::runner::run_op(dev, &op, &ins, &at, g.as_ref()))?;
+    let out = kernel_worker()?.call(py, move |dev| geostereo::ops::registry::run_op(dev, &op, &ins, &at, g.as_ref()))?;
     let d = PyDict::new(py);
     for (k, t) in out {
         d.set_item(k, PyArray1::from_vec(py, t.data).reshape(t.shape)?)?;
@@ -319,7 +319,7 @@ fn kernel<'py>(
 /// kernels() -> str: every op with its PyTorch argument and attribute names (as `geostereo kernel --list`).
 #[pyfunction]
 fn kernels() -> String {
-    geostereo::cli::runner::list()
+    geostereo::ops::registry::list()
 }
 
 #[pymodule]

@@ -2,9 +2,10 @@
 //! writes its outputs; parsing is clap's (typed values, `--help` everywhere), and every error is
 //! one line on stderr: exit 2 for a user's mistake, 1 for an engine or device failure.
 use clap::{Args, Parser, Subcommand};
-use geostereo::cli::{eval, module, predict as predict_cli, runner};
+use geostereo::cli::{eval, module, predict as predict_cli};
 use geostereo::data::scene::Generator;
 use geostereo::io::safetensors as st;
+use geostereo::ops::registry;
 use geostereo::{Device, Error};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -267,12 +268,12 @@ fn info(json: bool) -> Result<(), Fail> {
 
 fn kernel(a: KernelCmd) -> Result<(), Fail> {
     if a.list {
-        print!("{}", runner::list());
+        print!("{}", registry::list());
         return Ok(());
     }
     // clap guarantees op, --in and --out without --list.
     let (op, input, output) = (a.op.unwrap_or_default(), a.input.unwrap_or_default(), a.out.unwrap_or_default());
-    if runner::find(&op).is_none() {
+    if registry::find(&op).is_none() {
         return Err(Fail::Usage(format!("kernel: unknown op '{op}' (see `geostereo kernel --list`)")));
     }
     let attrs: BTreeMap<String, String> = a.attrs.into_iter().collect();
@@ -290,7 +291,7 @@ fn kernel(a: KernelCmd) -> Result<(), Fail> {
         None => None,
     };
     let dev = Device::new()?;
-    let result = runner::run_op(&dev, &op, &ins, &attrs, g.as_ref())?;
+    let result = registry::run_op(&dev, &op, &ins, &attrs, g.as_ref())?;
     st::write(&output, &result, None)?;
     Ok(())
 }

@@ -1,4 +1,3 @@
 pub mod eval;
 pub mod module;
 pub mod predict;
-pub mod runner;

@@ -11,7 +11,7 @@ pub mod matmul;
 pub mod norm;
 pub mod peak;
 pub mod reduce;
-pub mod reference;
+pub mod registry;
 pub mod resample;
 pub mod softmax;
 pub mod stereo;

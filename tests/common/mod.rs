@@ -1,5 +1,6 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
+pub mod reference;
 use geostereo::io::safetensors::{self as st, HostTensor};
 use geostereo::Device;
 use std::collections::BTreeMap;

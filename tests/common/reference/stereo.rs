@@ -1,7 +1,7 @@
 //! f64 references of the stereo kernels (src/ops/stereo), plain loops as the rest of reference/.
 use super::RefTensor;
-use crate::cli::runner::Attrs;
-use crate::error::Result;
+use geostereo::error::Result;
+use geostereo::ops::registry::Attrs;
 
 fn d4(t: &RefTensor) -> [usize; 4] {
     [t.shape[0], t.shape[1], t.shape[2], t.shape[3]]

@@ -1,9 +1,9 @@
 //! f64 CPU references of every op in the kernel runner, with the same argument names and
 //! attributes. They define the finite-difference gradient checks (tests/kernels.rs) and are kept
 //! deliberately naive: plain loops over coordinates, no sharing with the GPU path.
-use crate::cli::runner::Attrs;
-use crate::error::{arg_err, Result};
-use crate::tensor::numel;
+use geostereo::error::Result;
+use geostereo::ops::registry::Attrs;
+use geostereo::tensor::numel;
 use std::collections::BTreeMap;
 
 mod stereo;
@@ -24,6 +24,29 @@ impl RefTensor {
     }
 }
 
+fn arg_err<T>(op: &str, msg: impl Into<String>) -> Result<T> {
+    Err(geostereo::Error::Argument { op: op.into(), msg: msg.into() })
+}
+
+/// numpy's broadcasting, written again here (not the engine's) so that the references check it.
+fn broadcast_shape(op: &str, a: &[usize], b: &[usize]) -> Result<Vec<usize>> {
+    let r = a.len().max(b.len());
+    let (a, b) = (aligned_shape(a, r), aligned_shape(b, r));
+    a.iter()
+        .zip(&b)
+        .map(|(&x, &y)| match (x, y) {
+            _ if x == y || y == 1 => Ok(x),
+            (1, _) => Ok(y),
+            _ => arg_err(op, format!("shapes {a:?} and {b:?} do not broadcast")),
+        })
+        .collect()
+}
+
+/// `shape` with leading 1s up to `rank`.
+fn aligned_shape(shape: &[usize], rank: usize) -> Vec<usize> {
+    std::iter::repeat_n(1, rank - shape.len()).chain(shape.iter().copied()).collect()
+}
+
 fn unravel(mut i: usize, shape: &[usize]) -> Vec<usize> {
     let mut c = vec![0; shape.len()];
     for k in (0..shape.len()).rev() {
@@ -38,7 +61,7 @@ fn ravel(c: &[usize], shape: &[usize]) -> usize {
 }
 
 fn norm(op: &str, d: i64, r: usize) -> Result<usize> {
-    crate::tensor::norm_dim(op, d, r)
+    geostereo::tensor::norm_dim(op, d, r)
 }
 
 /// An int or an N-tuple attribute (PyTorch's _pair / _triple).
@@ -77,10 +100,10 @@ fn sigmoid(x: f64) -> f64 {
 }
 
 fn broadcast(a: &RefTensor, b: &RefTensor, f: impl Fn(f64, f64) -> f64) -> Result<RefTensor> {
-    let out = super::binary::broadcast_shape("reference", &a.shape, &b.shape)?;
+    let out = broadcast_shape("reference", &a.shape, &b.shape)?;
     let r = out.len();
-    let al = super::binary::aligned_shape(&a.shape, r);
-    let bl = super::binary::aligned_shape(&b.shape, r);
+    let al = aligned_shape(&a.shape, r);
+    let bl = aligned_shape(&b.shape, r);
     let data = (0..numel(&out))
         .map(|i| {
             let c = unravel(i, &out);
@@ -141,9 +164,9 @@ fn matmul(a: &RefTensor, b: &RefTensor) -> Result<RefTensor> {
     if b2.shape[rb - 2] != k {
         return arg_err("matmul", "inner dims differ");
     }
-    let batch = super::binary::broadcast_shape("matmul", &a2.shape[..ra - 2], &b2.shape[..rb - 2])?;
-    let al = super::binary::aligned_shape(&a2.shape[..ra - 2], batch.len());
-    let bl = super::binary::aligned_shape(&b2.shape[..rb - 2], batch.len());
+    let batch = broadcast_shape("matmul", &a2.shape[..ra - 2], &b2.shape[..rb - 2])?;
+    let al = aligned_shape(&a2.shape[..ra - 2], batch.len());
+    let bl = aligned_shape(&b2.shape[..rb - 2], batch.len());
     let nb = numel(&batch);
     let mut out = vec![0.0; nb * m * n];
     for z in 0..nb {
@@ -667,7 +690,7 @@ fn sdpa(q: &RefTensor, k: &RefTensor, v: &RefTensor, mask: Option<&RefTensor>, c
     let (b, h, l, d) = (q.shape[0], q.shape[1], q.shape[2], q.shape[3]);
     let (s, dv) = (k.shape[2], v.shape[3]);
     let scale = scale.unwrap_or(1.0 / (d as f64).sqrt());
-    let ml = mask.map(|m| super::binary::aligned_shape(&m.shape, 4));
+    let ml = mask.map(|m| aligned_shape(&m.shape, 4));
     let mut out = vec![0.0; b * h * l * dv];
     for bh in 0..b * h {
         for i in 0..l {
@@ -718,7 +741,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
             return Ok(RefTensor::new(out.shape[1..].to_vec(), out.data));
         }
     }
-    let t = |n: &str| x.get(n).ok_or_else(|| crate::Error::Argument { op: op.into(), msg: format!("missing {n}") });
+    let t = |n: &str| x.get(n).ok_or_else(|| geostereo::Error::Argument { op: op.into(), msg: format!("missing {n}") });
     let input = || t("input");
     Ok(match op {
         "neg" => input()?.map(|v| -v),
@@ -841,7 +864,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         "expand" => {
             let i = input()?;
             let out: Vec<usize> = a.ints("size")?.iter().map(|&d| d as usize).collect();
-            let al = super::binary::aligned_shape(&i.shape, out.len());
+            let al = aligned_shape(&i.shape, out.len());
             let lead = out.len() - i.shape.len();
             gather(i, out, |c| Some((lead..c.len()).map(|k| if al[k] == 1 { 0 } else { c[k] }).collect()), 0.0)
         }
