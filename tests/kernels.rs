@@ -70,6 +70,26 @@ fn portable_kernels_match_pytorch() {
     assert!(n >= 20);
 }
 
+/// The workgroup-memory tiled matmul (what discrete and integrated GPUs run) forced on the CPU
+/// adapter, against every matmul and linear fixture: odd shapes, 1-D operands, broadcast batches,
+/// and a product spanning many 64 x 64 tiles (257 x 129 @ 129 x 300), forward and backward.
+#[test]
+fn tiled_kernels_match_pytorch() {
+    let dev = device();
+    dev.set_simd_subgroups(false).unwrap();
+    dev.set_tiled_kernels(true);
+    let mut names = Vec::new();
+    for fx in load_fixtures().into_iter().filter(|f| ["matmul", "linear"].contains(&f.op.as_str())) {
+        let got = registry::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
+        assert!(worst(&got["output"].data, &fx.output.data, ABS, REL).is_none(), "{}", fx.name);
+        for (k, want) in &fx.grads {
+            assert!(worst(&got[&format!("grad_{k}")].data, &want.data, ABS, REL).is_none(), "{}: grad_{k}", fx.name);
+        }
+        names.push(fx.name);
+    }
+    assert!(names.iter().any(|n| n.contains("many_tiles")) && names.len() >= 10, "{names:?}");
+}
+
 #[test]
 fn every_op_in_the_runner_has_fixtures() {
     let ops: std::collections::BTreeSet<String> = load_fixtures().into_iter().map(|f| f.op).collect();

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test matrix (the README's test command; CI runs it): every suite as this device runs it by
 # default, then the kernel, stereo, graph and diffusion suites on the code paths that other
-# devices take (after a lint stage: cargo fmt --check, clippy with warnings as errors):
+# devices take (after a lint stage: shaders/generated is what shaders/gen makes, cargo fmt --check,
+# clippy with warnings as errors):
 #   portable   GEOSTEREO_NO_SUBGROUPS=1: the kernels GPUs run (no subgroup-tiled variants)
 #   sg4        lavapipe at 128 bits: 4-lane subgroups, where the tiled kernels are refused
 #   sg16       lavapipe at 512 bits (Mesa >= 25, hosts with AVX-512): 16-lane subgroups
@@ -32,8 +33,8 @@ for s in "${SUITES[@]}"; do suite_args+=(--test "$s"); done
 
 lint() { # formatting and clippy, warnings as errors
   local t0=$SECONDS
-  if cargo fmt --all --check && cargo clippy --locked --all-targets --workspace -- -D warnings; then r=pass; else r=FAIL; fail=1; fi
-  ROWS+=("$(printf '%-10s %-40s %-5s %5d s' lint "cargo fmt --check, clippy -D warnings" "$r" $((SECONDS - t0)))")
+  if shaders/gen/regenerate.sh --check && cargo fmt --all --check && cargo clippy --locked --all-targets --workspace -- -D warnings; then r=pass; else r=FAIL; fail=1; fi
+  ROWS+=("$(printf '%-10s %-40s %-5s %5d s' lint "generated shaders, fmt, clippy -D warnings" "$r" $((SECONDS - t0)))")
 }
 
 lint

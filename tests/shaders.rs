@@ -82,3 +82,29 @@ fn every_shader_translates_to_msl_hlsl_and_spirv() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
 }
+
+/// The typed entry constants that build.rs writes (what every dispatch names) are exactly the
+/// compute entry points naga finds: each constant names a compute entry of its module, and each
+/// compute entry of a module has a constant (a SUBGROUPS-section entry only in `<family>+subgroups`).
+#[test]
+fn the_typed_entry_constants_are_the_modules_entry_points() {
+    use std::collections::BTreeSet;
+    let mut found = BTreeSet::new();
+    for (name, src) in shaders::all() {
+        let module = naga::front::wgsl::parse_str(src).unwrap();
+        let family = name.trim_end_matches("+subgroups");
+        for e in module.entry_points.iter().filter(|e| e.stage == naga::ShaderStage::Compute) {
+            let here = shaders::ENTRIES.iter().find(|c| c.name == e.name && c.module.trim_end_matches("+subgroups") == family);
+            let c = here.unwrap_or_else(|| panic!("{name}: entry point {} has no constant in gpu::entries", e.name));
+            assert!(c.module == name || c.module == family, "{name}: {} is declared in module {}", e.name, c.module);
+            found.insert((c.module, c.name));
+        }
+    }
+    let constants: BTreeSet<(&str, &str)> = shaders::ENTRIES.iter().map(|c| (c.module, c.name)).collect();
+    assert_eq!(constants.len(), shaders::ENTRIES.len(), "a constant is listed twice");
+    let missing: Vec<_> = constants.difference(&found).collect();
+    assert!(missing.is_empty(), "constants without a compute entry point: {missing:?}");
+    assert_eq!(shaders::entries::matmul::FORWARD_SG.module, "matmul+subgroups");
+    assert_eq!(shaders::entries::matmul::FORWARD.module, "matmul");
+    assert_eq!(shaders::entries::attention::named("forward_lanes_8"), shaders::entries::attention::FORWARD_LANES_8);
+}

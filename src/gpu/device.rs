@@ -31,6 +31,8 @@ pub(crate) struct DeviceInner {
     /// Multiply-add FLOPs (x2) of the conv, matmul and attention nodes recorded so far.
     pub(crate) flops: Cell<f64>,
     pub(crate) simd_subgroups: Cell<bool>,
+    /// The workgroup-memory tiled kernels (GPUs; see `Device::set_tiled_kernels`).
+    pub(crate) tiled_kernels: Cell<bool>,
 }
 
 /// What `geostereo info` prints.
@@ -141,6 +143,13 @@ impl Device {
         let simd = simd_refusal(&info, features).is_none()
             && info.device_type == wgpu::DeviceType::Cpu
             && std::env::var_os("GEOSTEREO_NO_SUBGROUPS").is_none();
+        // GPUs get the workgroup-memory tiled kernels; CPU adapters gain nothing from workgroup
+        // memory and run their own. GEOSTEREO_TILED=1 / 0 forces them on / off (tests, benches).
+        let tiled = match std::env::var("GEOSTEREO_TILED").ok().as_deref() {
+            Some("1") => true,
+            Some("0") => false,
+            _ => matches!(info.device_type, wgpu::DeviceType::DiscreteGpu | wgpu::DeviceType::IntegratedGpu),
+        };
         let errors = Arc::new(Mutex::new(Vec::new()));
         let sink = errors.clone();
         device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
@@ -162,6 +171,7 @@ impl Device {
                 submissions: Cell::new(0),
                 flops: Cell::new(0.0),
                 simd_subgroups: Cell::new(simd),
+                tiled_kernels: Cell::new(tiled),
             }),
         })
     }
@@ -285,6 +295,17 @@ impl Device {
 
     pub fn simd_subgroups(&self) -> bool {
         self.inner.simd_subgroups.get()
+    }
+
+    /// Chooses the workgroup-memory tiled kernels (matmul's `forward_tiled`), on by default on
+    /// discrete and integrated GPUs. Plain WGSL, correct on any adapter: the tests force them on
+    /// lavapipe. The subgroup-tiled CPU kernels, where on, take precedence.
+    pub fn set_tiled_kernels(&self, on: bool) {
+        self.inner.tiled_kernels.set(on);
+    }
+
+    pub fn tiled_kernels(&self) -> bool {
+        self.inner.tiled_kernels.get()
     }
 
     /// FLOPs (2 per multiply-add) of the conv2d, matmul and attention nodes recorded so far, the

@@ -4,6 +4,7 @@ mod pipeline;
 mod pool;
 mod profiler;
 pub mod shaders;
+pub use shaders::{entries, Entry};
 
 pub(crate) use device::DeviceInner;
 pub use device::{AdapterReport, Device};

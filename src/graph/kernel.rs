@@ -1,7 +1,7 @@
 //! What an op implements to take part in the graph: `encode` (its forward dispatches) and
 //! `backward` (the ops, usually its own backward kernels, that map the output gradient to inputs).
 use crate::error::{Error, Result};
-use crate::gpu::{BufKind, DeviceInner, PipelineKey, PooledBuffer};
+use crate::gpu::{BufKind, DeviceInner, Entry, PipelineKey, PooledBuffer};
 use crate::tensor::Tensor;
 use std::rc::Rc;
 
@@ -83,18 +83,21 @@ impl EncodeCtx {
         self.dev.simd_subgroups.get()
     }
 
+    /// Whether the workgroup-memory tiled kernels apply (see `Device::set_tiled_kernels`).
+    pub fn tiled_kernels(&self) -> bool {
+        self.dev.tiled_kernels.get()
+    }
+
     pub fn offset_alignment(&self) -> u64 {
         self.dev.limits.min_storage_buffer_offset_alignment as u64
     }
 
-    /// Records one dispatch of `shader::entry` with override `constants`, storage `buffers` bound at
-    /// 1..=n and `params` as the uniform block at binding 0.
-    #[allow(clippy::too_many_arguments)]
+    /// Records one dispatch of `entry` with override `constants`, storage `buffers` bound at 1..=n
+    /// and `params` as the uniform block at binding 0.
     pub fn dispatch<P: bytemuck::Pod>(
         &mut self,
         label: &'static str,
-        shader: &'static str,
-        entry: &'static str,
+        entry: Entry,
         constants: &[(&'static str, f64)],
         buffers: &[&BufView],
         params: &P,
@@ -106,8 +109,8 @@ impl EncodeCtx {
         }
         self.dispatches.push(Dispatch {
             key: PipelineKey {
-                shader,
-                entry,
+                shader: entry.module,
+                entry: entry.name,
                 constants: constants.iter().map(|(n, v)| (*n, v.to_bits())).collect(),
                 n_storage: buffers.len() as u32,
             },
@@ -128,13 +131,21 @@ impl EncodeCtx {
     }
 }
 
+/// The error of a backward through a kernel that has none (a gradient kernel: no second order).
+pub(crate) fn no_second_order<T>(op: &str) -> Result<T> {
+    Err(Error::Argument { op: op.into(), msg: "this result has no gradient (second-order gradients are not supported)".into() })
+}
+
 pub trait Kernel: 'static {
     /// The op name, used in errors and in the profiler.
     fn name(&self) -> &'static str;
     /// Records the dispatches that compute `output` from `inputs` (all ready).
     fn encode(&self, ctx: &mut EncodeCtx, inputs: &[BufView], output: &BufView) -> Result<()>;
-    /// Gradients w.r.t. each input, given the output and its gradient (recorded lazily).
-    fn backward(&self, inputs: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>>;
+    /// Gradients w.r.t. each input, given the output and its gradient (recorded lazily). The
+    /// default is for gradient kernels themselves: no second-order gradients.
+    fn backward(&self, _inputs: &[Tensor], _output: &Tensor, _grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        no_second_order(self.name())
+    }
     /// True when the output shares the buffer of input 0 (reshape, detach): no dispatch.
     fn is_alias(&self) -> bool {
         false

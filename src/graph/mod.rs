@@ -4,6 +4,8 @@
 pub mod autodiff;
 pub(crate) mod exec;
 mod kernel;
+mod launch;
 
 pub(crate) use kernel::Alias;
 pub use kernel::{grid, BufView, EncodeCtx, Kernel};
+pub use launch::{Backward, Launch};

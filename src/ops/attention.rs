@@ -3,6 +3,8 @@
 //! Streaming softmax forward and backward: memory is O(L + S) per head, never O(L S).
 use super::binary::broadcast_strides;
 use crate::error::{arg_err, shape_err, Result};
+use crate::gpu::entries::{self, attention::named};
+use crate::gpu::Entry;
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::{DType, Tensor};
 use std::rc::Rc;
@@ -80,16 +82,27 @@ struct Sdpa {
 /// gradient; shaders/gen/attention_sg.py).
 struct Unrolled {
     d4: usize,
-    lanes: [&'static str; 4],
-    sg: [&'static str; 5],
+    lanes: [Entry; 4],
+    sg: [Entry; 5],
 }
 
 macro_rules! unrolled {
     ($($d:literal),*) => {
         [$(Unrolled {
             d4: $d,
-            lanes: [concat!("forward_lanes_", $d), concat!("row_stats_lanes_", $d), concat!("backward_q_lanes_", $d), concat!("backward_kv_lanes_", $d)],
-            sg: [concat!("forward_sg_", $d), concat!("forward_sg_f16_", $d), concat!("row_stats_sg_", $d), concat!("backward_q_sg_", $d), concat!("backward_kv_sg_", $d)],
+            lanes: [
+                named(concat!("forward_lanes_", $d)),
+                named(concat!("row_stats_lanes_", $d)),
+                named(concat!("backward_q_lanes_", $d)),
+                named(concat!("backward_kv_lanes_", $d)),
+            ],
+            sg: [
+                named(concat!("forward_sg_", $d)),
+                named(concat!("forward_sg_f16_", $d)),
+                named(concat!("row_stats_sg_", $d)),
+                named(concat!("backward_q_sg_", $d)),
+                named(concat!("backward_kv_sg_", $d)),
+            ],
         }),*]
     };
 }
@@ -154,21 +167,13 @@ impl Kernel for Sdpa {
             if let Some(u) = lanes_unrolled(g).filter(|_| self.f16 || ctx.simd_subgroups()) {
                 let all = [b[0], b[1], b[2], b[3], b[4], b[5], b[6], &q4, &k4, &vv4, &o4, &q4, &k4, &vv4];
                 let entry = if self.f16 { u.sg[1] } else { u.sg[0] };
-                return ctx.dispatch(
-                    self.name(),
-                    "attention+subgroups",
-                    entry,
-                    &g.lanes_consts(),
-                    &all,
-                    &g.params(),
-                    g.lanes_grid(g.l, SG_ROWS),
-                );
+                return ctx.dispatch(self.name(), entry, &g.lanes_consts(), &all, &g.params(), g.lanes_grid(g.l, SG_ROWS));
             }
             let all = [b[0], b[1], b[2], b[3], b[4], b[5], b[6], &q4, &k4, &vv4, &o4];
-            let entry = lanes_unrolled(g).map_or("forward_lanes", |u| u.lanes[0]);
-            return ctx.dispatch(self.name(), "attention", entry, &g.lanes_consts(), &all, &g.params(), g.lanes_grid(g.l, 8));
+            let entry = lanes_unrolled(g).map_or(entries::attention::FORWARD_LANES, |u| u.lanes[0]);
+            return ctx.dispatch(self.name(), entry, &g.lanes_consts(), &all, &g.params(), g.lanes_grid(g.l, 8));
         }
-        ctx.dispatch(self.name(), "attention", "forward", &g.consts(), &b, &g.params(), grid((g.b * g.h * g.l) as u64, 64))
+        ctx.dispatch(self.name(), entries::attention::FORWARD, &g.consts(), &b, &g.params(), grid((g.b * g.h * g.l) as u64, 64))
     }
     fn accepts_f16(&self) -> bool {
         self.f16
@@ -243,24 +248,13 @@ impl Kernel for SdpaRowStats {
                 &d,
             ];
             if ctx.simd_subgroups() {
-                return ctx.dispatch(
-                    self.name(),
-                    "attention+subgroups",
-                    u.sg[2],
-                    &g.lanes_consts(),
-                    &b,
-                    &g.params(),
-                    g.lanes_grid(g.l, SG_ROWS),
-                );
+                return ctx.dispatch(self.name(), u.sg[2], &g.lanes_consts(), &b, &g.params(), g.lanes_grid(g.l, SG_ROWS));
             }
-            return ctx.dispatch(self.name(), "attention", u.lanes[1], &g.lanes_consts(), &b[..11], &g.params(), g.lanes_grid(g.l, 8));
+            return ctx.dispatch(self.name(), u.lanes[1], &g.lanes_consts(), &b[..11], &g.params(), g.lanes_grid(g.l, 8));
         }
         // The generic entry reads O through binding 3 (the `v` slot).
         let b = [&ins[0], &ins[1], o, if m == 1 { &ins[3] } else { &d }, go, out, &d];
-        ctx.dispatch(self.name(), "attention", "row_stats", &g.consts(), &b, &g.params(), grid((g.b * g.h * g.l) as u64, 64))
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err("sdpa_row_stats", "second-order gradients are not supported")
+        ctx.dispatch(self.name(), entries::attention::ROW_STATS, &g.consts(), &b, &g.params(), grid((g.b * g.h * g.l) as u64, 64))
     }
 }
 
@@ -301,25 +295,14 @@ impl Kernel for SdpaBackward {
             ];
             if ctx.simd_subgroups() {
                 let entry = if self.kv { u.sg[4] } else { u.sg[3] };
-                return ctx.dispatch(
-                    self.name(),
-                    "attention+subgroups",
-                    entry,
-                    &g.lanes_consts(),
-                    &b,
-                    &g.params(),
-                    g.lanes_grid(rows, SG_ROWS_BWD),
-                );
+                return ctx.dispatch(self.name(), entry, &g.lanes_consts(), &b, &g.params(), g.lanes_grid(rows, SG_ROWS_BWD));
             }
             let entry = if self.kv { u.lanes[3] } else { u.lanes[2] };
-            return ctx.dispatch(self.name(), "attention", entry, &g.lanes_consts(), &b[..11], &g.params(), g.lanes_grid(rows, 8));
+            return ctx.dispatch(self.name(), entry, &g.lanes_consts(), &b[..11], &g.params(), g.lanes_grid(rows, 8));
         }
         let b = bufs(ins, m == 1, [Some(go), Some(stats), Some(out)], &d);
-        let entry = if self.kv { "backward_kv" } else { "backward_q" };
-        ctx.dispatch(self.name(), "attention", entry, &g.consts(), &b, &g.params(), grid((g.b * g.h * rows) as u64, 64))
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err("sdpa_backward", "second-order gradients are not supported")
+        let entry = if self.kv { entries::attention::BACKWARD_KV } else { entries::attention::BACKWARD_Q };
+        ctx.dispatch(self.name(), entry, &g.consts(), &b, &g.params(), grid((g.b * g.h * rows) as u64, 64))
     }
 }
 

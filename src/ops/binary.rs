@@ -2,7 +2,8 @@
 //! grad * df on the output's grid and sums it onto each input's shape with the reduce kernels; for
 //! shapes over 3 coalesced dims one kernel sums each gradient element over its broadcast dims.
 use super::{check_rank, pack8};
-use crate::error::{arg_err, shape_err, Result};
+use crate::error::{shape_err, Result};
+use crate::gpu::entries;
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::{strides, Tensor};
 use std::rc::Rc;
@@ -195,8 +196,7 @@ impl Kernel for Binary {
                 let (o, b) = (s * 4, (len * 4).max(4));
                 ctx.dispatch(
                     self.name(),
-                    "binary",
-                    "forward",
+                    entries::binary::FORWARD,
                     &c,
                     &[&ins[0].window(o, b), &ins[1].window(o, b), &out.window(o, b)],
                     &p,
@@ -206,10 +206,10 @@ impl Kernel for Binary {
             return Ok(());
         }
         if let Some((p, groups)) = self.grid3(0) {
-            return ctx.dispatch(self.name(), "binary", "forward3", &c, &[&ins[0], &ins[1], out], &p, groups);
+            return ctx.dispatch(self.name(), entries::binary::FORWARD3, &c, &[&ins[0], &ins[1], out], &p, groups);
         }
         let p = self.params(n, 0, &self.out);
-        ctx.dispatch(self.name(), "binary", "forward", &c, &[&ins[0], &ins[1], out], &p, grid(n as u64, 256))
+        ctx.dispatch(self.name(), entries::binary::FORWARD, &c, &[&ins[0], &ins[1], out], &p, grid(n as u64, 256))
     }
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         if self.op == BinaryOp::Eq {
@@ -257,22 +257,19 @@ impl Kernel for BinaryBackward {
         let same = f.same();
         let c = [("OP", f.op.code().0 as f64), ("SAME", if same { 1.0 } else { 0.0 })];
         if let Some((p, groups)) = f.grid3(self.which).filter(|_| self.full) {
-            return ctx.dispatch("binary_backward", "binary", "backward3", &c, &[&ins[0], &ins[1], &ins[2], out], &p, groups);
+            return ctx.dispatch("binary_backward", entries::binary::BACKWARD3, &c, &[&ins[0], &ins[1], &ins[2], out], &p, groups);
         }
         if same {
             for (s, len) in super::unary::windows(ctx, n as u64) {
                 let p = f.params(len as usize, self.which, t);
                 let (o, b) = (s * 4, (len * 4).max(4));
                 let bufs = [&ins[0].window(o, b), &ins[1].window(o, b), &ins[2].window(o, b), &out.window(o, b)];
-                ctx.dispatch("binary_backward", "binary", "backward", &c, &bufs, &p, grid(len, 256))?;
+                ctx.dispatch("binary_backward", entries::binary::BACKWARD, &c, &bufs, &p, grid(len, 256))?;
             }
             return Ok(());
         }
         let p = f.params(n, self.which, t);
-        ctx.dispatch("binary_backward", "binary", "backward", &c, &[&ins[0], &ins[1], &ins[2], out], &p, grid(n as u64, 256))
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err("binary_backward", "second-order gradients are not supported")
+        ctx.dispatch("binary_backward", entries::binary::BACKWARD, &c, &[&ins[0], &ins[1], &ins[2], out], &p, grid(n as u64, 256))
     }
 }
 

@@ -3,6 +3,7 @@
 //! that adds gradients takes f32), so the backward of a cast hands the gradient on as f32; ops
 //! that read f16 directly (matmul, conv2d, attention) give f32 gradients too.
 use crate::error::Result;
+use crate::gpu::entries;
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::{DType, Tensor};
 use std::rc::Rc;
@@ -26,8 +27,8 @@ impl Kernel for Cast {
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let p = Params { n: self.n as u32, pad: [0; 3] };
         match self.to {
-            DType::F16 => ctx.dispatch("to", "cast", "forward_f16", &[], &[&ins[0], out], &p, grid(self.n.div_ceil(2) as u64, 256)),
-            DType::F32 => ctx.dispatch("to", "cast", "forward_f32", &[], &[&ins[0], out], &p, grid(self.n as u64, 256)),
+            DType::F16 => ctx.dispatch("to", entries::cast::FORWARD_F16, &[], &[&ins[0], out], &p, grid(self.n.div_ceil(2) as u64, 256)),
+            DType::F32 => ctx.dispatch("to", entries::cast::FORWARD_F32, &[], &[&ins[0], out], &p, grid(self.n as u64, 256)),
         }
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {

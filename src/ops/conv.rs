@@ -2,6 +2,7 @@
 //! "valid"), dilation, groups, bias. Three kernels, as Burn splits them: forward, backward-data,
 //! backward-weight; the bias gradient is a reduction of the output gradient.
 use crate::error::{arg_err, shape_err, Result};
+use crate::gpu::entries;
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::{DType, Tensor};
 use std::rc::Rc;
@@ -119,17 +120,17 @@ impl Kernel for Conv2d {
                 // Bindings 7 and 8 are the f16 views of input and weight; 6 belongs to backward_weight_sg.
                 let d = ctx.temp(16);
                 let b = [&ins[0], &ins[1], bias, out, &wv, &d, &ins[0], &wv];
-                return ctx.dispatch("conv2d", "conv2d+subgroups", "forward_sg_f16", &c, &b, &g.params(), groups);
+                return ctx.dispatch("conv2d", entries::conv2d::FORWARD_SG_F16, &c, &b, &g.params(), groups);
             }
-            return ctx.dispatch("conv2d", "conv2d+subgroups", "forward_sg", &c, &[&ins[0], &ins[1], bias, out, &wv], &g.params(), groups);
+            return ctx.dispatch("conv2d", entries::conv2d::FORWARD_SG, &c, &[&ins[0], &ins[1], bias, out, &wv], &g.params(), groups);
         }
         let mut groups = [(g.out[3].div_ceil(4) as u32).div_ceil(8), (g.wt[0] / cob) as u32, z as u32];
         if g.spec.groups == g.x[1] && g.wt[0] == g.x[1] && g.spec.stride[1] == 1 {
             // Depthwise: 4 output rows per invocation (DW_ROWS in the shader).
             groups[2] = (g.out[0] * g.out[2].div_ceil(4)) as u32;
-            return ctx.dispatch("conv2d", "conv2d", "forward_dw", &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups);
+            return ctx.dispatch("conv2d", entries::conv2d::FORWARD_DW, &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups);
         }
-        ctx.dispatch("conv2d", "conv2d", "forward", &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups)
+        ctx.dispatch("conv2d", entries::conv2d::FORWARD, &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups)
     }
     fn accepts_f16(&self) -> bool {
         self.f16
@@ -212,10 +213,14 @@ impl Kernel for ConvBackwardData {
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let n: usize = self.geo.x.iter().product();
         let dummy = ctx.temp(16);
-        ctx.dispatch(self.name(), "conv2d", "backward_data", &[], &[&ins[0], &ins[1], &dummy, out], &self.geo.params(), grid(n as u64, 64))
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err(self.name(), "second-order gradients are not supported")
+        ctx.dispatch(
+            self.name(),
+            entries::conv2d::BACKWARD_DATA,
+            &[],
+            &[&ins[0], &ins[1], &dummy, out],
+            &self.geo.params(),
+            grid(n as u64, 64),
+        )
     }
 }
 
@@ -247,28 +252,16 @@ impl Kernel for ConvBackwardWeight {
             let gv = ins[0].padded16();
             let groups = [(g.wt[0] / g.spec.groups).div_ceil(32) as u32, kd.div_ceil(64) as u32, (g.spec.groups * self.nchunks) as u32];
             let bufs = [&ins[1], &dummy, &dummy, out, &dummy, &gv];
-            return ctx.dispatch(
-                self.name(),
-                "conv2d+subgroups",
-                "backward_weight_sg",
-                &[("COB", 1.0), ("HAS_BIAS", 0.0)],
-                &bufs,
-                &p,
-                groups,
-            );
+            return ctx.dispatch(self.name(), entries::conv2d::BACKWARD_WEIGHT_SG, &[("COB", 1.0), ("HAS_BIAS", 0.0)], &bufs, &p, groups);
         }
         ctx.dispatch(
             self.name(),
-            "conv2d",
-            "backward_weight",
+            entries::conv2d::BACKWARD_WEIGHT,
             &[],
             &[&ins[0], &ins[1], &dummy, out],
             &p,
             grid((wn * self.nchunks) as u64, 64),
         )
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err(self.name(), "second-order gradients are not supported")
     }
 }
 
@@ -293,7 +286,14 @@ impl Kernel for ConvTranspose2d {
             let p = g.params();
             let dummy = ctx.temp(16);
             let n = g.x.iter().product::<usize>();
-            ctx.dispatch("conv_transpose2d", "conv2d", "add_channel_bias", &[], &[out, &dummy, &ins[2], &dummy], &p, grid(n as u64, 64))?;
+            ctx.dispatch(
+                "conv_transpose2d",
+                entries::conv2d::ADD_CHANNEL_BIAS,
+                &[],
+                &[out, &dummy, &ins[2], &dummy],
+                &p,
+                grid(n as u64, 64),
+            )?;
         }
         Ok(())
     }

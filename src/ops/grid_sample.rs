@@ -1,6 +1,7 @@
 //! grid_sample (shaders/grid_sample.wgsl), 2-D, with PyTorch's semantics for bilinear / nearest,
 //! zeros / border padding and both align_corners. Gradients to the input and to the grid.
 use crate::error::{arg_err, shape_err, Result};
+use crate::gpu::entries;
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::Tensor;
 use std::rc::Rc;
@@ -46,8 +47,7 @@ impl Kernel for GridSample {
         let n = self.x[0] * self.x[1] * self.ho * self.wo;
         ctx.dispatch(
             "grid_sample",
-            "grid_sample",
-            "forward",
+            entries::grid_sample::FORWARD,
             &self.consts(),
             &[&ins[0], &ins[1], out, &d],
             &self.params(),
@@ -81,19 +81,12 @@ impl Kernel for GridSampleBackward {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let f = &self.f;
-        let (entry, n) = if self.to_grid { ("backward_grid", f.x[0] * f.ho * f.wo) } else { ("backward_input", f.x[0] * f.x[1]) };
-        ctx.dispatch(
-            "grid_sample_backward",
-            "grid_sample",
-            entry,
-            &f.consts(),
-            &[&ins[0], &ins[1], &ins[2], out],
-            &f.params(),
-            grid(n as u64, 64),
-        )
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err("grid_sample_backward", "second-order gradients are not supported")
+        let (entry, n) = if self.to_grid {
+            (entries::grid_sample::BACKWARD_GRID, f.x[0] * f.ho * f.wo)
+        } else {
+            (entries::grid_sample::BACKWARD_INPUT, f.x[0] * f.x[1])
+        };
+        ctx.dispatch("grid_sample_backward", entry, &f.consts(), &[&ins[0], &ins[1], &ins[2], out], &f.params(), grid(n as u64, 64))
     }
 }
 

@@ -3,6 +3,7 @@
 //! or a region copy; each backward is the matching inverse movement.
 use super::{check_rank, pack8};
 use crate::error::{arg_err, shape_err, Result};
+use crate::gpu::{entries, Entry};
 use crate::graph::{grid, Alias, BufView, EncodeCtx, Kernel};
 use crate::tensor::{norm_dim, numel, strides, Tensor};
 use std::rc::Rc;
@@ -50,16 +51,16 @@ pub(crate) fn coalesce_strided(shape: &[usize], strides: &[usize]) -> (Vec<usize
 }
 
 /// Dispatch of an (outer, len, inner) kernel: a 3-D grid when it fits, else a folded 1-D one.
-fn dispatch_oli(ctx: &mut EncodeCtx, label: &'static str, entry: &'static str, p: &Params, len: u32, bufs: &[&BufView]) -> Result<()> {
+fn dispatch_oli(ctx: &mut EncodeCtx, label: &'static str, entry: Entry, p: &Params, len: u32, bufs: &[&BufView]) -> Result<()> {
     let (outer, inner) = (p.outer, p.inner);
     if inner == 1 && len <= 65535 * 64 {
         let yz = grid(outer as u64, 1);
-        return ctx.dispatch(label, "layout", entry, &[("GRID3", 2.0)], bufs, p, [len.div_ceil(64), yz[0], yz[1]]);
+        return ctx.dispatch(label, entry, &[("GRID3", 2.0)], bufs, p, [len.div_ceil(64), yz[0], yz[1]]);
     }
     if (16..=65535 * 64).contains(&inner) && len <= 65535 && outer <= 65535 {
-        ctx.dispatch(label, "layout", entry, &[("GRID3", 1.0)], bufs, p, [inner.div_ceil(64), len, outer])
+        ctx.dispatch(label, entry, &[("GRID3", 1.0)], bufs, p, [inner.div_ceil(64), len, outer])
     } else {
-        ctx.dispatch(label, "layout", entry, &[("GRID3", 0.0)], bufs, p, grid(p.n as u64, 64))
+        ctx.dispatch(label, entry, &[("GRID3", 0.0)], bufs, p, grid(p.n as u64, 64))
     }
 }
 
@@ -85,10 +86,10 @@ fn encode_gather3(
         Params { n: numel(s) as u32, rank: 3, base: base as u32, s0: pack8(s), s1: pack8(t), offset: out_off as i32, ..Default::default() };
     if t[1] == 1 && t[2] > 1 && s[1] <= 65535 * 256 && s[2] <= 65535 * 4 {
         let groups = [(s[1] as u32).div_ceil(256), (s[2] as u32).div_ceil(4), s[0] as u32];
-        return ctx.dispatch(label, "layout", "gather_t", &[], &[src, dst], &p, groups);
+        return ctx.dispatch(label, entries::layout::GATHER_T, &[], &[src, dst], &p, groups);
     }
     let groups = [(s[2] as u32).div_ceil(64), s[1] as u32, s[0] as u32];
-    ctx.dispatch(label, "layout", "gather3", &[], &[src, dst], &p, groups)
+    ctx.dispatch(label, entries::layout::GATHER3, &[], &[src, dst], &p, groups)
 }
 
 /// out[i] = in[base + sum_k coord_k(i) * istrides[k]] over `out_shape`.
@@ -147,9 +148,16 @@ fn encode_gather(
     let z: usize = s[..r - 2 - fold as usize].iter().product();
     if r <= 8 && x <= 65535 * 64 && y <= 65535 && z <= 65535 && n <= u32::MAX as usize {
         let groups = [(x as u32).div_ceil(64), y as u32, z as u32];
-        return ctx.dispatch(label, "layout", "gather_nd", &[("FOLD", fold as u32 as f64), ("RANK", r as f64)], &[src, dst], &p, groups);
+        return ctx.dispatch(
+            label,
+            entries::layout::GATHER_ND,
+            &[("FOLD", fold as u32 as f64), ("RANK", r as f64)],
+            &[src, dst],
+            &p,
+            groups,
+        );
     }
-    ctx.dispatch(label, "layout", "gather", &[("RANK", r as f64)], &[src, dst], &p, grid(n as u64, 256))
+    ctx.dispatch(label, entries::layout::GATHER, &[("RANK", r as f64)], &[src, dst], &p, grid(n as u64, 256))
 }
 
 // ---------------------------------------------------------------- permute
@@ -213,7 +221,7 @@ impl Kernel for Flip {
             s1: pack8(&ist),
             ..Default::default()
         };
-        ctx.dispatch("flip", "layout", "gather", &[("RANK", s.len() as f64)], &[&ins[0], out], &p, grid(n as u64, 256))
+        ctx.dispatch("flip", entries::layout::GATHER, &[("RANK", s.len() as f64)], &[&ins[0], out], &p, grid(n as u64, 256))
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         Ok(vec![Some(grad.flip(&self.dims.iter().map(|&d| d as i64).collect::<Vec<_>>())?)])
@@ -322,7 +330,7 @@ impl Kernel for SliceBackward {
             s3: pack8(&f.out_shape()),
             ..Default::default()
         };
-        ctx.dispatch("slice_backward", "layout", "slice_backward", &[("RANK", r as f64)], &[&ins[0], out], &p, grid(n as u64, 256))
+        ctx.dispatch("slice_backward", entries::layout::SLICE_BACKWARD, &[("RANK", r as f64)], &[&ins[0], out], &p, grid(n as u64, 256))
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let f = &self.fwd;
@@ -362,7 +370,7 @@ impl Kernel for Concat {
                 offset: off as i32,
                 ..Default::default()
             };
-            dispatch_oli(ctx, "cat", "copy_into", &p, len as u32, &[b, out])?;
+            dispatch_oli(ctx, "cat", entries::layout::COPY_INTO, &p, len as u32, &[b, out])?;
             off += len;
         }
         Ok(())
@@ -435,7 +443,7 @@ impl Kernel for Pad1d {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let p = self.params(false);
-        dispatch_oli(ctx, "pad", "pad_forward", &p, p.len_out, &[&ins[0], out])
+        dispatch_oli(ctx, "pad", entries::layout::PAD_FORWARD, &p, p.len_out, &[&ins[0], out])
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let k = Rc::new(Pad1dBackward(Pad1d { in_shape: self.in_shape.clone(), ..*self }));
@@ -451,10 +459,7 @@ impl Kernel for Pad1dBackward {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let p = self.0.params(true);
-        dispatch_oli(ctx, "pad_backward", "pad_backward", &p, p.len_in, &[&ins[0], out])
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err("pad_backward", "second-order gradients are not supported")
+        dispatch_oli(ctx, "pad_backward", entries::layout::PAD_BACKWARD, &p, p.len_in, &[&ins[0], out])
     }
 }
 

@@ -4,6 +4,7 @@
 use super::binary::{aligned_shape, broadcast_shape, broadcast_strides};
 use super::{check_rank, pack8};
 use crate::error::{shape_err, Result};
+use crate::gpu::entries;
 use crate::graph::{BufView, EncodeCtx, Kernel};
 use crate::tensor::{numel, DType, Tensor};
 use std::rc::Rc;
@@ -71,18 +72,21 @@ impl Kernel for Matmul {
         if self.f16 {
             let bufs = [&ins[0].padded16(), &ins[1].padded16(), &out.padded16(), &bias, &ins[0].padded16(), &ins[1].padded16()];
             let groups = [m.div_ceil(32) as u32, n.div_ceil(64) as u32, nb as u32];
-            return ctx.dispatch(self.name(), "matmul+subgroups", "forward_sg_f16", &c, &bufs, &p, groups);
+            return ctx.dispatch(self.name(), entries::matmul::FORWARD_SG_F16, &c, &bufs, &p, groups);
         }
         if k % 4 == 0 && n % 4 == 0 && ctx.simd_subgroups() {
             // The tile of forward_sg (shaders/gen/matmul_sg.py): 32 rows x 64 columns; rows vary fastest.
             let groups = [m.div_ceil(32) as u32, n.div_ceil(64) as u32, nb as u32];
-            ctx.dispatch(self.name(), "matmul+subgroups", "forward_sg", &c, &bufs, &p, groups)
+            ctx.dispatch(self.name(), entries::matmul::FORWARD_SG, &c, &bufs, &p, groups)
+        } else if ctx.tiled_kernels() {
+            let groups = [n.div_ceil(64) as u32, m.div_ceil(64) as u32, nb as u32];
+            ctx.dispatch(self.name(), entries::matmul::FORWARD_TILED, &c, &bufs, &p, groups)
         } else if k % 4 == 0 && n % 4 == 0 {
             let groups = [(n.div_ceil(8) as u32).div_ceil(8), (m.div_ceil(8) as u32).div_ceil(8), nb as u32];
-            ctx.dispatch(self.name(), "matmul", "forward_vec4", &c, &bufs, &p, groups)
+            ctx.dispatch(self.name(), entries::matmul::FORWARD_VEC4, &c, &bufs, &p, groups)
         } else {
             let groups = [(n.div_ceil(4) as u32).div_ceil(8), (m.div_ceil(4) as u32).div_ceil(8), nb as u32];
-            ctx.dispatch(self.name(), "matmul", "forward", &c, &bufs, &p, groups)
+            ctx.dispatch(self.name(), entries::matmul::FORWARD, &c, &bufs, &p, groups)
         }
     }
     fn accepts_f16(&self) -> bool {

@@ -2,6 +2,7 @@
 //! variance, eps inside the square root). One kernel family: the input is R rows of M elements,
 //! each row S-element blocks of M / S affine channels.
 use crate::error::{arg_err, shape_err, Result};
+use crate::gpu::entries;
 use crate::graph::{BufView, EncodeCtx, Kernel};
 use crate::tensor::{numel, Tensor};
 use std::rc::Rc;
@@ -75,8 +76,8 @@ impl Layout {
         let d = ctx.temp(16);
         let c = self.consts();
         let n = p.rows as u64 * p.nchunks as u64;
-        ctx.dispatch(label, "norm", "stats", &c, &[x, &d, &d, &d, &partial], &p, crate::graph::grid(n, 64))?;
-        ctx.dispatch(label, "norm", "stats_combine", &c, &[&partial, &d, &d, &d, &stats], &p, crate::graph::grid(p.rows as u64, 64))?;
+        ctx.dispatch(label, entries::norm::STATS, &c, &[x, &d, &d, &d, &partial], &p, crate::graph::grid(n, 64))?;
+        ctx.dispatch(label, entries::norm::STATS_COMBINE, &c, &[&partial, &d, &d, &d, &stats], &p, crate::graph::grid(p.rows as u64, 64))?;
         Ok(stats)
     }
 }
@@ -103,8 +104,8 @@ impl Kernel for Norm {
         let d = ctx.temp(16);
         let w = if l.has_w { &ins[1] } else { &d };
         let b = if l.has_b { &ins[1 + l.has_w as usize] } else { &d };
-        let entry = if l.s == 1 { "forward" } else { "forward_blocks" };
-        ctx.dispatch(self.name, "norm", entry, &l.consts(), &[&ins[0], &stats, w, b, out], &l.params(), l.forward_groups())
+        let entry = if l.s == 1 { entries::norm::FORWARD } else { entries::norm::FORWARD_BLOCKS };
+        ctx.dispatch(self.name, entry, &l.consts(), &[&ins[0], &stats, w, b, out], &l.params(), l.forward_groups())
     }
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let l = self.l;
@@ -153,20 +154,23 @@ impl Kernel for NormBackward {
         let (w, gy) = if l.has_w { (&ins[1], &ins[2]) } else { (&d, &ins[1]) };
         let partial = ctx.temp(p.rows as u64 * p.nchunks as u64 * 8);
         let n = p.rows as u64 * p.nchunks as u64;
-        ctx.dispatch("norm_backward", "norm", "backward_stats", &c, &[&ins[0], &stats, w, gy, &partial], &p, crate::graph::grid(n, 64))?;
         ctx.dispatch(
             "norm_backward",
-            "norm",
-            "backward_combine",
+            entries::norm::BACKWARD_STATS,
+            &c,
+            &[&ins[0], &stats, w, gy, &partial],
+            &p,
+            crate::graph::grid(n, 64),
+        )?;
+        ctx.dispatch(
+            "norm_backward",
+            entries::norm::BACKWARD_COMBINE,
             &c,
             &[&partial, &d, &d, &d, &stats],
             &p,
             crate::graph::grid(p.rows as u64, 64),
         )?;
-        ctx.dispatch("norm_backward", "norm", "backward", &c, &[&ins[0], &stats, w, gy, out], &p, l.elementwise_groups())
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err("norm_backward", "second-order gradients are not supported")
+        ctx.dispatch("norm_backward", entries::norm::BACKWARD, &c, &[&ins[0], &stats, w, gy, out], &p, l.elementwise_groups())
     }
 }
 
@@ -185,16 +189,12 @@ impl Kernel for NormAffineBackward {
         let np = l.g * (l.m / l.s);
         ctx.dispatch(
             "norm_affine_backward",
-            "norm",
-            "backward_affine",
+            entries::norm::BACKWARD_AFFINE,
             &l.consts(),
             &[&ins[0], &stats, &d, &ins[1], out],
             &l.params(),
             crate::graph::grid(np as u64, 64),
         )
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err("norm_affine_backward", "second-order gradients are not supported")
     }
 }
 

@@ -3,6 +3,7 @@
 //! order by one invocation; long reductions with few outputs go through a chunked second pass.
 use super::{check_rank, pack8};
 use crate::error::{arg_err, Result};
+use crate::gpu::entries;
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::{norm_dim, strides, Tensor};
 use std::rc::Rc;
@@ -98,11 +99,11 @@ impl Kernel for Reduce {
         };
         if nchunks == 1 {
             let p = Params { n: n_out as u32, chunk: chunk as u32, nchunks: 1, scale: self.scale, ..base };
-            return ctx.dispatch(self.name(), "reduce", "forward", &opc, &[&ins[0], out], &p, grid(n_out as u64, 64));
+            return ctx.dispatch(self.name(), entries::reduce::FORWARD, &opc, &[&ins[0], out], &p, grid(n_out as u64, 64));
         }
         let partial = ctx.temp((n_out * nchunks * 4) as u64);
         let p1 = Params { n: (n_out * nchunks) as u32, chunk: chunk as u32, nchunks: nchunks as u32, scale: 1.0, ..base };
-        ctx.dispatch(self.name(), "reduce", "forward", &opc, &[&ins[0], &partial], &p1, grid((n_out * nchunks) as u64, 64))?;
+        ctx.dispatch(self.name(), entries::reduce::FORWARD, &opc, &[&ins[0], &partial], &p1, grid((n_out * nchunks) as u64, 64))?;
         let (ks2, kt2) = split(&[(n_out, nchunks)]);
         let (rs2, rt2) = split(&[(nchunks, 1)]);
         let p2 = Params {
@@ -119,7 +120,7 @@ impl Kernel for Reduce {
             rshape: rs2,
             rstride: rt2,
         };
-        ctx.dispatch(self.name(), "reduce", "forward", &opc, &[&partial, out], &p2, grid(n_out as u64, 64))
+        ctx.dispatch(self.name(), entries::reduce::FORWARD, &opc, &[&partial, out], &p2, grid(n_out as u64, 64))
     }
     fn backward(&self, inputs: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let x = &inputs[0];

@@ -1,6 +1,7 @@
 //! interpolate (shaders/resample.wgsl) with torch.nn.functional.interpolate's semantics for
 //! nearest, linear, bilinear, bicubic and trilinear: separable 1-D passes over the spatial dims.
 use crate::error::{arg_err, shape_err, Result};
+use crate::gpu::entries;
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::{numel, Tensor};
 use std::rc::Rc;
@@ -57,7 +58,7 @@ impl Kernel for Resample1d {
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let p = self.params();
         let n = p.outer as u64 * p.lout as u64 * p.inner as u64;
-        ctx.dispatch("interpolate", "resample", "forward", &self.consts(), &[&ins[0], out], &p, grid(n, 64))
+        ctx.dispatch("interpolate", entries::resample::FORWARD, &self.consts(), &[&ins[0], out], &p, grid(n, 64))
     }
     fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let k = Rc::new(Resample1dBackward(self.clone()));
@@ -74,10 +75,7 @@ impl Kernel for Resample1dBackward {
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let p = self.0.params();
         let n = p.outer as u64 * p.lin as u64 * p.inner as u64;
-        ctx.dispatch("interpolate_backward", "resample", "backward", &self.0.consts(), &[&ins[0], out], &p, grid(n, 64))
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err("interpolate_backward", "second-order gradients are not supported")
+        ctx.dispatch("interpolate_backward", entries::resample::BACKWARD, &self.0.consts(), &[&ins[0], out], &p, grid(n, 64))
     }
 }
 

@@ -1,5 +1,6 @@
 //! softmax and log_softmax along a dim (shaders/softmax.wgsl); the backward uses the saved output.
 use crate::error::{arg_err, Result};
+use crate::gpu::entries;
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::{norm_dim, numel, Tensor};
 use std::rc::Rc;
@@ -41,7 +42,7 @@ impl Kernel for Softmax {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let p = self.params();
-        ctx.dispatch(self.name(), "softmax", "forward", &self.consts(), &[&ins[0], out], &p, grid(p.n as u64, 64))
+        ctx.dispatch(self.name(), entries::softmax::FORWARD, &self.consts(), &[&ins[0], out], &p, grid(p.n as u64, 64))
     }
     fn backward(&self, _: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let k = Rc::new(SoftmaxBackward(Softmax { shape: self.shape.clone(), dim: self.dim, log: self.log }));
@@ -57,10 +58,7 @@ impl Kernel for SoftmaxBackward {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let p = self.0.params();
-        ctx.dispatch("softmax_backward", "softmax", "backward", &self.0.consts(), &[&ins[0], &ins[1], out], &p, grid(p.n as u64, 64))
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err("softmax_backward", "second-order gradients are not supported")
+        ctx.dispatch("softmax_backward", entries::softmax::BACKWARD, &self.0.consts(), &[&ins[0], &ins[1], out], &p, grid(p.n as u64, 64))
     }
 }
 

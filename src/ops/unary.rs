@@ -1,6 +1,7 @@
 //! Elementwise unary ops (shaders/unary.wgsl). Large tensors are processed in windows of at most
 //! max_storage_buffer_binding_size, so they work past the binding limit.
 use crate::error::{arg_err, Result};
+use crate::gpu::entries;
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::Tensor;
 use std::rc::Rc;
@@ -125,8 +126,7 @@ impl Kernel for Unary {
             let (o, b) = (s * 4, (len * 4).max(4));
             ctx.dispatch(
                 self.name(),
-                "unary",
-                "forward",
+                entries::unary::FORWARD,
                 &[("OP", code as f64)],
                 &[&ins[0].window(o, b), &out.window(o, b)],
                 &p,
@@ -159,8 +159,7 @@ impl Kernel for UnaryBackward {
             let (o, b) = (s * 4, (len * 4).max(4));
             ctx.dispatch(
                 "unary_backward",
-                "unary",
-                "backward",
+                entries::unary::BACKWARD,
                 &[("OP", code as f64)],
                 &[&ins[0].window(o, b), &ins[1].window(o, b), &out.window(o, b)],
                 &p,
@@ -168,9 +167,6 @@ impl Kernel for UnaryBackward {
             )?;
         }
         Ok(())
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err("unary_backward", "second-order gradients are not supported")
     }
 }
 

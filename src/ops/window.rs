@@ -2,6 +2,7 @@
 //! adaptive_avg_pool2d, unfold; and pixel_shuffle / pixel_unshuffle, which are pure data movement
 //! (reshape + permute). Every backward is a deterministic gather.
 use crate::error::{arg_err, shape_err, Result};
+use crate::gpu::{entries, Entry};
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::Tensor;
 use std::rc::Rc;
@@ -44,12 +45,12 @@ impl Kind {
             Kind::Unfold => "unfold",
         }
     }
-    fn entries(self) -> (&'static str, &'static str) {
+    fn entries(self) -> (Entry, Entry) {
         match self {
-            Kind::Avg => ("avg_forward", "avg_backward"),
-            Kind::Max => ("max_forward", "max_backward"),
-            Kind::Adaptive => ("adaptive_forward", "adaptive_backward"),
-            Kind::Unfold => ("unfold_forward", "unfold_backward"),
+            Kind::Avg => (entries::window::AVG_FORWARD, entries::window::AVG_BACKWARD),
+            Kind::Max => (entries::window::MAX_FORWARD, entries::window::MAX_BACKWARD),
+            Kind::Adaptive => (entries::window::ADAPTIVE_FORWARD, entries::window::ADAPTIVE_BACKWARD),
+            Kind::Unfold => (entries::window::UNFOLD_FORWARD, entries::window::UNFOLD_BACKWARD),
         }
     }
 }
@@ -69,7 +70,7 @@ impl Kernel for Window {
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let n: usize = self.out.iter().product();
         let d = ctx.temp(16);
-        ctx.dispatch(self.name(), "window", self.kind.entries().0, &[], &[&ins[0], out, &d], &self.p, grid(n as u64, 64))
+        ctx.dispatch(self.name(), self.kind.entries().0, &[], &[&ins[0], out, &d], &self.p, grid(n as u64, 64))
     }
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let ins = if self.kind == Kind::Max { vec![inputs[0].clone(), grad.clone()] } else { vec![grad.clone()] };
@@ -88,10 +89,7 @@ impl Kernel for WindowBackward {
         let n: usize = w.x.iter().product();
         let d = ctx.temp(16);
         let bufs: [&BufView; 3] = if w.kind == Kind::Max { [&ins[0], &ins[1], out] } else { [&ins[0], out, &d] };
-        ctx.dispatch("window_backward", "window", w.kind.entries().1, &[], &bufs, &w.p, grid(n as u64, 64))
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err("window_backward", "second-order gradients are not supported")
+        ctx.dispatch("window_backward", w.kind.entries().1, &[], &bufs, &w.p, grid(n as u64, 64))
     }
 }
 

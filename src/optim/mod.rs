@@ -2,11 +2,11 @@
 //! records new parameter tensors from the old ones and their gradients, so the whole training step
 //! (forward, backward, clipping, update) realizes in one submission.
 use crate::error::{arg_err, Result};
-use crate::graph::{grid, BufView, EncodeCtx, Kernel};
+use crate::gpu::entries;
+use crate::graph::Launch;
 use crate::nn::Params;
 use crate::tensor::Tensor;
 use std::collections::BTreeMap;
-use std::rc::Rc;
 
 /// Mirrors `OptimP` in shaders/optim.wgsl.
 #[repr(C)]
@@ -21,25 +21,6 @@ struct OptimP {
     step_size: f32,
     bc2_sqrt: f32,
     pad2: [f32; 2],
-}
-
-struct AdamWPass {
-    entry: &'static str,
-    p: OptimP,
-}
-
-impl Kernel for AdamWPass {
-    fn name(&self) -> &'static str {
-        "adamw"
-    }
-    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
-        let mut bufs: Vec<&BufView> = ins.iter().collect();
-        bufs.push(out);
-        ctx.dispatch("adamw", "optim", self.entry, &[], &bufs, &self.p, grid(self.p.n.max(1) as u64, 64))
-    }
-    fn backward(&self, _: &[Tensor], _: &Tensor, _: &Tensor) -> Result<Vec<Option<Tensor>>> {
-        arg_err("adamw", "an optimizer step has no gradient")
-    }
 }
 
 /// torch.optim.AdamW(lr, betas, eps, weight_decay) with amsgrad = False.
@@ -97,13 +78,11 @@ impl AdamW {
                     Some(s) => s.clone(),
                     None => Tensor::zeros(&dev, &[2, n])?,
                 };
-                let moments = Tensor::record(
-                    Rc::new(AdamWPass { entry: "adamw_moments", p }),
-                    vec![grad.reshape(&[n])?, state, scale.clone()],
-                    vec![2, n],
-                )?;
+                // Neither pass has a backward: an optimizer step is not differentiated.
+                let moments = Launch::new("adamw", entries::optim::ADAMW_MOMENTS, p, n)
+                    .record(vec![grad.reshape(&[n])?, state, scale.clone()], vec![2, n])?;
                 let new =
-                    Tensor::record(Rc::new(AdamWPass { entry: "adamw_param", p }), vec![param.reshape(&[n])?, moments.clone()], vec![n])?;
+                    Launch::new("adamw", entries::optim::ADAMW_PARAM, p, n).record(vec![param.reshape(&[n])?, moments.clone()], vec![n])?;
                 self.state.insert(name.clone(), moments);
                 params.set(&name, new.reshape(param.shape())?.requires_grad_(true));
             }

@@ -2,6 +2,7 @@
 //! disparities 0 .. max_disp - 1, and RAFT-Stereo's linear lookup in a row correlation volume.
 use super::{if_grad, Launch, Params};
 use crate::error::{arg_err, shape_err, Result};
+use crate::gpu::entries;
 use crate::ops::dims4;
 use crate::tensor::Tensor;
 
@@ -17,8 +18,10 @@ fn pair_dims(op: &str, left: &Tensor, right: &Tensor) -> Result<[usize; 4]> {
 fn group_corr_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
     let n = ins[0].numel();
     let all = vec![ins[0].clone(), ins[1].clone(), g.clone()];
-    let gl = if_grad(&ins[0], || k.sibling("group_corr_backward_left", n).record(all.clone(), ins[0].shape().to_vec()))?;
-    let gr = if_grad(&ins[1], || k.sibling("group_corr_backward_right", n).record(all.clone(), ins[1].shape().to_vec()))?;
+    let gl =
+        if_grad(&ins[0], || k.sibling(entries::cost_volume::GROUP_CORR_BACKWARD_LEFT, n).record(all.clone(), ins[0].shape().to_vec()))?;
+    let gr =
+        if_grad(&ins[1], || k.sibling(entries::cost_volume::GROUP_CORR_BACKWARD_RIGHT, n).record(all.clone(), ins[1].shape().to_vec()))?;
     Ok(vec![gl, gr])
 }
 
@@ -29,14 +32,14 @@ fn band_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<V
     let p = &k.p;
     let groups = [p.w.div_ceil(64), p.w, p.b * p.g * p.h];
     Ok(vec![if_grad(&ins[0], || {
-        k.sibling("band_backward", ins[0].numel()).with_grid(groups).record(vec![g.clone()], ins[0].shape().to_vec())
+        k.sibling(entries::cost_volume::BAND_BACKWARD, ins[0].numel()).with_grid(groups).record(vec![g.clone()], ins[0].shape().to_vec())
     })?])
 }
 
 fn concat_volume_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
     let n = ins[0].numel();
     let side = |flag: u32| {
-        let mut s = k.sibling("concat_volume_backward", n);
+        let mut s = k.sibling(entries::cost_volume::CONCAT_VOLUME_BACKWARD, n);
         s.p.flag = flag;
         s.record(vec![g.clone()], ins[0].shape().to_vec())
     };
@@ -45,8 +48,12 @@ fn concat_volume_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) ->
 
 fn corr_lookup_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
     let all = vec![ins[0].clone(), ins[1].clone(), g.clone()];
-    let gv = if_grad(&ins[0], || k.sibling("corr_lookup_backward_volume", ins[0].numel()).record(all.clone(), ins[0].shape().to_vec()))?;
-    let gc = if_grad(&ins[1], || k.sibling("corr_lookup_backward_coords", ins[1].numel()).record(all.clone(), ins[1].shape().to_vec()))?;
+    let gv = if_grad(&ins[0], || {
+        k.sibling(entries::cost_volume::CORR_LOOKUP_BACKWARD_VOLUME, ins[0].numel()).record(all.clone(), ins[0].shape().to_vec())
+    })?;
+    let gc = if_grad(&ins[1], || {
+        k.sibling(entries::cost_volume::CORR_LOOKUP_BACKWARD_COORDS, ins[1].numel()).record(all.clone(), ins[1].shape().to_vec())
+    })?;
     Ok(vec![gv, gc])
 }
 
@@ -95,12 +102,12 @@ impl Tensor {
             let l = self.reshape(&[b, groups, cpg, h, w])?.permute(&[0, 1, 3, 4, 2])?;
             let r = right.reshape(&[b, groups, cpg, h, w])?.permute(&[0, 1, 3, 2, 4])?;
             let rows = l.matmul(&r)?;
-            return Launch::new(op, "cost_volume", "band_forward", p, shape.iter().product())
+            return Launch::new(op, entries::cost_volume::BAND_FORWARD, p, shape.iter().product())
                 .with_grid(band_grid)
                 .with_backward(band_backward)
                 .record(vec![rows], shape);
         }
-        Launch::new(op, "cost_volume", "group_corr_forward", p, shape.iter().product())
+        Launch::new(op, entries::cost_volume::GROUP_CORR_FORWARD, p, shape.iter().product())
             .with_backward(group_corr_backward)
             .record(vec![self.clone(), right.clone()], shape)
     }
@@ -119,7 +126,7 @@ impl Tensor {
         if z > 65535 || h > 65535 {
             return shape_err(op, format!("batch x 2C x max_disp = {z} and H = {h} must be at most 65535 (grid limit)"));
         }
-        Launch::new(op, "cost_volume", "concat_volume_forward", p, shape.iter().product())
+        Launch::new(op, entries::cost_volume::CONCAT_VOLUME_FORWARD, p, shape.iter().product())
             .with_grid([(w as u32).div_ceil(64), h as u32, z as u32])
             .with_backward(concat_volume_backward)
             .record(vec![self.clone(), right.clone()], shape)
@@ -142,7 +149,7 @@ impl Tensor {
         }
         let p = Params { b: b as u32, h: h as u32, w: w as u32, w2: w2 as u32, r: radius as u32, ..Default::default() };
         let shape = vec![b, 2 * radius + 1, h, w];
-        Launch::new(op, "cost_volume", "corr_lookup_forward", p, shape.iter().product())
+        Launch::new(op, entries::cost_volume::CORR_LOOKUP_FORWARD, p, shape.iter().product())
             .with_backward(corr_lookup_backward)
             .record(vec![self.clone(), coords.clone()], shape)
     }

@@ -2,12 +2,14 @@
 //! 3x3 context upsampling of FoundationStereo / LightStereo.
 use super::{if_grad, Launch, Params};
 use crate::error::{shape_err, Result};
+use crate::gpu::entries;
 use crate::ops::dims4;
 use crate::tensor::Tensor;
 
 fn soft_argmin_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
     let gi = if_grad(&ins[0], || {
-        k.sibling("soft_argmin_backward", out.numel()).record(vec![ins[0].clone(), g.clone(), out.clone()], ins[0].shape().to_vec())
+        k.sibling(entries::disparity::SOFT_ARGMIN_BACKWARD, out.numel())
+            .record(vec![ins[0].clone(), g.clone(), out.clone()], ins[0].shape().to_vec())
     })?;
     Ok(vec![gi])
 }
@@ -15,8 +17,12 @@ fn soft_argmin_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) ->
 fn context_upsample_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
     let (d, wt) = (&ins[0], &ins[1]);
     let all = vec![d.clone(), wt.clone(), g.clone()];
-    let gd = if_grad(d, || k.sibling("context_upsample_backward_disparity", d.numel()).record(all.clone(), d.shape().to_vec()))?;
-    let gw = if_grad(wt, || k.sibling("context_upsample_backward_weights", wt.numel()).record(all.clone(), wt.shape().to_vec()))?;
+    let gd = if_grad(d, || {
+        k.sibling(entries::disparity::CONTEXT_UPSAMPLE_BACKWARD_DISPARITY, d.numel()).record(all.clone(), d.shape().to_vec())
+    })?;
+    let gw = if_grad(wt, || {
+        k.sibling(entries::disparity::CONTEXT_UPSAMPLE_BACKWARD_WEIGHTS, wt.numel()).record(all.clone(), wt.shape().to_vec())
+    })?;
     Ok(vec![gd, gw])
 }
 
@@ -29,7 +35,7 @@ impl Tensor {
         }
         let p = Params { b: b as u32, d: d as u32, h: h as u32, w: w as u32, ..Default::default() };
         // One invocation per pixel, forward and backward (the backward writes all D gradients).
-        Launch::new("soft_argmin", "disparity", "soft_argmin_forward", p, b * h * w)
+        Launch::new("soft_argmin", entries::disparity::SOFT_ARGMIN_FORWARD, p, b * h * w)
             .with_backward(soft_argmin_backward)
             .record(vec![self.clone()], vec![b, 1, h, w])
     }
@@ -53,7 +59,7 @@ impl Tensor {
         let p = Params { b: b as u32, h: h as u32, w: w as u32, h2: h2 as u32, w2: w2 as u32, s: (h / h2) as u32, ..Default::default() };
         // The weights are the softmax op's (its own backward); the kernel is the convex combination.
         let weights = mask.softmax(1)?;
-        Launch::new(op, "disparity", "context_upsample_forward", p, b * h * w)
+        Launch::new(op, entries::disparity::CONTEXT_UPSAMPLE_FORWARD, p, b * h * w)
             .with_backward(context_upsample_backward)
             .record(vec![self.clone(), weights], vec![b, 1, h, w])
     }

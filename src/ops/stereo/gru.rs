@@ -2,6 +2,7 @@
 //! kernel instead of five elementwise ones per GRU step. The z, r and q convolutions are convs.
 use super::{Launch, Params};
 use crate::error::{shape_err, Result};
+use crate::gpu::entries;
 use crate::tensor::Tensor;
 
 fn conv_gru_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
@@ -9,7 +10,7 @@ fn conv_gru_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Resu
     let n = k.n;
     let mut all = ins.to_vec();
     all.push(g.clone());
-    let three = k.sibling("backward", n).record(all, vec![3 * n])?;
+    let three = k.sibling(entries::gru::BACKWARD, n).record(all, vec![3 * n])?;
     let shape = ins[0].shape();
     (0..3)
         .map(|i| match ins[i].requires_grad() {
@@ -30,7 +31,7 @@ impl Tensor {
         let n = self.numel();
         // Elementwise: the element count travels in `b` (c = h = w = 1).
         let p = Params { b: n as u32, c: 1, h: 1, w: 1, ..Default::default() };
-        Launch::new("conv_gru", "gru", "forward", p, n)
+        Launch::new("conv_gru", entries::gru::FORWARD, p, n)
             .with_backward(conv_gru_backward)
             .record(vec![self.clone(), z.clone(), q.clone()], self.shape().to_vec())
     }

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Regenerates shaders/generated/ with each generator's pinned arguments (the ones the committed
+# files were made with). `--check` regenerates into a copy and fails on any difference (CI).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+gen() {
+  python3 shaders/gen/attention_lanes.py
+  python3 shaders/gen/attention_sg.py 4 2   # 32 query rows per workgroup, 16 in the gradient kernels
+  python3 shaders/gen/conv2d_sg.py
+  python3 shaders/gen/matmul_sg.py 4 2      # a 32 x 64 tile of C per workgroup
+}
+if [ "${1:-}" = "--check" ]; then
+  before=$(mktemp -d)
+  cp -r shaders/generated "$before/"
+  gen >/dev/null
+  if ! diff -r "$before/generated" shaders/generated >/dev/null; then
+    diff -r "$before/generated" shaders/generated | head -20
+    rm -rf shaders/generated && cp -r "$before/generated" shaders/ && rm -rf "$before"
+    echo "shaders/generated is not what shaders/gen makes: run shaders/gen/regenerate.sh and commit" >&2
+    exit 1
+  fi
+  rm -rf "$before"
+else
+  gen
+fi
