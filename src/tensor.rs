@@ -3,7 +3,7 @@
 //! realizes it. Layout is always contiguous row-major; the storage is f32 or f16 (`DType`).
 use crate::error::{shape_err, Error, Result};
 use crate::gpu::{BufKind, Device, PooledBuffer};
-use crate::graph::{exec, Kernel};
+use crate::graph::Kernel;
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;
 
@@ -248,19 +248,6 @@ impl Tensor {
 
     pub fn is_ready(&self) -> bool {
         matches!(&*self.0.state.borrow(), State::Ready(_))
-    }
-
-    /// Computes the tensor (if pending) and reads it back.
-    pub fn to_vec(&self) -> Result<Vec<f32>> {
-        Ok(exec::execute(&self.0.dev, &[], &[self])?.remove(0))
-    }
-
-    /// The single value of a one-element tensor.
-    pub fn item(&self) -> Result<f32> {
-        if self.numel() != 1 {
-            return shape_err("item", format!("tensor of shape {:?} has {} elements, not 1", self.shape(), self.numel()));
-        }
-        Ok(self.to_vec()?[0])
     }
 
     pub(crate) fn buffer(&self) -> Option<Rc<PooledBuffer>> {

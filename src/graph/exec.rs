@@ -241,6 +241,23 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
     Ok(out)
 }
 
+/// Reading a tensor back realizes it: these live beside the executor, as `backward` lives beside
+/// autodiff.
+impl Tensor {
+    /// Computes the tensor (if pending) and reads it back.
+    pub fn to_vec(&self) -> Result<Vec<f32>> {
+        Ok(execute(self.device(), &[], &[self])?.remove(0))
+    }
+
+    /// The single value of a one-element tensor.
+    pub fn item(&self) -> Result<f32> {
+        if self.numel() != 1 {
+            return crate::error::shape_err("item", format!("tensor of shape {:?} has {} elements, not 1", self.shape(), self.numel()));
+        }
+        Ok(self.to_vec()?[0])
+    }
+}
+
 impl Device {
     /// Computes every pending tensor behind `tensors` in one submission (e.g. the parameters after an
     /// optimizer step) without reading anything back.

@@ -1,11 +1,11 @@
 //! Stereo-specific kernels (paper sections 3.3 and 3.4): cost volumes and the correlation lookup
 //! (shaders/cost_volume.wgsl), disparity heads (shaders/disparity.wgsl), the ConvGRU gate
 //! (shaders/gru.wgsl) and the geometry couplings D2N and the right-to-left warp
-//! (shaders/geometry.wgsl). Every kernel here is a `Launch`: one entry point, one invocation per
+//! (shaders/coupling.wgsl). Every kernel here is a `Launch`: one entry point, one invocation per
 //! output element (or row), the inputs bound in order and the output last.
 pub mod cost_volume;
+pub mod coupling;
 pub mod disparity;
-pub mod geometry;
 pub mod gru;
 
 use crate::error::Result;

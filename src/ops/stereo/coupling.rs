@@ -1,4 +1,4 @@
-//! The couplings from the stereo branch to the normal branch (shaders/geometry.wgsl), both
+//! The couplings from the stereo branch to the normal branch (shaders/coupling.wgsl), both
 //! differentiable w.r.t. the disparity: D2N (disparity to normals) and the right-to-left warp.
 use super::{if_grad, Launch, Params};
 use crate::error::{arg_err, shape_err, Result};
@@ -9,7 +9,7 @@ use crate::tensor::Tensor;
 
 fn d2n_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
     Ok(vec![if_grad(&ins[0], || {
-        k.sibling(entries::geometry::D2N_BACKWARD, ins[0].numel()).record(vec![ins[0].clone(), g.clone()], ins[0].shape().to_vec())
+        k.sibling(entries::coupling::D2N_BACKWARD, ins[0].numel()).record(vec![ins[0].clone(), g.clone()], ins[0].shape().to_vec())
     })?])
 }
 
@@ -17,9 +17,9 @@ fn warp_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<V
     let (img, disp) = (&ins[0], &ins[1]);
     let all = vec![img.clone(), disp.clone(), g.clone()];
     let [b, c, h, _] = dims4("warp_right_to_left", "image", img)?;
-    let gi = if_grad(img, || k.sibling(entries::geometry::WARP_BACKWARD_IMAGE, b * c * h).record(all.clone(), img.shape().to_vec()))?;
+    let gi = if_grad(img, || k.sibling(entries::coupling::WARP_BACKWARD_IMAGE, b * c * h).record(all.clone(), img.shape().to_vec()))?;
     let gd =
-        if_grad(disp, || k.sibling(entries::geometry::WARP_BACKWARD_DISPARITY, disp.numel()).record(all.clone(), disp.shape().to_vec()))?;
+        if_grad(disp, || k.sibling(entries::coupling::WARP_BACKWARD_DISPARITY, disp.numel()).record(all.clone(), disp.shape().to_vec()))?;
     Ok(vec![gi, gd])
 }
 
@@ -47,7 +47,7 @@ impl Tensor {
             z = z.pad(&[r, r, r, r], PadMode::Replicate, 0.0)?.avg_pool2d([kernel_size; 2], Some([1, 1]), [0, 0], false, true, None)?;
         }
         let p = Params { b: b as u32, h: h as u32, w: w as u32, ..Default::default() };
-        Launch::new(op, entries::geometry::D2N_FORWARD, p, b * h * w).with_backward(d2n_backward).record(vec![z], vec![b, 3, h, w])
+        Launch::new(op, entries::coupling::D2N_FORWARD, p, b * h * w).with_backward(d2n_backward).record(vec![z], vec![b, 3, h, w])
     }
 
     /// Warps the right image (self, (B, C, H, W)) into the left view with the left disparity
@@ -64,8 +64,8 @@ impl Tensor {
             );
         }
         let p = Params { b: b as u32, c: c as u32, h: h as u32, w: w as u32, ..Default::default() };
-        let k = Launch::new(op, entries::geometry::WARP_FORWARD, p, b * c * h * w);
-        let mask = k.sibling(entries::geometry::WARP_MASK, b * h * w).record(vec![self.detach(), disparity.detach()], vec![b, 1, h, w])?;
+        let k = Launch::new(op, entries::coupling::WARP_FORWARD, p, b * c * h * w);
+        let mask = k.sibling(entries::coupling::WARP_MASK, b * h * w).record(vec![self.detach(), disparity.detach()], vec![b, 1, h, w])?;
         let out = k.with_backward(warp_backward).record(vec![self.clone(), disparity.clone()], vec![b, c, h, w])?;
         Ok((out, mask))
     }

@@ -3,7 +3,7 @@
 //     with x = 2u / (W - 1) - 1, y = 2v / (H - 1) - 1; t_x, t_y central differences of P (one-sided
 //     at the borders, 0 along a size-1 axis); n = t_x x t_y / max(|.|, 1e-12), negated where
 //     n_z > 0 so that it faces the camera (OpenCV frame: x right, y down, z forward).
-//     The op d2n (src/ops/stereo/geometry.rs) makes Z from the disparity with ordinary ops.
+//     The op d2n (src/ops/stereo/coupling.rs) makes Z from the disparity with ordinary ops.
 //   warp: out(u, v) = I_r(u - D(u, v), v), linear along the row, zero outside; mask = 1 where
 //     0 <= u - D <= W - 1.
 @group(0) @binding(0) var<uniform> p: StereoP;
