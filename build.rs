@@ -58,8 +58,8 @@ fn main() {
     let families: Vec<String> = hand.iter().map(|p| stem(p)).collect();
     let mut table = String::from("/// (family, its source files in order: the hand-written one, then its generated parts).\n");
     table += "pub const FAMILIES: &[(&str, &[&str])] = &[\n";
-    let mut consts = String::from("/// One constant per compute entry point, named after it.\n#[allow(dead_code)]\npub mod entries {\n");
-    let mut all = String::from("/// Every entry point of `entries`.\n#[allow(dead_code)]\npub const ENTRIES: &[Entry] = &[\n");
+    let mut consts = String::from("/// One constant per compute entry point, named after it.\npub mod entries {\n");
+    let mut all = String::from("/// Every entry point of `entries`.\npub const ENTRIES: &[Entry] = &[\n");
     for (fam, path) in families.iter().zip(&hand) {
         // A generated file belongs to the longest family name it starts with (then '_').
         let parts: Vec<&PathBuf> = generated

@@ -52,22 +52,27 @@ fn every_op_matches_pytorch_forward_and_backward() {
     assert!(failures.is_empty(), "{} mismatches:\n{}", failures.len(), failures.join("\n"));
 }
 
+/// Runs every fixture of `ops` on `dev` (forward and backward against PyTorch); the names run.
+fn fixtures_match_on(dev: &geostereo::Device, ops: &[&str]) -> Vec<String> {
+    let mut names = Vec::new();
+    for fx in load_fixtures().into_iter().filter(|f| ops.contains(&f.op.as_str())) {
+        let got = registry::run_op(dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
+        assert!(worst(&got["output"].data, &fx.output.data, ABS, REL).is_none(), "{}", fx.name);
+        for (k, want) in &fx.grads {
+            assert!(worst(&got[&format!("grad_{k}")].data, &want.data, ABS, REL).is_none(), "{}: grad_{k}", fx.name);
+        }
+        names.push(fx.name);
+    }
+    names
+}
+
 /// The portable matmul and conv kernels (what GPUs run) against the same fixtures, on the CPU
 /// adapter too.
 #[test]
 fn portable_kernels_match_pytorch() {
     let dev = device();
     dev.set_simd_subgroups(false).unwrap();
-    let mut n = 0;
-    for fx in load_fixtures().into_iter().filter(|f| ["matmul", "linear", "conv2d", "conv_transpose2d"].contains(&f.op.as_str())) {
-        let got = registry::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
-        assert!(worst(&got["output"].data, &fx.output.data, ABS, REL).is_none(), "{}", fx.name);
-        for (k, want) in &fx.grads {
-            assert!(worst(&got[&format!("grad_{k}")].data, &want.data, ABS, REL).is_none(), "{}: grad_{k}", fx.name);
-        }
-        n += 1;
-    }
-    assert!(n >= 20);
+    assert!(fixtures_match_on(&dev, &["matmul", "linear", "conv2d", "conv_transpose2d"]).len() >= 20);
 }
 
 /// The workgroup-memory tiled matmul (what discrete and integrated GPUs run) forced on the CPU
@@ -78,15 +83,7 @@ fn tiled_kernels_match_pytorch() {
     let dev = device();
     dev.set_simd_subgroups(false).unwrap();
     dev.set_tiled_kernels(true);
-    let mut names = Vec::new();
-    for fx in load_fixtures().into_iter().filter(|f| ["matmul", "linear"].contains(&f.op.as_str())) {
-        let got = registry::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
-        assert!(worst(&got["output"].data, &fx.output.data, ABS, REL).is_none(), "{}", fx.name);
-        for (k, want) in &fx.grads {
-            assert!(worst(&got[&format!("grad_{k}")].data, &want.data, ABS, REL).is_none(), "{}: grad_{k}", fx.name);
-        }
-        names.push(fx.name);
-    }
+    let names = fixtures_match_on(&dev, &["matmul", "linear"]);
     assert!(names.iter().any(|n| n.contains("many_tiles")) && names.len() >= 10, "{names:?}");
 }
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Writes the unrolled `forward_lanes_<D4>` attention kernels (and their gradient kernels) into
-shaders/generated/attention_lanes.wgsl, appended to shaders/attention.wgsl at load, for head dims D = Dv = 4 * D4 in DIMS. Unrolled
-for the reason given in matmul_sg.py: lavapipe keeps loop-indexed vec4 arrays in memory (3.3
-GFLOP/s at (1, 8, 1024, 40)), named registers are 2x faster (6.4).
+shaders/generated/attention_lanes.wgsl, appended to shaders/attention.wgsl at load, for head dims
+D = Dv = 4 * D4 in DIMS. Unrolled for the reason given in matmul_sg.py: lavapipe keeps
+loop-indexed vec4 arrays in memory (3.3 GFLOP/s at (1, 8, 1024, 40)), named registers are 2x
+faster (6.4).
 
     python3 shaders/gen/attention_lanes.py
 """
@@ -10,7 +11,8 @@ import os
 
 DIMS = [2, 4, 8, 10, 16]  # head dims 8, 16, 32, 40, 64
 HERE = os.path.dirname(os.path.abspath(__file__))
-PATH = os.path.join(HERE, "..", "generated", "attention_lanes.wgsl")
+# regenerate.sh --check points GEOSTEREO_GENERATED at a scratch folder.
+PATH = os.path.join(os.environ.get("GEOSTEREO_GENERATED", os.path.join(HERE, "..", "generated")), "attention_lanes.wgsl")
 
 
 def kernel(d4):

@@ -22,7 +22,8 @@ import sys
 RB, RB_BWD = (int(sys.argv[1]), int(sys.argv[2])) if len(sys.argv) == 3 else (4, 2)
 DIMS = [2, 4, 8, 10, 16]  # head dims 8, 16, 32, 40, 64
 HERE = os.path.dirname(os.path.abspath(__file__))
-PATH = os.path.join(HERE, "..", "generated", "attention_sg.wgsl")
+# regenerate.sh --check points GEOSTEREO_GENERATED at a scratch folder.
+PATH = os.path.join(os.environ.get("GEOSTEREO_GENERATED", os.path.join(HERE, "..", "generated")), "attention_sg.wgsl")
 
 
 def head(w, name, rb):

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes the `forward_sg` kernel into shaders/generated/conv2d_sg.wgsl (one `// #ifdef SUBGROUPS`
-section, appended to shaders/conv2d.wgsl at load): conv2d as an implicit GEMM with the tile of shaders/gen/matmul_sg.py. Unrolled for
-the same reason (lavapipe keeps loop-indexed accumulator arrays in memory).
+section, appended to shaders/conv2d.wgsl at load): conv2d as an implicit GEMM with the tile of
+shaders/gen/matmul_sg.py. Unrolled for the same reason (lavapipe keeps loop-indexed accumulator
+arrays in memory).
 
     python3 shaders/gen/conv2d_sg.py
 """
@@ -13,7 +14,8 @@ from sg_tile import declare_accumulators, k_step  # noqa: E402
 
 RB, BNV = 4, 2  # 32 output channels x 64 output pixels per workgroup of 8 lanes
 HERE = os.path.dirname(os.path.abspath(__file__))
-PATH = os.path.join(HERE, "..", "generated", "conv2d_sg.wgsl")
+# regenerate.sh --check points GEOSTEREO_GENERATED at a scratch folder.
+PATH = os.path.join(os.environ.get("GEOSTEREO_GENERATED", os.path.join(HERE, "..", "generated")), "conv2d_sg.wgsl")
 
 
 def kernel():

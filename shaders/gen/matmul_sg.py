@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Writes the `forward_sg` kernel into shaders/generated/matmul_sg.wgsl (one `// #ifdef SUBGROUPS`
-section, appended to shaders/matmul.wgsl at load). The kernel is fully unrolled because lavapipe's compiler keeps a 64-entry vec4
-accumulator array in memory when it is indexed in loops (11 GFLOP/s) but in registers and spill
-slots when every accumulator is its own `var` (45 GFLOP/s at 1024^3 on the 2-core CI machine).
+section, appended to shaders/matmul.wgsl at load). The kernel is fully unrolled because lavapipe's
+compiler keeps a 64-entry vec4 accumulator array in memory when it is indexed in loops
+(11 GFLOP/s) but in registers and spill slots when every accumulator is its own `var`
+(45 GFLOP/s at 1024^3 on the 2-core CI machine).
 
     python3 shaders/gen/matmul_sg.py [RB BNV]    # defaults 4 2: a 32 x 64 tile per workgroup
 """
@@ -14,7 +15,8 @@ from sg_tile import declare_accumulators, k_step  # noqa: E402
 
 RB, BNV = (int(sys.argv[1]), int(sys.argv[2])) if len(sys.argv) == 3 else (4, 2)
 HERE = os.path.dirname(os.path.abspath(__file__))
-PATH = os.path.join(HERE, "..", "generated", "matmul_sg.wgsl")
+# regenerate.sh --check points GEOSTEREO_GENERATED at a scratch folder.
+PATH = os.path.join(os.environ.get("GEOSTEREO_GENERATED", os.path.join(HERE, "..", "generated")), "matmul_sg.wgsl")
 
 
 def body(w, lda, ldb):

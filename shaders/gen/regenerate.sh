@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates shaders/generated/ with each generator's pinned arguments (the ones the committed
-# files were made with). `--check` regenerates into a copy and fails on any difference (CI).
+# files were made with). `--check` writes them into a scratch folder instead and fails on any
+# difference from the committed files (CI); the working tree is not touched.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 gen() {
@@ -10,16 +11,14 @@ gen() {
   python3 shaders/gen/matmul_sg.py 4 2      # a 32 x 64 tile of C per workgroup
 }
 if [ "${1:-}" = "--check" ]; then
-  before=$(mktemp -d)
-  cp -r shaders/generated "$before/"
-  gen >/dev/null
-  if ! diff -r "$before/generated" shaders/generated >/dev/null; then
-    diff -r "$before/generated" shaders/generated | head -20
-    rm -rf shaders/generated && cp -r "$before/generated" shaders/ && rm -rf "$before"
+  scratch=$(mktemp -d)
+  trap 'rm -rf "$scratch"' EXIT
+  GEOSTEREO_GENERATED=$scratch gen >/dev/null
+  if ! diff -r "$scratch" shaders/generated >/dev/null; then
+    diff -r "$scratch" shaders/generated | head -20
     echo "shaders/generated is not what shaders/gen makes: run shaders/gen/regenerate.sh and commit" >&2
     exit 1
   fi
-  rm -rf "$before"
 else
   gen
 fi

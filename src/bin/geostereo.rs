@@ -1,6 +1,7 @@
 //! `geostereo`: the command-line tool. Each subcommand reads its files, calls the library and
 //! writes its outputs; parsing is clap's (typed values, `--help` everywhere), and every error is
 //! one line on stderr: exit 2 for a user's mistake, 1 for an engine or device failure.
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
 use geostereo::cli::{eval, module, predict as predict_cli};
 use geostereo::data::scene::Generator;
@@ -140,8 +141,9 @@ struct SynthCmd {
     #[arg(long, value_name = "N")]
     count: usize,
     /// The scene generator.
-    #[arg(long, default_value = "scenes", value_parser = clap::builder::PossibleValuesParser::new(Generator::NAMES))]
-    kind: String,
+    #[arg(long, default_value = "scenes", value_parser = PossibleValuesParser::new(Generator::NAMES)
+        .map(|name| Generator::named(&name).expect("every listed name has a generator")))]
+    kind: Generator,
     #[arg(long, default_value_t = 256, value_parser = at_least_8)]
     height: usize,
     #[arg(long, default_value_t = 384, value_parser = at_least_8)]
@@ -169,7 +171,7 @@ struct TrainCmd {
 #[derive(Args)]
 struct ModuleCmd {
     /// The module.
-    #[arg(value_parser = clap::builder::PossibleValuesParser::new(module::MODULES))]
+    #[arg(value_parser = PossibleValuesParser::new(module::MODULES))]
     name: String,
     /// The diffusers folder (config.json and weights); for ddim, its scheduler_config.json.
     #[arg(long, visible_alias = "config", value_name = "PATH")]
@@ -351,8 +353,7 @@ fn eval(a: EvalCmd) -> Result<(), Fail> {
 }
 
 fn synth(a: SynthCmd) -> Result<(), Fail> {
-    let gen = Generator::named(&a.kind).ok_or_else(|| Fail::Usage(format!("synth: unknown kind {}", a.kind)))?;
-    geostereo::data::write::write_synthetic(&a.out, &gen, a.count, a.height, a.width, a.max_disp as f32, a.seed)?;
+    geostereo::data::write::write_synthetic(&a.out, &a.kind, a.count, a.height, a.width, a.max_disp as f32, a.seed)?;
     println!("wrote {} scenes to {}", a.count, a.out.display());
     Ok(())
 }

@@ -1,6 +1,6 @@
 //! What an op implements to take part in the graph: `encode` (its forward dispatches) and
 //! `backward` (the ops, usually its own backward kernels, that map the output gradient to inputs).
-use crate::error::{Error, Result};
+use crate::error::{arg_err, Error, Result};
 use crate::gpu::{BufKind, DeviceInner, Entry, PipelineKey, PooledBuffer};
 use crate::tensor::Tensor;
 use std::rc::Rc;
@@ -133,7 +133,7 @@ impl EncodeCtx {
 
 /// The error of a backward through a kernel that has none (a gradient kernel: no second order).
 pub(crate) fn no_second_order<T>(op: &str) -> Result<T> {
-    Err(Error::Argument { op: op.into(), msg: "this result has no gradient (second-order gradients are not supported)".into() })
+    arg_err(op, "this result has no gradient (second-order gradients are not supported)")
 }
 
 pub trait Kernel: 'static {

@@ -13,6 +13,7 @@ use std::rc::Rc;
 pub type Backward<P> = fn(&Launch<P>, &[Tensor], &Tensor, &Tensor) -> Result<Vec<Option<Tensor>>>;
 
 /// One dispatch of `entry` over `n` invocations (workgroups of 64, or `grid`).
+#[derive(Clone, Copy)]
 pub struct Launch<P: bytemuck::Pod> {
     pub name: &'static str,
     pub entry: Entry,
@@ -23,12 +24,6 @@ pub struct Launch<P: bytemuck::Pod> {
     pub grid: Option<[u32; 3]>,
     /// None: a gradient kernel itself (no second-order gradients) or a non-differentiable result.
     pub backward: Option<Backward<P>>,
-}
-
-impl<P: bytemuck::Pod> Clone for Launch<P> {
-    fn clone(&self) -> Self {
-        Launch { ..*self }
-    }
 }
 
 impl<P: bytemuck::Pod> Launch<P> {
