@@ -17,6 +17,8 @@ pub enum Error {
     Format { path: String, msg: String },
     /// Input data holds NaN or infinity where finite values are required.
     NonFinite { what: String },
+    /// Data-parallel training: a rank failed, the ranks disagree, or MPI is missing.
+    Distributed(String),
 }
 
 pub type Result<T> = std::result::Result<T, Error>;
@@ -33,6 +35,7 @@ impl fmt::Display for Error {
             Error::Io { path, msg } => write!(f, "{path}: {msg}"),
             Error::Format { path, msg } => write!(f, "{path}: {msg}"),
             Error::NonFinite { what } => write!(f, "{what} holds non-finite values (NaN or infinity)"),
+            Error::Distributed(m) => write!(f, "distributed training: {m}"),
         }
     }
 }

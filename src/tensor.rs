@@ -229,6 +229,11 @@ impl Tensor {
         self.0.grad.borrow().clone()
     }
 
+    /// Replaces the accumulated gradient of a leaf (e.g. with one summed over data-parallel ranks).
+    pub fn set_grad(&self, grad: Option<Tensor>) {
+        *self.0.grad.borrow_mut() = grad;
+    }
+
     pub fn zero_grad(&self) {
         *self.0.grad.borrow_mut() = None;
     }

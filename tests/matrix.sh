@@ -8,6 +8,8 @@
 #   sg16       lavapipe at 512 bits (Mesa >= 25, hosts with AVX-512): 16-lane subgroups
 # Mesa 25 comes from Debian bookworm-backports, unpacked into target/mesa25 (it does not replace
 # the system's driver); without AVX-512 or that suite sg16 is reported as skipped.
+# With Open MPI (mpirun, mpicc) and libclang installed, every row builds with the `mpi` feature,
+# so the default row also runs the data-parallel suite (tests/dist.rs: 2 ranks on lavapipe).
 # Then the Python package: built by pip from the repository (maturin, release) into a venv in
 # target/pyenv, its pytest suite run against the CLI that `cargo test` built.
 # Prints a table of configuration x suite x result and the time each took.
@@ -24,21 +26,27 @@ run() { # name, env assignments..., -- cargo args...
   while [ "$1" != "--" ]; do envs+=("$1"); shift; done
   shift
   local t0=$SECONDS
-  if env "${envs[@]}" cargo test --locked "$@"; then r=pass; else r=FAIL; fail=1; fi
+  if env "${envs[@]}" cargo test --locked "${features[@]}" "$@"; then r=pass; else r=FAIL; fail=1; fi
   ROWS+=("$(printf '%-10s %-40s %-5s %5d s' "$name" "${*:-all suites}" "$r" $((SECONDS - t0)))")
 }
 
 suite_args=()
 for s in "${SUITES[@]}"; do suite_args+=(--test "$s"); done
+features=()
+if command -v mpirun >/dev/null && command -v mpicc >/dev/null && ls /usr/lib/llvm-*/lib/libclang.so >/dev/null 2>&1; then
+  features=(--features mpi)
+fi
 
 lint() { # formatting and clippy, warnings as errors
   local t0=$SECONDS
-  if shaders/gen/regenerate.sh --check && cargo fmt --all --check && cargo clippy --locked --all-targets --workspace -- -D warnings; then r=pass; else r=FAIL; fail=1; fi
+  if shaders/gen/regenerate.sh --check && cargo fmt --all --check && cargo clippy --locked --all-targets --workspace -- -D warnings \
+    && { [ ${#features[@]} -eq 0 ] || cargo clippy --locked "${features[@]}" --lib --bins --test dist -- -D warnings; }; then r=pass; else r=FAIL; fail=1; fi
   ROWS+=("$(printf '%-10s %-40s %-5s %5d s' lint "generated shaders, fmt, clippy -D warnings" "$r" $((SECONDS - t0)))")
 }
 
 lint
 run default -- 
+[ ${#features[@]} -gt 0 ] || ROWS+=("$(printf '%-10s %-40s %-5s' mpi "--features mpi --test dist" skipped) (needs openmpi-bin libopenmpi-dev libclang-dev)")
 run portable GEOSTEREO_NO_SUBGROUPS=1 -- "${suite_args[@]}"
 run sg4 LP_NATIVE_VECTOR_WIDTH=128 -- "${suite_args[@]}"
 

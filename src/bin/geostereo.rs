@@ -234,12 +234,14 @@ fn key_value(v: &str) -> Result<(String, String), String> {
 enum Fail {
     Usage(String),
     Engine(Error),
+    /// Reported already (by another rank of a data-parallel run): exit 1 without a message.
+    Quiet,
 }
 
 impl From<Error> for Fail {
     fn from(e: Error) -> Fail {
         match e {
-            Error::Device(_) => Fail::Engine(e),
+            Error::Device(_) | Error::Distributed(_) => Fail::Engine(e),
             other => Fail::Usage(other.to_string()),
         }
     }
@@ -358,10 +360,24 @@ fn synth(a: SynthCmd) -> Result<(), Fail> {
     Ok(())
 }
 
+/// One process, or one rank of `mpirun -n N geostereo train` (each on its node's local-rank-th
+/// adapter). A rank's error that the others cannot learn of collectively ends the whole job.
 fn train(a: TrainCmd) -> Result<(), Fail> {
-    let dev = Device::new()?;
-    geostereo::train::train(&dev, &geostereo::train::TrainArgs { config: a.config, out: a.out, resume: a.resume })?;
-    Ok(())
+    let comm = geostereo::train::dist::Comm::from_env()?;
+    let run = || -> Result<(), geostereo::Error> {
+        let dev = Device::for_local_rank(comm.local_rank())?;
+        geostereo::train::train_on(&dev, &comm, &geostereo::train::TrainArgs { config: a.config, out: a.out, resume: a.resume })
+    };
+    match run() {
+        // Every rank has the collective errors (a failed step, diverged replicas): rank 0 reports.
+        Err(Error::Distributed(_)) if !comm.is_root() => Err(Fail::Quiet),
+        Err(e) if comm.size() > 1 && !matches!(e, Error::Distributed(_)) => {
+            eprintln!("error: rank {} of {}: {e}", comm.rank(), comm.size());
+            comm.abort(1);
+            Err(Fail::Quiet)
+        }
+        r => Ok(r?),
+    }
 }
 
 fn run_module(a: ModuleCmd) -> Result<(), Fail> {
@@ -435,5 +451,6 @@ fn main() -> ExitCode {
             eprintln!("error: {e}");
             ExitCode::from(1)
         }
+        Err(Fail::Quiet) => ExitCode::from(1),
     }
 }

@@ -106,6 +106,16 @@ impl Device {
     /// Picks an adapter (GEOSTEREO_ADAPTER = name substring, GEOSTEREO_BACKEND = vulkan|metal|dx12|all)
     /// and opens it with its real limits.
     pub fn new() -> Result<Device> {
+        Self::open(0)
+    }
+
+    /// The adapter of a data-parallel rank: the `local_rank`-th (cyclically) of this machine's
+    /// adapters of the best kind (discrete GPUs first), unless GEOSTEREO_ADAPTER names one.
+    pub fn for_local_rank(local_rank: usize) -> Result<Device> {
+        Self::open(local_rank)
+    }
+
+    fn open(local_rank: usize) -> Result<Device> {
         let backends = backends_from_env()?;
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
         desc.backends = backends;
@@ -125,7 +135,9 @@ impl Device {
             }
         }
         adapters.sort_by_key(|a| type_rank(a.get_info().device_type));
-        let adapter = adapters.remove(0);
+        let best = type_rank(adapters[0].get_info().device_type);
+        let peers = adapters.iter().take_while(|a| type_rank(a.get_info().device_type) == best).count();
+        let adapter = adapters.remove(local_rank % peers);
         let info = adapter.get_info();
         let limits = adapter.limits();
         let features = adapter.features() & wanted_features();

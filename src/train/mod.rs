@@ -10,6 +10,7 @@
 //! model folder (see `models::geostereo`) at the end, which the next stage starts from.
 pub mod augment;
 pub mod checkpoint;
+pub mod dist;
 pub mod normal;
 pub mod plot;
 
@@ -24,6 +25,7 @@ use crate::optim::{clip_grad_norm, AdamW};
 use crate::tensor::Tensor;
 use crate::Device;
 use checkpoint::Group;
+use dist::Comm;
 use serde::Deserialize;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -156,6 +158,18 @@ pub struct TrainConfig {
     /// The joint stage: the stereo branch's learning rate relative to `lr` (the U-Net's).
     #[serde(default = "one")]
     pub stereo_lr_scale: f32,
+    /// Pairs per step (the global batch): the gradient is their mean. Step i trains on pairs
+    /// i * batch .. (i + 1) * batch, split evenly over the ranks of a data-parallel run.
+    #[serde(default = "one_pair")]
+    pub batch: usize,
+    /// Data-parallel runs compare a checksum of every rank's parameters and AdamW moments every
+    /// this many steps (and at the start and the end).
+    #[serde(default = "hundred")]
+    pub sync_check_every: usize,
+    /// Data-parallel runs: seconds a rank waits for the others in a collective before it ends the
+    /// job as failed.
+    #[serde(default = "dist_timeout")]
+    pub dist_timeout: f32,
 }
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
@@ -187,6 +201,12 @@ fn hundred() -> usize {
 fn eight() -> usize {
     8
 }
+fn one_pair() -> usize {
+    1
+}
+fn dist_timeout() -> f32 {
+    900.0
+}
 fn scenes() -> String {
     "scenes".into()
 }
@@ -210,8 +230,16 @@ impl TrainConfig {
             || c.width == 0
             || c.val_every == 0
             || c.checkpoint_every == 0
+            || c.batch == 0
+            || c.sync_check_every == 0
+            || c.dist_timeout.is_nan()
+            || c.dist_timeout <= 0.0
         {
-            return bad("steps, lr, stereo_lr_scale, height, width, val_every and checkpoint_every must be positive".into());
+            return bad(
+                "steps, lr, stereo_lr_scale, height, width, val_every, checkpoint_every, batch, sync_check_every and dist_timeout \
+                 must be positive"
+                    .into(),
+            );
         }
         if !(0.0..=4.0).contains(&c.crop) || c.sample_steps == 0 {
             return bad(format!("crop must be within [0, 4] and sample_steps positive, got {} and {}", c.crop, c.sample_steps));
@@ -333,9 +361,12 @@ fn pair(c: &TrainConfig, max_disp: f32, i: u64) -> Pair {
 }
 
 /// Training pairs rendered ahead on a worker thread while the device runs the step: pair i is a
-/// function of (seed, i) only, so the data is the same as rendering it in the step. A request out
-/// of order (a resume) restarts the worker there.
+/// function of (seed, i) only, so the data is the same as rendering it in the step. The worker
+/// renders this rank's pairs in order (`pairs` of every step of `batch`); a request out of order
+/// (a resume) restarts it there.
 pub(crate) struct Prefetch {
+    batch: usize,
+    pairs: std::ops::Range<usize>,
     next: usize,
     rx: Option<std::sync::mpsc::Receiver<Pair>>,
 }
@@ -344,20 +375,33 @@ impl Prefetch {
     /// Pairs rendered ahead of the one in use.
     const AHEAD: usize = 2;
 
-    pub(crate) fn new() -> Prefetch {
-        Prefetch { next: 0, rx: None }
+    /// Pairs `pairs` (within a step) of every step of `batch` pairs.
+    pub(crate) fn new(batch: usize, pairs: std::ops::Range<usize>) -> Prefetch {
+        Prefetch { batch, pairs, next: usize::MAX, rx: None }
+    }
+
+    /// The pair this rank trains on after pair `i`.
+    fn after(batch: usize, pairs: &std::ops::Range<usize>, i: usize) -> usize {
+        if i % batch + 1 < pairs.end {
+            i + 1
+        } else {
+            (i / batch + 1) * batch + pairs.start
+        }
     }
 
     /// Training pair `i` (as `pair(c, max_disp, i)`).
     pub(crate) fn get(&mut self, c: &TrainConfig, max_disp: f32, i: usize) -> Result<Pair> {
         if self.rx.is_none() || self.next != i {
             let (tx, rx) = std::sync::mpsc::sync_channel(Self::AHEAD);
-            let c = c.clone();
+            let (c, batch, pairs) = (c.clone(), self.batch, self.pairs.clone());
             // The worker stops when its receiver is dropped (the send fails).
-            std::thread::spawn(move || (i..).all(|k| tx.send(pair(&c, max_disp, k as u64)).is_ok()));
+            std::thread::spawn(move || {
+                std::iter::successors(Some(i), |&k| Some(Self::after(batch, &pairs, k)))
+                    .all(|k| tx.send(pair(&c, max_disp, k as u64)).is_ok())
+            });
             self.rx = Some(rx);
         }
-        self.next = i + 1;
+        self.next = Self::after(self.batch, &self.pairs, i);
         let rx = self.rx.as_ref().expect("started above");
         rx.recv().map_err(|_| Error::Argument {
             op: "train data".into(),
@@ -375,10 +419,11 @@ fn val_pair(c: &TrainConfig, max_disp: f32, k: usize) -> Pair {
     gen.pair(c.height, c.width, max_disp, u64::MAX - k as u64)
 }
 
-/// The pair's tensors: augmented left and right (1, 3, H, W), disparity (1, 1, H, W), normals (1, 3, H, W).
-fn tensors(dev: &Device, s: &Pair, aug: &augment::Augment, step: usize) -> Result<[Tensor; 4]> {
+/// The pair's tensors: augmented left and right (1, 3, H, W), disparity (1, 1, H, W), normals
+/// (1, 3, H, W). The augmentation is drawn from the pair's index.
+fn tensors(dev: &Device, s: &Pair, aug: &augment::Augment, index: usize) -> Result<[Tensor; 4]> {
     let (h, w) = (s.height, s.width);
-    let (l, r) = aug.apply(&s.left, &s.right, h, w, step);
+    let (l, r) = aug.apply(&s.left, &s.right, h, w, index);
     Ok([
         Tensor::from_slice(dev, &l, &[1, 3, h, w])?,
         Tensor::from_slice(dev, &r, &[1, 3, h, w])?,
@@ -431,9 +476,14 @@ pub fn step(
 ) -> Result<Tensor> {
     let total = net.forward(params, l, r)?.loss(gt, lambda_init, gamma)?;
     total.backward()?;
-    let scale = clip_grad_norm(params, clip)?.map(|(_, s)| s);
-    opt.step(params, scale.as_ref())?;
+    clip_and_update(params, opt, clip)?;
     Ok(total)
+}
+
+/// torch.nn.utils.clip_grad_norm_ then AdamW's step, recorded.
+fn clip_and_update(params: &mut Params, opt: &mut AdamW, clip: f32) -> Result<()> {
+    let scale = clip_grad_norm(params, clip)?.map(|(_, s)| s);
+    opt.step(params, scale.as_ref())
 }
 
 /// Computes the updated parameters (of every group) and the loss in one submission; reads back
@@ -472,32 +522,142 @@ impl Log {
     }
 }
 
-/// What a stage does each step, around the shared loop: record one step and return its loss.
+/// What a stage does each step, around the shared loop: the loss of one training pair.
 pub(crate) trait Trainer {
     fn groups(&mut self) -> &mut [Group];
-    fn step(&mut self, dev: &Device, c: &TrainConfig, step: usize) -> Result<Tensor>;
+    /// The disparity range the training scenes are rendered with.
+    fn max_disp(&self) -> f32;
+    /// Records the loss of training pair `index` (forward only; the loop runs the rest).
+    fn loss(&mut self, dev: &Device, c: &TrainConfig, pair: &Pair, index: usize) -> Result<Tensor>;
     /// Validation metrics, printed as `name value`.
     fn validate(&mut self, dev: &Device, c: &TrainConfig) -> Result<Vec<(&'static str, f64)>>;
     /// Writes the model folder.
     fn export(&mut self, out: &Path) -> Result<()>;
 }
 
+/// Every trained tensor of the stage (weights and AdamW moments, by group and name) for the
+/// checksum that data-parallel ranks compare.
+fn state_checksum(dev: &Device, groups: &[Group]) -> Result<u64> {
+    let ts: Vec<&Tensor> = groups.iter().flat_map(|g| g.params.iter().map(|(_, t)| t).chain(g.opt.state().values())).collect();
+    let step = groups[0].opt.step as f32;
+    Ok(dev.read(&ts)?.iter().fold(dist::fnv1a(dist::FNV_OFFSET, &[step]), |h, v| dist::fnv1a(h, v)))
+}
+
+/// Data-parallel runs: every rank's weights, moments and step must equal rank 0's.
+fn check_replicas(dev: &Device, comm: &Comm, groups: &[Group], when: &str) -> Result<()> {
+    if comm.size() == 1 {
+        return Ok(());
+    }
+    let sums = comm.all_gather_u64(state_checksum(dev, groups)?, &format!("the parameter checksum {when}"))?;
+    let differ: Vec<String> = sums.iter().enumerate().filter(|(_, &h)| h != sums[0]).map(|(r, _)| r.to_string()).collect();
+    if differ.is_empty() {
+        return Ok(());
+    }
+    Err(Error::Distributed(format!(
+        "the parameters of rank(s) {} differ from rank 0's {when} (each rank must read the same init weights and checkpoint: \
+         is --out on a file system every rank sees?)",
+        differ.join(", ")
+    )))
+}
+
+/// One step of `batch` pairs, this rank's `pairs` of them: per pair forward, loss / batch and
+/// backward (the gradients accumulate, realized pair by pair so memory stays that of one pair),
+/// then the gradients summed over the ranks, per group clipping and AdamW. Returns the mean loss.
+/// One pair on one rank records it all and realizes once, as before batching.
+fn train_step(
+    dev: &Device,
+    comm: &Comm,
+    c: &TrainConfig,
+    stage: &mut dyn Trainer,
+    data: &mut Prefetch,
+    pairs: std::ops::Range<usize>,
+    step: usize,
+) -> Result<f32> {
+    let last = pairs.end - 1;
+    let mut local = 0.0f32;
+    let mut pending = None;
+    let mut accumulate = || -> Result<()> {
+        dist::injected_fault(comm.rank(), step)?;
+        for j in pairs.clone() {
+            let index = step * c.batch + j;
+            let pair = data.get(c, stage.max_disp(), index)?;
+            let loss = stage.loss(dev, c, &pair, index)?;
+            let loss = if c.batch > 1 { loss.mul_scalar(1.0 / c.batch as f32)? } else { loss };
+            loss.backward()?;
+            if j == last && comm.size() == 1 {
+                pending = Some(loss);
+            } else {
+                let grads: Vec<Tensor> = stage.groups().iter().flat_map(|g| g.params.iter().filter_map(|(_, t)| t.grad())).collect();
+                local += dev.run_and_read(&grads.iter().collect::<Vec<_>>(), &[&loss])?[0][0];
+            }
+        }
+        Ok(())
+    };
+    let outcome = accumulate();
+    comm.agree(outcome, step)?;
+    if comm.size() > 1 {
+        // The gradients (and the loss) summed over the ranks in rank order.
+        let with_grad: Vec<Tensor> =
+            stage.groups().iter().flat_map(|g| g.params.iter().map(|(_, t)| t.clone())).filter(|t| t.grad().is_some()).collect();
+        let grads: Vec<Tensor> = with_grad.iter().map(|t| t.grad().expect("filtered")).collect();
+        let mut flat: Vec<f32> = dev.read(&grads.iter().collect::<Vec<_>>())?.concat();
+        flat.push(local);
+        comm.all_reduce_sum(&mut flat, &format!("the gradients of step {step}"))?;
+        local = flat.pop().expect("the loss");
+        let mut at = 0;
+        for t in &with_grad {
+            let n = t.numel();
+            t.set_grad(Some(Tensor::from_slice(dev, &flat[at..at + n], t.shape())?));
+            at += n;
+        }
+    }
+    for g in stage.groups().iter_mut() {
+        clip_and_update(&mut g.params, &mut g.opt, c.clip)?;
+    }
+    let groups = stage.groups();
+    let params: Vec<&Params> = groups.iter().map(|g| &g.params).collect();
+    match pending {
+        Some(loss) => Ok(local + realize(dev, &params, &loss)?),
+        None => {
+            dev.run(&params.iter().flat_map(|p| p.iter().map(|(_, t)| t)).collect::<Vec<_>>())?;
+            Ok(local)
+        }
+    }
+}
+
 /// The loop shared by every stage: learning rate, step, realize, progress line (loss, it/s,
-/// ETA), validation, checkpoints, resume.
-pub(crate) fn run(dev: &Device, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn Trainer) -> Result<()> {
-    std::fs::create_dir_all(&a.out).map_err(|e| Error::Io { path: a.out.display().to_string(), msg: e.to_string() })?;
+/// ETA), validation, checkpoints, resume. In a data-parallel run every rank steps; rank 0 alone
+/// validates and writes the log, the checkpoints and the model folder.
+pub(crate) fn run(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn Trainer) -> Result<()> {
+    let root = comm.is_root();
+    comm.set_timeout(std::time::Duration::from_secs_f32(c.dist_timeout));
+    let (lo, hi) = comm.shard(c.batch)?;
+    if root {
+        std::fs::create_dir_all(&a.out).map_err(|e| Error::Io { path: a.out.display().to_string(), msg: e.to_string() })?;
+    }
     let ckpt = a.out.join("checkpoint.safetensors");
     if a.resume && ckpt.is_file() {
         checkpoint::load(dev, &ckpt, stage.groups())?;
     }
-    let mut log = Log::open(&a.out)?;
+    let mut log = if root { Some(Log::open(&a.out)?) } else { None };
     let count: usize = stage.groups().iter().map(|g| g.params.num_elements()).sum();
     let first = stage.groups()[0].opt.step as usize;
-    log.line(
-        format!("train {:?}: {count} trained params, {} steps from step {first}, config {}", c.stage, c.steps, a.config.display()),
-        None,
-    );
-    let mut progress = crate::progress::Progress::new("step", c.steps as u64, first as u64);
+    let ranks = if comm.size() > 1 { format!(", {} ranks", comm.size()) } else { String::new() };
+    if let Some(log) = &mut log {
+        log.line(
+            format!(
+                "train {:?}: {count} trained params, {} steps from step {first}, batch {}{ranks}, config {}",
+                c.stage,
+                c.steps,
+                c.batch,
+                a.config.display()
+            ),
+            None,
+        );
+    }
+    check_replicas(dev, comm, stage.groups(), &format!("at the start (step {first})"))?;
+    let mut progress = root.then(|| crate::progress::Progress::new("step", c.steps as u64, first as u64));
+    let mut data = Prefetch::new(c.batch, lo..hi);
     let t0 = Instant::now();
     let mut ema = None;
     let profile_step: Option<usize> = std::env::var("GEOSTEREO_PROFILE_STEP").ok().and_then(|v| v.parse().ok());
@@ -512,9 +672,7 @@ pub(crate) fn run(dev: &Device, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn 
         if profiled {
             dev.set_profiling(true)?;
         }
-        let total = stage.step(dev, c, step)?;
-        let groups = stage.groups();
-        let v = realize(dev, &groups.iter().map(|g| &g.params).collect::<Vec<_>>(), &total)?;
+        let v = train_step(dev, comm, c, stage, &mut data, lo..hi, step)?;
         if profiled {
             let p = dev.take_profile();
             dev.set_profiling(false)?;
@@ -536,8 +694,11 @@ pub(crate) fn run(dev: &Device, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn 
         let done = step + 1;
         let rate = (done - first) as f64 / t0.elapsed().as_secs_f64().max(1e-9);
         let eta = (c.steps - done) as f64 / rate.max(1e-9);
-        progress.set(done as u64, &format!("loss {:.4} {rate:.2} it/s ETA {eta:.0} s", ema.unwrap_or(v)));
-        if done.is_multiple_of(c.val_every) || done == c.steps {
+        if let Some(p) = &mut progress {
+            p.set(done as u64, &format!("loss {:.4} {rate:.2} it/s ETA {eta:.0} s", ema.unwrap_or(v)));
+        }
+        let validating = done.is_multiple_of(c.val_every) || done == c.steps;
+        if let (true, Some(log)) = (validating, &mut log) {
             let m = stage.validate(dev, c)?;
             let metrics: Vec<String> = m.iter().map(|(k, v)| format!("{k} {v:.3}")).collect();
             log.line(
@@ -548,17 +709,46 @@ pub(crate) fn run(dev: &Device, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn 
                     metrics.join(" "),
                     t0.elapsed().as_secs_f64()
                 ),
-                Some(&progress),
+                progress.as_ref(),
             );
             plot::write(&a.out)?;
         }
-        if done.is_multiple_of(c.checkpoint_every) || done == c.steps {
+        let saving = done.is_multiple_of(c.checkpoint_every) || done == c.steps;
+        if saving && root {
             checkpoint::save(&ckpt, stage.groups())?;
         }
+        if validating || saving {
+            // The other ranks wait here, outside the watched collectives, while rank 0 works.
+            comm.barrier();
+        }
+        if done.is_multiple_of(c.sync_check_every) || done == c.steps {
+            check_replicas(dev, comm, stage.groups(), &format!("after step {done}"))?;
+        }
     }
-    progress.finish();
-    stage.export(&a.out)?;
-    log.line(format!("done: model folder {}", a.out.display()), None);
+    if let Some(p) = &progress {
+        p.finish();
+    }
+    if let Some(log) = &mut log {
+        stage.export(&a.out)?;
+        if comm.size() > 1 {
+            let (secs, bytes) = comm.reduced();
+            let (steps, wall) = ((c.steps - first).max(1) as f64, t0.elapsed().as_secs_f64());
+            log.line(
+                format!(
+                    "data parallel: {} ranks, {:.1} ms per step, all-reduce {:.1} ms per step ({:.1} % of the step, \
+                     the agreement of the step outcome not counted), {} bytes sent per rank per step",
+                    comm.size(),
+                    1e3 * wall / steps,
+                    1e3 * secs / steps,
+                    100.0 * secs / wall.max(1e-9),
+                    bytes / steps as u64
+                ),
+                None,
+            );
+        }
+        log.line(format!("done: model folder {}", a.out.display()), None);
+    }
+    comm.barrier();
     Ok(())
 }
 
@@ -566,7 +756,6 @@ pub(crate) fn run(dev: &Device, c: &TrainConfig, a: &TrainArgs, stage: &mut dyn 
 struct StereoStage {
     net: StereoBranch,
     groups: Vec<Group>,
-    data: Prefetch,
     /// The normal branch of the init folder, carried into the output folder unchanged.
     carry: Option<PathBuf>,
 }
@@ -575,11 +764,12 @@ impl Trainer for StereoStage {
     fn groups(&mut self) -> &mut [Group] {
         &mut self.groups
     }
-    fn step(&mut self, dev: &Device, c: &TrainConfig, i: usize) -> Result<Tensor> {
-        let s = self.data.get(c, self.net.config().max_disp() as f32, i)?;
-        let [l, r, gt, _] = tensors(dev, &s, &c.augment(), i)?;
-        let g = &mut self.groups[0];
-        step(&self.net, &mut g.params, &mut g.opt, [&l, &r, &gt], c.lambda_init, c.gamma, c.clip)
+    fn max_disp(&self) -> f32 {
+        self.net.config().max_disp() as f32
+    }
+    fn loss(&mut self, dev: &Device, c: &TrainConfig, s: &Pair, i: usize) -> Result<Tensor> {
+        let [l, r, gt, _] = tensors(dev, s, &c.augment(), i)?;
+        self.net.forward(&self.groups[0].params, &l, &r)?.loss(&gt, c.lambda_init, c.gamma)
     }
     fn validate(&mut self, dev: &Device, c: &TrainConfig) -> Result<Vec<(&'static str, f64)>> {
         let mut m = vec![("val_epe", validate(dev, &self.net, &self.groups[0].params, c, c.val_pairs)?)];
@@ -601,6 +791,11 @@ impl Trainer for StereoStage {
 /// Trains the configured stage; writes `<out>/checkpoint.safetensors`, the model folder
 /// (`<out>/stereo.safetensors`, `<out>/normal/...`) and appends to `<out>/train.log`.
 pub fn train(dev: &Device, a: &TrainArgs) -> Result<()> {
+    train_on(dev, &Comm::single(), a)
+}
+
+/// `train` as one rank of a data-parallel run (`dist::Comm::from_env` under mpirun).
+pub fn train_on(dev: &Device, comm: &Comm, a: &TrainArgs) -> Result<()> {
     let c = TrainConfig::load(&a.config)?;
     match c.stage {
         Stage::Stereo => {
@@ -617,8 +812,24 @@ pub fn train(dev: &Device, a: &TrainArgs) -> Result<()> {
                 }
             };
             let group = Group::new("", params, &c, Some(net.config().to_json()));
-            run(dev, &c, a, &mut StereoStage { net, groups: vec![group], data: Prefetch::new(), carry })
+            run(dev, comm, &c, a, &mut StereoStage { net, groups: vec![group], carry })
         }
-        Stage::Vae | Stage::Normal | Stage::Joint => normal::train(dev, &c, a),
+        Stage::Vae | Stage::Normal | Stage::Joint => normal::train(dev, comm, &c, a),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Prefetch;
+
+    #[test]
+    fn each_rank_renders_its_shard_of_every_step_in_order() {
+        let seq = |batch, pairs: std::ops::Range<usize>, from| {
+            std::iter::successors(Some(from), |&i| Some(Prefetch::after(batch, &pairs, i))).take(5).collect::<Vec<_>>()
+        };
+        assert_eq!(seq(1, 0..1, 7), [7, 8, 9, 10, 11]);
+        assert_eq!(seq(4, 2..4, 2), [2, 3, 6, 7, 10]);
+        assert_eq!(seq(4, 0..2, 4), [4, 5, 8, 9, 12]);
+        assert_eq!(seq(3, 1..2, 1), [1, 4, 7, 10, 13]);
     }
 }

@@ -9,7 +9,9 @@
 //! trains too, so the branch is not bounded by the autoencoder's reconstruction. The encoder
 //! stays frozen after its stage, as SD's VAE does in latent diffusion.
 use super::checkpoint::{self, Group};
-use super::{tensors, val_pair, Prefetch, Stage, TrainArgs, TrainConfig, Trainer};
+use super::dist::Comm;
+use super::{tensors, val_pair, Stage, TrainArgs, TrainConfig, Trainer};
+use crate::data::synthetic::Pair;
 use crate::data::texture::Rng;
 use crate::error::{Error, Result};
 use crate::eval::metrics;
@@ -32,7 +34,6 @@ struct NormalStage {
     groups: Vec<Group>,
     /// The stereo weights this stage started from (copied into its model folder).
     init_stereo: Option<PathBuf>,
-    data: Prefetch,
 }
 
 const PARTS: [&str; 3] = ["stereo.", "unet.", "vae."];
@@ -62,24 +63,9 @@ impl NormalStage {
         }
     }
 
-    /// The disparity range of the scenes: the stereo branch's (64 without one).
-    fn max_disp(&self) -> f32 {
-        self.stereo.as_ref().map_or(64.0, |s| s.config().max_disp() as f32)
-    }
-
     fn stereo(&self) -> &StereoBranch {
         self.stereo.as_ref().expect("the normal and joint stages load a stereo branch")
     }
-}
-
-/// Backward, then per group: gradient clipping and AdamW.
-fn update(groups: &mut [Group], total: &Tensor, clip: f32) -> Result<()> {
-    total.backward()?;
-    for g in groups {
-        let scale = crate::optim::clip_grad_norm(&g.params, clip)?.map(|(_, s)| s);
-        g.opt.step(&mut g.params, scale.as_ref())?;
-    }
-    Ok(())
 }
 
 impl Trainer for NormalStage {
@@ -87,9 +73,13 @@ impl Trainer for NormalStage {
         &mut self.groups
     }
 
-    fn step(&mut self, dev: &Device, c: &TrainConfig, i: usize) -> Result<Tensor> {
-        let s = self.data.get(c, self.max_disp(), i)?;
-        let [l, r, gt, nrm] = tensors(dev, &s, &c.augment(), i)?;
+    /// The disparity range of the scenes: the stereo branch's (64 without one).
+    fn max_disp(&self) -> f32 {
+        self.stereo.as_ref().map_or(64.0, |s| s.config().max_disp() as f32)
+    }
+
+    fn loss(&mut self, dev: &Device, c: &TrainConfig, s: &Pair, i: usize) -> Result<Tensor> {
+        let [l, r, gt, nrm] = tensors(dev, s, &c.augment(), i)?;
         let np = self.normal_params();
         let total = match self.stage {
             Stage::Vae => {
@@ -139,7 +129,6 @@ impl Trainer for NormalStage {
             }
             Stage::Stereo => unreachable!("the stereo stage has its own trainer"),
         };
-        update(&mut self.groups, &total, c.clip)?;
         Ok(total)
     }
 
@@ -199,7 +188,7 @@ impl Trainer for NormalStage {
     }
 }
 
-pub fn train(dev: &Device, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
+pub fn train(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
     let what = a.config.display().to_string();
     // The stereo branch: from the init folder (any stage that has one), else from the model config.
     let (stereo, sp) = match (c.stereo_weights().filter(|w| c.stage != Stage::Vae || w.is_file()), &c.model) {
@@ -289,7 +278,6 @@ pub fn train(dev: &Device, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
         }
         groups.push(g);
     }
-    let mut s =
-        NormalStage { stage: c.stage, stereo, branch, spec, frozen, groups, init_stereo: c.stereo_weights(), data: Prefetch::new() };
-    super::run(dev, c, a, &mut s)
+    let mut s = NormalStage { stage: c.stage, stereo, branch, spec, frozen, groups, init_stereo: c.stereo_weights() };
+    super::run(dev, comm, c, a, &mut s)
 }
