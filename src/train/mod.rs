@@ -660,6 +660,7 @@ pub(crate) fn run(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs, sta
     let mut data = Prefetch::new(c.batch, lo..hi);
     let t0 = Instant::now();
     let mut ema = None;
+    let mut timing = (0.0f64, (0.0f64, 0u64));
     let profile_step: Option<usize> = std::env::var("GEOSTEREO_PROFILE_STEP").ok().and_then(|v| v.parse().ok());
     while (stage.groups()[0].opt.step as usize) < c.steps {
         let step = stage.groups()[0].opt.step as usize;
@@ -672,7 +673,14 @@ pub(crate) fn run(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs, sta
         if profiled {
             dev.set_profiling(true)?;
         }
+        let ts = Instant::now();
         let v = train_step(dev, comm, c, stage, &mut data, lo..hi, step)?;
+        // Step times from the second step of this process on (the first compiles the pipelines).
+        if step == first {
+            timing = (0.0, comm.reduced());
+        } else {
+            timing.0 += ts.elapsed().as_secs_f64();
+        }
         if profiled {
             let p = dev.take_profile();
             dev.set_profiling(false)?;
@@ -730,21 +738,20 @@ pub(crate) fn run(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs, sta
     }
     if let Some(log) = &mut log {
         stage.export(&a.out)?;
-        if comm.size() > 1 {
-            let (secs, bytes) = comm.reduced();
-            let (steps, wall) = ((c.steps - first).max(1) as f64, t0.elapsed().as_secs_f64());
-            log.line(
-                format!(
-                    "data parallel: {} ranks, {:.1} ms per step, all-reduce {:.1} ms per step ({:.1} % of the step, \
-                     the agreement of the step outcome not counted), {} bytes sent per rank per step",
+        if c.steps > first + 1 {
+            let ((secs, bytes), (secs0, bytes0)) = (comm.reduced(), timing.1);
+            let (steps, wall) = ((c.steps - first - 1) as f64, timing.0);
+            let mut line = format!("step time {:.1} ms (the steps after the first, validation not counted)", 1e3 * wall / steps);
+            if comm.size() > 1 {
+                line += &format!(
+                    "; {} ranks: all-reduce {:.1} ms per step ({:.1} %), {} bytes sent per rank per step",
                     comm.size(),
-                    1e3 * wall / steps,
-                    1e3 * secs / steps,
-                    100.0 * secs / wall.max(1e-9),
-                    bytes / steps as u64
-                ),
-                None,
-            );
+                    1e3 * (secs - secs0) / steps,
+                    100.0 * (secs - secs0) / wall.max(1e-9),
+                    (bytes - bytes0) / steps as u64
+                );
+            }
+            log.line(line, None);
         }
         log.line(format!("done: model folder {}", a.out.display()), None);
     }
