@@ -92,6 +92,15 @@ pub(crate) fn simd_refusal(info: &wgpu::AdapterInfo, features: wgpu::Features) -
     (lo != 8 || hi != 8).then(|| format!("its subgroups have {lo} to {hi} lanes, the kernels need exactly 8"))
 }
 
+/// Which of the adapters (sorted by `type_rank`) a data-parallel rank with this node-local rank
+/// opens: the ranks go round the adapters of the best kind (4 ranks on 2 GPUs: 0, 1, 0, 1), never
+/// onto a worse kind (a CPU adapter beside the GPUs).
+fn rank_adapter(sorted_kinds: &[wgpu::DeviceType], local_rank: usize) -> usize {
+    let best = sorted_kinds.first().map(|&t| type_rank(t));
+    let peers = sorted_kinds.iter().take_while(|&&t| Some(type_rank(t)) == best).count();
+    local_rank % peers.max(1)
+}
+
 fn type_rank(t: wgpu::DeviceType) -> u32 {
     match t {
         wgpu::DeviceType::DiscreteGpu => 0,
@@ -135,9 +144,8 @@ impl Device {
             }
         }
         adapters.sort_by_key(|a| type_rank(a.get_info().device_type));
-        let best = type_rank(adapters[0].get_info().device_type);
-        let peers = adapters.iter().take_while(|a| type_rank(a.get_info().device_type) == best).count();
-        let adapter = adapters.remove(local_rank % peers);
+        let kinds: Vec<wgpu::DeviceType> = adapters.iter().map(|a| a.get_info().device_type).collect();
+        let adapter = adapters.remove(rank_adapter(&kinds, local_rank));
         let info = adapter.get_info();
         let limits = adapter.limits();
         let features = adapter.features() & wanted_features();
@@ -363,5 +371,20 @@ impl DeviceInner {
         let id = self.next_id.get();
         self.next_id.set(id + 1);
         id
+    }
+}
+
+#[cfg(test)]
+mod rank_tests {
+    use super::rank_adapter;
+    use wgpu::DeviceType::{Cpu, DiscreteGpu, IntegratedGpu};
+
+    #[test]
+    fn ranks_go_round_the_adapters_of_the_best_kind() {
+        let two_gpus_and_lavapipe = [DiscreteGpu, DiscreteGpu, Cpu];
+        let picks: Vec<usize> = (0..5).map(|r| rank_adapter(&two_gpus_and_lavapipe, r)).collect();
+        assert_eq!(picks, [0, 1, 0, 1, 0]);
+        assert_eq!(rank_adapter(&[IntegratedGpu, Cpu], 1), 0);
+        assert_eq!(rank_adapter(&[Cpu], 3), 0);
     }
 }
