@@ -84,8 +84,9 @@ fn two_ranks_train_the_weights_of_one_process_with_the_same_global_batch_and_res
     let two = train(2, &cfg, &d.join("two"), false, &[]);
     let log = ok(&two);
     assert!(log.contains("batch 2, 2 ranks"), "{log}");
+    // One pair per rank: the rank-ordered sum is the one process's accumulation, bit for bit.
     let diff = max_rel_diff(&d.join("one/stereo.safetensors"), &d.join("two/stereo.safetensors"));
-    assert!(diff <= 1e-6, "two ranks differ from one process by {diff:e} (relative)");
+    assert!(diff == 0.0, "two ranks differ from one process by {diff:e} (relative)");
     // Only rank 0 writes: one log line per validation, not one per rank.
     let text = std::fs::read_to_string(d.join("two/train.log")).unwrap();
     assert_eq!(text.matches("val_epe").count(), 1, "{text}");
@@ -97,7 +98,7 @@ fn two_ranks_train_the_weights_of_one_process_with_the_same_global_batch_and_res
     let text = std::fs::read_to_string(d.join("resumed/train.log")).unwrap();
     assert!(text.contains("from step 1, batch 2, 2 ranks"), "{text}");
     let diff = max_rel_diff(&d.join("one/stereo.safetensors"), &d.join("resumed/stereo.safetensors"));
-    assert!(diff <= 1e-6, "resuming on two ranks differs by {diff:e}");
+    assert!(diff == 0.0, "resuming on two ranks differs by {diff:e}");
 
     // A global batch that does not split over the ranks is refused by name.
     let odd = config(&d, "odd.json", 1, 3, "");
@@ -114,7 +115,7 @@ fn a_failing_rank_ends_the_job_with_an_error_within_a_bounded_time() {
     for (kind, expect) in [
         ("error", "rank 1 failed at step 2: GEOSTEREO_FAULT: injected fault"),
         ("hang", "rank 0 waited 5 s for the other ranks in the outcome of step 2"),
-        ("abort", ""),
+        ("abort", "exited on signal 6"), // mpirun's report of the rank that died
     ] {
         let t0 = Instant::now();
         let o = train(2, &cfg, &d.join(kind), false, &[("GEOSTEREO_FAULT", &format!("1:2:{kind}"))]);

@@ -369,13 +369,16 @@ fn train(a: TrainCmd) -> Result<(), Fail> {
         geostereo::train::train_on(&dev, &comm, &geostereo::train::TrainArgs { config: a.config, out: a.out, resume: a.resume })
     };
     match run() {
-        // Every rank has the collective errors (a failed step, diverged replicas): rank 0 reports.
-        Err(Error::Distributed(_)) if !comm.is_root() => Err(Fail::Quiet),
-        Err(e) if comm.size() > 1 && !matches!(e, Error::Distributed(_)) => {
-            eprintln!("error: rank {} of {}: {e}", comm.rank(), comm.size());
-            comm.abort(1);
-            Err(Fail::Quiet)
-        }
+        Err(e) if comm.size() > 1 => match e {
+            // Every rank has the collective errors (a failed step, diverged replicas): rank 0 reports.
+            Error::Distributed(_) if comm.is_root() => Err(e.into()),
+            Error::Distributed(_) => Err(Fail::Quiet),
+            _ => {
+                eprintln!("error: rank {} of {}: {e}", comm.rank(), comm.size());
+                comm.abort(1);
+                Err(Fail::Quiet)
+            }
+        },
         r => Ok(r?),
     }
 }

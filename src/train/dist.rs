@@ -155,7 +155,9 @@ impl Comm {
         let mine = outcome.as_ref().err().map(|e| e.to_string());
         let mut flags = vec![0f32; self.size];
         flags[self.rank] = mine.is_some() as u8 as f32;
-        self.all_reduce_sum(&mut flags, &format!("the outcome of step {step}"))?;
+        // Not counted in `reduced`: that is the gradients' sum (this one absorbs the wait for the
+        // slowest rank).
+        self.watched(&format!("the outcome of step {step}"), || self.ordered_sum(&mut flags))?;
         if flags.iter().all(|&f| f == 0.0) {
             return Ok(());
         }

@@ -576,6 +576,8 @@ fn train_step(
     let last = pairs.end - 1;
     let mut local = 0.0f32;
     let mut pending = None;
+    // Data-parallel: this rank's gradients (then its loss), read with the last pair's realization.
+    let mut flat = Vec::new();
     let mut accumulate = || -> Result<()> {
         dist::injected_fault(comm.rank(), step)?;
         for j in pairs.clone() {
@@ -584,11 +586,16 @@ fn train_step(
             let loss = stage.loss(dev, c, &pair, index)?;
             let loss = if c.batch > 1 { loss.mul_scalar(1.0 / c.batch as f32)? } else { loss };
             loss.backward()?;
-            if j == last && comm.size() == 1 {
-                pending = Some(loss);
-            } else {
-                let grads: Vec<Tensor> = stage.groups().iter().flat_map(|g| g.params.iter().filter_map(|(_, t)| t.grad())).collect();
-                local += dev.run_and_read(&grads.iter().collect::<Vec<_>>(), &[&loss])?[0][0];
+            let grads: Vec<Tensor> = stage.groups().iter().flat_map(|g| g.params.iter().filter_map(|(_, t)| t.grad())).collect();
+            let grads: Vec<&Tensor> = grads.iter().collect();
+            match (j == last, comm.size() == 1) {
+                (true, true) => pending = Some(loss),
+                (true, false) => {
+                    flat = dev.read(&grads.iter().copied().chain([&loss]).collect::<Vec<_>>())?.concat();
+                    local += flat.pop().expect("the loss");
+                    flat.push(local);
+                }
+                (false, _) => local += dev.run_and_read(&grads, &[&loss])?[0][0],
             }
         }
         Ok(())
@@ -597,15 +604,10 @@ fn train_step(
     comm.agree(outcome, step)?;
     if comm.size() > 1 {
         // The gradients (and the loss) summed over the ranks in rank order.
-        let with_grad: Vec<Tensor> =
-            stage.groups().iter().flat_map(|g| g.params.iter().map(|(_, t)| t.clone())).filter(|t| t.grad().is_some()).collect();
-        let grads: Vec<Tensor> = with_grad.iter().map(|t| t.grad().expect("filtered")).collect();
-        let mut flat: Vec<f32> = dev.read(&grads.iter().collect::<Vec<_>>())?.concat();
-        flat.push(local);
         comm.all_reduce_sum(&mut flat, &format!("the gradients of step {step}"))?;
         local = flat.pop().expect("the loss");
         let mut at = 0;
-        for t in &with_grad {
+        for t in stage.groups().iter().flat_map(|g| g.params.iter().map(|(_, t)| t)).filter(|t| t.grad().is_some()) {
             let n = t.numel();
             t.set_grad(Some(Tensor::from_slice(dev, &flat[at..at + n], t.shape())?));
             at += n;
