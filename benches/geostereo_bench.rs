@@ -587,12 +587,14 @@ fn main() {
         if profile && !json {
             println!("{} {}:", c.name, c.shape);
             let total = prof.total_ms().max(1e-9);
-            for k in prof.kernels.iter().take(15) {
+            // GEOSTEREO_PROFILE_ROWS=N: more (or fewer) rows than 15.
+            let rows = std::env::var("GEOSTEREO_PROFILE_ROWS").ok().and_then(|v| v.parse().ok()).unwrap_or(15);
+            for k in prof.kernels.iter().take(rows) {
                 println!("    {:<28} {:>5} calls {:>10.3} ms {:>5.1}%", k.label, k.calls, k.total_ms, 100.0 * k.total_ms / total);
             }
-            if prof.kernels.len() > 15 {
-                let rest: f64 = prof.kernels[15..].iter().map(|k| k.total_ms).sum();
-                println!("    ({} more kernels: {rest:.3} ms)", prof.kernels.len() - 15);
+            if prof.kernels.len() > rows {
+                let rest: f64 = prof.kernels[rows..].iter().map(|k| k.total_ms).sum();
+                println!("    ({} more kernels: {rest:.3} ms)", prof.kernels.len() - rows);
             }
         }
         let gflops = flops / ms / 1e6;

@@ -8,8 +8,18 @@ use geostereo::{Device, Tensor};
 use std::cell::RefCell;
 use std::rc::Rc;
 
+/// The stereo branch of the bundled training recipe (stereo-v3's config), at its crop size.
+const RECIPE: &str = "assets/training/stereo-v3-ft/train.json";
+const RECIPE_HW: (usize, usize) = (128, 256);
+
+fn recipe_config() -> StereoConfig {
+    let text = std::fs::read_to_string(RECIPE).expect("the recipe's train.json (run from the repository root)");
+    let v: serde_json::Value = serde_json::from_str(&text).expect("the recipe is JSON");
+    serde_json::from_value(v["model"].clone()).expect("the recipe's model is a stereo config")
+}
+
 fn branch(dev: &Device, name: &'static str, b: &str, size: &str, hw: (usize, usize), train: bool) -> Case {
-    let cfg = StereoConfig::named(b, size).expect("a named config");
+    let cfg = if size == "recipe" { recipe_config() } else { StereoConfig::named(b, size).expect("a named config") };
     let net = Rc::new(StereoBranch::new(&cfg));
     let params = Rc::new(RefCell::new(Params::init(dev, net.specs(), 1).expect("initializing the parameters")));
     let opt = Rc::new(RefCell::new(AdamW::new(1e-4)));
@@ -70,17 +80,22 @@ pub type LazyCase<'a> = (&'static str, Box<dyn Fn() -> Case + 'a>);
 
 pub fn cases<'a>(dev: &'a Device, quick: bool, weights: Option<&'a std::path::Path>) -> Vec<LazyCase<'a>> {
     let hw = if quick { (64, 128) } else { (480, 640) };
-    let all: [(&'static str, &'static str, &'static str, bool); 6] = [
+    let all: [(&'static str, &'static str, &'static str, bool); 7] = [
         ("stereo_light", "light", "tiny", false),
         ("stereo_light", "light", "small", false),
         ("stereo_foundation", "foundation", "tiny", false),
         ("stereo_foundation", "foundation", "small", false),
         ("stereo_light_train", "light", "tiny", true),
         ("stereo_foundation_train", "foundation", "tiny", true),
+        // The training step of the recipe (issue 13's steps-per-hour case), at its crop size.
+        ("stereo_recipe_train", "light", "recipe", true),
     ];
     let mut v: Vec<LazyCase<'_>> = all
         .into_iter()
-        .map(|(name, b, size, train)| (name, Box::new(move || branch(dev, name, b, size, hw, train)) as Box<dyn Fn() -> Case>))
+        .map(|(name, b, size, train)| {
+            let at = if size == "recipe" && !quick { RECIPE_HW } else { hw };
+            (name, Box::new(move || branch(dev, name, b, size, at, train)) as Box<dyn Fn() -> Case>)
+        })
         .collect();
     let example = if quick { hw } else { (500, 741) };
     v.push(("geostereo_bundled", Box::new(move || bundled(dev, example, weights))));

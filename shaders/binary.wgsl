@@ -146,3 +146,29 @@ fn backward3(@builtin(global_invocation_id) gid: vec3<u32>) {
     let o = (gid.z * d.y + gid.y) * d.z + gid.x;
     b4[o] = b3[o] * df(b1[oa], b2[ob], p.which);
 }
+
+// Same shapes as vec4s (n a multiple of 4, views 16-byte aligned; see unary.wgsl): the same
+// bindings, typed vec4.
+@group(0) @binding(1) var<storage, read_write> v1: array<vec4<f32>>;
+@group(0) @binding(2) var<storage, read_write> v2: array<vec4<f32>>;
+@group(0) @binding(3) var<storage, read_write> v3: array<vec4<f32>>;
+@group(0) @binding(4) var<storage, read_write> v4: array<vec4<f32>>;
+
+@compute @workgroup_size(256)
+fn forward_vec4(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 256u);
+    if (i >= p.n / 4u) { return; }
+    let a = v1[i];
+    let b = v2[i];
+    v3[i] = vec4<f32>(f(a.x, b.x), f(a.y, b.y), f(a.z, b.z), f(a.w, b.w));
+}
+
+@compute @workgroup_size(256)
+fn backward_vec4(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 256u);
+    if (i >= p.n / 4u) { return; }
+    let a = v1[i];
+    let b = v2[i];
+    let w = p.which;
+    v4[i] = v3[i] * vec4<f32>(df(a.x, b.x, w), df(a.y, b.y, w), df(a.z, b.z, w), df(a.w, b.w, w));
+}

@@ -67,22 +67,28 @@ fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id)
 }
 
 // Depthwise (groups == Cin == Cout), width stride 1: like `forward` with COB = 1, but along kx
-// the 4-pixel input window slides by one, so an interior invocation loads one new value per tap
-// instead of four (border invocations take the checked path), and each invocation does DW_ROWS
-// output rows (lavapipe pays per workgroup; depthwise work per row is small).
-// Grid: x = ceil(OW / 4) / 8, y = Cout, z = N * ceil(OH / DW_ROWS).
+// the 4-pixel input window slides by one, so an invocation loads one new value per tap instead
+// of four, each load masked at the borders (a branch between interior and border invocations
+// would diverge in every SIMD group of a narrow map and run both sides), and each invocation does
+// DW_ROWS output rows (lavapipe pays per workgroup; depthwise work per row is small); a workgroup
+// is 8 x 8 such invocations (32 columns x 32 rows), so that small maps are few workgroups.
+// Grid: x = ceil(OW / 4) / 8, y = ceil(OH / DW_ROWS) / 8, z = N * Cout.
 const DW_ROWS: u32 = 4u;
-@compute @workgroup_size(8)
+
+// b1[xrow + iw], or 0 outside the row.
+fn x_at(xrow: u32, iw: i32) -> f32 {
+    let v = b1[xrow + u32(clamp(iw, 0, i32(p.w) - 1))];
+    return select(0.0, v, iw >= 0 && iw < i32(p.w));
+}
+
+@compute @workgroup_size(8, 8)
 fn forward_dw(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
     let ow0 = gid.x * 4u;
-    if (ow0 >= p.ow) { return; }
-    let c = wid.y;
-    let rows = (p.oh + DW_ROWS - 1u) / DW_ROWS;
-    let n = wid.z / rows;
-    let oh0 = (wid.z % rows) * DW_ROWS;
+    let oh0 = gid.y * DW_ROWS;
+    if (ow0 >= p.ow || oh0 >= p.oh) { return; }
+    let c = wid.z % p.cout;
+    let n = wid.z / p.cout;
     let iw0 = i32(ow0) - i32(p.pw);
-    let span = i32((p.kw - 1u) * p.dw) + 3;
-    let interior = p.dw == 1u && iw0 >= 0 && iw0 + span < i32(p.w);
     let xbase = (n * p.cin + c) * p.h;
     var bv = 0.0;
     if (HAS_BIAS == 1u) { bv = b3[c]; }
@@ -94,20 +100,17 @@ fn forward_dw(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_
             if (ih < 0 || ih >= i32(p.h)) { continue; }
             let xrow = (xbase + u32(ih)) * p.w;
             let wrow = (c * p.kh + ky) * p.kw;
-            if (interior) {
-                let s = xrow + u32(iw0);
-                var win = vec4<f32>(b1[s], b1[s + 1u], b1[s + 2u], b1[s + 3u]);
+            if (p.dw == 1u) {
+                var win = vec4<f32>(x_at(xrow, iw0), x_at(xrow, iw0 + 1), x_at(xrow, iw0 + 2), x_at(xrow, iw0 + 3));
                 acc = fma(vec4<f32>(b2[wrow]), win, acc);
                 for (var kx = 1u; kx < p.kw; kx++) {
-                    win = vec4<f32>(win.yzw, b1[s + kx + 3u]);
+                    win = vec4<f32>(win.yzw, x_at(xrow, iw0 + i32(kx) + 3));
                     acc = fma(vec4<f32>(b2[wrow + kx]), win, acc);
                 }
             } else {
                 for (var kx = 0u; kx < p.kw; kx++) {
-                    let iw = vec4<i32>(iw0) + vec4<i32>(0, 1, 2, 3) + vec4<i32>(i32(kx * p.dw));
-                    let ok = (iw >= vec4<i32>(0)) & (iw < vec4<i32>(i32(p.w)));
-                    let cw = vec4<u32>(clamp(iw, vec4<i32>(0), vec4<i32>(i32(p.w) - 1)));
-                    let xv = select(vec4<f32>(0.0), vec4<f32>(b1[xrow + cw.x], b1[xrow + cw.y], b1[xrow + cw.z], b1[xrow + cw.w]), ok);
+                    let iw = iw0 + i32(kx * p.dw);
+                    let xv = vec4<f32>(x_at(xrow, iw), x_at(xrow, iw + 1), x_at(xrow, iw + 2), x_at(xrow, iw + 3));
                     acc = fma(vec4<f32>(b2[wrow + kx]), xv, acc);
                 }
             }
@@ -188,6 +191,25 @@ fn backward_weight(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
         }
     }
     b4[i] = acc;
+}
+
+// The output gradient spread out for a strided conv's input gradient: b1 = (N, Cout, OH, OW),
+// b4 = (N, Cout, H, W) (h, w: the spread extent) with b4[y, x] = b1[y / sh, x / sw] where both
+// divide, else 0. Grid: folded over N * Cout * H * W.
+@compute @workgroup_size(64)
+fn spread(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 64u);
+    if (i >= p.n * p.cout * p.h * p.w) { return; }
+    let x = i % p.w;
+    let y = (i / p.w) % p.h;
+    let nc = i / (p.w * p.h);
+    let qy = y / p.sh;
+    let qx = x / p.sw;
+    var v = 0.0;
+    if (y % p.sh == 0u && x % p.sw == 0u && qy < p.oh && qx < p.ow) {
+        v = b1[(nc * p.oh + qy) * p.ow + qx];
+    }
+    b4[i] = v;
 }
 
 // conv_transpose2d's bias: b1 = output (N, Cout, H, W) updated in place, b3 = bias.

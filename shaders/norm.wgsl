@@ -25,6 +25,12 @@ fn aff(r: u32, c: u32) -> u32 {
     return g * p.cpr + c;
 }
 
+// Invocation i of a per-chunk pass: its row and element range [j0, j1).
+fn row_chunk(i: u32) -> vec3<u32> {
+    let j0 = (i % p.nchunks) * p.chunk;
+    return vec3<u32>(i / p.nchunks, j0, min(j0 + p.chunk, p.m));
+}
+
 // b1 = x, b5 = partial (rows * nchunks, 3) = (count, mean, M2). Chunks are whole S-blocks. Sums
 // are shifted by the chunk's first value (no per-element division, and no cancellation for data
 // far from zero); chunks are combined with Chan's formula below.
@@ -32,9 +38,10 @@ fn aff(r: u32, c: u32) -> u32 {
 fn stats(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let i = lin_id(gid, nwg, 64u);
     if (i >= p.rows * p.nchunks) { return; }
-    let r = i / p.nchunks;
-    let j0 = (i % p.nchunks) * p.chunk;
-    let j1 = min(j0 + p.chunk, p.m);
+    let rc = row_chunk(i);
+    let r = rc.x;
+    let j0 = rc.y;
+    let j1 = rc.z;
     let base = r * p.m;
     let shift = b1[base + min(j0, p.m - 1u)];
     var s1 = 0.0;
@@ -115,9 +122,10 @@ fn forward_blocks(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgro
 fn backward_stats(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let i = lin_id(gid, nwg, 64u);
     if (i >= p.rows * p.nchunks) { return; }
-    let r = i / p.nchunks;
-    let j0 = (i % p.nchunks) * p.chunk;
-    let j1 = min(j0 + p.chunk, p.m);
+    let rc = row_chunk(i);
+    let r = rc.x;
+    let j0 = rc.y;
+    let j1 = rc.z;
     let mean = b2[2u * r];
     let rstd = b2[2u * r + 1u];
     var sa = 0.0;
@@ -189,6 +197,70 @@ fn backward_affine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
             gw += b4[k] * (b1[k] - mean) * rstd;
             gb += b4[k];
         }
+    }
+    b5[a] = gw;
+    b5[np + a] = gb;
+}
+
+// S > 1 (group, instance, batch norm): one pass over (x, gy) for both the input gradient's row
+// means and the affine gradients. b1 = x, b2 = stats, b4 = grad y, b5 = per (row, channel)
+// partial (rows * cpr, 2) = (sum gy, sum gy * xhat), unweighted. Grid: as backward_stats.
+@compute @workgroup_size(64)
+fn backward_stats_channels(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 64u);
+    if (i >= p.rows * p.nchunks) { return; }
+    let rc = row_chunk(i);
+    let r = rc.x;
+    let j0 = rc.y;
+    let j1 = rc.z;
+    let mean = b2[2u * r];
+    let rstd = b2[2u * r + 1u];
+    for (var c = j0 / p.s; c < j1 / p.s; c++) {
+        var sa = 0.0;
+        var sb = 0.0;
+        let base = r * p.m + c * p.s;
+        for (var s = 0u; s < p.s; s++) {
+            let gy = b4[base + s];
+            sa += gy;
+            sb = fma(gy, b1[base + s] - mean, sb);
+        }
+        b5[2u * (r * p.cpr + c)] = sa;
+        b5[2u * (r * p.cpr + c) + 1u] = sb * rstd;
+    }
+}
+
+// b1 = the partial of backward_stats_channels, b3 = weight, b5 = the stats buffer: the row means
+// of gxhat = gy * w and gxhat * xhat (as backward_combine), channels in order.
+@compute @workgroup_size(64)
+fn backward_combine_channels(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let r = lin_id(gid, nwg, 64u);
+    if (r >= p.rows) { return; }
+    var sa = 0.0;
+    var sb = 0.0;
+    for (var c = 0u; c < p.cpr; c++) {
+        var w = 1.0;
+        if (HAS_W == 1u) { w = b3[aff(r, c)]; }
+        sa += w * b1[2u * (r * p.cpr + c)];
+        sb += w * b1[2u * (r * p.cpr + c) + 1u];
+    }
+    b5[2u * p.rows + 2u * r] = sa / f32(p.m);
+    b5[2u * p.rows + 2u * r + 1u] = sb / f32(p.m);
+}
+
+// b1 = the partial of backward_stats_channels, b5 = (2, P) grad weight then grad bias (as
+// backward_affine), each summed over its rows (r % G fixed) in order.
+@compute @workgroup_size(64)
+fn backward_affine_channels(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let np = p.g * p.cpr;
+    let a = lin_id(gid, nwg, 64u);
+    if (a >= np) { return; }
+    let g = a / p.cpr;
+    let c = a % p.cpr;
+    var gw = 0.0;
+    var gb = 0.0;
+    for (var r = g; r < p.rows; r += p.g) {
+        gb += b1[2u * (r * p.cpr + c)];
+        gw += b1[2u * (r * p.cpr + c) + 1u];
     }
     b5[a] = gw;
     b5[np + a] = gb;

@@ -39,6 +39,20 @@ fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroup
             let v = b1[base + r * s];
             if (OP == 1u) { acc = max(acc, v); } else { acc += v; }
         }
+    } else if (p.rank_r == 2u) {
+        // Two reduced dims (e.g. N and H * W of a bias gradient): counters instead of a
+        // division per element.
+        let d1 = at8(p.rshape, 1u);
+        let s0 = at8(p.rstride, 0u);
+        let s1 = at8(p.rstride, 1u);
+        var i0 = r0 / d1;
+        var i1 = r0 % d1;
+        for (var r = r0; r < r1; r++) {
+            let v = b1[base + i0 * s0 + i1 * s1];
+            if (OP == 1u) { acc = max(acc, v); } else { acc += v; }
+            i1++;
+            if (i1 == d1) { i1 = 0u; i0++; }
+        }
     } else {
         for (var r = r0; r < r1; r++) {
             var rr = r;

@@ -86,3 +86,31 @@ fn backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgrou
     if (i >= p.n) { return; }
     b3[i] = b2[i] * df(b1[i]);
 }
+
+// The same as vec4s (n a multiple of 4, views 16-byte aligned): a SIMD CPU moves 16 bytes per
+// lane per access instead of 4, 1.5-2.5x faster on lavapipe. The same bindings, typed vec4.
+@group(0) @binding(1) var<storage, read_write> v1: array<vec4<f32>>;
+@group(0) @binding(2) var<storage, read_write> v2: array<vec4<f32>>;
+@group(0) @binding(3) var<storage, read_write> v3: array<vec4<f32>>;
+
+fn f4(x: vec4<f32>) -> vec4<f32> {
+    return vec4<f32>(f(x.x), f(x.y), f(x.z), f(x.w));
+}
+
+fn df4(x: vec4<f32>) -> vec4<f32> {
+    return vec4<f32>(df(x.x), df(x.y), df(x.z), df(x.w));
+}
+
+@compute @workgroup_size(256)
+fn forward_vec4(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 256u);
+    if (i >= p.n / 4u) { return; }
+    v2[i] = f4(v1[i]);
+}
+
+@compute @workgroup_size(256)
+fn backward_vec4(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 256u);
+    if (i >= p.n / 4u) { return; }
+    v3[i] = v2[i] * df4(v1[i]);
+}

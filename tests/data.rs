@@ -225,6 +225,30 @@ fn scene_crops_are_windows_of_the_full_view() {
     assert_ne!(scene::scene(36, 60, 32.0, 10, &SceneConfig::default()).left, full.left);
 }
 
+/// Training crops render only their window: the same bits as rendering the whole view and
+/// cropping it, for every generator, low light's noise included.
+#[test]
+fn rendering_a_window_equals_cropping_the_whole_render() {
+    let dark = Generator::Scenes(SceneConfig { low_light: 1.0, ..SceneConfig::default() });
+    let gens = Generator::NAMES.iter().map(|n| Generator::named(n).expect("a named generator")).chain([dark]);
+    for (g, gen) in gens.enumerate() {
+        for (seed, window) in [(3u64, [7, 4, 20, 30]), (4, [0, 0, 36, 60]), (5, [29, 15, 21, 31])] {
+            let [x0, y0, h, w] = window;
+            let crop = gen.pair(36, 60, 24.0, seed).crop(x0, y0, h, w);
+            let win = gen.pair_window((36, 60), 24.0, seed, window);
+            let maps = |p: &geostereo::data::synthetic::Pair| {
+                [p.left.clone(), p.right.clone(), p.disparity.clone(), p.disparity_right.clone(), p.visible.clone(), p.normals.clone()]
+            };
+            assert_eq!((win.height, win.width), (h, w));
+            assert!(maps(&win) == maps(&crop), "generator {g}, seed {seed}, window {window:?}");
+            assert_eq!(
+                (win.intrinsics.cx, win.intrinsics.cy, win.intrinsics.fx),
+                (crop.intrinsics.cx, crop.intrinsics.cy, crop.intrinsics.fx)
+            );
+        }
+    }
+}
+
 /// The hard cases change what the views see, not the geometry: the same seed gives the same
 /// disparity with and without them, and low light darkens the images.
 #[test]

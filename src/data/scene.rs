@@ -419,7 +419,13 @@ impl Scene {
 
     /// Renders the view: both images, both disparities, visibility, normals (crops: `Pair::crop`).
     pub fn render(&self) -> Pair {
-        let (height, width) = (self.height, self.width);
+        self.render_window(0, 0, self.height, self.width)
+    }
+
+    /// The `height` x `width` window at (x0, y0) of the view, rendered alone: the pixels of
+    /// `render()` there (visibility still judged in the whole right view; the maps are not yet
+    /// cropped: `Pair::crop` of the whole render equals `windowed(x0, y0)` of this).
+    fn render_window(&self, x0: usize, y0: usize, height: usize, width: usize) -> Pair {
         let k = self.k;
         let fb = k.fx * k.baseline;
         let right_o = DVec3::new(k.baseline, 0.0, 0.0);
@@ -440,9 +446,9 @@ impl Scene {
             c.map(|v| v / (ss * ss) as f32)
         };
         for v in 0..height {
-            let y = v as f64;
+            let y = (y0 + v) as f64;
             for u in 0..width {
-                let x = u as f64;
+                let x = (x0 + u) as f64;
                 let i = v * width + u;
                 let cl = colour(DVec3::ZERO, x, y);
                 let cr = colour(right_o, x, y);
@@ -469,9 +475,20 @@ impl Scene {
             }
         }
         if let Some((gain, sigma)) = self.dim {
+            // The noise of the whole view in its order (channel, row, column), the window's taken.
             let mut rng = Rng::new(self.seed ^ 0xd1);
             for img in [&mut left, &mut right] {
-                img.iter_mut().for_each(|p| *p = (*p * gain + sigma * rng.normal()).clamp(0.0, 1.0));
+                for c in 0..3 {
+                    for y in 0..self.height {
+                        for x in 0..self.width {
+                            let z = rng.normal();
+                            if (y0..y0 + height).contains(&y) && (x0..x0 + width).contains(&x) {
+                                let p = &mut img[c * n + (y - y0) * width + x - x0];
+                                *p = (*p * gain + sigma * z).clamp(0.0, 1.0);
+                            }
+                        }
+                    }
+                }
             }
         } else {
             left.iter_mut().chain(right.iter_mut()).for_each(|p| *p = p.clamp(0.0, 1.0));
@@ -483,6 +500,14 @@ impl Scene {
 /// Scene `seed` rendered whole.
 pub fn scene(height: usize, width: usize, max_disp: f32, seed: u64, cfg: &SceneConfig) -> Pair {
     Scene::new(height, width, max_disp, seed, cfg).render()
+}
+
+/// Scene `seed` (of `size` = (height, width)) cropped to the `window` (x0, y0, height, width):
+/// `scene(..).crop(..)`, rendering only the window's pixels.
+pub fn scene_window(size: (usize, usize), max_disp: f32, seed: u64, cfg: &SceneConfig, window: [usize; 4]) -> Pair {
+    let [x0, y0, h, w] = window;
+    assert!(x0 + w <= size.1 && y0 + h <= size.0, "window inside the scene");
+    Scene::new(size.0, size.1, max_disp, seed, cfg).render_window(x0, y0, h, w).windowed(x0, y0)
 }
 
 /// The named generators: `scenes` (the first training mix), `easy` (no hard cases), `hard` (every
@@ -518,6 +543,16 @@ impl Generator {
         match self {
             Generator::PlaneAndBox => super::synthetic::plane_and_box(height, width, max_disp, seed),
             Generator::Scenes(c) => scene(height, width, max_disp, seed, c),
+        }
+    }
+
+    /// `pair(size.0, size.1, ..).crop(window)` with window = [x0, y0, height, width]; ray-traced
+    /// scenes render only the window (training crops: a third of the rendering on average).
+    pub fn pair_window(&self, size: (usize, usize), max_disp: f32, seed: u64, window: [usize; 4]) -> Pair {
+        let [x0, y0, h, w] = window;
+        match self {
+            Generator::PlaneAndBox => self.pair(size.0, size.1, max_disp, seed).crop(x0, y0, h, w),
+            Generator::Scenes(c) => scene_window(size, max_disp, seed, c, window),
         }
     }
 }

@@ -111,24 +111,31 @@ impl Pair {
             }
             out
         };
-        let disparity = win(&self.disparity, 1);
-        let mut visible = win(&self.visible, 1);
-        for (i, vis) in visible.iter_mut().enumerate() {
-            if ((i % width) as f32) < disparity[i] {
-                *vis = 0.0;
-            }
-        }
-        let k = self.intrinsics;
         Pair {
             height,
             width,
             left: win(&self.left, 3),
             right: win(&self.right, 3),
-            disparity,
+            disparity: win(&self.disparity, 1),
             disparity_right: win(&self.disparity_right, 1),
-            visible,
+            visible: win(&self.visible, 1),
             normals: win(&self.normals, 3),
-            intrinsics: crate::geometry::Intrinsics { cx: k.cx - x0 as f64, cy: k.cy - y0 as f64, ..k },
+            intrinsics: self.intrinsics,
         }
+        .windowed(x0, y0)
+    }
+
+    /// Maps already cut to a window at (x0, y0) of a larger view made a pair of their own: the
+    /// principal point moved, and pixels whose right-view match leaves the window not visible.
+    pub(crate) fn windowed(mut self, x0: usize, y0: usize) -> Pair {
+        let width = self.width;
+        for (i, vis) in self.visible.iter_mut().enumerate() {
+            if ((i % width) as f32) < self.disparity[i] {
+                *vis = 0.0;
+            }
+        }
+        let k = self.intrinsics;
+        self.intrinsics = crate::geometry::Intrinsics { cx: k.cx - x0 as f64, cy: k.cy - y0 as f64, ..k };
+        self
     }
 }

@@ -211,11 +211,17 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
             let data = st.buffer.get_mapped_range(0..n as u64 * 8).map_err(|e| Error::Device(e.to_string()))?;
             let ts: &[u64] = bytemuck::cast_slice(&data);
             let mut prof = inner.profiler.borrow_mut();
+            // GEOSTEREO_PROFILE_GRID=1: one row per kernel and grid (tells calls of one kernel apart).
+            let detail = std::env::var_os("GEOSTEREO_PROFILE_GRID").is_some_and(|v| v == "1");
             if let Some(p) = prof.as_mut() {
                 for (i, d) in ctx.dispatches.iter().enumerate() {
                     if 2 * i + 1 < n as usize {
                         let dt = ts[2 * i + 1].saturating_sub(ts[2 * i]) as f64 * period / 1e6;
-                        p.add(&format!("{}:{}", d.label, d.key.entry), dt);
+                        if detail {
+                            p.add(&format!("{}:{} grid {:?}", d.label, d.key.entry, d.groups), dt);
+                        } else {
+                            p.add(&format!("{}:{}", d.label, d.key.entry), dt);
+                        }
                     }
                 }
             }

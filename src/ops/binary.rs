@@ -191,19 +191,11 @@ impl Kernel for Binary {
         let c = [("OP", self.op.code().0 as f64), ("SAME", if self.same() { 1.0 } else { 0.0 })];
         if self.same() {
             // Same shapes: windows past the binding limit.
-            for (s, len) in super::unary::windows(ctx, n as u64) {
-                let p = self.params(len as usize, 0, &self.out);
-                let (o, b) = (s * 4, (len * 4).max(4));
-                ctx.dispatch(
-                    self.name(),
-                    entries::binary::FORWARD,
-                    &c,
-                    &[&ins[0].window(o, b), &ins[1].window(o, b), &out.window(o, b)],
-                    &p,
-                    grid(len, 256),
-                )?;
-            }
-            return Ok(());
+            let entries = [entries::binary::FORWARD, entries::binary::FORWARD_VEC4];
+            let bufs = [&ins[0], &ins[1], out];
+            return super::unary::elementwise(ctx, self.name(), entries, &c, &bufs, n as u64, |len| {
+                self.params(len as usize, 0, &self.out)
+            });
         }
         if let Some((p, groups)) = self.grid3(0) {
             return ctx.dispatch(self.name(), entries::binary::FORWARD3, &c, &[&ins[0], &ins[1], out], &p, groups);
@@ -260,13 +252,11 @@ impl Kernel for BinaryBackward {
             return ctx.dispatch("binary_backward", entries::binary::BACKWARD3, &c, &[&ins[0], &ins[1], &ins[2], out], &p, groups);
         }
         if same {
-            for (s, len) in super::unary::windows(ctx, n as u64) {
-                let p = f.params(len as usize, self.which, t);
-                let (o, b) = (s * 4, (len * 4).max(4));
-                let bufs = [&ins[0].window(o, b), &ins[1].window(o, b), &ins[2].window(o, b), &out.window(o, b)];
-                ctx.dispatch("binary_backward", entries::binary::BACKWARD, &c, &bufs, &p, grid(len, 256))?;
-            }
-            return Ok(());
+            let entries = [entries::binary::BACKWARD, entries::binary::BACKWARD_VEC4];
+            let bufs = [&ins[0], &ins[1], &ins[2], out];
+            return super::unary::elementwise(ctx, "binary_backward", entries, &c, &bufs, n as u64, |len| {
+                f.params(len as usize, self.which, t)
+            });
         }
         let p = f.params(n, self.which, t);
         ctx.dispatch("binary_backward", entries::binary::BACKWARD, &c, &[&ins[0], &ins[1], &ins[2], out], &p, grid(n as u64, 256))

@@ -124,11 +124,11 @@ impl Kernel for Conv2d {
             }
             return ctx.dispatch("conv2d", entries::conv2d::FORWARD_SG, &c, &[&ins[0], &ins[1], bias, out, &wv], &g.params(), groups);
         }
-        let mut groups = [(g.out[3].div_ceil(4) as u32).div_ceil(8), (g.wt[0] / cob) as u32, z as u32];
-        if g.spec.groups == g.x[1] && g.wt[0] == g.x[1] && g.spec.stride[1] == 1 {
-            // Depthwise: 4 output rows per invocation (DW_ROWS in the shader).
-            groups[2] = (g.out[0] * g.out[2].div_ceil(4)) as u32;
-            return ctx.dispatch("conv2d", entries::conv2d::FORWARD_DW, &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups);
+        let groups = [(g.out[3].div_ceil(4) as u32).div_ceil(8), (g.wt[0] / cob) as u32, z as u32];
+        if g.spec.groups == g.x[1] && g.wt[0] == g.x[1] && g.spec.stride[1] == 1 && g.out[0] * g.wt[0] <= 65535 {
+            // Depthwise: 4 output rows per invocation (DW_ROWS in the shader), 8 x 8 invocations.
+            let dw = [groups[0], (g.out[2].div_ceil(4) as u32).div_ceil(8), (g.out[0] * g.wt[0]) as u32];
+            return ctx.dispatch("conv2d", entries::conv2d::FORWARD_DW, &c, &[&ins[0], &ins[1], bias, out], &g.params(), dw);
         }
         ctx.dispatch("conv2d", entries::conv2d::FORWARD, &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups)
     }
@@ -156,25 +156,63 @@ impl Kernel for Conv2d {
     }
 }
 
-/// With stride 1 the input gradient is itself a convolution: of the output gradient with the
-/// flipped, channel-transposed weight and padding d (k - 1) - p, so it runs on the fast forward
-/// kernel. None when that does not apply (strides, or padding beyond the kernel's reach).
+/// The input gradient as a convolution: of the output gradient with the flipped,
+/// channel-transposed weight and padding d (k - 1) - p, so that it runs on the fast forward
+/// kernel. With stride s > 1 the gradient is first spread out s apart with zeros between
+/// (s^2 times the multiply-adds, still far ahead of the gather kernel), which only pays where
+/// the fast subgroup forward runs. None when that does not apply (strides without subgroups,
+/// or padding beyond the kernel's reach).
 fn backward_data_as_conv(g: &Geo, grad: &Tensor, weight: &Tensor) -> Result<Option<Tensor>> {
     let s = &g.spec;
     let (kh, kw) = (g.wt[2], g.wt[3]);
     let reach = [s.dilation[0] * (kh - 1), s.dilation[1] * (kw - 1)];
-    if s.stride != [1, 1] || s.padding[0] > reach[0] || s.padding[1] > reach[1] {
+    let strided = s.stride != [1, 1];
+    if (strided && !grad.device().simd_subgroups()) || s.padding[0] > reach[0] || s.padding[1] > reach[1] {
         return Ok(None);
     }
+    let spread = if strided {
+        // (N, C, OH, OW) -> zeros s apart -> cropped or padded to the extent whose stride-1
+        // convolution is x-shaped: H - d (k - 1) + 2 p.
+        let [n, c, ..] = g.out;
+        let hd = g.x[2] + 2 * s.padding[0] - reach[0];
+        let wd = g.x[3] + 2 * s.padding[1] - reach[1];
+        Tensor::record(Rc::new(Spread { geo: g.clone(), hw: [hd, wd] }), vec![grad.clone()], vec![n, c, hd, wd])?
+    } else {
+        grad.clone()
+    };
     let (gr, cout_g, cin_g) = (s.groups, g.wt[0] / s.groups, g.wt[1]);
     let wt =
         weight.reshape(&[gr, cout_g, cin_g, kh, kw])?.permute(&[0, 2, 1, 3, 4])?.flip(&[3, 4])?.reshape(&[gr * cin_g, cout_g, kh, kw])?;
     let pad = Padding::Explicit([reach[0] - s.padding[0], reach[1] - s.padding[1]]);
-    let gx = grad.conv2d(&wt, None, [1, 1], pad, s.dilation, gr)?;
+    let gx = spread.conv2d(&wt, None, [1, 1], pad, s.dilation, gr)?;
     if gx.shape() != g.x {
         return Ok(None);
     }
     Ok(Some(gx))
+}
+
+/// Zeros between the output gradient's elements, `stride` apart, over an `hw` extent
+/// (shaders/conv2d.wgsl `spread`); its backward takes every stride-th element back.
+struct Spread {
+    geo: Geo,
+    hw: [usize; 2],
+}
+
+impl Kernel for Spread {
+    fn name(&self) -> &'static str {
+        "conv2d_spread"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let p = Params { h: self.hw[0] as u32, w: self.hw[1] as u32, ..self.geo.params() };
+        let n = self.geo.out[0] * self.geo.out[1] * self.hw[0] * self.hw[1];
+        let dummy = ctx.temp(16);
+        ctx.dispatch(self.name(), entries::conv2d::SPREAD, &[], &[&ins[0], &dummy, &dummy, out], &p, grid(n as u64, 64))
+    }
+    fn backward(&self, _: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        let [sh, sw] = self.geo.spec.stride;
+        let [oh, ow] = [self.geo.out[2] as i64, self.geo.out[3] as i64];
+        Ok(vec![Some(grad.slice(2, 0, oh * sh as i64, sh)?.slice(3, 0, ow * sw as i64, sw)?)])
+    }
 }
 
 /// The weight gradient of the conv2d `g` from its output gradient and input: the chunked
@@ -233,8 +271,11 @@ struct ConvBackwardWeight {
 
 impl ConvBackwardWeight {
     fn use_sg(g: &Geo, simd: bool) -> bool {
+        // The subgroup kernel computes 32 output channels x 64 (cin, ky, kx) per workgroup: with
+        // fewer than 1/8 of them used (depthwise, strips, the RGB stem) the direct kernel is faster.
+        let used = (g.wt[0] / g.spec.groups).min(32) * (g.wt[1] * g.wt[2] * g.wt[3]).min(64);
         // the grid's z is groups x chunks (at most 16 chunks)
-        simd && (g.out[2] * g.out[3]).is_multiple_of(4) && g.spec.groups <= 4000
+        simd && 8 * used >= 32 * 64 && (g.out[2] * g.out[3]).is_multiple_of(4) && g.spec.groups <= 4000
     }
 }
 

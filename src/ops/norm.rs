@@ -68,6 +68,14 @@ impl Layout {
             [(self.s as u32).div_ceil(256), (self.m / self.s) as u32, self.rows as u32]
         }
     }
+    /// The views of a backward pass over inputs (x, [weight], grad y): the recorded statistics,
+    /// a dummy binding, the weight (the dummy without one) and grad y.
+    fn backward_views(&self, ctx: &mut EncodeCtx, ins: &[BufView]) -> Result<[BufView; 4]> {
+        let stats = self.encode_stats(ctx, "norm_backward", &ins[0])?;
+        let d = ctx.temp(16);
+        let (w, gy) = if self.has_w { (ins[1].clone(), ins[2].clone()) } else { (d.clone(), ins[1].clone()) };
+        Ok([stats, d, w, gy])
+    }
     /// Records the statistics (rows x 4: mean, rstd, and room for the backward's row means).
     fn encode_stats(&self, ctx: &mut EncodeCtx, label: &'static str, x: &BufView) -> Result<BufView> {
         let p = self.params();
@@ -110,6 +118,9 @@ impl Kernel for Norm {
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let l = self.l;
         let x = &inputs[0];
+        if l.s > 1 && x.requires_grad() {
+            return NormBackwardBlocks::record(l, inputs, grad);
+        }
         let mut out = Vec::new();
         out.push(if x.requires_grad() {
             let mut ins = vec![x.clone()];
@@ -147,18 +158,15 @@ impl Kernel for NormBackward {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let l = &self.l;
-        let p = l.params();
-        let c = l.consts();
-        let stats = l.encode_stats(ctx, "norm_backward", &ins[0])?;
-        let d = ctx.temp(16);
-        let (w, gy) = if l.has_w { (&ins[1], &ins[2]) } else { (&d, &ins[1]) };
+        let (p, c) = (l.params(), l.consts());
+        let [stats, d, w, gy] = l.backward_views(ctx, ins)?;
         let partial = ctx.temp(p.rows as u64 * p.nchunks as u64 * 8);
         let n = p.rows as u64 * p.nchunks as u64;
         ctx.dispatch(
             "norm_backward",
             entries::norm::BACKWARD_STATS,
             &c,
-            &[&ins[0], &stats, w, gy, &partial],
+            &[&ins[0], &stats, &w, &gy, &partial],
             &p,
             crate::graph::grid(n, 64),
         )?;
@@ -170,7 +178,67 @@ impl Kernel for NormBackward {
             &p,
             crate::graph::grid(p.rows as u64, 64),
         )?;
-        ctx.dispatch("norm_backward", entries::norm::BACKWARD, &c, &[&ins[0], &stats, w, gy, out], &p, l.elementwise_groups())
+        ctx.dispatch("norm_backward", entries::norm::BACKWARD, &c, &[&ins[0], &stats, &w, &gy, out], &p, l.elementwise_groups())
+    }
+}
+
+/// The backward for S > 1 in one kernel: input gradient and affine gradients from one pass of
+/// per-channel sums, the statistics computed once. The result is one flat tensor (grad x, padded
+/// to the binding alignment, then grad weight and grad bias), returned as views.
+struct NormBackwardBlocks {
+    l: Layout,
+    /// Elements of x, rounded up so that the affine part starts on an aligned offset.
+    at: usize,
+}
+
+impl NormBackwardBlocks {
+    fn record(l: Layout, inputs: &[Tensor], grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        let x = &inputs[0];
+        let align = (x.device().limits().min_storage_buffer_offset_alignment as usize / 4).max(4);
+        let at = x.numel().next_multiple_of(align);
+        let np = l.g * (l.m / l.s);
+        let affine = l.has_w || l.has_b;
+        let mut ins = vec![x.clone()];
+        if l.has_w {
+            ins.push(inputs[1].clone());
+        }
+        ins.push(grad.clone());
+        let total = if affine { at + 2 * np } else { x.numel() };
+        let flat = Tensor::record(Rc::new(NormBackwardBlocks { l, at }), ins, vec![total])?;
+        let mut out = vec![Some(flat.slice(0, 0, x.numel() as i64, 1)?.reshape(x.shape())?)];
+        if l.has_w {
+            out.push(Some(flat.slice(0, at as i64, (at + np) as i64, 1)?.reshape(inputs[1].shape())?));
+        }
+        if l.has_b {
+            let b = &inputs[1 + l.has_w as usize];
+            out.push(Some(flat.slice(0, (at + np) as i64, (at + 2 * np) as i64, 1)?.reshape(b.shape())?));
+        }
+        Ok(out)
+    }
+}
+
+impl Kernel for NormBackwardBlocks {
+    fn name(&self) -> &'static str {
+        "norm_backward"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let l = &self.l;
+        let (p, c) = (l.params(), l.consts());
+        let [stats, d, w, gy] = l.backward_views(ctx, ins)?;
+        let np = l.g * (l.m / l.s);
+        let partial = ctx.temp(p.rows as u64 * p.cpr as u64 * 8);
+        let n = p.rows as u64 * p.nchunks as u64;
+        let blocks = &crate::graph::grid(n, 64);
+        ctx.dispatch("norm_backward", entries::norm::BACKWARD_STATS_CHANNELS, &c, &[&ins[0], &stats, &d, &gy, &partial], &p, *blocks)?;
+        let rows = crate::graph::grid(p.rows as u64, 64);
+        ctx.dispatch("norm_backward", entries::norm::BACKWARD_COMBINE_CHANNELS, &c, &[&partial, &d, &w, &d, &stats], &p, rows)?;
+        let gx = out.window(0, 4 * (l.rows * l.m) as u64);
+        if l.has_w || l.has_b {
+            let affine = out.window(4 * self.at as u64, 8 * np as u64);
+            let groups = crate::graph::grid(np as u64, 64);
+            ctx.dispatch("norm_backward", entries::norm::BACKWARD_AFFINE_CHANNELS, &c, &[&partial, &d, &d, &d, &affine], &p, groups)?;
+        }
+        ctx.dispatch("norm_backward", entries::norm::BACKWARD, &c, &[&ins[0], &stats, &w, &gy, &gx], &p, l.elementwise_groups())
     }
 }
 

@@ -1,7 +1,7 @@
 //! Elementwise unary ops (shaders/unary.wgsl). Large tensors are processed in windows of at most
 //! max_storage_buffer_binding_size, so they work past the binding limit.
 use crate::error::{arg_err, Result};
-use crate::gpu::entries;
+use crate::gpu::{entries, Entry};
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::Tensor;
 use std::rc::Rc;
@@ -110,6 +110,30 @@ pub(crate) fn windows(ctx: &EncodeCtx, n: u64) -> Vec<(u64, u64)> {
     out
 }
 
+/// Records an elementwise kernel over `n` f32 elements of same-shaped `bufs` (the output last),
+/// in windows that fit one binding: the `vec4` entry where a window is whole vec4s on 16-byte
+/// aligned views, else the scalar one. `params` gives a window's uniform from its length.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn elementwise<P: bytemuck::Pod>(
+    ctx: &mut EncodeCtx,
+    label: &'static str,
+    [scalar, vec4]: [Entry; 2],
+    constants: &[(&'static str, f64)],
+    bufs: &[&BufView],
+    n: u64,
+    params: impl Fn(u64) -> P,
+) -> Result<()> {
+    for (s, len) in windows(ctx, n) {
+        let (o, b) = (s * 4, (len * 4).max(4));
+        let views: Vec<BufView> = bufs.iter().map(|v| v.window(o, b)).collect();
+        let refs: Vec<&BufView> = views.iter().collect();
+        let wide = len.is_multiple_of(4) && views.iter().all(|v| v.offset.is_multiple_of(16));
+        let (entry, groups) = if wide { (vec4, grid(len / 4, 256)) } else { (scalar, grid(len, 256)) };
+        ctx.dispatch(label, entry, constants, &refs, &params(len), groups)?;
+    }
+    Ok(())
+}
+
 struct Unary {
     op: UnaryOp,
     n: usize,
@@ -121,19 +145,13 @@ impl Kernel for Unary {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let (code, alpha, beta) = self.op.code();
-        for (s, len) in windows(ctx, self.n as u64) {
-            let p = Params { n: len as u32, alpha, beta, pad: 0 };
-            let (o, b) = (s * 4, (len * 4).max(4));
-            ctx.dispatch(
-                self.name(),
-                entries::unary::FORWARD,
-                &[("OP", code as f64)],
-                &[&ins[0].window(o, b), &out.window(o, b)],
-                &p,
-                grid(len, 256),
-            )?;
-        }
-        Ok(())
+        let entries = [entries::unary::FORWARD, entries::unary::FORWARD_VEC4];
+        elementwise(ctx, self.name(), entries, &[("OP", code as f64)], &[&ins[0], out], self.n as u64, |len| Params {
+            n: len as u32,
+            alpha,
+            beta,
+            pad: 0,
+        })
     }
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         let k = Rc::new(UnaryBackward { op: self.op, n: self.n });
@@ -154,19 +172,13 @@ impl Kernel for UnaryBackward {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let (code, alpha, beta) = self.op.code();
-        for (s, len) in windows(ctx, self.n as u64) {
-            let p = Params { n: len as u32, alpha, beta, pad: 0 };
-            let (o, b) = (s * 4, (len * 4).max(4));
-            ctx.dispatch(
-                "unary_backward",
-                entries::unary::BACKWARD,
-                &[("OP", code as f64)],
-                &[&ins[0].window(o, b), &ins[1].window(o, b), &out.window(o, b)],
-                &p,
-                grid(len, 256),
-            )?;
-        }
-        Ok(())
+        let entries = [entries::unary::BACKWARD, entries::unary::BACKWARD_VEC4];
+        elementwise(ctx, "unary_backward", entries, &[("OP", code as f64)], &[&ins[0], &ins[1], out], self.n as u64, |len| Params {
+            n: len as u32,
+            alpha,
+            beta,
+            pad: 0,
+        })
     }
 }
 

@@ -355,9 +355,9 @@ fn pair(c: &TrainConfig, max_disp: f32, i: u64) -> Pair {
     let mut r = Rng::new(seed ^ 0xc409);
     let s = 1.0 + c.crop * r.next();
     let (h, w) = ((c.height as f32 * s) as usize, (c.width as f32 * s) as usize);
-    let p = gen.pair(h.max(c.height), w.max(c.width), max_disp, seed);
-    let (x0, y0) = (r.below(p.width - c.width + 1), r.below(p.height - c.height + 1));
-    p.crop(x0, y0, c.height, c.width)
+    let (h, w) = (h.max(c.height), w.max(c.width));
+    let (x0, y0) = (r.below(w - c.width + 1), r.below(h - c.height + 1));
+    gen.pair_window((h, w), max_disp, seed, [x0, y0, c.height, c.width])
 }
 
 /// Training pairs rendered ahead on a worker thread while the device runs the step: pair i is a
@@ -687,7 +687,8 @@ pub(crate) fn run(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs, sta
             let p = dev.take_profile();
             dev.set_profiling(false)?;
             eprintln!("\nprofile of step {step}: {:.1} ms of kernels", p.total_ms());
-            for k in p.kernels.iter().take(25) {
+            let rows = if std::env::var_os("GEOSTEREO_PROFILE_GRID").is_some() { usize::MAX } else { 25 };
+            for k in p.kernels.iter().take(rows) {
                 eprintln!(
                     "    {:<40} {:>5} calls {:>10.3} ms {:>5.1}%",
                     k.label,
