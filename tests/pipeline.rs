@@ -400,6 +400,31 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
     std::fs::remove_dir_all(&d).unwrap();
 }
 
+/// The stereo stage's geometry term adds the angular loss of D2N(D_final) against D2N of the
+/// ground truth: the first step's loss (same weights, same pair) is larger by it.
+#[test]
+fn the_geometry_term_adds_to_the_stereo_loss() {
+    let dev = device();
+    let d = tmp("geometry-term");
+    let first_loss = |weight: f32| {
+        let name = format!("w{weight}");
+        let cfg = format!(
+            r#"{{"format": "geostereo-train", "version": 1, "stage": "stereo", "model": {{"branch": "light", "size": "tiny"}},
+               "height": 32, "width": 64, "steps": 1, "lr": 0.001, "seed": 3, "val_every": 1, "val_pairs": 1, "d2n_weight": {weight}}}"#
+        );
+        std::fs::write(d.join(format!("{name}.json")), cfg).unwrap();
+        train(&dev, &TrainArgs { config: d.join(format!("{name}.json")), out: d.join(&name), resume: false }).unwrap();
+        let log = std::fs::read_to_string(d.join(&name).join("train.log")).unwrap();
+        let line = log.lines().find(|l| l.starts_with("step 1 ")).expect("a step-1 line");
+        line.split_whitespace().nth(3).unwrap().parse::<f32>().unwrap()
+    };
+    let (plain, with) = (first_loss(0.0), first_loss(2.0));
+    assert!(plain.is_finite() && with.is_finite());
+    // 2 x (1 - cos) is in (0, 4]: untrained disparity is far from the ground truth's shape.
+    assert!(with > plain + 1e-3 && with <= plain + 4.0 + 1e-3, "{plain} -> {with}");
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
 /// A stage without what it needs, an unknown generator or a bad crop is an error naming the file.
 #[test]
 fn training_configs_name_what_is_missing() {
@@ -414,6 +439,7 @@ fn training_configs_name_what_is_missing() {
         ("crop", r#""model": {"branch": "light", "size": "tiny"}, "crop": -1"#, "crop must be within"),
         ("erase", r#""model": {"branch": "light", "size": "tiny"}, "erase": 1.5"#, "erase must be within [0, 1]"),
         ("schedule", r#""model": {"branch": "light", "size": "tiny"}, "schedule": "cosine""#, "unknown variant `cosine`"),
+        ("d2n", r#""model": {"branch": "light", "size": "tiny"}, "d2n_weight": -1"#, "d2n_weight must be finite and >= 0"),
     ] {
         let p = d.join(format!("{name}.json"));
         std::fs::write(&p, format!("{{{base}, {extra}}}")).unwrap();

@@ -87,6 +87,11 @@ pub struct TrainConfig {
     pub gamma: f32,
     #[serde(default = "one")]
     pub lambda_init: f32,
+    /// The stereo stage: the weight of a geometry term, the angular loss between D2N of D_final
+    /// and D2N of the ground truth (what the normal branch gets as N_init), so that the
+    /// disparity's local shape and not only its values is trained. 0 (the default) leaves it out.
+    #[serde(default)]
+    pub d2n_weight: f32,
     /// The vae stage: the weight of the image reconstruction next to the normal maps' (the
     /// normal branch decodes only normals; images are only encoded, as conditioning).
     #[serde(default = "one")]
@@ -256,6 +261,9 @@ impl TrainConfig {
         }
         if !(c.pixel_weight >= 0.0 && c.latent_weight >= 0.0 && c.pixel_weight + c.latent_weight > 0.0) {
             return bad(format!("pixel_weight and latent_weight must be >= 0, not both 0, got {} and {}", c.pixel_weight, c.latent_weight));
+        }
+        if !(c.d2n_weight >= 0.0 && c.d2n_weight.is_finite()) {
+            return bad(format!("d2n_weight must be finite and >= 0, got {}", c.d2n_weight));
         }
         for d in std::iter::once(&c.data).chain(&c.val_data) {
             if Generator::named(d).is_none() {
@@ -779,7 +787,15 @@ impl Trainer for StereoStage {
     }
     fn loss(&mut self, dev: &Device, c: &TrainConfig, s: &Pair, i: usize) -> Result<Tensor> {
         let [l, r, gt, _] = tensors(dev, s, &c.augment(), i)?;
-        self.net.forward(&self.groups[0].params, &l, &r)?.loss(&gt, c.lambda_init, c.gamma)
+        let out = self.net.forward(&self.groups[0].params, &l, &r)?;
+        let total = out.loss(&gt, c.lambda_init, c.gamma)?;
+        if c.d2n_weight == 0.0 {
+            return Ok(total);
+        }
+        let max_disp = self.max_disp();
+        let d2n = |d: &Tensor| d.clamp(Some(0.0), None)?.d2n(max_disp, 1e-3, 3);
+        let geometry = crate::nn::loss::angular_loss(&d2n(&out.d_final)?, &d2n(&gt)?)?;
+        total.add(&geometry.mul_scalar(c.d2n_weight)?)
     }
     fn validate(&mut self, dev: &Device, c: &TrainConfig) -> Result<Vec<(&'static str, f64)>> {
         let mut m = vec![("val_epe", validate(dev, &self.net, &self.groups[0].params, c, c.val_pairs)?)];
