@@ -68,6 +68,10 @@ impl Layout {
             [(self.s as u32).div_ceil(256), (self.m / self.s) as u32, self.rows as u32]
         }
     }
+    /// Affine parameters: G groups x M / S channels.
+    fn affine_len(&self) -> usize {
+        self.g * (self.m / self.s)
+    }
     /// The views of a backward pass over inputs (x, [weight], grad y): the recorded statistics,
     /// a dummy binding, the weight (the dummy without one) and grad y.
     fn backward_views(&self, ctx: &mut EncodeCtx, ins: &[BufView]) -> Result<[BufView; 4]> {
@@ -133,7 +137,7 @@ impl Kernel for Norm {
             None
         });
         if l.has_w || l.has_b {
-            let np = l.g * (l.m / l.s);
+            let np = l.affine_len();
             let both = Tensor::record(Rc::new(NormAffineBackward { l }), vec![x.clone(), grad.clone()], vec![2, np])?;
             if l.has_w {
                 let w = &inputs[1];
@@ -196,7 +200,7 @@ impl NormBackwardBlocks {
         let x = &inputs[0];
         let align = (x.device().limits().min_storage_buffer_offset_alignment as usize / 4).max(4);
         let at = x.numel().next_multiple_of(align);
-        let np = l.g * (l.m / l.s);
+        let np = l.affine_len();
         let affine = l.has_w || l.has_b;
         let mut ins = vec![x.clone()];
         if l.has_w {
@@ -225,11 +229,11 @@ impl Kernel for NormBackwardBlocks {
         let l = &self.l;
         let (p, c) = (l.params(), l.consts());
         let [stats, d, w, gy] = l.backward_views(ctx, ins)?;
-        let np = l.g * (l.m / l.s);
+        let np = l.affine_len();
         let partial = ctx.temp(p.rows as u64 * p.cpr as u64 * 8);
         let n = p.rows as u64 * p.nchunks as u64;
-        let blocks = &crate::graph::grid(n, 64);
-        ctx.dispatch("norm_backward", entries::norm::BACKWARD_STATS_CHANNELS, &c, &[&ins[0], &stats, &d, &gy, &partial], &p, *blocks)?;
+        let blocks = crate::graph::grid(n, 64);
+        ctx.dispatch("norm_backward", entries::norm::BACKWARD_STATS_CHANNELS, &c, &[&ins[0], &stats, &d, &gy, &partial], &p, blocks)?;
         let rows = crate::graph::grid(p.rows as u64, 64);
         ctx.dispatch("norm_backward", entries::norm::BACKWARD_COMBINE_CHANNELS, &c, &[&partial, &d, &w, &d, &stats], &p, rows)?;
         let gx = out.window(0, 4 * (l.rows * l.m) as u64);
@@ -254,7 +258,7 @@ impl Kernel for NormAffineBackward {
         let l = &self.l;
         let stats = l.encode_stats(ctx, "norm_affine_backward", &ins[0])?;
         let d = ctx.temp(16);
-        let np = l.g * (l.m / l.s);
+        let np = l.affine_len();
         ctx.dispatch(
             "norm_affine_backward",
             entries::norm::BACKWARD_AFFINE,

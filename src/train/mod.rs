@@ -792,9 +792,8 @@ impl Trainer for StereoStage {
         if c.d2n_weight == 0.0 {
             return Ok(total);
         }
-        let max_disp = self.max_disp();
-        let d2n = |d: &Tensor| d.clamp(Some(0.0), None)?.d2n(max_disp, 1e-3, 3);
-        let geometry = crate::nn::loss::angular_loss(&d2n(&out.d_final)?, &d2n(&gt)?)?;
+        let n_init = |d: &Tensor| crate::models::diffusion::normal::n_init(d, self.max_disp());
+        let geometry = crate::nn::loss::angular_loss(&n_init(&out.d_final)?, &n_init(&gt)?)?;
         total.add(&geometry.mul_scalar(c.d2n_weight)?)
     }
     fn validate(&mut self, dev: &Device, c: &TrainConfig) -> Result<Vec<(&'static str, f64)>> {

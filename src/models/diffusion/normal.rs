@@ -56,7 +56,16 @@ pub fn l2_normalize(x: &Tensor, eps: f32) -> Result<Tensor> {
 /// disparity, which is how the normal loss reaches the stereo branch in the joint stage.
 pub fn geometry(right: &Tensor, disparity: &Tensor, max_disp: f32) -> Result<(Tensor, Tensor)> {
     let d = disparity.clamp(Some(0.0), None)?;
-    Ok((d.d2n(max_disp, 1e-3, 3)?, right.warp_right_to_left(&d)?.0))
+    Ok((d2n_of(&d, max_disp)?, right.warp_right_to_left(&d)?.0))
+}
+
+/// N_init: D2N of a disparity (B, 1, H, W) (clamped at 0) with the model's eps and 3x3 box.
+pub fn n_init(disparity: &Tensor, max_disp: f32) -> Result<Tensor> {
+    d2n_of(&disparity.clamp(Some(0.0), None)?, max_disp)
+}
+
+fn d2n_of(clamped: &Tensor, max_disp: f32) -> Result<Tensor> {
+    clamped.d2n(max_disp, 1e-3, 3)
 }
 
 /// Standard normal noise of `shape` from a seeded generator (reproducible sampling and training).
