@@ -234,7 +234,7 @@ fn key_value(v: &str) -> Result<(String, String), String> {
 enum Fail {
     Usage(String),
     Engine(Error),
-    /// Reported already (by another rank of a data-parallel run): exit 1 without a message.
+    /// Reported already (by this or another rank of a data-parallel run): exit 1 without a message.
     Quiet,
 }
 
@@ -370,9 +370,16 @@ fn train(a: TrainCmd) -> Result<(), Fail> {
     };
     match run() {
         Err(e) if comm.size() > 1 => match e {
-            // Every rank has the collective errors (a failed step, diverged replicas): rank 0 reports.
-            Error::Distributed(_) if comm.is_root() => Err(e.into()),
-            Error::Distributed(_) => Err(Fail::Quiet),
+            // Every rank has the collective errors (a failed step, diverged replicas): rank 0
+            // reports, and the others wait for that before they exit (mpirun ends the job at the
+            // first non-zero exit, which could cut rank 0 off before it wrote the report).
+            Error::Distributed(_) => {
+                if comm.is_root() {
+                    eprintln!("error: {e}");
+                }
+                comm.barrier();
+                Err(Fail::Quiet)
+            }
             _ => {
                 eprintln!("error: rank {} of {}: {e}", comm.rank(), comm.size());
                 comm.abort(1);
