@@ -185,3 +185,80 @@ fn forward_lanes(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgrou
         for (var j = 0u; j < DV4; j++) { b5[(bh * p.l + l) * p.dv + 4u * j] = acc[j].x / sum; b5[(bh * p.l + l) * p.dv + 4u * j + 1u] = acc[j].y / sum; b5[(bh * p.l + l) * p.dv + 4u * j + 2u] = acc[j].z / sum; b5[(bh * p.l + l) * p.dv + 4u * j + 3u] = acc[j].w / sum; }
     }
 }
+
+// forward_tiled (discrete and integrated GPUs; D, Dv multiples of 4 up to 64, any mask):
+// flash-style. A workgroup owns 64 query rows of one head (one per invocation, its query row and
+// output accumulators in registers) and walks the keys in blocks of 32 that it loads into
+// workgroup memory together, so K and V are read from global memory once per 64 queries instead
+// of once per query. The online softmax is the streaming one above.
+// Grid: x = ceil(L / 64), heads folded over y and z (as the lanes kernels).
+const FQ: u32 = 64u;
+const FK: u32 = 32u;
+var<workgroup> fk: array<vec4<f32>, 512>; // [key][d / 4] of a key block: FK x 16
+var<workgroup> fv: array<vec4<f32>, 512>; // [key][dv / 4] of its values
+
+@compute @workgroup_size(64)
+fn forward_tiled(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let bh = wid.y + wid.z * 65535u;
+    let heads = bh < p.b * p.h;  // uniform: no return before the barriers
+    let l = wid.x * FQ + lid.x;
+    let lc = min(l, p.l - 1u);
+    let bhc = min(bh, p.b * p.h - 1u);
+    let qi = bhc * p.l + lc;
+    let d4 = p.d / 4u;
+    let dv4 = p.dv / 4u;
+    var qr: array<vec4<f32>, 16>;
+    var acc: array<vec4<f32>, 16>;
+    for (var j = 0u; j < d4; j++) { qr[j] = q4[qi * d4 + j]; }
+    for (var j = 0u; j < dv4; j++) { acc[j] = vec4<f32>(0.0); }
+    let bb = bhc / p.h;
+    let hh = bhc % p.h;
+    var m = NEG_INF;
+    var sum = 0.0;
+    var send = p.s;
+    if (CAUSAL == 1u) { send = min(p.s, wid.x * FQ + FQ); }  // keys past the block's last row are all masked
+    for (var s0 = 0u; s0 < send; s0 += FK) {
+        for (var i = lid.x; i < FK * 16u; i += FQ) {
+            let t = i / 16u;
+            let j = i % 16u;
+            let s = s0 + t;
+            var kv = vec4<f32>(0.0);
+            var vv = vec4<f32>(0.0);
+            if (heads && s < p.s) {
+                let row = bhc * p.s + s;
+                if (j < d4) { kv = k4[row * d4 + j]; }
+                if (j < dv4) { vv = v4[row * dv4 + j]; }
+            }
+            fk[i] = kv;
+            fv[i] = vv;
+        }
+        workgroupBarrier();
+        let n = min(FK, send - s0);
+        for (var t = 0u; t < n; t++) {
+            let s = s0 + t;
+            var dot = vec4<f32>(0.0);
+            for (var j = 0u; j < d4; j++) { dot = fma(qr[j], fk[t * 16u + j], dot); }
+            var sc = (dot.x + dot.y + dot.z + dot.w) * p.scale;
+            if (HAS_MASK == 1u) { sc += mask[bb * p.ms.x + hh * p.ms.y + lc * p.ms.z + s * p.ms.w]; }
+            sc = max(sc, NEG_INF);
+            if ((CAUSAL == 1u && s > lc) || sc <= NEG_INF) { continue; }
+            let mn = max(m, sc);
+            let corr = exp(m - mn);
+            let w = exp(sc - mn);
+            sum = sum * corr + w;
+            for (var j = 0u; j < dv4; j++) { acc[j] = fma(vec4<f32>(w), fv[t * 16u + j], acc[j] * corr); }
+            m = mn;
+        }
+        workgroupBarrier();
+    }
+    if (heads && l < p.l) {
+        let ob = (bh * p.l + l) * p.dv;
+        for (var j = 0u; j < dv4; j++) {
+            let o = acc[j] / sum;
+            b5[ob + 4u * j] = o.x;
+            b5[ob + 4u * j + 1u] = o.y;
+            b5[ob + 4u * j + 2u] = o.z;
+            b5[ob + 4u * j + 3u] = o.w;
+        }
+    }
+}

@@ -2,7 +2,8 @@
 // kernels (forward, backward-data, backward-weight), each direct (no im2col buffer).
 // input (N, Cin, H, W), weight (Cout, Cin / groups, KH, KW), output (N, Cout, OH, OW).
 // forward: one invocation computes COB output channels x 4 output pixels along a row; lanes run
-// along the row, so weight loads are the same for every lane of a subgroup.
+// along the row, so weight loads are the same for every lane of a subgroup. forward_tiled (GPUs)
+// is the workgroup-memory implicit GEMM; forward_dw the depthwise kernel (both below).
 override COB: u32 = 1u;      // 4 when Cout / groups is a multiple of 4, else 1
 override HAS_BIAS: u32 = 0u;
 
@@ -62,6 +63,93 @@ fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id)
         let obase = ((n * p.cout + co) * p.oh + oh) * p.ow;
         for (var q = 0u; q < 4u; q++) {
             if (ow0 + q < p.ow) { b4[obase + ow0 + q] = acc[j][q] + bv; }
+        }
+    }
+}
+
+// forward_tiled (discrete and integrated GPUs): the same sum as an implicit GEMM through
+// workgroup memory, out[co][pix] = sum_k weight[co][k] x[k][pix] for one (sample, group), with
+// k = (cin, ky, kx) and pix = (oh, ow). A 64 x 64 tile of the output per workgroup of 16 x 16
+// invocations, 4 channels x 4 pixels each; 16-deep slices of the weights and of the gathered
+// input taps (0 in the padding) are loaded once per workgroup instead of once per output.
+// Grid: x = ceil(OH OW / 64), y = ceil(Cout_g / 64), z = N groups.
+const CT: u32 = 64u;
+const CK: u32 = 16u;
+var<workgroup> tw: array<vec4<f32>, 256>; // [k][co / 4] of the weight slice: CK x CT
+var<workgroup> tx: array<vec4<f32>, 256>; // [k][pix / 4] of the input-tap slice: CK x CT
+
+@compute @workgroup_size(16, 16)
+fn forward_tiled(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let cin_g = p.cin / p.groups;
+    let cout_g = p.cout / p.groups;
+    let kk2 = p.kh * p.kw;
+    let kdim = cin_g * kk2;
+    let npix = p.oh * p.ow;
+    let n = wid.z / p.groups;
+    let g = wid.z % p.groups;
+    let co0 = wid.y * CT;
+    let px0 = wid.x * CT;
+    let t = lid.y * 16u + lid.x;
+    var acc: array<vec4<f32>, 4>;
+    for (var i = 0u; i < 4u; i++) { acc[i] = vec4<f32>(0.0); }
+    // What this invocation loads: weights of 4 channels at one k (neighbours along k, contiguous
+    // in memory), and one tap k of 4 neighbouring pixels.
+    let wk = t % 16u;
+    let wc = (t / 16u) * 4u;
+    let xk = t / 16u;
+    let xp = (t % 16u) * 4u;
+    var ohs: vec4<i32>;
+    var ows: vec4<i32>;
+    for (var j = 0u; j < 4u; j++) {
+        let pix = px0 + xp + j;
+        ohs[j] = select(-1, i32(pix / p.ow), pix < npix);
+        ows[j] = i32(pix % p.ow);
+    }
+    let xplane = (n * p.cin + g * cin_g) * p.h;
+    for (var k0 = 0u; k0 < kdim; k0 += CK) {
+        var wv = vec4<f32>(0.0);
+        let kw_ = k0 + wk;
+        for (var j = 0u; j < 4u; j++) {
+            let co = co0 + wc + j;
+            if (co < cout_g && kw_ < kdim) { wv[j] = b2[(g * cout_g + co) * kdim + kw_]; }
+        }
+        tw[wk * 16u + wc / 4u] = wv;
+        var xv = vec4<f32>(0.0);
+        let kx_ = k0 + xk;
+        if (kx_ < kdim) {
+            let cl = kx_ / kk2;
+            let ky = (kx_ % kk2) / p.kw;
+            let kx = kx_ % p.kw;
+            for (var j = 0u; j < 4u; j++) {
+                let ih = ohs[j] * i32(p.sh) - i32(p.ph) + i32(ky * p.dh);
+                let iw = ows[j] * i32(p.sw) - i32(p.pw) + i32(kx * p.dw);
+                if (ohs[j] >= 0 && ih >= 0 && ih < i32(p.h) && iw >= 0 && iw < i32(p.w)) {
+                    xv[j] = b1[((xplane + cl * p.h) + u32(ih)) * p.w + u32(iw)];
+                }
+            }
+        }
+        tx[xk * 16u + xp / 4u] = xv;
+        workgroupBarrier();
+        for (var kk = 0u; kk < CK; kk++) {
+            let a = tw[kk * 16u + lid.y];
+            let b = tx[kk * 16u + lid.x];
+            acc[0] = fma(vec4<f32>(a.x), b, acc[0]);
+            acc[1] = fma(vec4<f32>(a.y), b, acc[1]);
+            acc[2] = fma(vec4<f32>(a.z), b, acc[2]);
+            acc[3] = fma(vec4<f32>(a.w), b, acc[3]);
+        }
+        workgroupBarrier();
+    }
+    for (var i = 0u; i < 4u; i++) {
+        let co = co0 + lid.y * 4u + i;
+        if (co >= cout_g) { continue; }
+        let cg = g * cout_g + co;
+        var bv = 0.0;
+        if (HAS_BIAS == 1u) { bv = b3[cg]; }
+        let obase = (n * p.cout + cg) * npix;
+        for (var j = 0u; j < 4u; j++) {
+            let pix = px0 + lid.x * 4u + j;
+            if (pix < npix) { b4[obase + pix] = acc[i][j] + bv; }
         }
     }
 }

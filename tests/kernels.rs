@@ -75,9 +75,12 @@ fn portable_kernels_match_pytorch() {
     assert!(fixtures_match_on(&dev, &["matmul", "linear", "conv2d", "conv_transpose2d"]).len() >= 20);
 }
 
-/// The workgroup-memory tiled matmul (what discrete and integrated GPUs run) forced on the CPU
-/// adapter, against every matmul and linear fixture: odd shapes, 1-D operands, broadcast batches,
-/// and a product spanning many 64 x 64 tiles (257 x 129 @ 129 x 300), forward and backward.
+/// The workgroup-memory tiled matmul, implicit-GEMM conv2d and flash-style attention (what
+/// discrete and integrated GPUs run) forced on the CPU adapter, against every matmul, linear,
+/// conv and attention fixture: odd shapes, 1-D operands, broadcast batches, a product spanning
+/// many 64 x 64 tiles (257 x 129 @ 129 x 300), convs with partial channel and pixel tiles,
+/// groups and strides, attention over several query and key blocks with causal and float masks,
+/// forward and backward.
 #[test]
 fn tiled_kernels_match_pytorch() {
     let dev = device();
@@ -85,6 +88,10 @@ fn tiled_kernels_match_pytorch() {
     dev.set_tiled_kernels(true);
     let names = fixtures_match_on(&dev, &["matmul", "linear"]);
     assert!(names.iter().any(|n| n.contains("many_tiles")) && names.len() >= 10, "{names:?}");
+    let names = fixtures_match_on(&dev, &["conv2d", "conv_transpose2d"]);
+    assert!(names.iter().any(|n| n.contains("conv2d_tiled_groups")) && names.len() >= 20, "{names:?}");
+    let names = fixtures_match_on(&dev, &["scaled_dot_product_attention"]);
+    assert!(names.iter().filter(|n| n.contains("sdpa_tiled")).count() == 2 && names.len() >= 10, "{names:?}");
 }
 
 #[test]

@@ -317,9 +317,9 @@ impl Device {
         self.inner.simd_subgroups.get()
     }
 
-    /// Chooses the workgroup-memory tiled kernels (matmul's `forward_tiled`), on by default on
-    /// discrete and integrated GPUs. Plain WGSL, correct on any adapter: the tests force them on
-    /// lavapipe. The subgroup-tiled CPU kernels, where on, take precedence.
+    /// Chooses the workgroup-memory tiled kernels (matmul's and conv2d's `forward_tiled`), on by
+    /// default on discrete and integrated GPUs. Plain WGSL, correct on any adapter: the tests
+    /// force them on lavapipe. The subgroup-tiled CPU kernels, where on, take precedence.
     pub fn set_tiled_kernels(&self, on: bool) {
         self.inner.tiled_kernels.set(on);
     }

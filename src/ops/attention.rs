@@ -125,6 +125,11 @@ fn lanes_ok(g: &Geo) -> bool {
         && g.s.div_ceil(8) <= 65535
 }
 
+/// Whether the flash-style `forward_tiled` applies: head dims multiples of 4 up to 64 (masks too).
+fn tiled_ok(g: &Geo) -> bool {
+    g.d.is_multiple_of(4) && g.dv.is_multiple_of(4) && g.d <= 64 && g.dv <= 64 && g.l.div_ceil(64) <= 65535
+}
+
 /// The unrolled entries when D == Dv is one of the generated head dims.
 fn lanes_unrolled(g: &Geo) -> Option<&'static Unrolled> {
     if !lanes_ok(g) || g.d != g.dv {
@@ -161,6 +166,12 @@ impl Kernel for Sdpa {
         let g = &self.g;
         let d = ctx.temp(16);
         let b = bufs(ins, g.mask.is_some(), [Some(out), None, None], &d);
+        if ctx.tiled_kernels() && !ctx.simd_subgroups() && !self.f16 && tiled_ok(g) {
+            // Flash-style through workgroup memory (GPUs): 64 query rows per workgroup.
+            let (q4, k4, vv4, o4) = (ins[0].padded16(), ins[1].padded16(), ins[2].padded16(), out.padded16());
+            let all = [b[0], b[1], b[2], b[3], b[4], b[5], b[6], &q4, &k4, &vv4, &o4];
+            return ctx.dispatch(self.name(), entries::attention::FORWARD_TILED, &g.consts(), &all, &g.params(), g.lanes_grid(g.l, 64));
+        }
         if lanes_ok(g) {
             let (q4, k4, vv4, o4) = (ins[0].padded16(), ins[1].padded16(), ins[2].padded16(), out.padded16());
             // f16 storage was chosen at record time for the subgroup kernel: it must run there.

@@ -124,6 +124,12 @@ impl Kernel for Conv2d {
             }
             return ctx.dispatch("conv2d", entries::conv2d::FORWARD_SG, &c, &[&ins[0], &ins[1], bias, out, &wv], &g.params(), groups);
         }
+        if ctx.tiled_kernels() && cout_g >= 16 && g.out[0] * g.spec.groups <= 65535 && npix.div_ceil(64) <= 65535 {
+            // Workgroup-memory implicit GEMM (GPUs): 64 output channels x 64 pixels per workgroup;
+            // narrow groups (depthwise) would leave most of the tile idle and keep the direct kernels.
+            let groups = [npix.div_ceil(64) as u32, cout_g.div_ceil(64) as u32, (g.out[0] * g.spec.groups) as u32];
+            return ctx.dispatch("conv2d", entries::conv2d::FORWARD_TILED, &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups);
+        }
         let groups = [(g.out[3].div_ceil(4) as u32).div_ceil(8), (g.wt[0] / cob) as u32, z as u32];
         if g.spec.groups == g.x[1] && g.wt[0] == g.x[1] && g.spec.stride[1] == 1 && g.out[0] * g.wt[0] <= 65535 {
             // Depthwise: 4 output rows per invocation (DW_ROWS in the shader), 8 x 8 invocations.

@@ -175,6 +175,11 @@ pub struct TrainConfig {
     /// job as failed.
     #[serde(default = "dist_timeout")]
     pub dist_timeout: f32,
+    /// The number of distinct training pairs (pair i is pair i mod `pairs`, augmentation drawn
+    /// per step as always); 0, the default, renders a new pair every time. A small set is the
+    /// "overfit a few samples" check of a model's capacity and of its gradients.
+    #[serde(default)]
+    pub pairs: usize,
 }
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
@@ -355,6 +360,7 @@ impl TrainConfig {
 /// Training pair `i` (the same for a given seed whatever the resume point): rendered up to
 /// (1 + crop) times larger, a random window of the training size.
 fn pair(c: &TrainConfig, max_disp: f32, i: u64) -> Pair {
+    let i = if c.pairs > 0 { i % c.pairs as u64 } else { i };
     let seed = c.seed.wrapping_mul(1_000_003).wrapping_add(i);
     let gen = c.generator();
     if c.crop == 0.0 {
@@ -856,5 +862,24 @@ mod tests {
         assert_eq!(seq(4, 2..4, 2), [2, 3, 6, 7, 10]);
         assert_eq!(seq(4, 0..2, 4), [4, 5, 8, 9, 12]);
         assert_eq!(seq(3, 1..2, 1), [1, 4, 7, 10, 13]);
+    }
+
+    #[test]
+    fn a_small_training_set_repeats_its_pairs() {
+        let cfg = |pairs: usize| -> super::TrainConfig {
+            let text = format!(
+                r#"{{"format": "geostereo-train", "version": 1, "height": 16, "width": 32, "steps": 1, "lr": 0.001, "crop": 0.5, "pairs": {pairs}}}"#
+            );
+            serde_json::from_str(&text).unwrap()
+        };
+        let left = |c: &super::TrainConfig, i| super::pair(c, 8.0, i).left;
+        let two = cfg(2);
+        assert_eq!(left(&two, 0), left(&two, 2));
+        assert_eq!(left(&two, 1), left(&two, 5));
+        assert_ne!(left(&two, 0), left(&two, 1));
+        // 0: every pair new, as before the option.
+        let all = cfg(0);
+        assert_eq!(left(&all, 1), left(&two, 1));
+        assert_ne!(left(&all, 0), left(&all, 2));
     }
 }
