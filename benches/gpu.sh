@@ -4,9 +4,10 @@
 # may have neither a Rust toolchain nor a network:
 #
 #   benches/gpu.sh prepare     here: builds the CLI, geostereo-bench and the kernel, stereo, graph
-#                              and diffusion test binaries into target/gpu (stripped, about
-#                              60 MB), and downloads the Vulkan loader into .gl (Debian packages).
-#   benches/gpu.sh run [OUT]   on the GPU machine (carry target/gpu and .gl): writes to OUT
+#                              and diffusion test binaries into target/gpu (stripped, 52 MB),
+#                              packs them as target/gpu.tar.xz (13 MB), and downloads the Vulkan
+#                              loader into .gl (Debian packages).
+#   benches/gpu.sh run [OUT]   on the GPU machine (carry target/gpu.tar.xz and .gl): writes to OUT
 #                              (default $OUT, else ./gpu-out) info.txt, tests-*.log, bench-*.json
 #                              and predict.log, and prints a summary.
 #
@@ -37,6 +38,7 @@ for line in sys.stdin:
   # The binaries look for fixtures, the bundled model and the example pair under the checkout
   # they were built in (CARGO_MANIFEST_DIR); `run` links that path to wherever it runs.
   echo "$root" >target/gpu/manifest_dir
+  tar -cJf target/gpu.tar.xz -C target gpu
   if [ ! -d .gl ] && command -v apt-get >/dev/null; then
     grep -qx '/.gl/' .git/info/exclude 2>/dev/null || echo /.gl/ >>.git/info/exclude
     mkdir -p .gl /tmp/amd64/partial
@@ -44,12 +46,13 @@ for line in sys.stdin:
     apt-get "${o[@]}" update -qq
     (cd .gl && apt-get "${o[@]}" download libvulkan1)
   fi
-  du -sh target/gpu .gl 2>/dev/null || true
+  du -sh target/gpu target/gpu.tar.xz .gl 2>/dev/null || true
 }
 
 run() {
   local out=${1:-${OUT:-$root/gpu-out}}
   mkdir -p "$out"
+  [ -x target/gpu/geostereo ] || [ ! -f target/gpu.tar.xz ] || tar -xJf target/gpu.tar.xz -C target
   if [ ! -x target/gpu/geostereo ]; then
     command -v cargo >/dev/null || { echo "error: no target/gpu (run 'benches/gpu.sh prepare' where cargo works, carry target/gpu)"; exit 2; }
     prepare

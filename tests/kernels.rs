@@ -66,12 +66,13 @@ fn fixtures_match_on(dev: &geostereo::Device, ops: &[&str]) -> Vec<String> {
     names
 }
 
-/// The portable matmul and conv kernels (what GPUs run) against the same fixtures, on the CPU
-/// adapter too.
+/// The portable matmul and conv kernels (what GPUs run for shapes the tiled kernels leave, and
+/// where those are off) against the same fixtures, on the CPU adapter too.
 #[test]
 fn portable_kernels_match_pytorch() {
     let dev = device();
     dev.set_simd_subgroups(false).unwrap();
+    dev.set_tiled_kernels(false);
     assert!(fixtures_match_on(&dev, &["matmul", "linear", "conv2d", "conv_transpose2d"]).len() >= 20);
 }
 

@@ -3,7 +3,8 @@
 # default, then the kernel, stereo, graph and diffusion suites on the code paths that other
 # devices take (after a lint stage: shaders/generated is what shaders/gen makes, cargo fmt --check,
 # clippy with warnings as errors):
-#   portable   GEOSTEREO_NO_SUBGROUPS=1: the kernels GPUs run (no subgroup-tiled variants)
+#   portable   GEOSTEREO_NO_SUBGROUPS=1 GEOSTEREO_TILED=1: the kernels GPUs run (no subgroup-tiled
+#              variants; the workgroup-memory tiled matmul, conv2d and attention)
 #   sg4        lavapipe at 128 bits: 4-lane subgroups, where the tiled kernels are refused
 #   sg16       lavapipe at 512 bits (Mesa >= 25, hosts with AVX-512): 16-lane subgroups
 # Mesa 25 comes from Debian bookworm-backports, unpacked into target/mesa25 (it does not replace
@@ -47,7 +48,7 @@ lint() { # formatting and clippy, warnings as errors
 lint
 run default -- 
 [ ${#features[@]} -gt 0 ] || ROWS+=("$(printf '%-10s %-40s %-5s' mpi "--features mpi --test dist" skipped) (needs openmpi-bin libopenmpi-dev libclang-dev)")
-run portable GEOSTEREO_NO_SUBGROUPS=1 -- "${suite_args[@]}"
+run portable GEOSTEREO_NO_SUBGROUPS=1 GEOSTEREO_TILED=1 -- "${suite_args[@]}"
 run sg4 LP_NATIVE_VECTOR_WIDTH=128 -- "${suite_args[@]}"
 
 mesa25() { # unpacks Mesa 25's lavapipe (and the libdrm it needs) from bookworm-backports
