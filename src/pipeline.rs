@@ -218,7 +218,7 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
         let ds = pool(&d, k)?.mul_scalar(1.0 / k as f32)?;
         let (small, _) = b.predict(np, [&pool(l, k)?, &pool(r, k)?, &ds], max_disp / k as f32, plan.sampling)?;
         let normals = l2_normalize(&small.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?, 1e-6)?;
-        Ok(vec![d.clone(), geometry(r, &d, max_disp)?.0, normals])
+        Ok(vec![d.clone(), b.geometry(r, &d, max_disp)?.0, normals])
     })
 }
 

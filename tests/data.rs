@@ -153,6 +153,28 @@ fn dense_scenes_add_clutter_without_changing_the_default_mix() {
     assert!(low >= 1 && stretched >= 6, "{low} scenes with a reduced range, {stretched} stretched, of 8");
 }
 
+/// A floor: the nearest disparities are at the bottom of the view and fall towards a horizon,
+/// row by row, as on a ground plane; the default mix has none.
+#[test]
+fn floor_scenes_put_a_ground_plane_under_the_view() {
+    let floor = SceneConfig { floor: 1.0, min_objects: 0, max_objects: 0, ..SceneConfig::default() };
+    let median = |p: &geostereo::data::synthetic::Pair, v: usize| {
+        let mut row: Vec<f32> = p.disparity[v * p.width..(v + 1) * p.width].to_vec();
+        row.sort_by(f32::total_cmp);
+        row[row.len() / 2]
+    };
+    for seed in 0..6 {
+        let p = scene::scene(48, 96, 64.0, seed, &floor);
+        let top = p.disparity.iter().cloned().fold(0.0f32, f32::max);
+        assert!(top <= 64.0, "seed {seed}: disparity {top} above the maximum");
+        let (bottom, mid) = (median(&p, 47), median(&p, 36));
+        assert!(bottom > 0.45 * 60.0 && bottom > mid + 2.0, "seed {seed}: bottom row {bottom}, row 36 {mid}");
+        // On the floor the disparity is affine in the row: equal steps between rows.
+        let (a, b, c) = (median(&p, 47), median(&p, 46), median(&p, 45));
+        assert!(((a - b) - (b - c)).abs() < 0.05 * (a - c).abs() + 1e-3, "seed {seed}: rows {a} {b} {c}");
+    }
+}
+
 /// Every generator: disparities within (0, max_disp], both disparities consistent, unit normals
 /// facing the camera that match the back-projected surface wherever it is locally smooth.
 #[test]

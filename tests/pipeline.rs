@@ -9,6 +9,7 @@ use geostereo::io::pfm::{self, FloatImage};
 use geostereo::io::{image as img, safetensors as st};
 use geostereo::models::stereo::{StereoBranch, StereoConfig};
 use geostereo::nn::Params;
+use geostereo::ops::registry::Attrs;
 use geostereo::pipeline::{Options, Sampling};
 use geostereo::train::{train, TrainArgs};
 use geostereo::Error;
@@ -182,6 +183,26 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
     assert_eq!(r[0].name, "motorcycle");
     assert!(r[0].noc.is_some_and(|n| n.pixels < r[0].all.pixels && n.pixels > r[0].all.pixels * 3 / 4));
     assert!(r[0].all.pixels > 300_000 && r[0].all.epe.is_finite());
+    // The D2N ceiling: the f64 reference D2N of the ground-truth disparity at the model's range,
+    // scored on the pseudo ground truth's planar pixels, is what eval reports (the paper's D2N
+    // knows no intrinsics: on Motorcycle even a perfect disparity gives N_init far from the true
+    // normals).
+    let mut gt = pfm::read(mb.join("disp0.pfm")).unwrap();
+    let k = geostereo::geometry::Intrinsics::load(mb.join("calib.txt")).unwrap();
+    let (pseudo, mask) = geostereo::eval::pseudo_normals::from_disparity(&gt.data, gt.height, gt.width, &k);
+    gt.data.iter_mut().filter(|v| !v.is_finite()).for_each(|v| *v = 0.0);
+    let attrs = Attrs {
+        op: "d2n",
+        values: [("max_disp", net.config().max_disp().to_string()), ("eps", "0.001".into()), ("kernel_size", "3".into())]
+            .map(|(a, b)| (a.to_string(), b))
+            .into(),
+    };
+    let disp = common::reference::RefTensor::new(vec![1, 1, gt.height, gt.width], gt.data.iter().map(|&v| v as f64).collect());
+    let n = common::reference::eval("d2n", &[("disparity".to_string(), disp)].into(), &attrs).unwrap();
+    let n: Vec<f32> = n.data.iter().map(|&v| v as f32).collect();
+    let want = geostereo::eval::metrics::normals(&n, &pseudo, Some(&mask)).mean;
+    let got = r[0].n_init_of_gt.expect("Motorcycle has pseudo ground truth").mean;
+    assert!((got - want).abs() < 0.05 && got > 45.0, "N_init of the ground truth: {got} vs the reference's {want}");
     assert!(matches!(
         eval(
             &dev,
@@ -397,6 +418,38 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
     assert_ne!(one, ddim7);
     // The branch on the pair at half size (its normals upsampled back): full-size unit normals.
     assert_ne!(one, normals_at(Sampling::OneStep, Some(2), "half"));
+
+    // A normal stage without normal configs continues the init folder's branch; a D2N headroom
+    // is stored with it, and predict's N_init is D2N at that multiple of the range (the f64
+    // reference on predict's own disparity).
+    write("headroom.json", cfg("normal", r#""init": "joint","#, r#""d2n_headroom": 1.5,"#, 1));
+    run("headroom.json", "headroom", false);
+    let options = std::fs::read_to_string(d.join("headroom/normal/geostereo.json")).unwrap();
+    assert!(options.contains(r#""residual": true"#) && options.contains(r#""d2n_headroom": 1.5"#), "{options}");
+    // (A pair of the model's size multiple: predict pads others, and D2N's coordinates span the padded view.)
+    let range = StereoConfig::named("light", "tiny").unwrap().max_disp() as f64;
+    let p = synthetic::plane_and_box(64, 96, 32.0, 6);
+    let im = |data: &[f32]| FloatImage { channels: 3, height: 64, width: 96, data: data.to_vec() };
+    img::write_rgb(d.join("l64.png"), &im(&p.left)).unwrap();
+    img::write_rgb(d.join("r64.png"), &im(&p.right)).unwrap();
+    for (weights, headroom) in [("joint", 1.0), ("headroom", 1.5)] {
+        let out = d.join(format!("{weights}-init"));
+        let w = Some(d.join(weights).join("stereo.safetensors"));
+        predict(&dev, &PredictArgs { left: d.join("l64.png"), right: d.join("r64.png"), weights: w, out: out.clone(), ..a.clone() })
+            .unwrap();
+        let disp = pfm::read(out.join("disparity.pfm")).unwrap();
+        let got = pfm::read(out.join("normals_init.pfm")).unwrap();
+        let attrs = Attrs {
+            op: "d2n",
+            values: [("max_disp", (range * headroom).to_string()), ("eps", "0.001".into()), ("kernel_size", "3".into())]
+                .map(|(a, b)| (a.to_string(), b))
+                .into(),
+        };
+        let x = common::reference::RefTensor::new(vec![1, 1, 64, 96], disp.data.iter().map(|&v| v as f64).collect());
+        let want = common::reference::eval("d2n", &[("disparity".to_string(), x)].into(), &attrs).unwrap();
+        let worst = got.data.iter().zip(&want.data).map(|(g, w)| (*g as f64 - w).abs()).fold(0.0, f64::max);
+        assert!(worst < 1e-4, "{weights}: N_init differs from D2N at {headroom} x the range by {worst}");
+    }
     std::fs::remove_dir_all(&d).unwrap();
 }
 
@@ -432,7 +485,8 @@ fn training_configs_name_what_is_missing() {
     let d = tmp("configs");
     let base = r#""format": "geostereo-train", "version": 1, "height": 32, "width": 64, "steps": 2, "lr": 0.001"#;
     for (name, extra, want) in [
-        ("normal", r#""stage": "normal""#, "needs normal configs and an init folder"),
+        ("normal", r#""stage": "normal""#, "needs an init folder"),
+        ("headroom", r#""model": {"branch": "light", "size": "tiny"}, "d2n_headroom": 0.5"#, "d2n_headroom must be finite and >= 1"),
         ("joint", r#""stage": "joint""#, "needs an init folder"),
         ("stereo", r#""stage": "stereo""#, "needs a model"),
         ("data", r#""model": {"branch": "light", "size": "tiny"}, "data": "clouds""#, "unknown data 'clouds'"),

@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, Clone, Default)]
 pub struct EvalArgs {
     /// A Middlebury scene folder, a folder of them, a KITTI root (image_2 / image_3), or
-    /// `synthetic:N[:KIND]` for N held-out generated scenes (KIND: scenes, easy, hard, plane-box).
+    /// `synthetic:N[:KIND]` for N held-out generated scenes (KIND: scenes, easy, hard, dense, floor, plane-box).
     pub data: String,
     pub weights: Option<PathBuf>,
     /// Evaluate the stereo branch alone (normals: N_init only).
@@ -82,6 +82,9 @@ pub struct SceneResult {
     pub noc: Option<DisparityMetrics>,
     /// N_init (D2N of the predicted disparity) against ground-truth normals, where there are any.
     pub n_init: Option<NormalMetrics>,
+    /// D2N of the ground-truth disparity, scored as N_init: the best N_init a perfect disparity
+    /// gives with the paper's D2N (which knows no intrinsics), beside the autoencoder's bound.
+    pub n_init_of_gt: Option<NormalMetrics>,
     /// The normal branch's normals against the ground truth (a model with a normal branch).
     pub normals: Option<NormalMetrics>,
     /// The normal columns are against pseudo ground truth (`eval::pseudo_normals`: plane fits
@@ -180,6 +183,8 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
     let o = Options { stereo_only: a.stereo_only, normal_downscale: a.normal_downscale, max_disp: a.max_disp, ..Default::default() };
     let branch_max = m.stereo.config().max_disp();
     let mut out = Vec::new();
+    // N_init's D2N range over the disparity range: the normal branch's (1 without one).
+    let headroom = m.normal.as_ref().filter(|_| !a.stereo_only).map_or(1.0, |(b, _)| b.d2n_headroom);
     let scenes = Scenes::open(&a.data, a.max_disp.unwrap_or(branch_max) as f32)?;
     let mut progress = crate::progress::Progress::new("eval", scenes.len() as u64, 0);
     for (k, s) in scenes.iter().enumerate() {
@@ -204,8 +209,12 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
             maps(&out.join(&s.name), &s, &inf, gt, gt_n.map(|g| (g.as_slice(), mask)))?;
         }
         let n_init = gt_n.map(|g| metrics::normals(&inf.n_init, g, mask));
+        let n_init_of_gt = match gt_n {
+            Some(g) => Some(metrics::normals(&d2n_of_ground_truth(dev, gt, inf.max_disp * headroom)?, g, mask)),
+            None => None,
+        };
         let normals = gt_n.zip(inf.normals.as_ref()).map(|(g, n)| metrics::normals(n, g, mask));
-        out.push(SceneResult { name: s.name.clone(), all, noc, n_init, normals, pseudo_normals: pseudo.is_some() });
+        out.push(SceneResult { name: s.name.clone(), all, noc, n_init, n_init_of_gt, normals, pseudo_normals: pseudo.is_some() });
     }
     progress.set(scenes.len() as u64, "done");
     progress.finish();
@@ -219,10 +228,17 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
     Ok(out)
 }
 
+/// N_init of a ground-truth disparity (1, H, W), its unknown (non-finite) pixels taken as 0.
+fn d2n_of_ground_truth(dev: &Device, gt: &FloatImage, max_disp: f32) -> Result<Vec<f32>> {
+    let known: Vec<f32> = gt.data.iter().map(|&v| if v.is_finite() { v } else { 0.0 }).collect();
+    let d = crate::Tensor::from_slice(dev, &known, &[1, 1, gt.height, gt.width])?;
+    dev.no_grad(|| crate::models::diffusion::normal::n_init(&d, max_disp))?.to_vec()
+}
+
 pub fn table(rs: &[SceneResult]) -> String {
     let mut s = format!(
-        "{:<20} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>9} {:>9} {:>9} {:>8} {:>8}\n",
-        "scene", "EPE all", "D1 all", "bad2", "EPE noc", "D1 noc", "bad2", "Ninit", "N mean", "N median", "N <11.25", "N <30"
+        "{:<20} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8}\n",
+        "scene", "EPE all", "D1 all", "bad2", "EPE noc", "D1 noc", "bad2", "Ninit", "Ninit(gt)", "N mean", "N median", "N <11.25", "N <30"
     );
     let f = |m: Option<&DisparityMetrics>| {
         m.map_or(format!("{:>9} {:>8} {:>8}", "-", "-", "-"), |m| format!("{:>9.3} {:>7.2}% {:>7.2}%", m.epe, m.d1, m.bad2))
@@ -232,11 +248,12 @@ pub fn table(rs: &[SceneResult]) -> String {
         let n = r.normals.as_ref();
         let pct = |v: Option<f64>| v.map_or(format!("{:>8}", "-"), |v| format!("{v:>7.1}%"));
         s += &format!(
-            "{:<20} {} {} {} {} {} {} {}\n",
+            "{:<20} {} {} {} {} {} {} {} {}\n",
             r.name,
             f(Some(&r.all)),
             f(r.noc.as_ref()),
             deg(r.n_init.map(|m| m.mean)),
+            deg(r.n_init_of_gt.map(|m| m.mean)),
             deg(n.map(|m| m.mean)),
             deg(n.map(|m| m.median)),
             pct(n.map(|m| m.within_11_25)),
@@ -262,13 +279,14 @@ pub fn table(rs: &[SceneResult]) -> String {
             }
         };
         s += &format!(
-            "mean of {} scenes: EPE all {}, D1 all {} %, EPE noc {}, D1 noc {} %, N_init mean error {} degrees, normal branch mean error {} degrees\n",
+            "mean of {} scenes: EPE all {}, D1 all {} %, EPE noc {}, D1 noc {} %, N_init mean error {} degrees (of the ground-truth disparity {}), normal branch mean error {} degrees\n",
             rs.len(),
             mean(&|r| Some(r.all.epe)),
             mean(&|r| Some(r.all.d1)),
             mean(&|r| r.noc.map(|m| m.epe)),
             mean(&|r| r.noc.map(|m| m.d1)),
             mean(&|r| r.n_init.map(|m| m.mean)),
+            mean(&|r| r.n_init_of_gt.map(|m| m.mean)),
             mean(&|r| r.normals.map(|m| m.mean))
         );
     }
@@ -290,11 +308,12 @@ pub fn json(rs: &[SceneResult]) -> String {
                 })
             };
             format!(
-                "{{\"scene\": {}, \"all\": {}, \"noc\": {}, \"n_init\": {}, \"normals\": {}, \"pseudo_normals\": {}}}",
+                "{{\"scene\": {}, \"all\": {}, \"noc\": {}, \"n_init\": {}, \"n_init_of_gt\": {}, \"normals\": {}, \"pseudo_normals\": {}}}",
                 serde_json::Value::from(r.name.clone()),
                 m(&r.all),
                 r.noc.as_ref().map_or("null".into(), m),
                 nm(r.n_init),
+                nm(r.n_init_of_gt),
                 nm(r.normals),
                 r.pseudo_normals
             )

@@ -38,6 +38,9 @@ pub struct SceneConfig {
     pub min_range: f32,
     /// Per scene: fy = fx (1 + U(-stretch, stretch)), an anisotropic image scale.
     pub stretch: f32,
+    /// Per scene: probability of a ground plane (a floor, table or road) seen at a grazing
+    /// angle: zero disparity at a horizon row, the nearest disparities at the bottom row.
+    pub floor: f32,
 }
 
 impl Default for SceneConfig {
@@ -56,6 +59,7 @@ impl Default for SceneConfig {
             pattern: 0.0,
             min_range: 1.0,
             stretch: 0.0,
+            floor: 0.0,
         }
     }
 }
@@ -311,6 +315,32 @@ impl Scene {
             reflect: 0.0,
             alpha: 1.0,
         }];
+        // (Drawn only when asked for, so that mixes without floors render as before.)
+        if cfg.floor > 0.0 && extra.chance(cfg.floor) {
+            // Disparity b (v - horizon) + a (u - cx): a slight roll, the bottom row at 0.65-0.9 of
+            // the range, scaled down where a bottom corner would leave it.
+            let horizon = extra.range(-0.3, 0.6) as f64 * hf;
+            let bottom = extra.range(0.65, 0.9) as f64 * hi;
+            let b = bottom / (hf - 1.0 - horizon);
+            let a = extra.range(-0.1, 0.1) as f64 * b;
+            let corner = bottom + a.abs() * (wf - 1.0) / 2.0;
+            let s = (hi / corner).min(1.0);
+            let (a, b) = (a * s, b * s);
+            let d0 = -b * horizon - a * k.cx;
+            let n = DVec3::new(a * k.fx, b * k.fy, d0 + a * k.cx + b * k.cy);
+            let len = n.length();
+            let e1 = DVec3::X.cross(n).try_normalize().unwrap_or(DVec3::Z);
+            let c = contrast(&mut extra);
+            objects.push(Object {
+                shape: Shape::Plane { n: n / len, offset: fb / len, e1, e2: n.cross(e1) / len },
+                albedo: Albedo::random(&mut extra, cfg.photo, c, cfg.pattern),
+                tex_scale: k.fx / (fb / (0.5 * bottom * s)) / extra.range(0.6, 2.0) as f64,
+                specular: 0.0,
+                shininess: 1.0,
+                reflect: 0.0,
+                alpha: 1.0,
+            });
+        }
         let count = cfg.min_objects + rng.below(cfg.max_objects.saturating_sub(cfg.min_objects) + 1);
         let zmin = fb / hi;
         for _ in 0..count {
@@ -519,7 +549,7 @@ pub enum Generator {
 }
 
 impl Generator {
-    pub const NAMES: [&'static str; 5] = ["scenes", "easy", "hard", "dense", "plane-box"];
+    pub const NAMES: [&'static str; 6] = ["scenes", "easy", "hard", "dense", "floor", "plane-box"];
 
     pub fn named(name: &str) -> Option<Generator> {
         Some(match name {
@@ -534,6 +564,8 @@ impl Generator {
                 ..Default::default()
             }),
             "dense" => Generator::Scenes(SceneConfig::dense()),
+            // The default mix over a ground plane in most scenes.
+            "floor" => Generator::Scenes(SceneConfig { floor: 0.8, ..Default::default() }),
             "plane-box" => Generator::PlaneAndBox,
             _ => return None,
         })

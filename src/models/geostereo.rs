@@ -8,7 +8,8 @@
 //! normal/vae/config.json                    AutoencoderTiny or AutoencoderKL
 //! normal/vae/diffusion_pytorch_model.safetensors
 //! normal/scheduler/scheduler_config.json    DDIMScheduler (prediction_type "sample")
-//! normal/geostereo.json                     optional: {"residual": true} (x0 over the N_init latent)
+//! normal/geostereo.json                     optional: {"residual": true (x0 over the N_init latent),
+//!                                            "d2n_headroom": 1.5 (D2N's d_max over the range)}
 //! ```
 use super::diffusion::normal::{Autoencoder, NormalBranch, NormalParams};
 use super::diffusion::{config, Ddim, TinyVae, TinyVaeConfig, UNet, UNetConfig, Vae, VaeConfig};
@@ -28,6 +29,8 @@ pub struct NormalSpec {
     pub scheduler: Value,
     /// x0 is predicted as a residual over the N_init latent (`NormalBranch::residual`).
     pub residual: bool,
+    /// D2N's d_max over the disparity range (`NormalBranch::d2n_headroom`).
+    pub d2n_headroom: f32,
 }
 
 /// `normal/geostereo.json`: what the diffusers configs cannot say.
@@ -43,26 +46,37 @@ impl NormalSpec {
         };
         let mut b = NormalBranch::new(unet, vae, Ddim::from_json(&format!("{what}: scheduler"), &self.scheduler)?)?;
         b.residual = self.residual;
+        b.d2n_headroom = self.d2n_headroom;
         Ok(b)
     }
 
     pub fn read(dir: &Path) -> Result<NormalSpec> {
         let options = dir.join(OPTIONS);
-        let residual = match options.is_file() {
+        let (residual, d2n_headroom) = match options.is_file() {
             true => {
                 let v = config::read_json(&options)?;
-                let j = config::Json { what: &options.display().to_string(), v: &v };
-                j.bool("residual", false)?
+                let what = options.display().to_string();
+                let j = config::Json { what: &what, v: &v };
+                (j.bool("residual", false)?, check_headroom(&what, j.f64("d2n_headroom", 1.0)? as f32)?)
             }
-            false => false,
+            false => (false, 1.0),
         };
         Ok(NormalSpec {
             unet: config::read_json(&dir.join("unet/config.json"))?,
             vae: config::read_json(&dir.join("vae/config.json"))?,
             scheduler: config::read_json(&dir.join("scheduler/scheduler_config.json"))?,
             residual,
+            d2n_headroom,
         })
     }
+}
+
+/// A D2N headroom must be finite and at least 1 (`what` names its source in the error).
+pub fn check_headroom(what: &str, h: f32) -> Result<f32> {
+    if h.is_finite() && h >= 1.0 {
+        return Ok(h);
+    }
+    Err(Error::Format { path: what.into(), msg: format!("d2n_headroom must be finite and >= 1, got {h}") })
 }
 
 /// The autoencoder's parameter declarations.
@@ -120,5 +134,5 @@ pub fn save_normal(dir: &Path, spec: &NormalSpec, p: &NormalParams) -> Result<()
     save_part(dir, "unet", &spec.unet, &p.unet)?;
     save_part(dir, "vae", &spec.vae, &p.vae)?;
     write_json(&dir.join("scheduler/scheduler_config.json"), &spec.scheduler)?;
-    write_json(&dir.join(OPTIONS), &serde_json::json!({ "residual": spec.residual }))
+    write_json(&dir.join(OPTIONS), &serde_json::json!({ "residual": spec.residual, "d2n_headroom": spec.d2n_headroom }))
 }

@@ -51,6 +51,9 @@ pub struct NormalJson {
     /// untrained branch is the autoencoder's reconstruction of N_init).
     #[serde(default)]
     pub residual: bool,
+    /// D2N's d_max over the disparity range (`NormalBranch::d2n_headroom`).
+    #[serde(default = "one")]
+    pub d2n_headroom: f32,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -92,6 +95,10 @@ pub struct TrainConfig {
     /// disparity's local shape and not only its values is trained. 0 (the default) leaves it out.
     #[serde(default)]
     pub d2n_weight: f32,
+    /// The normal and joint stages: D2N's d_max over the disparity range for the branch being
+    /// trained, replacing its config's or init folder's (`NormalBranch::d2n_headroom`).
+    #[serde(default)]
+    pub d2n_headroom: Option<f32>,
     /// The vae stage: the weight of the image reconstruction next to the normal maps' (the
     /// normal branch decodes only normals; images are only encoded, as conditioning).
     #[serde(default = "one")]
@@ -270,6 +277,9 @@ impl TrainConfig {
         if !(c.d2n_weight >= 0.0 && c.d2n_weight.is_finite()) {
             return bad(format!("d2n_weight must be finite and >= 0, got {}", c.d2n_weight));
         }
+        for h in c.d2n_headroom.iter().chain(c.normal.as_ref().map(|n| &n.d2n_headroom)) {
+            crate::models::geostereo::check_headroom(&path.display().to_string(), *h)?;
+        }
         for d in std::iter::once(&c.data).chain(&c.val_data) {
             if Generator::named(d).is_none() {
                 return bad(format!("unknown data '{d}' (generators: {})", Generator::NAMES.join(", ")));
@@ -278,7 +288,8 @@ impl TrainConfig {
         let needs = match c.stage {
             Stage::Stereo => (c.model.is_none() && c.init.is_none()).then_some("a model (or an init folder)"),
             Stage::Vae => c.normal.is_none().then_some("normal configs"),
-            Stage::Normal => (c.normal.is_none() || c.init.is_none()).then_some("normal configs and an init folder (stereo and vae)"),
+            // Without normal configs the normal stage continues the init folder's branch.
+            Stage::Normal => c.init.is_none().then_some("an init folder (stereo and vae, or a whole model)"),
             Stage::Joint => c.init.is_none().then_some("an init folder (a whole model)"),
         };
         if let Some(n) = needs {
@@ -317,6 +328,7 @@ impl TrainConfig {
             vae: n.vae.clone(),
             scheduler: n.scheduler.clone(),
             residual: n.residual,
+            d2n_headroom: n.d2n_headroom,
         })
     }
 

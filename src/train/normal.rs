@@ -15,7 +15,7 @@ use crate::data::synthetic::Pair;
 use crate::data::texture::Rng;
 use crate::error::{Error, Result};
 use crate::eval::metrics;
-use crate::models::diffusion::normal::{gaussian, geometry, NormalBranch, NormalParams, Sampling};
+use crate::models::diffusion::normal::{gaussian, NormalBranch, NormalParams, Sampling};
 use crate::models::geostereo::{self, NormalSpec};
 use crate::models::stereo::StereoBranch;
 use crate::nn::{loss, Params};
@@ -104,7 +104,7 @@ impl Trainer for NormalStage {
                 };
                 let cond = {
                     let mk = || -> Result<Tensor> {
-                        let (n_init, warped) = geometry(&r, &d, self.max_disp())?;
+                        let (n_init, warped) = self.branch.geometry(&r, &d, self.max_disp())?;
                         self.branch.condition(&np, &l, &n_init, &warped)
                     };
                     if joint {
@@ -238,6 +238,7 @@ pub fn train(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs) -> Resul
             }
             (spec, b, u, v)
         }
+        // The joint stage, and the normal stage without normal configs: the init folder's branch.
         _ => {
             let dir = init_normal
                 .clone()
@@ -246,6 +247,10 @@ pub fn train(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs) -> Resul
             (spec, b, p.unet, p.vae)
         }
     };
+    let (mut spec, mut branch) = (spec, branch);
+    if let Some(h) = c.d2n_headroom {
+        (spec.d2n_headroom, branch.d2n_headroom) = (h, h);
+    }
     let mut groups = Vec::new();
     let mut frozen = [Params::default(), Params::default(), Params::default()];
     let trained: &[&str] = match (c.stage, c.train_decoder) {

@@ -94,6 +94,11 @@ pub struct NormalBranch {
     /// training refines N_init instead of learning normals from nothing. Stored as
     /// `normal/geostereo.json` in a model folder.
     pub residual: bool,
+    /// D2N's d_max is this times the disparity range (1: the paper's d_max = max_disp). The log
+    /// depth -ln(D / d_max) nears 0 as D nears d_max, where D2N's surface folds and its normals
+    /// flip: on a ground plane whose near rows reach the range's end, headroom keeps them right.
+    /// Stored beside `residual`.
+    pub d2n_headroom: f32,
 }
 
 /// Parameters of the branch: the U-Net's and the autoencoder's, each under their own names.
@@ -114,7 +119,13 @@ impl NormalBranch {
                 ),
             );
         }
-        Ok(NormalBranch { unet, vae, scheduler, residual: false })
+        Ok(NormalBranch { unet, vae, scheduler, residual: false, d2n_headroom: 1.0 })
+    }
+
+    /// N_init and the warped right image the branch is conditioned on, for disparities up to
+    /// `max_disp` (D2N with the branch's headroom).
+    pub fn geometry(&self, right: &Tensor, disparity: &Tensor, max_disp: f32) -> Result<(Tensor, Tensor)> {
+        geometry(right, disparity, max_disp * self.d2n_headroom)
     }
 
     /// The multiple of the image size the branch needs: the autoencoder's downscale times the
@@ -205,7 +216,7 @@ impl NormalBranch {
         max_disp: f32,
         sampling: Sampling,
     ) -> Result<(Tensor, Tensor)> {
-        let (n_init, warped) = geometry(right, disparity, max_disp)?;
+        let (n_init, warped) = self.geometry(right, disparity, max_disp)?;
         let cond = self.condition(p, left, &n_init, &warped)?;
         let [b, c, h, w] = crate::ops::dims4("normal branch", "conditioning latents", &cond)?;
         let ctx = self.context(cond.device(), b)?;
