@@ -151,6 +151,13 @@ impl Plan {
     pub fn max_disp(&self, m: &Model) -> f32 {
         (m.stereo.config().max_disp() * self.stereo_downscale) as f32
     }
+
+    /// N_init's D2N range: the disparity range times the normal branch's headroom when the plan
+    /// runs the branch (its N_init is the branch's), else the range.
+    pub fn d2n_max_disp(&self, m: &Model) -> f32 {
+        let headroom = m.normal.as_ref().filter(|_| self.normals).map_or(1.0, |(b, _)| b.d2n_headroom);
+        self.max_disp(m) * headroom
+    }
 }
 
 /// The smallest power of 2 (at most 8) by which a pair must be downscaled so that disparities
@@ -184,6 +191,8 @@ pub struct Inference {
     pub normals: Option<Vec<f32>>,
     /// The disparity range the plan covered, in input pixels.
     pub max_disp: f32,
+    /// The range N_init's D2N used (`Plan::d2n_max_disp`).
+    pub d2n_max_disp: f32,
 }
 
 /// The model's graph on a padded pair (1, 3, H, W) (H, W multiples of `size_multiple`), recorded
@@ -287,6 +296,7 @@ pub fn infer(dev: &Device, m: &Model, left: &FloatImage, right: &FloatImage, o: 
         n_init: v.next().expect("N_init"),
         normals: v.next(),
         max_disp: plan.max_disp(m),
+        d2n_max_disp: plan.d2n_max_disp(m),
     })
 }
 

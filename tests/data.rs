@@ -154,7 +154,7 @@ fn dense_scenes_add_clutter_without_changing_the_default_mix() {
 }
 
 /// A floor: the nearest disparities are at the bottom of the view and fall towards a horizon,
-/// row by row, as on a ground plane; the default mix has none.
+/// row by row, as on a ground plane.
 #[test]
 fn floor_scenes_put_a_ground_plane_under_the_view() {
     let floor = SceneConfig { floor: 1.0, min_objects: 0, max_objects: 0, ..SceneConfig::default() };

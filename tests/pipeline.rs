@@ -130,6 +130,19 @@ fn training_resumes_to_the_same_weights() {
     std::fs::remove_dir_all(&d).unwrap();
 }
 
+/// The f64 reference D2N (tests/common/reference) of a disparity (H, W) with the model's eps and
+/// 3x3 box, at `max_disp`.
+fn reference_d2n(disparity: &[f32], height: usize, width: usize, max_disp: f64) -> Vec<f64> {
+    let attrs = Attrs {
+        op: "d2n",
+        values: [("max_disp", max_disp.to_string()), ("eps", "0.001".into()), ("kernel_size", "3".into())]
+            .map(|(a, b)| (a.to_string(), b))
+            .into(),
+    };
+    let x = common::reference::RefTensor::new(vec![1, 1, height, width], disparity.iter().map(|&v| v as f64).collect());
+    common::reference::eval("d2n", &[("disparity".to_string(), x)].into(), &attrs).unwrap().data
+}
+
 #[test]
 fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
     use geostereo::cli::eval::{eval, json, table, EvalArgs};
@@ -191,15 +204,8 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
     let k = geostereo::geometry::Intrinsics::load(mb.join("calib.txt")).unwrap();
     let (pseudo, mask) = geostereo::eval::pseudo_normals::from_disparity(&gt.data, gt.height, gt.width, &k);
     gt.data.iter_mut().filter(|v| !v.is_finite()).for_each(|v| *v = 0.0);
-    let attrs = Attrs {
-        op: "d2n",
-        values: [("max_disp", net.config().max_disp().to_string()), ("eps", "0.001".into()), ("kernel_size", "3".into())]
-            .map(|(a, b)| (a.to_string(), b))
-            .into(),
-    };
-    let disp = common::reference::RefTensor::new(vec![1, 1, gt.height, gt.width], gt.data.iter().map(|&v| v as f64).collect());
-    let n = common::reference::eval("d2n", &[("disparity".to_string(), disp)].into(), &attrs).unwrap();
-    let n: Vec<f32> = n.data.iter().map(|&v| v as f32).collect();
+    let n = reference_d2n(&gt.data, gt.height, gt.width, net.config().max_disp() as f64);
+    let n: Vec<f32> = n.iter().map(|&v| v as f32).collect();
     let want = geostereo::eval::metrics::normals(&n, &pseudo, Some(&mask)).mean;
     let got = r[0].n_init_of_gt.expect("Motorcycle has pseudo ground truth").mean;
     assert!((got - want).abs() < 0.05 && got > 45.0, "N_init of the ground truth: {got} vs the reference's {want}");
@@ -439,15 +445,8 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
             .unwrap();
         let disp = pfm::read(out.join("disparity.pfm")).unwrap();
         let got = pfm::read(out.join("normals_init.pfm")).unwrap();
-        let attrs = Attrs {
-            op: "d2n",
-            values: [("max_disp", (range * headroom).to_string()), ("eps", "0.001".into()), ("kernel_size", "3".into())]
-                .map(|(a, b)| (a.to_string(), b))
-                .into(),
-        };
-        let x = common::reference::RefTensor::new(vec![1, 1, 64, 96], disp.data.iter().map(|&v| v as f64).collect());
-        let want = common::reference::eval("d2n", &[("disparity".to_string(), x)].into(), &attrs).unwrap();
-        let worst = got.data.iter().zip(&want.data).map(|(g, w)| (*g as f64 - w).abs()).fold(0.0, f64::max);
+        let want = reference_d2n(&disp.data, 64, 96, range * headroom);
+        let worst = got.data.iter().zip(&want).map(|(g, w)| (*g as f64 - w).abs()).fold(0.0, f64::max);
         assert!(worst < 1e-4, "{weights}: N_init differs from D2N at {headroom} x the range by {worst}");
     }
     std::fs::remove_dir_all(&d).unwrap();

@@ -183,8 +183,6 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
     let o = Options { stereo_only: a.stereo_only, normal_downscale: a.normal_downscale, max_disp: a.max_disp, ..Default::default() };
     let branch_max = m.stereo.config().max_disp();
     let mut out = Vec::new();
-    // N_init's D2N range over the disparity range: the normal branch's (1 without one).
-    let headroom = m.normal.as_ref().filter(|_| !a.stereo_only).map_or(1.0, |(b, _)| b.d2n_headroom);
     let scenes = Scenes::open(&a.data, a.max_disp.unwrap_or(branch_max) as f32)?;
     let mut progress = crate::progress::Progress::new("eval", scenes.len() as u64, 0);
     for (k, s) in scenes.iter().enumerate() {
@@ -209,10 +207,7 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
             maps(&out.join(&s.name), &s, &inf, gt, gt_n.map(|g| (g.as_slice(), mask)))?;
         }
         let n_init = gt_n.map(|g| metrics::normals(&inf.n_init, g, mask));
-        let n_init_of_gt = match gt_n {
-            Some(g) => Some(metrics::normals(&d2n_of_ground_truth(dev, gt, inf.max_disp * headroom)?, g, mask)),
-            None => None,
-        };
+        let n_init_of_gt = gt_n.map(|g| Ok(metrics::normals(&d2n_of_ground_truth(dev, gt, inf.d2n_max_disp)?, g, mask))).transpose()?;
         let normals = gt_n.zip(inf.normals.as_ref()).map(|(g, n)| metrics::normals(n, g, mask));
         out.push(SceneResult { name: s.name.clone(), all, noc, n_init, n_init_of_gt, normals, pseudo_normals: pseudo.is_some() });
     }

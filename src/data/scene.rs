@@ -330,11 +330,11 @@ impl Scene {
             let n = DVec3::new(a * k.fx, b * k.fy, d0 + a * k.cx + b * k.cy);
             let len = n.length();
             let e1 = DVec3::X.cross(n).try_normalize().unwrap_or(DVec3::Z);
-            let c = contrast(&mut extra);
+            let (c, z_mid) = (contrast(&mut extra), fb / (0.5 * bottom * s)); // the depth half-way down
             objects.push(Object {
                 shape: Shape::Plane { n: n / len, offset: fb / len, e1, e2: n.cross(e1) / len },
                 albedo: Albedo::random(&mut extra, cfg.photo, c, cfg.pattern),
-                tex_scale: k.fx / (fb / (0.5 * bottom * s)) / extra.range(0.6, 2.0) as f64,
+                tex_scale: k.fx / z_mid / extra.range(0.6, 2.0) as f64,
                 specular: 0.0,
                 shininess: 1.0,
                 reflect: 0.0,

@@ -205,7 +205,7 @@ pub fn train(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs) -> Resul
     };
     let cfg_json = stereo.as_ref().map(|s| s.config().to_json()).unwrap_or_default();
     let init_normal = c.init.as_ref().map(|d| d.join("normal"));
-    let (spec, branch, unet, vae) = match (c.stage, c.normal_spec()) {
+    let (mut spec, mut branch, unet, vae) = match (c.stage, c.normal_spec()) {
         // The vae and normal stages build from the config's specs; the normal stage reads the vae.
         (Stage::Vae, Some(mut spec)) => {
             // Continues the init folder's autoencoder when it has one, else starts from scratch.
@@ -247,7 +247,6 @@ pub fn train(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs) -> Resul
             (spec, b, p.unet, p.vae)
         }
     };
-    let (mut spec, mut branch) = (spec, branch);
     if let Some(h) = c.d2n_headroom {
         (spec.d2n_headroom, branch.d2n_headroom) = (h, h);
     }
