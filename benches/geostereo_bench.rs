@@ -72,7 +72,7 @@ fn grads(y: Tensor, g: &Tensor, params: &[Tensor]) -> Result<Vec<Tensor>> {
 /// Best time of `iters` iterations in ms (GPU timestamps if available, else wall clock) and the
 /// per-kernel profile of that iteration (empty without timestamps). The best, not the median: on a
 /// shared CPU the median mixes in other tenants' load.
-fn measure(dev: &Device, c: &Case, iters: usize, warmup: usize) -> Result<(f64, geostereo::gpu::Profile)> {
+fn measure(dev: &Device, c: &Case, iters: usize, warmup: usize, (wall, profile): (bool, bool)) -> Result<(f64, geostereo::gpu::Profile)> {
     let run = || -> Result<()> {
         let outs = (c.run)(&c.inputs)?;
         dev.run(&outs.iter().collect::<Vec<_>>())?;
@@ -83,7 +83,7 @@ fn measure(dev: &Device, c: &Case, iters: usize, warmup: usize) -> Result<(f64, 
     }
     let mut best = (f64::INFINITY, geostereo::gpu::Profile::default());
     for _ in 0..iters {
-        if dev.has_timestamps() {
+        if dev.has_timestamps() && !wall {
             dev.set_profiling(true)?;
             run()?;
             let p = dev.take_profile();
@@ -96,6 +96,13 @@ fn measure(dev: &Device, c: &Case, iters: usize, warmup: usize) -> Result<(f64, 
             run()?;
             best.0 = best.0.min(t0.elapsed().as_secs_f64() * 1e3);
         }
+    }
+    if wall && profile {
+        // One more run for the breakdown: each dispatch submitted alone, so not the timed runs.
+        dev.set_profiling_wall_clock(true);
+        run()?;
+        best.1 = dev.take_profile();
+        dev.set_profiling_wall_clock(false);
     }
     Ok(best)
 }
@@ -166,6 +173,16 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
             }),
         });
     }
+    // The tiny autoencoder's full-resolution convs (24 channels at 256 x 384 in the bundled model).
+    let (tc, th, tw) = (q(24, 8), q(256, 16), q(384, 16));
+    v.push(Case {
+        name: "conv2d_3x3",
+        shape: format!("(1,{tc},{th},{tw})->{tc}"),
+        flops: 2.0 * (tc * tc * 9 * th * tw) as f64,
+        bytes: 4.0 * (2 * tc * th * tw + tc * tc * 9) as f64,
+        inputs: vec![rand(dev, &[1, tc, th, tw], 30, false), rand(dev, &[tc, tc, 3, 3], 31, false), rand(dev, &[tc], 32, false)],
+        run: Box::new(|x| Ok(vec![x[0].conv2d(&x[1], Some(&x[2]), [1, 1], geostereo::ops::conv::Padding::Explicit([1, 1]), [1, 1], 1)?])),
+    });
     for (c, hw) in [(q(64, 8), q(128, 16)), (q(320, 16), q(64, 8))] {
         let flops = 2.0 * (c * c * 9 * hw * hw) as f64;
         let bytes = 4.0 * (2 * c * hw * hw + c * c * 9) as f64;
@@ -514,10 +531,15 @@ struct BenchArgs {
     /// The model of the whole-model cases (default: the bundled model).
     #[arg(long, value_name = "PATH")]
     weights: Option<std::path::PathBuf>,
+    /// Time by the wall clock, each dispatch submitted alone and waited for (the per-kernel
+    /// profile too), not by GPU timestamps, which a driver may write before its work is done
+    /// (lavapipe does once textures are bound). Includes the host's recording of the graph.
+    #[arg(long)]
+    wall_clock: bool,
 }
 
 fn main() {
-    let BenchArgs { json, profile, quick, filter, warmup, iters, weights } = <BenchArgs as clap::Parser>::parse();
+    let BenchArgs { json, profile, quick, filter, warmup, iters, weights, wall_clock } = <BenchArgs as clap::Parser>::parse();
     let dev = match Device::new() {
         Ok(d) => d,
         Err(e) => {
@@ -542,7 +564,7 @@ fn main() {
             inputs: vec![seed.clone()],
             run: Box::new(move |x| Ok(vec![peak::fma_probe(&x[0], inv, 256)?.0])),
         };
-        (measure(&dev, &c, iters, warmup).unwrap_or_else(|e| fail(e)).0, f)
+        (measure(&dev, &c, iters, warmup, (wall_clock, profile)).unwrap_or_else(|e| fail(e)).0, f)
     };
     let peak_gflops = flops / fl / 1e6;
     let cn = if quick { 1 << 18 } else { 16 << 20 };
@@ -555,7 +577,7 @@ fn main() {
         inputs: vec![big],
         run: Box::new(|x| Ok(vec![peak::copy_probe(&x[0])?])),
     };
-    let peak_gbs = c.bytes / measure(&dev, &c, iters, warmup).unwrap_or_else(|e| fail(e)).0 / 1e6;
+    let peak_gbs = c.bytes / measure(&dev, &c, iters, warmup, (wall_clock, profile)).unwrap_or_else(|e| fail(e)).0 / 1e6;
     drop(c);
     let mut rows = Vec::new();
     let wanted = |name: &str| filter.as_ref().is_none_or(|f| name.contains(f.as_str()));
@@ -575,7 +597,7 @@ fn main() {
         let c = make();
         dev.reset_peak();
         let flops_before = dev.flops();
-        let (ms, prof) = measure(&dev, &c, iters, warmup).unwrap_or_else(|e| fail(e));
+        let (ms, prof) = measure(&dev, &c, iters, warmup, (wall_clock, profile)).unwrap_or_else(|e| fail(e));
         // Whole models count their conv / matmul / attention FLOPs as they record (measure runs
         // the case iters + warmup times).
         let counted = (dev.flops() - flops_before) / (iters + warmup) as f64;
@@ -608,7 +630,7 @@ fn main() {
         rows.push(row);
     }
     let mem = dev.mem_stats();
-    let timer = if dev.has_timestamps() { "gpu-timestamps" } else { "wall-clock" };
+    let timer = if dev.has_timestamps() && !wall_clock { "gpu-timestamps" } else { "wall-clock" };
     if json {
         let items: Vec<String> = rows
             .iter()

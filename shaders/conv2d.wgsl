@@ -307,3 +307,49 @@ fn add_channel_bias(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_
     if (i >= p.n * p.cin * p.h * p.w) { return; }
     b1[i] += b3[(i / (p.h * p.w)) % p.cin];
 }
+
+// pack_input / pack_weight: the operands of the subgroup kernel forward_tex as rgba32float
+// textures, four input channels per texel. On lavapipe a texel fetch is one vectorized gather
+// while every storage-buffer element is a per-lane load (about 20x the cost), so the GEMM reads
+// textures and only these packs pay the buffer loads, once per element.
+// pack_input: b1 = input (N, Cin, H, W) -> texel (x, y, layer (n G + g) C4 + c4) =
+// input[n, g Cin_g + 4 c4 + j, y, x] for j < 4, zero past Cin_g (C4 = ceil(Cin_g / 4)).
+// Grid: x = column (64 per workgroup), y = row, z = layer: no per-lane division.
+@group(0) @binding(24) var packed: texture_storage_2d_array<rgba32float, write>;
+
+// Four channels c.. c + 3 at one position, zero past cin_g; the loads stay unconditional (the
+// missing channels read channel c again) so that no lane branches.
+fn pack4(base: u32, stride: u32, c: u32, cin_g: u32) -> vec4<f32> {
+    let ok = (vec4<u32>(c) + vec4<u32>(0u, 1u, 2u, 3u)) < vec4<u32>(cin_g);
+    let at = vec4<u32>(base) + select(vec4<u32>(0u), vec4<u32>(0u, 1u, 2u, 3u) * stride, ok);
+    return select(vec4<f32>(0.0), vec4<f32>(b1[at.x], b1[at.y], b1[at.z], b1[at.w]), ok);
+}
+
+@compute @workgroup_size(64)
+fn pack_input(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    if (gid.x >= p.w) { return; }
+    let hw = p.h * p.w;
+    let cin_g = p.cin / p.groups;
+    let c4n = (cin_g + 3u) / 4u;
+    let ng = wid.z / c4n;
+    let c = (wid.z % c4n) * 4u;
+    let n = ng / p.groups;
+    let g = ng % p.groups;
+    let base = (n * p.cin + g * cin_g + c) * hw + gid.y * p.w + gid.x;
+    textureStore(packed, gid.xy, wid.z, pack4(base, hw, c, cin_g));
+}
+
+// pack_weight: b1 = weight (Cout, Cin_g, KH, KW) -> texel (t C4 + c4, co, 0) =
+// weight[co, 4 c4 + j, t] (t = ky KW + kx), zero past Cin_g. Grid: x = KH KW C4 (64 per
+// workgroup), y = Cout.
+@compute @workgroup_size(64)
+fn pack_weight(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let cin_g = p.cin / p.groups;
+    let c4n = (cin_g + 3u) / 4u;
+    let taps = p.kh * p.kw;
+    if (gid.x >= taps * c4n) { return; }
+    let t = gid.x / c4n;
+    let c = (gid.x % c4n) * 4u;
+    let co = gid.y;
+    textureStore(packed, vec2<u32>(gid.x, co), 0u, pack4((co * cin_g + c) * taps + t, taps, c, cin_g));
+}

@@ -95,6 +95,71 @@ fn tiled_kernels_match_pytorch() {
     assert!(names.iter().filter(|n| n.contains("sdpa_tiled")).count() == 2 && names.len() >= 10, "{names:?}");
 }
 
+/// The device where it runs the subgroup kernels (the 8-lane CPU adapter); None, said, elsewhere
+/// (the matrix's portable, 4- and 16-lane rows).
+fn subgroup_device() -> Option<geostereo::Device> {
+    let dev = device();
+    if !dev.simd_subgroups() {
+        eprintln!("skipped: {} runs no subgroup kernels", dev.adapter_name());
+        return None;
+    }
+    Some(dev)
+}
+
+/// Kernel entry points that ran while `f` did (wall-clock profiling records every dispatch).
+fn entries_run(dev: &geostereo::Device, f: impl FnOnce()) -> Vec<String> {
+    dev.set_profiling_wall_clock(true);
+    f();
+    let names = dev.take_profile().kernels.into_iter().map(|k| k.label).collect();
+    dev.set_profiling_wall_clock(false);
+    names
+}
+
+/// On CPU adapters with 8-lane subgroups conv2d packs its operands into textures and runs
+/// forward_tex (lavapipe fetches texels vectorized, buffer elements lane by lane): every conv
+/// fixture (groups, strides, dilation, odd channel counts the packs zero-pad, transposed convs
+/// through it) against PyTorch on that path, and again on the buffer kernel forward_sg it replaces.
+#[test]
+fn texture_and_buffer_subgroup_convs_match_pytorch() {
+    let Some(dev) = subgroup_device() else { return };
+    for textures in [true, false] {
+        dev.set_texture_kernels(textures);
+        let mut names = Vec::new();
+        let ran = entries_run(&dev, || names = fixtures_match_on(&dev, &["conv2d", "conv_transpose2d"]));
+        assert!(names.len() >= 20, "{names:?}");
+        let has = |e: &str| ran.iter().any(|l| l == e);
+        assert_eq!(has("conv2d:forward_tex") && has("conv2d:pack_input") && has("conv2d:pack_weight"), textures, "{ran:?}");
+        assert!(has("conv2d:forward_sg") || textures, "{ran:?}");
+    }
+    dev.set_texture_kernels(true);
+}
+
+/// A conv whose packed input would need more texture layers than the device has (input channels
+/// / 4 past max_texture_array_layers) runs on the buffer kernel, with the f64 reference's result.
+#[test]
+fn convs_past_the_texture_limits_run_on_buffers() {
+    let Some(dev) = subgroup_device() else { return };
+    let cin = 4 * dev.limits().max_texture_array_layers as usize + 4;
+    let x = geostereo::io::safetensors::HostTensor {
+        shape: vec![1, cin, 3, 2],
+        data: (0..cin * 6).map(|i| ((i * 37 % 101) as f32 - 50.0) / 50.0).collect(),
+    };
+    let w = geostereo::io::safetensors::HostTensor {
+        shape: vec![2, cin, 3, 3],
+        data: (0..2 * cin * 9).map(|i| ((i * 53 % 97) as f32 - 48.0) / 480.0).collect(),
+    };
+    let inputs: BTreeMap<String, _> = [("input".to_string(), x), ("weight".to_string(), w)].into_iter().collect();
+    let attrs: BTreeMap<String, String> = [("padding".to_string(), "1".to_string())].into_iter().collect();
+    let mut got = BTreeMap::new();
+    let ran = entries_run(&dev, || got = registry::run_op(&dev, "conv2d", &inputs, &attrs, None).unwrap());
+    assert!(ran.iter().any(|l| l == "conv2d:forward_sg") && !ran.iter().any(|l| l.contains("tex")), "{ran:?}");
+    let ins: BTreeMap<String, RefTensor> = inputs.iter().map(|(k, v)| (k.clone(), to_ref(v))).collect();
+    let want = eval("conv2d", &ins, &resolve_attrs(registry::find("conv2d").unwrap(), &attrs).unwrap()).unwrap();
+    let want: Vec<f32> = want.data.iter().map(|&v| v as f32).collect();
+    assert_eq!(got["output"].shape, vec![1, 2, 3, 2]);
+    assert!(worst(&got["output"].data, &want, ABS, REL).is_none(), "{:?} vs {want:?}", got["output"].data);
+}
+
 #[test]
 fn every_op_in_the_runner_has_fixtures() {
     let ops: std::collections::BTreeSet<String> = load_fixtures().into_iter().map(|f| f.op).collect();

@@ -13,6 +13,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from sg_tile import declare_accumulators, k_step  # noqa: E402
 
 RB, BNV = 4, 2  # 32 output channels x 64 output pixels per workgroup of 8 lanes
+TEX_RB = 2  # forward_tex: 16 output channels per workgroup (measured best for 24-320 channels)
 HERE = os.path.dirname(os.path.abspath(__file__))
 # regenerate.sh --check points GEOSTEREO_GENERATED at a scratch folder.
 PATH = os.path.join(os.environ.get("GEOSTEREO_GENERATED", os.path.join(HERE, "..", "generated")), "conv2d_sg.wgsl")
@@ -62,13 +63,14 @@ def kernel():
     w("}")
     w("")
     forward(w, True)
+    forward_tex(w, TEX_RB, "forward_tex")
     backward_weight(w)
     w("// #endif")
     return "\n".join(o) + "\n"
 
 
-def forward(w, f16):
-    name, taps, wload = ("forward_sg_f16", "taps_f16", "unpack4(wh[{}])") if f16 else ("forward_sg", "taps", "wv[{}]")
+def header(w, name, rb):
+    """The forward kernels' entry point and tile origin: 8 rb output channels x 8 BNV pixels per lane."""
     w("@compute @workgroup_size(8)")
     w(f"fn {name}(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {{")
     w("    let lane = lid.x;")
@@ -76,20 +78,31 @@ def forward(w, f16):
     w("    let cout_g = p.cout / p.groups;")
     w("    let n = wid.z / p.groups;")
     w("    let gi = wid.z % p.groups;")
-    w(f"    let c0 = wid.x * {8 * RB}u;")
+    w(f"    let c0 = wid.x * {8 * rb}u;")
     w(f"    let pix0 = (wid.y * 8u + lane) * {4 * BNV}u;")
     w("    let npix = p.oh * p.ow;")
-    w("    let kk4 = cin_g * p.kh * p.kw / 4u;")
-    w("    // weight rows (vec4 index) of this lane's A rows")
-    for q in range(RB):
-        w(f"    let arow{q} = (gi * cout_g + min(c0 + {8 * q}u + lane, cout_g - 1u)) * kk4;")
-    w("    // per pixel: input offset of the tap (0, 0) and the strided output coordinates")
+
+
+def pixel_coords(w, with_base):
+    """Per pixel group c: the strided, padded input coordinates of the tap (0, 0) (and its offset)."""
     for c in range(BNV):
         pe = ", ".join(f"min(pix0 + {4 * c + j}u, npix - 1u)" for j in range(4))
         w(f"    let pp{c} = vec4<u32>({pe});")
         w(f"    let ohs{c} = vec4<i32>((pp{c} / vec4<u32>(p.ow)) * vec4<u32>(p.sh)) - vec4<i32>(i32(p.ph));")
         w(f"    let ows{c} = vec4<i32>((pp{c} % vec4<u32>(p.ow)) * vec4<u32>(p.sw)) - vec4<i32>(i32(p.pw));")
-        w(f"    let base{c} = ohs{c} * vec4<i32>(i32(p.w)) + ows{c};")
+        if with_base:
+            w(f"    let base{c} = ohs{c} * vec4<i32>(i32(p.w)) + ows{c};")
+
+
+def forward(w, f16):
+    name, taps, wload = ("forward_sg_f16", "taps_f16", "unpack4(wh[{}])") if f16 else ("forward_sg", "taps", "wv[{}]")
+    header(w, name, RB)
+    w("    let kk4 = cin_g * p.kh * p.kw / 4u;")
+    w("    // weight rows (vec4 index) of this lane's A rows")
+    for q in range(RB):
+        w(f"    let arow{q} = (gi * cout_g + min(c0 + {8 * q}u + lane, cout_g - 1u)) * kk4;")
+    w("    // per pixel: input offset of the tap (0, 0) and the strided output coordinates")
+    pixel_coords(w, with_base=True)
     declare_accumulators(w, RB, BNV)
     w("    // k = (ci, ky, kx) advanced by counters: no division in the loop")
     w("    var ci = 0u;")
@@ -107,10 +120,16 @@ def forward(w, f16):
         w("        if (kx == p.kw) { kx = 0u; ky += 1u; if (ky == p.kh) { ky = 0u; ci += 1u; } }")
     k_step(w, RB, BNV, lambda q: wload.format(f"arow{q} + kk"))
     w("    }")
+    epilogue(w)
+    w("}")
+
+
+def epilogue(w, rb=RB):
+    """Writes the tile plus the bias to b4, skipping channels and pixels past the edges."""
     w("    for (var j = 0u; j < 4u; j++) {")
     for c in range(BNV):
         w(f"        let px{c} = pix0 + {4 * c}u + j;")
-    for q in range(RB):
+    for q in range(rb):
         for r in range(8):
             w(f"        if (c0 + {8 * q + r}u < cout_g) {{")
             w(f"            let co = gi * cout_g + c0 + {8 * q + r}u;")
@@ -121,6 +140,48 @@ def forward(w, f16):
                 w(f"            if (px{c} < npix) {{ b4[ob + px{c}] = acc{q}_{r}_{c}[j] + bv; }}")
             w("        }")
     w("    }")
+
+
+def forward_tex(w, rb, name):
+    w("")
+    w("// forward_tex: forward_sg's tile with both operands read from the textures of pack_input")
+    w("// and pack_weight (shaders/conv2d.wgsl): texel fetches are vectorized on lavapipe where buffer")
+    w("// elements are per-lane loads. k runs over taps (ky, kx), then 4 input channels per texel: a")
+    w("// lane fetches one texel per output pixel (4 k at once) and the masks and coordinates are per")
+    w("// tap. Any Cin / groups (the packs zero-pad to 4). wid.z = sample x group = the input's layer")
+    w("// block; b3 = bias, b4 = out.")
+    w("@group(0) @binding(16) var xt: texture_2d_array<f32>;")
+    w("@group(0) @binding(17) var wt: texture_2d_array<f32>;")
+    w("")
+    header(w, name, rb)
+    w("    let c4n = (cin_g + 3u) / 4u;")
+    w("    // texture rows (output channels) of this lane's A rows")
+    for q in range(rb):
+        w(f"    let arow{q} = i32(gi * cout_g + min(c0 + {8 * q}u + lane, cout_g - 1u));")
+    pixel_coords(w, with_base=False)
+    declare_accumulators(w, rb, BNV)
+    w("    let hi = vec2<i32>(i32(p.w) - 1, i32(p.h) - 1);")
+    w("    let layer0 = i32(wid.z * c4n);")
+    w("    for (var ky = 0u; ky < p.kh; ky++) {")
+    w("    for (var kx = 0u; kx < p.kw; kx++) {")
+    w("        let t = i32((ky * p.kw + kx) * c4n);")
+    for c in range(BNV):
+        w(f"        let ih{c} = ohs{c} + vec4<i32>(i32(ky * p.dh));")
+        w(f"        let iw{c} = ows{c} + vec4<i32>(i32(kx * p.dw));")
+        w(f"        let ok{c} = (ih{c} >= vec4<i32>(0)) & (ih{c} <= vec4<i32>(hi.y)) & (iw{c} >= vec4<i32>(0)) & (iw{c} <= vec4<i32>(hi.x));")
+        for j in range(4):
+            w(f"        let xy{c}{j} = clamp(vec2<i32>(iw{c}[{j}], ih{c}[{j}]), vec2<i32>(0), hi);")
+    w("        for (var c4 = 0; c4 < i32(c4n); c4++) {")
+    for c in range(BNV):
+        for j in range(4):
+            w(f"            let tx{c}{j} = select(vec4<f32>(0.0), textureLoad(xt, xy{c}{j}, layer0 + c4, 0), ok{c}[{j}]);")
+        for k, comp in enumerate("xyzw"):
+            w(f"            let b{k}{c} = vec4<f32>(tx{c}0.{comp}, tx{c}1.{comp}, tx{c}2.{comp}, tx{c}3.{comp});")
+    k_step(w, rb, BNV, lambda q: f"textureLoad(wt, vec2<i32>(t + c4, arow{q}), 0, 0)", indent="            ")
+    w("        }")
+    w("    }")
+    w("    }")
+    epilogue(w, rb)
     w("}")
 
 

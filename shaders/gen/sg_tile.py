@@ -10,13 +10,13 @@ def declare_accumulators(w, rb, bnv):
             w("    " + " ".join(f"var acc{q}_{r}_{c} = vec4<f32>(0.0);" for c in range(bnv)))
 
 
-def k_step(w, rb, bnv, load_a):
+def k_step(w, rb, bnv, load_a, indent="        "):
     """One step of 4 k: load_a(q) is the expression of this lane's A row group q (a vec4 along k)."""
     for q in range(rb):
-        w(f"        let av{q} = {load_a(q)};")
+        w(f"{indent}let av{q} = {load_a(q)};")
         for r in range(8):
-            w(f"        let r{r}_{q} = subgroupBroadcast(av{q}, {r}u);")
+            w(f"{indent}let r{r}_{q} = subgroupBroadcast(av{q}, {r}u);")
         for r in range(8):
             for c in range(bnv):
                 a = f"acc{q}_{r}_{c}"
-                w(f"        {a} = mac({a}, r{r}_{q}, b0{c}, b1{c}, b2{c}, b3{c});")
+                w(f"{indent}{a} = mac({a}, r{r}_{q}, b0{c}, b1{c}, b2{c}, b3{c});")

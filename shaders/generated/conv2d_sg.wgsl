@@ -944,6 +944,274 @@ fn forward_sg_f16(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgro
     }
 }
 
+// forward_tex: forward_sg's tile with both operands read from the textures of pack_input
+// and pack_weight (shaders/conv2d.wgsl): texel fetches are vectorized on lavapipe where buffer
+// elements are per-lane loads. k runs over taps (ky, kx), then 4 input channels per texel: a
+// lane fetches one texel per output pixel (4 k at once) and the masks and coordinates are per
+// tap. Any Cin / groups (the packs zero-pad to 4). wid.z = sample x group = the input's layer
+// block; b3 = bias, b4 = out.
+@group(0) @binding(16) var xt: texture_2d_array<f32>;
+@group(0) @binding(17) var wt: texture_2d_array<f32>;
+
+@compute @workgroup_size(8)
+fn forward_tex(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let lane = lid.x;
+    let cin_g = p.cin / p.groups;
+    let cout_g = p.cout / p.groups;
+    let n = wid.z / p.groups;
+    let gi = wid.z % p.groups;
+    let c0 = wid.x * 16u;
+    let pix0 = (wid.y * 8u + lane) * 8u;
+    let npix = p.oh * p.ow;
+    let c4n = (cin_g + 3u) / 4u;
+    // texture rows (output channels) of this lane's A rows
+    let arow0 = i32(gi * cout_g + min(c0 + 0u + lane, cout_g - 1u));
+    let arow1 = i32(gi * cout_g + min(c0 + 8u + lane, cout_g - 1u));
+    let pp0 = vec4<u32>(min(pix0 + 0u, npix - 1u), min(pix0 + 1u, npix - 1u), min(pix0 + 2u, npix - 1u), min(pix0 + 3u, npix - 1u));
+    let ohs0 = vec4<i32>((pp0 / vec4<u32>(p.ow)) * vec4<u32>(p.sh)) - vec4<i32>(i32(p.ph));
+    let ows0 = vec4<i32>((pp0 % vec4<u32>(p.ow)) * vec4<u32>(p.sw)) - vec4<i32>(i32(p.pw));
+    let pp1 = vec4<u32>(min(pix0 + 4u, npix - 1u), min(pix0 + 5u, npix - 1u), min(pix0 + 6u, npix - 1u), min(pix0 + 7u, npix - 1u));
+    let ohs1 = vec4<i32>((pp1 / vec4<u32>(p.ow)) * vec4<u32>(p.sh)) - vec4<i32>(i32(p.ph));
+    let ows1 = vec4<i32>((pp1 % vec4<u32>(p.ow)) * vec4<u32>(p.sw)) - vec4<i32>(i32(p.pw));
+    var acc0_0_0 = vec4<f32>(0.0); var acc0_0_1 = vec4<f32>(0.0);
+    var acc0_1_0 = vec4<f32>(0.0); var acc0_1_1 = vec4<f32>(0.0);
+    var acc0_2_0 = vec4<f32>(0.0); var acc0_2_1 = vec4<f32>(0.0);
+    var acc0_3_0 = vec4<f32>(0.0); var acc0_3_1 = vec4<f32>(0.0);
+    var acc0_4_0 = vec4<f32>(0.0); var acc0_4_1 = vec4<f32>(0.0);
+    var acc0_5_0 = vec4<f32>(0.0); var acc0_5_1 = vec4<f32>(0.0);
+    var acc0_6_0 = vec4<f32>(0.0); var acc0_6_1 = vec4<f32>(0.0);
+    var acc0_7_0 = vec4<f32>(0.0); var acc0_7_1 = vec4<f32>(0.0);
+    var acc1_0_0 = vec4<f32>(0.0); var acc1_0_1 = vec4<f32>(0.0);
+    var acc1_1_0 = vec4<f32>(0.0); var acc1_1_1 = vec4<f32>(0.0);
+    var acc1_2_0 = vec4<f32>(0.0); var acc1_2_1 = vec4<f32>(0.0);
+    var acc1_3_0 = vec4<f32>(0.0); var acc1_3_1 = vec4<f32>(0.0);
+    var acc1_4_0 = vec4<f32>(0.0); var acc1_4_1 = vec4<f32>(0.0);
+    var acc1_5_0 = vec4<f32>(0.0); var acc1_5_1 = vec4<f32>(0.0);
+    var acc1_6_0 = vec4<f32>(0.0); var acc1_6_1 = vec4<f32>(0.0);
+    var acc1_7_0 = vec4<f32>(0.0); var acc1_7_1 = vec4<f32>(0.0);
+    let hi = vec2<i32>(i32(p.w) - 1, i32(p.h) - 1);
+    let layer0 = i32(wid.z * c4n);
+    for (var ky = 0u; ky < p.kh; ky++) {
+    for (var kx = 0u; kx < p.kw; kx++) {
+        let t = i32((ky * p.kw + kx) * c4n);
+        let ih0 = ohs0 + vec4<i32>(i32(ky * p.dh));
+        let iw0 = ows0 + vec4<i32>(i32(kx * p.dw));
+        let ok0 = (ih0 >= vec4<i32>(0)) & (ih0 <= vec4<i32>(hi.y)) & (iw0 >= vec4<i32>(0)) & (iw0 <= vec4<i32>(hi.x));
+        let xy00 = clamp(vec2<i32>(iw0[0], ih0[0]), vec2<i32>(0), hi);
+        let xy01 = clamp(vec2<i32>(iw0[1], ih0[1]), vec2<i32>(0), hi);
+        let xy02 = clamp(vec2<i32>(iw0[2], ih0[2]), vec2<i32>(0), hi);
+        let xy03 = clamp(vec2<i32>(iw0[3], ih0[3]), vec2<i32>(0), hi);
+        let ih1 = ohs1 + vec4<i32>(i32(ky * p.dh));
+        let iw1 = ows1 + vec4<i32>(i32(kx * p.dw));
+        let ok1 = (ih1 >= vec4<i32>(0)) & (ih1 <= vec4<i32>(hi.y)) & (iw1 >= vec4<i32>(0)) & (iw1 <= vec4<i32>(hi.x));
+        let xy10 = clamp(vec2<i32>(iw1[0], ih1[0]), vec2<i32>(0), hi);
+        let xy11 = clamp(vec2<i32>(iw1[1], ih1[1]), vec2<i32>(0), hi);
+        let xy12 = clamp(vec2<i32>(iw1[2], ih1[2]), vec2<i32>(0), hi);
+        let xy13 = clamp(vec2<i32>(iw1[3], ih1[3]), vec2<i32>(0), hi);
+        for (var c4 = 0; c4 < i32(c4n); c4++) {
+            let tx00 = select(vec4<f32>(0.0), textureLoad(xt, xy00, layer0 + c4, 0), ok0[0]);
+            let tx01 = select(vec4<f32>(0.0), textureLoad(xt, xy01, layer0 + c4, 0), ok0[1]);
+            let tx02 = select(vec4<f32>(0.0), textureLoad(xt, xy02, layer0 + c4, 0), ok0[2]);
+            let tx03 = select(vec4<f32>(0.0), textureLoad(xt, xy03, layer0 + c4, 0), ok0[3]);
+            let b00 = vec4<f32>(tx00.x, tx01.x, tx02.x, tx03.x);
+            let b10 = vec4<f32>(tx00.y, tx01.y, tx02.y, tx03.y);
+            let b20 = vec4<f32>(tx00.z, tx01.z, tx02.z, tx03.z);
+            let b30 = vec4<f32>(tx00.w, tx01.w, tx02.w, tx03.w);
+            let tx10 = select(vec4<f32>(0.0), textureLoad(xt, xy10, layer0 + c4, 0), ok1[0]);
+            let tx11 = select(vec4<f32>(0.0), textureLoad(xt, xy11, layer0 + c4, 0), ok1[1]);
+            let tx12 = select(vec4<f32>(0.0), textureLoad(xt, xy12, layer0 + c4, 0), ok1[2]);
+            let tx13 = select(vec4<f32>(0.0), textureLoad(xt, xy13, layer0 + c4, 0), ok1[3]);
+            let b01 = vec4<f32>(tx10.x, tx11.x, tx12.x, tx13.x);
+            let b11 = vec4<f32>(tx10.y, tx11.y, tx12.y, tx13.y);
+            let b21 = vec4<f32>(tx10.z, tx11.z, tx12.z, tx13.z);
+            let b31 = vec4<f32>(tx10.w, tx11.w, tx12.w, tx13.w);
+            let av0 = textureLoad(wt, vec2<i32>(t + c4, arow0), 0, 0);
+            let r0_0 = subgroupBroadcast(av0, 0u);
+            let r1_0 = subgroupBroadcast(av0, 1u);
+            let r2_0 = subgroupBroadcast(av0, 2u);
+            let r3_0 = subgroupBroadcast(av0, 3u);
+            let r4_0 = subgroupBroadcast(av0, 4u);
+            let r5_0 = subgroupBroadcast(av0, 5u);
+            let r6_0 = subgroupBroadcast(av0, 6u);
+            let r7_0 = subgroupBroadcast(av0, 7u);
+            acc0_0_0 = mac(acc0_0_0, r0_0, b00, b10, b20, b30);
+            acc0_0_1 = mac(acc0_0_1, r0_0, b01, b11, b21, b31);
+            acc0_1_0 = mac(acc0_1_0, r1_0, b00, b10, b20, b30);
+            acc0_1_1 = mac(acc0_1_1, r1_0, b01, b11, b21, b31);
+            acc0_2_0 = mac(acc0_2_0, r2_0, b00, b10, b20, b30);
+            acc0_2_1 = mac(acc0_2_1, r2_0, b01, b11, b21, b31);
+            acc0_3_0 = mac(acc0_3_0, r3_0, b00, b10, b20, b30);
+            acc0_3_1 = mac(acc0_3_1, r3_0, b01, b11, b21, b31);
+            acc0_4_0 = mac(acc0_4_0, r4_0, b00, b10, b20, b30);
+            acc0_4_1 = mac(acc0_4_1, r4_0, b01, b11, b21, b31);
+            acc0_5_0 = mac(acc0_5_0, r5_0, b00, b10, b20, b30);
+            acc0_5_1 = mac(acc0_5_1, r5_0, b01, b11, b21, b31);
+            acc0_6_0 = mac(acc0_6_0, r6_0, b00, b10, b20, b30);
+            acc0_6_1 = mac(acc0_6_1, r6_0, b01, b11, b21, b31);
+            acc0_7_0 = mac(acc0_7_0, r7_0, b00, b10, b20, b30);
+            acc0_7_1 = mac(acc0_7_1, r7_0, b01, b11, b21, b31);
+            let av1 = textureLoad(wt, vec2<i32>(t + c4, arow1), 0, 0);
+            let r0_1 = subgroupBroadcast(av1, 0u);
+            let r1_1 = subgroupBroadcast(av1, 1u);
+            let r2_1 = subgroupBroadcast(av1, 2u);
+            let r3_1 = subgroupBroadcast(av1, 3u);
+            let r4_1 = subgroupBroadcast(av1, 4u);
+            let r5_1 = subgroupBroadcast(av1, 5u);
+            let r6_1 = subgroupBroadcast(av1, 6u);
+            let r7_1 = subgroupBroadcast(av1, 7u);
+            acc1_0_0 = mac(acc1_0_0, r0_1, b00, b10, b20, b30);
+            acc1_0_1 = mac(acc1_0_1, r0_1, b01, b11, b21, b31);
+            acc1_1_0 = mac(acc1_1_0, r1_1, b00, b10, b20, b30);
+            acc1_1_1 = mac(acc1_1_1, r1_1, b01, b11, b21, b31);
+            acc1_2_0 = mac(acc1_2_0, r2_1, b00, b10, b20, b30);
+            acc1_2_1 = mac(acc1_2_1, r2_1, b01, b11, b21, b31);
+            acc1_3_0 = mac(acc1_3_0, r3_1, b00, b10, b20, b30);
+            acc1_3_1 = mac(acc1_3_1, r3_1, b01, b11, b21, b31);
+            acc1_4_0 = mac(acc1_4_0, r4_1, b00, b10, b20, b30);
+            acc1_4_1 = mac(acc1_4_1, r4_1, b01, b11, b21, b31);
+            acc1_5_0 = mac(acc1_5_0, r5_1, b00, b10, b20, b30);
+            acc1_5_1 = mac(acc1_5_1, r5_1, b01, b11, b21, b31);
+            acc1_6_0 = mac(acc1_6_0, r6_1, b00, b10, b20, b30);
+            acc1_6_1 = mac(acc1_6_1, r6_1, b01, b11, b21, b31);
+            acc1_7_0 = mac(acc1_7_0, r7_1, b00, b10, b20, b30);
+            acc1_7_1 = mac(acc1_7_1, r7_1, b01, b11, b21, b31);
+        }
+    }
+    }
+    for (var j = 0u; j < 4u; j++) {
+        let px0 = pix0 + 0u + j;
+        let px1 = pix0 + 4u + j;
+        if (c0 + 0u < cout_g) {
+            let co = gi * cout_g + c0 + 0u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_0_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_0_1[j] + bv; }
+        }
+        if (c0 + 1u < cout_g) {
+            let co = gi * cout_g + c0 + 1u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_1_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_1_1[j] + bv; }
+        }
+        if (c0 + 2u < cout_g) {
+            let co = gi * cout_g + c0 + 2u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_2_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_2_1[j] + bv; }
+        }
+        if (c0 + 3u < cout_g) {
+            let co = gi * cout_g + c0 + 3u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_3_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_3_1[j] + bv; }
+        }
+        if (c0 + 4u < cout_g) {
+            let co = gi * cout_g + c0 + 4u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_4_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_4_1[j] + bv; }
+        }
+        if (c0 + 5u < cout_g) {
+            let co = gi * cout_g + c0 + 5u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_5_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_5_1[j] + bv; }
+        }
+        if (c0 + 6u < cout_g) {
+            let co = gi * cout_g + c0 + 6u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_6_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_6_1[j] + bv; }
+        }
+        if (c0 + 7u < cout_g) {
+            let co = gi * cout_g + c0 + 7u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc0_7_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc0_7_1[j] + bv; }
+        }
+        if (c0 + 8u < cout_g) {
+            let co = gi * cout_g + c0 + 8u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_0_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_0_1[j] + bv; }
+        }
+        if (c0 + 9u < cout_g) {
+            let co = gi * cout_g + c0 + 9u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_1_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_1_1[j] + bv; }
+        }
+        if (c0 + 10u < cout_g) {
+            let co = gi * cout_g + c0 + 10u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_2_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_2_1[j] + bv; }
+        }
+        if (c0 + 11u < cout_g) {
+            let co = gi * cout_g + c0 + 11u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_3_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_3_1[j] + bv; }
+        }
+        if (c0 + 12u < cout_g) {
+            let co = gi * cout_g + c0 + 12u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_4_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_4_1[j] + bv; }
+        }
+        if (c0 + 13u < cout_g) {
+            let co = gi * cout_g + c0 + 13u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_5_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_5_1[j] + bv; }
+        }
+        if (c0 + 14u < cout_g) {
+            let co = gi * cout_g + c0 + 14u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_6_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_6_1[j] + bv; }
+        }
+        if (c0 + 15u < cout_g) {
+            let co = gi * cout_g + c0 + 15u;
+            var bv = 0.0;
+            if (HAS_BIAS == 1u) { bv = b3[co]; }
+            let ob = (n * p.cout + co) * npix;
+            if (px0 < npix) { b4[ob + px0] = acc1_7_0[j] + bv; }
+            if (px1 < npix) { b4[ob + px1] = acc1_7_1[j] + bv; }
+        }
+    }
+}
+
 // backward_weight_sg: the weight gradient as an implicit GEMM per group,
 // GW[co, k] = sum over (sample, pixel) of GY[co, pix] X[pix, k], k = (ci, ky, kx). Lane l loads
 // output-gradient rows co0 + l + 8 q as vec4 along the pixels (needs OH OW % 4 == 0) and shares

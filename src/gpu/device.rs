@@ -33,6 +33,9 @@ pub(crate) struct DeviceInner {
     pub(crate) simd_subgroups: Cell<bool>,
     /// The workgroup-memory tiled kernels (GPUs; see `Device::set_tiled_kernels`).
     pub(crate) tiled_kernels: Cell<bool>,
+    /// The subgroup kernels that read their operands from packed textures (see
+    /// `Device::set_texture_kernels`).
+    pub(crate) texture_kernels: Cell<bool>,
 }
 
 /// What `geostereo info` prints.
@@ -170,6 +173,8 @@ impl Device {
             Some("0") => false,
             _ => matches!(info.device_type, wgpu::DeviceType::DiscreteGpu | wgpu::DeviceType::IntegratedGpu),
         };
+        // GEOSTEREO_NO_TEXTURES=1: the subgroup kernels read storage buffers (tests, benches).
+        let textures = std::env::var_os("GEOSTEREO_NO_TEXTURES").is_none();
         let errors = Arc::new(Mutex::new(Vec::new()));
         let sink = errors.clone();
         device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
@@ -192,6 +197,7 @@ impl Device {
                 flops: Cell::new(0.0),
                 simd_subgroups: Cell::new(simd),
                 tiled_kernels: Cell::new(tiled),
+                texture_kernels: Cell::new(textures),
             }),
         })
     }
@@ -286,6 +292,13 @@ impl Device {
         Ok(())
     }
 
+    /// Per-kernel profiling by the wall clock: each dispatch is submitted alone and waited for
+    /// (no timestamps needed; slower, but it measures what the work costs on drivers whose
+    /// timestamps do not wait for it). `take_profile` reads it as with `set_profiling`.
+    pub fn set_profiling_wall_clock(&self, on: bool) {
+        *self.inner.profiler.borrow_mut() = on.then(Profiler::wall_clock);
+    }
+
     pub fn has_timestamps(&self) -> bool {
         self.inner.features.contains(wgpu::Features::TIMESTAMP_QUERY)
     }
@@ -326,6 +339,18 @@ impl Device {
 
     pub fn tiled_kernels(&self) -> bool {
         self.inner.tiled_kernels.get()
+    }
+
+    /// Chooses whether the subgroup kernels that have a texture variant (conv2d's `forward_tex`)
+    /// pack their operands into textures first (on by default): lavapipe fetches a texel as one
+    /// vectorized gather but loads storage-buffer elements lane by lane. Off, they read the
+    /// buffers (`forward_sg`); the tests run both.
+    pub fn set_texture_kernels(&self, on: bool) {
+        self.inner.texture_kernels.set(on);
+    }
+
+    pub fn texture_kernels(&self) -> bool {
+        self.inner.texture_kernels.get()
     }
 
     /// FLOPs (2 per multiply-add) of the conv2d, matmul and attention nodes recorded so far, the

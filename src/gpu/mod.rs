@@ -9,6 +9,7 @@ pub use shaders::{entries, Entry};
 pub(crate) use device::DeviceInner;
 pub use device::{AdapterReport, Device};
 pub(crate) use pipeline::PipelineKey;
+pub use pipeline::{TexBindings, STORAGE_TEXTURE_BINDING, TEXTURE_BINDING};
 pub use pool::MemStats;
 pub(crate) use pool::{BufKind, PooledBuffer};
 pub use profiler::{KernelTiming, Profile};

@@ -1,6 +1,8 @@
 //! Pipelines compiled once per (shader, entry point, override constants) and cached; bind group
-//! layouts cached per number of storage bindings. Binding 0 is always the kernel's uniform parameter
-//! block (dynamic offset into one per-submission arena); bindings 1..=n are read-write storage.
+//! layouts cached per (number of storage bindings, texture bindings). Binding 0 is always the
+//! kernel's uniform parameter block (dynamic offset into one per-submission arena); bindings 1..=n
+//! are read-write storage; textures (rgba32float 2-D arrays) at `TEXTURE_BINDING` and on, or
+//! a written one at `STORAGE_TEXTURE_BINDING`.
 use super::shaders;
 use crate::error::{Error, Result};
 use std::collections::HashMap;
@@ -13,23 +15,57 @@ pub(crate) struct PipelineKey {
     /// Override constants as (name, f64 bits) so the key is hashable.
     pub constants: Vec<(&'static str, u64)>,
     pub n_storage: u32,
+    pub textures: TexBindings,
+}
+
+/// The first binding of a kernel's sampled textures (after every storage binding any module
+/// declares), and the binding of a written storage texture (apart, so one module declares both).
+pub const TEXTURE_BINDING: u32 = 16;
+pub const STORAGE_TEXTURE_BINDING: u32 = 24;
+
+/// The texture bindings of a dispatch: sampled rgba32float 2-D arrays that the kernel reads with
+/// textureLoad, or one write-only storage texture of that format (the packing kernels).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
+pub enum TexBindings {
+    #[default]
+    None,
+    Read(u32),
+    Write,
+}
+
+impl TexBindings {
+    /// The binding of texture i.
+    pub(crate) fn binding(self, i: u32) -> u32 {
+        match self {
+            TexBindings::Write => STORAGE_TEXTURE_BINDING + i,
+            _ => TEXTURE_BINDING + i,
+        }
+    }
+
+    pub(crate) fn count(self) -> u32 {
+        match self {
+            TexBindings::None => 0,
+            TexBindings::Read(n) => n,
+            TexBindings::Write => 1,
+        }
+    }
 }
 
 #[derive(Default)]
 pub(crate) struct PipelineCache {
     modules: HashMap<&'static str, Rc<wgpu::ShaderModule>>,
-    layouts: HashMap<u32, (Rc<wgpu::BindGroupLayout>, Rc<wgpu::PipelineLayout>)>,
+    layouts: HashMap<(u32, TexBindings), (Rc<wgpu::BindGroupLayout>, Rc<wgpu::PipelineLayout>)>,
     pipelines: HashMap<PipelineKey, Rc<wgpu::ComputePipeline>>,
 }
 
 impl PipelineCache {
-    pub(crate) fn bind_group_layout(&mut self, device: &wgpu::Device, n_storage: u32) -> Rc<wgpu::BindGroupLayout> {
-        self.layout(device, n_storage).0
+    pub(crate) fn bind_group_layout(&mut self, device: &wgpu::Device, key: &PipelineKey) -> Rc<wgpu::BindGroupLayout> {
+        self.layout(device, key.n_storage, key.textures).0
     }
 
-    fn layout(&mut self, device: &wgpu::Device, n: u32) -> (Rc<wgpu::BindGroupLayout>, Rc<wgpu::PipelineLayout>) {
+    fn layout(&mut self, device: &wgpu::Device, n: u32, tex: TexBindings) -> (Rc<wgpu::BindGroupLayout>, Rc<wgpu::PipelineLayout>) {
         self.layouts
-            .entry(n)
+            .entry((n, tex))
             .or_insert_with(|| {
                 let mut entries = vec![wgpu::BindGroupLayoutEntry {
                     binding: 0,
@@ -50,6 +86,26 @@ impl PipelineCache {
                             has_dynamic_offset: false,
                             min_binding_size: None,
                         },
+                        count: None,
+                    });
+                }
+                for i in 0..tex.count() {
+                    let ty = match tex {
+                        TexBindings::Write => wgpu::BindingType::StorageTexture {
+                            access: wgpu::StorageTextureAccess::WriteOnly,
+                            format: wgpu::TextureFormat::Rgba32Float,
+                            view_dimension: wgpu::TextureViewDimension::D2Array,
+                        },
+                        _ => wgpu::BindingType::Texture {
+                            sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                            view_dimension: wgpu::TextureViewDimension::D2Array,
+                            multisampled: false,
+                        },
+                    };
+                    entries.push(wgpu::BindGroupLayoutEntry {
+                        binding: tex.binding(i),
+                        visibility: wgpu::ShaderStages::COMPUTE,
+                        ty,
                         count: None,
                     });
                 }
@@ -81,7 +137,7 @@ impl PipelineCache {
                 m
             }
         };
-        let (_, layout) = self.layout(device, key.n_storage);
+        let (_, layout) = self.layout(device, key.n_storage, key.textures);
         let constants: Vec<(&str, f64)> = key.constants.iter().map(|(n, b)| (*n, f64::from_bits(*b))).collect();
         let p = Rc::new(device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
             label: Some(key.entry),

@@ -1,7 +1,7 @@
 //! Realizes pending tensors: topological order, pooled outputs, one encoder, one submission.
 //! A node's inputs are released as soon as the node is encoded, so an intermediate whose last
 //! handle was its consumer's input goes back to the pool for the rest of the batch.
-use super::kernel::{BufView, EncodeCtx};
+use super::kernel::{BufView, Dispatch, EncodeCtx};
 use crate::error::{Error, Result};
 use crate::gpu::{BufKind, Device, PooledBuffer};
 use crate::tensor::{DType, State, Tensor};
@@ -48,7 +48,7 @@ pub(crate) fn execute(dev: &Device, roots: &[&Tensor], reads: &[&Tensor]) -> Res
     let inner = &dev.inner;
     let all: Vec<&Tensor> = roots.iter().chain(reads.iter()).copied().collect();
     let order = schedule(&all);
-    let mut ctx = EncodeCtx { dev: inner.clone(), dispatches: Vec::new(), temps: Vec::new() };
+    let mut ctx = EncodeCtx { dev: inner.clone(), dispatches: Vec::new(), temps: Vec::new(), textures: Vec::new() };
     // Consumed as it goes: the schedule's handle on a tensor drops after its node is encoded, so
     // that the tensor's buffer returns to the pool once its last consumer is encoded too.
     for t in order {
@@ -109,7 +109,7 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
         let mut cache = inner.pipelines.borrow_mut();
         for d in &ctx.dispatches {
             let pipe = cache.pipeline(device, &d.key)?;
-            let bgl = cache.bind_group_layout(device, d.key.n_storage);
+            let bgl = cache.bind_group_layout(device, &d.key);
             let psize = d.params.len().max(16).div_ceil(16) * 16;
             let mut entries = vec![wgpu::BindGroupEntry {
                 binding: 0,
@@ -129,12 +129,39 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
                     }),
                 });
             }
+            for (i, t) in d.textures.iter().enumerate() {
+                entries.push(wgpu::BindGroupEntry {
+                    binding: d.key.textures.binding(i as u32),
+                    resource: wgpu::BindingResource::TextureView(t),
+                });
+            }
             groups.push(device.create_bind_group(&wgpu::BindGroupDescriptor { label: Some(d.label), layout: &bgl, entries: &entries }));
             pipes.push(pipe);
         }
     }
+    let wall = inner.profiler.borrow().as_ref().is_some_and(|p| p.wall);
+    if wall {
+        // Wall-clock profiling: each dispatch submitted alone and waited for.
+        let detail = std::env::var_os("GEOSTEREO_PROFILE_GRID").is_some_and(|v| v == "1");
+        for (i, d) in ctx.dispatches.iter().enumerate() {
+            let mut enc = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(d.label) });
+            {
+                let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some(d.label), timestamp_writes: None });
+                pass.set_pipeline(&pipes[i]);
+                pass.set_bind_group(0, &groups[i], &[offsets[i]]);
+                pass.dispatch_workgroups(d.groups[0], d.groups[1], d.groups[2]);
+            }
+            let t0 = std::time::Instant::now();
+            inner.queue.submit([enc.finish()]);
+            device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| Error::Device(format!("poll: {e}")))?;
+            let ms = t0.elapsed().as_secs_f64() * 1e3;
+            if let Some(p) = inner.profiler.borrow_mut().as_mut() {
+                p.add(&profile_label(d, detail), ms);
+            }
+        }
+    }
     let mut enc = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("geostereo") });
-    let profiling = inner.profiler.borrow().is_some() && !ctx.dispatches.is_empty();
+    let profiling = inner.profiler.borrow().is_some() && !wall && !ctx.dispatches.is_empty();
     let mut query: Option<(wgpu::QuerySet, wgpu::Buffer, PooledBuffer, u32)> = None;
     if profiling {
         let n = (ctx.dispatches.len() * 2).min(4096) as u32;
@@ -168,7 +195,7 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
         enc.copy_buffer_to_buffer(&resolve, 0, &staging.buffer, 0, n as u64 * 8);
         // Profiling only: the query set and resolve buffer are made per execution, not pooled.
         query = Some((qs, resolve, staging, n));
-    } else if !ctx.dispatches.is_empty() {
+    } else if !ctx.dispatches.is_empty() && !wall {
         let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("geostereo"), timestamp_writes: None });
         for (i, d) in ctx.dispatches.iter().enumerate() {
             pass.set_pipeline(&pipes[i]);
@@ -191,6 +218,7 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
     inner.submissions.set(inner.submissions.get() + 1);
     inner.check_errors()?;
     drop(ctx.temps);
+    drop(ctx.textures);
     if stagings.is_empty() && query.is_none() {
         return Ok(Vec::new());
     }
@@ -211,17 +239,12 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
             let data = st.buffer.get_mapped_range(0..n as u64 * 8).map_err(|e| Error::Device(e.to_string()))?;
             let ts: &[u64] = bytemuck::cast_slice(&data);
             let mut prof = inner.profiler.borrow_mut();
-            // GEOSTEREO_PROFILE_GRID=1: one row per kernel and grid (tells calls of one kernel apart).
             let detail = std::env::var_os("GEOSTEREO_PROFILE_GRID").is_some_and(|v| v == "1");
             if let Some(p) = prof.as_mut() {
                 for (i, d) in ctx.dispatches.iter().enumerate() {
                     if 2 * i + 1 < n as usize {
                         let dt = ts[2 * i + 1].saturating_sub(ts[2 * i]) as f64 * period / 1e6;
-                        if detail {
-                            p.add(&format!("{}:{} grid {:?}", d.label, d.key.entry, d.groups), dt);
-                        } else {
-                            p.add(&format!("{}:{}", d.label, d.key.entry), dt);
-                        }
+                        p.add(&profile_label(d, detail), dt);
                     }
                 }
             }
@@ -245,6 +268,16 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
         out.push(v);
     }
     Ok(out)
+}
+
+/// A dispatch's row in the profile: label and entry point, with the grid when `detail`
+/// (GEOSTEREO_PROFILE_GRID=1: tells the calls of one kernel apart).
+fn profile_label(d: &Dispatch, detail: bool) -> String {
+    if detail {
+        format!("{}:{} grid {:?}", d.label, d.key.entry, d.groups)
+    } else {
+        format!("{}:{}", d.label, d.key.entry)
+    }
 }
 
 /// Reading a tensor back realizes it: these live beside the executor, as `backward` lives beside

@@ -1,7 +1,7 @@
 //! What an op implements to take part in the graph: `encode` (its forward dispatches) and
 //! `backward` (the ops, usually its own backward kernels, that map the output gradient to inputs).
 use crate::error::{arg_err, Error, Result};
-use crate::gpu::{BufKind, DeviceInner, Entry, PipelineKey, PooledBuffer};
+use crate::gpu::{BufKind, DeviceInner, Entry, PipelineKey, PooledBuffer, TexBindings};
 use crate::tensor::Tensor;
 use std::rc::Rc;
 
@@ -47,6 +47,7 @@ pub(crate) fn check_bindings(label: &str, sizes: &[u64], limits: &wgpu::Limits) 
 pub(crate) struct Dispatch {
     pub key: PipelineKey,
     pub buffers: Vec<BufView>,
+    pub textures: Vec<wgpu::TextureView>,
     pub params: Vec<u8>,
     pub groups: [u32; 3],
     pub label: &'static str,
@@ -57,6 +58,8 @@ pub struct EncodeCtx {
     pub(crate) dev: Rc<DeviceInner>,
     pub(crate) dispatches: Vec<Dispatch>,
     pub(crate) temps: Vec<PooledBuffer>,
+    /// Scratch textures (see `temp_texture`), dropped with the temps after submission.
+    pub(crate) textures: Vec<wgpu::Texture>,
 }
 
 /// Workgroup counts covering `n` invocations of `wg`-sized groups, folded into x and y so that no
@@ -88,6 +91,11 @@ impl EncodeCtx {
         self.dev.tiled_kernels.get()
     }
 
+    /// Whether the subgroup kernels read packed textures (see `Device::set_texture_kernels`).
+    pub fn texture_kernels(&self) -> bool {
+        self.dev.texture_kernels.get()
+    }
+
     pub fn offset_alignment(&self) -> u64 {
         self.dev.limits.min_storage_buffer_offset_alignment as u64
     }
@@ -103,7 +111,24 @@ impl EncodeCtx {
         params: &P,
         groups: [u32; 3],
     ) -> Result<()> {
+        self.dispatch_textures(label, entry, constants, buffers, (TexBindings::None, &[]), params, groups)
+    }
+
+    /// `dispatch` with textures bound from `TEXTURE_BINDING` on (`tex.0` says how: sampled, or
+    /// one write-only storage texture); the views come from `temp_texture`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn dispatch_textures<P: bytemuck::Pod>(
+        &mut self,
+        label: &'static str,
+        entry: Entry,
+        constants: &[(&'static str, f64)],
+        buffers: &[&BufView],
+        tex: (TexBindings, &[&wgpu::TextureView]),
+        params: &P,
+        groups: [u32; 3],
+    ) -> Result<()> {
         check_bindings(label, &buffers.iter().map(|b| b.size).collect::<Vec<_>>(), &self.dev.limits)?;
+        debug_assert_eq!(tex.0.count() as usize, tex.1.len(), "{label}: texture bindings");
         if groups.contains(&0) {
             return Ok(());
         }
@@ -113,13 +138,41 @@ impl EncodeCtx {
                 entry: entry.name,
                 constants: constants.iter().map(|(n, v)| (*n, v.to_bits())).collect(),
                 n_storage: buffers.len() as u32,
+                textures: tex.0,
             },
             buffers: buffers.iter().map(|b| (*b).clone()).collect(),
+            textures: tex.1.iter().map(|t| (*t).clone()).collect(),
             params: bytemuck::bytes_of(params).to_vec(),
             groups,
             label,
         });
         Ok(())
+    }
+
+    /// Whether a scratch texture of `width` x `height` x `layers` fits this device's limits.
+    pub fn texture_fits(&self, width: usize, height: usize, layers: usize) -> bool {
+        let l = &self.dev.limits;
+        let d2 = l.max_texture_dimension_2d as usize;
+        width >= 1 && height >= 1 && layers >= 1 && width <= d2 && height <= d2 && layers <= l.max_texture_array_layers as usize
+    }
+
+    /// A scratch rgba32float 2-D array texture (sampled and storage) that lives until this
+    /// execution is submitted: what a packing kernel writes and the next kernel reads. Check
+    /// `texture_fits` first.
+    pub fn temp_texture(&mut self, width: usize, height: usize, layers: usize) -> wgpu::TextureView {
+        let t = self.dev.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("geostereo-scratch"),
+            size: wgpu::Extent3d { width: width as u32, height: height as u32, depth_or_array_layers: layers as u32 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rgba32Float,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::STORAGE_BINDING,
+            view_formats: &[],
+        });
+        let v = t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(wgpu::TextureViewDimension::D2Array), ..Default::default() });
+        self.textures.push(t);
+        v
     }
 
     /// A scratch buffer that lives until this execution is submitted.

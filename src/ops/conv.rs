@@ -2,7 +2,7 @@
 //! "valid"), dilation, groups, bias. Three kernels, as Burn splits them: forward, backward-data,
 //! backward-weight; the bias gradient is a reduction of the output gradient.
 use crate::error::{arg_err, shape_err, Result};
-use crate::gpu::entries;
+use crate::gpu::{entries, TexBindings};
 use crate::graph::{grid, BufView, EncodeCtx, Kernel};
 use crate::tensor::{DType, Tensor};
 use std::rc::Rc;
@@ -89,6 +89,48 @@ struct Conv2d {
     f16: bool,
 }
 
+/// Output channels per workgroup of forward_tex (TEX_RB x 8 in shaders/gen/conv2d_sg.py).
+const TEX_ROWS: usize = 16;
+
+impl Conv2d {
+    /// The subgroup implicit GEMM on packed textures (pack_input, pack_weight, forward_tex);
+    /// false where the textures or the grid would pass the device's limits.
+    fn encode_tex(&self, ctx: &mut EncodeCtx, ins: &[BufView], bias: &BufView, out: &BufView) -> Result<bool> {
+        let g = &self.geo;
+        let (groups, cout) = (g.spec.groups, g.wt[0]);
+        let c4n = g.wt[1].div_ceil(4);
+        let (taps, layers, npix) = (g.wt[2] * g.wt[3], g.x[0] * groups * c4n, g.out[2] * g.out[3]);
+        let fits = ctx.texture_fits(g.x[3], g.x[2], layers) && ctx.texture_fits(taps * c4n, cout, 1);
+        // Narrow groups (depthwise) would use 1 of the tile's 32 rows: forward_dw does better.
+        if !fits
+            || (groups > 1 && cout / groups < 8)
+            || g.x[2] > 65535
+            || g.out[0] * groups > 65535
+            || npix.div_ceil(64) > 65535
+            || (taps * c4n).div_ceil(64) > 65535
+            || cout > 65535
+        {
+            return Ok(false);
+        }
+        let xt = ctx.temp_texture(g.x[3], g.x[2], layers);
+        let wt = ctx.temp_texture(taps * c4n, cout, 1);
+        let params = g.params();
+        let (gx, gy) = (g.x[3].div_ceil(64) as u32, g.x[2] as u32);
+        let write = |t| (TexBindings::Write, [t]);
+        let (kind, views) = write(&xt);
+        ctx.dispatch_textures("conv2d", entries::conv2d::PACK_INPUT, &[], &[&ins[0]], (kind, &views), &params, [gx, gy, layers as u32])?;
+        let (kind, views) = write(&wt);
+        let wgrid = [(taps * c4n).div_ceil(64) as u32, cout as u32, 1];
+        ctx.dispatch_textures("conv2d", entries::conv2d::PACK_WEIGHT, &[], &[&ins[1]], (kind, &views), &params, wgrid)?;
+        let c = [("HAS_BIAS", if self.bias { 1.0 } else { 0.0 })];
+        let cout_g = cout / groups;
+        let fgrid = [cout_g.div_ceil(TEX_ROWS) as u32, npix.div_ceil(64) as u32, (g.out[0] * groups) as u32];
+        let b = [&ins[0], &ins[1], bias, out];
+        ctx.dispatch_textures("conv2d", entries::conv2d::FORWARD_TEX, &c, &b, (TexBindings::Read(2), &[&xt, &wt]), &params, fgrid)?;
+        Ok(true)
+    }
+}
+
 impl Kernel for Conv2d {
     fn name(&self) -> &'static str {
         "conv2d"
@@ -111,6 +153,9 @@ impl Kernel for Conv2d {
         let c = [("COB", cob as f64), ("HAS_BIAS", if self.bias { 1.0 } else { 0.0 })];
         let kdim = g.wt[1] * g.wt[2] * g.wt[3];
         let npix = g.out[2] * g.out[3];
+        if !self.f16 && ctx.simd_subgroups() && ctx.texture_kernels() && self.encode_tex(ctx, ins, bias, out)? {
+            return Ok(());
+        }
         // f16 storage was chosen at record time for the subgroup kernel: it must run there.
         if (self.f16 || ctx.simd_subgroups()) && kdim.is_multiple_of(4) && g.out[0] * g.spec.groups <= 65535 {
             // Implicit GEMM (shaders/gen/conv2d_sg.py): 32 output channels x 64 pixels per workgroup.
