@@ -339,6 +339,34 @@ fn pack_input(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_
     textureStore(packed, gid.xy, wid.z, pack4(base, hw, c, cin_g));
 }
 
+// pack_input_tex: pack_input from the input copied as it lies into `xt` (copy_buffer_to_texture,
+// a memcpy: texel (x4, y, n Cin + ci) = input[n, ci, y, 4 x4 .. 4 x4 + 3]; needs W % 64 == 0 for
+// the copy's 256-byte rows): 4 texel fetches give 4 pixels x 4 channels, written transposed as
+// 4 packed texels. No buffer loads at all. Grid: x = W / 4 (64 per workgroup), y = row, z = layer.
+@group(0) @binding(16) var xt: texture_2d_array<f32>;
+
+@compute @workgroup_size(64)
+fn pack_input_tex(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    if (gid.x * 4u >= p.w) { return; }
+    let cin_g = p.cin / p.groups;
+    let c4n = (cin_g + 3u) / 4u;
+    let ng = wid.z / c4n;
+    let c = (wid.z % c4n) * 4u;
+    let l0 = (ng / p.groups) * p.cin + (ng % p.groups) * cin_g + c;
+    let last = l0 - c + cin_g - 1u;
+    let ok = (vec4<u32>(c) + vec4<u32>(0u, 1u, 2u, 3u)) < vec4<u32>(cin_g);
+    let xy = vec2<i32>(gid.xy);
+    let t0 = textureLoad(xt, xy, i32(l0), 0);
+    let t1 = select(vec4<f32>(0.0), textureLoad(xt, xy, i32(min(l0 + 1u, last)), 0), ok.y);
+    let t2 = select(vec4<f32>(0.0), textureLoad(xt, xy, i32(min(l0 + 2u, last)), 0), ok.z);
+    let t3 = select(vec4<f32>(0.0), textureLoad(xt, xy, i32(min(l0 + 3u, last)), 0), ok.w);
+    let x = gid.x * 4u;
+    textureStore(packed, vec2<u32>(x, gid.y), wid.z, vec4<f32>(t0.x, t1.x, t2.x, t3.x));
+    textureStore(packed, vec2<u32>(x + 1u, gid.y), wid.z, vec4<f32>(t0.y, t1.y, t2.y, t3.y));
+    textureStore(packed, vec2<u32>(x + 2u, gid.y), wid.z, vec4<f32>(t0.z, t1.z, t2.z, t3.z));
+    textureStore(packed, vec2<u32>(x + 3u, gid.y), wid.z, vec4<f32>(t0.w, t1.w, t2.w, t3.w));
+}
+
 // pack_weight: b1 = weight (Cout, Cin_g, KH, KW) -> texel (t C4 + c4, co, 0) =
 // weight[co, 4 c4 + j, t] (t = ky KW + kx), zero past Cin_g. Grid: x = KH KW C4 (64 per
 // workgroup), y = Cout.

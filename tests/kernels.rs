@@ -134,30 +134,50 @@ fn texture_and_buffer_subgroup_convs_match_pytorch() {
     dev.set_texture_kernels(true);
 }
 
+/// conv2d on the subgroup device with the engine's entry points that ran, against the f64 reference.
+fn conv_against_reference(dev: &geostereo::Device, x: (Vec<usize>, usize), w: (Vec<usize>, usize), attrs: &[(&str, &str)]) -> Vec<String> {
+    let host = |(shape, seed): (Vec<usize>, usize)| {
+        let n: usize = shape.iter().product();
+        geostereo::io::safetensors::HostTensor { shape, data: (0..n).map(|i| (((i + seed) * 37 % 101) as f32 - 50.0) / 50.0).collect() }
+    };
+    let inputs: BTreeMap<String, _> = [("input".to_string(), host(x)), ("weight".to_string(), host(w))].into_iter().collect();
+    let attrs: BTreeMap<String, String> = attrs.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect();
+    let mut got = BTreeMap::new();
+    let ran = entries_run(dev, || got = registry::run_op(dev, "conv2d", &inputs, &attrs, None).unwrap());
+    let ins: BTreeMap<String, RefTensor> = inputs.iter().map(|(k, v)| (k.clone(), to_ref(v))).collect();
+    let want = eval("conv2d", &ins, &resolve_attrs(registry::find("conv2d").unwrap(), &attrs).unwrap()).unwrap();
+    assert_eq!(got["output"].shape, want.shape);
+    let want: Vec<f32> = want.data.iter().map(|&v| v as f32).collect();
+    assert!(worst(&got["output"].data, &want, ABS, REL).is_none(), "{:?} vs {want:?}", got["output"].data);
+    ran
+}
+
+/// Inputs whose rows are whole 256-byte copy rows (W % 64 == 0) are copied into a texture as
+/// they lie and packed texture to texture (pack_input_tex): grouped, with channels per group
+/// not a multiple of 4 (the pack's zero padding), a batch of 2, strided and dilated, against the
+/// f64 reference.
+#[test]
+fn copied_conv_inputs_pack_like_buffered_ones() {
+    let Some(dev) = subgroup_device() else { return };
+    type Attrs<'a> = &'a [(&'a str, &'a str)];
+    let cases: [(Vec<usize>, Vec<usize>, Attrs); 2] = [
+        (vec![2, 6, 5, 64], vec![16, 3, 3, 3], &[("padding", "1"), ("groups", "2")]),
+        (vec![1, 9, 4, 128], vec![16, 9, 3, 3], &[("padding", "2"), ("dilation", "2"), ("stride", "1,2")]),
+    ];
+    for (x, w, attrs) in cases {
+        let ran = conv_against_reference(&dev, (x, 1), (w, 5), attrs);
+        assert!(ran.iter().any(|l| l == "conv2d:pack_input_tex") && ran.iter().any(|l| l == "conv2d:forward_tex"), "{ran:?}");
+    }
+}
+
 /// A conv whose packed input would need more texture layers than the device has (input channels
 /// / 4 past max_texture_array_layers) runs on the buffer kernel, with the f64 reference's result.
 #[test]
 fn convs_past_the_texture_limits_run_on_buffers() {
     let Some(dev) = subgroup_device() else { return };
     let cin = 4 * dev.limits().max_texture_array_layers as usize + 4;
-    let x = geostereo::io::safetensors::HostTensor {
-        shape: vec![1, cin, 3, 2],
-        data: (0..cin * 6).map(|i| ((i * 37 % 101) as f32 - 50.0) / 50.0).collect(),
-    };
-    let w = geostereo::io::safetensors::HostTensor {
-        shape: vec![2, cin, 3, 3],
-        data: (0..2 * cin * 9).map(|i| ((i * 53 % 97) as f32 - 48.0) / 480.0).collect(),
-    };
-    let inputs: BTreeMap<String, _> = [("input".to_string(), x), ("weight".to_string(), w)].into_iter().collect();
-    let attrs: BTreeMap<String, String> = [("padding".to_string(), "1".to_string())].into_iter().collect();
-    let mut got = BTreeMap::new();
-    let ran = entries_run(&dev, || got = registry::run_op(&dev, "conv2d", &inputs, &attrs, None).unwrap());
+    let ran = conv_against_reference(&dev, (vec![1, cin, 3, 2], 0), (vec![2, cin, 3, 3], 3), &[("padding", "1")]);
     assert!(ran.iter().any(|l| l == "conv2d:forward_sg") && !ran.iter().any(|l| l.contains("tex")), "{ran:?}");
-    let ins: BTreeMap<String, RefTensor> = inputs.iter().map(|(k, v)| (k.clone(), to_ref(v))).collect();
-    let want = eval("conv2d", &ins, &resolve_attrs(registry::find("conv2d").unwrap(), &attrs).unwrap()).unwrap();
-    let want: Vec<f32> = want.data.iter().map(|&v| v as f32).collect();
-    assert_eq!(got["output"].shape, vec![1, 2, 3, 2]);
-    assert!(worst(&got["output"].data, &want, ABS, REL).is_none(), "{:?} vs {want:?}", got["output"].data);
 }
 
 #[test]

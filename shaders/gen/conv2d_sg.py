@@ -150,7 +150,7 @@ def forward_tex(w, rb, name):
     w("// lane fetches one texel per output pixel (4 k at once) and the masks and coordinates are per")
     w("// tap. Any Cin / groups (the packs zero-pad to 4). wid.z = sample x group = the input's layer")
     w("// block; b3 = bias, b4 = out.")
-    w("@group(0) @binding(16) var xt: texture_2d_array<f32>;")
+    w("// xt (binding 16) is declared in shaders/conv2d.wgsl, which pack_input_tex reads through too.")
     w("@group(0) @binding(17) var wt: texture_2d_array<f32>;")
     w("")
     header(w, name, rb)

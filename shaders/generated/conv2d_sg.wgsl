@@ -950,7 +950,7 @@ fn forward_sg_f16(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgro
 // lane fetches one texel per output pixel (4 k at once) and the masks and coordinates are per
 // tap. Any Cin / groups (the packs zero-pad to 4). wid.z = sample x group = the input's layer
 // block; b3 = bias, b4 = out.
-@group(0) @binding(16) var xt: texture_2d_array<f32>;
+// xt (binding 16) is declared in shaders/conv2d.wgsl, which pack_input_tex reads through too.
 @group(0) @binding(17) var wt: texture_2d_array<f32>;
 
 @compute @workgroup_size(8)

@@ -23,31 +23,45 @@ pub(crate) struct PipelineKey {
 pub const TEXTURE_BINDING: u32 = 16;
 pub const STORAGE_TEXTURE_BINDING: u32 = 24;
 
-/// The texture bindings of a dispatch: sampled rgba32float 2-D arrays that the kernel reads with
-/// textureLoad, or one write-only storage texture of that format (the packing kernels).
+/// The texture bindings of a dispatch: `read` sampled rgba32float 2-D arrays that the kernel reads
+/// with textureLoad (bindings TEXTURE_BINDING..), and optionally one write-only storage texture of
+/// that format (STORAGE_TEXTURE_BINDING), which the packing kernels fill. Views are passed in that
+/// order: the sampled ones, then the written one.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
-pub enum TexBindings {
-    #[default]
-    None,
-    Read(u32),
-    Write,
+pub struct TexBindings {
+    pub read: u32,
+    pub write: bool,
 }
 
 impl TexBindings {
-    /// The binding of texture i.
-    pub(crate) fn binding(self, i: u32) -> u32 {
-        match self {
-            TexBindings::Write => STORAGE_TEXTURE_BINDING + i,
-            _ => TEXTURE_BINDING + i,
+    pub const NONE: TexBindings = TexBindings { read: 0, write: false };
+
+    /// The binding and the layout entry type of view i.
+    fn entry(self, i: u32) -> (u32, wgpu::BindingType) {
+        if i < self.read {
+            let ty = wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                view_dimension: wgpu::TextureViewDimension::D2Array,
+                multisampled: false,
+            };
+            (TEXTURE_BINDING + i, ty)
+        } else {
+            let ty = wgpu::BindingType::StorageTexture {
+                access: wgpu::StorageTextureAccess::WriteOnly,
+                format: wgpu::TextureFormat::Rgba32Float,
+                view_dimension: wgpu::TextureViewDimension::D2Array,
+            };
+            (STORAGE_TEXTURE_BINDING, ty)
         }
     }
 
+    /// The binding of view i.
+    pub(crate) fn binding(self, i: u32) -> u32 {
+        self.entry(i).0
+    }
+
     pub(crate) fn count(self) -> u32 {
-        match self {
-            TexBindings::None => 0,
-            TexBindings::Read(n) => n,
-            TexBindings::Write => 1,
-        }
+        self.read + self.write as u32
     }
 }
 
@@ -90,24 +104,8 @@ impl PipelineCache {
                     });
                 }
                 for i in 0..tex.count() {
-                    let ty = match tex {
-                        TexBindings::Write => wgpu::BindingType::StorageTexture {
-                            access: wgpu::StorageTextureAccess::WriteOnly,
-                            format: wgpu::TextureFormat::Rgba32Float,
-                            view_dimension: wgpu::TextureViewDimension::D2Array,
-                        },
-                        _ => wgpu::BindingType::Texture {
-                            sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                            view_dimension: wgpu::TextureViewDimension::D2Array,
-                            multisampled: false,
-                        },
-                    };
-                    entries.push(wgpu::BindGroupLayoutEntry {
-                        binding: tex.binding(i),
-                        visibility: wgpu::ShaderStages::COMPUTE,
-                        ty,
-                        count: None,
-                    });
+                    let (binding, ty) = tex.entry(i);
+                    entries.push(wgpu::BindGroupLayoutEntry { binding, visibility: wgpu::ShaderStages::COMPUTE, ty, count: None });
                 }
                 let bgl =
                     device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("geostereo-bgl"), entries: &entries });

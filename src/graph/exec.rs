@@ -1,7 +1,7 @@
 //! Realizes pending tensors: topological order, pooled outputs, one encoder, one submission.
 //! A node's inputs are released as soon as the node is encoded, so an intermediate whose last
 //! handle was its consumer's input goes back to the pool for the rest of the batch.
-use super::kernel::{BufView, Dispatch, EncodeCtx};
+use super::kernel::{BufView, Dispatch, EncodeCtx, TextureCopy};
 use crate::error::{Error, Result};
 use crate::gpu::{BufKind, Device, PooledBuffer};
 use crate::tensor::{DType, State, Tensor};
@@ -48,7 +48,7 @@ pub(crate) fn execute(dev: &Device, roots: &[&Tensor], reads: &[&Tensor]) -> Res
     let inner = &dev.inner;
     let all: Vec<&Tensor> = roots.iter().chain(reads.iter()).copied().collect();
     let order = schedule(&all);
-    let mut ctx = EncodeCtx { dev: inner.clone(), dispatches: Vec::new(), temps: Vec::new(), textures: Vec::new() };
+    let mut ctx = EncodeCtx { dev: inner.clone(), dispatches: Vec::new(), temps: Vec::new(), textures: Vec::new(), copies: Vec::new() };
     // Consumed as it goes: the schedule's handle on a tensor drops after its node is encoded, so
     // that the tensor's buffer returns to the pool once its last consumer is encoded too.
     for t in order {
@@ -145,6 +145,7 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
         let detail = std::env::var_os("GEOSTEREO_PROFILE_GRID").is_some_and(|v| v == "1");
         for (i, d) in ctx.dispatches.iter().enumerate() {
             let mut enc = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(d.label) });
+            encode_copies(&mut enc, &ctx.copies, i);
             {
                 let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some(d.label), timestamp_writes: None });
                 pass.set_pipeline(&pipes[i]);
@@ -179,6 +180,7 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
         let staging = PooledBuffer::new(inner, n as u64 * 8, BufKind::Staging);
         for (i, d) in ctx.dispatches.iter().enumerate() {
             let timed = (2 * i as u32 + 1) < n;
+            encode_copies(&mut enc, &ctx.copies, i);
             let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor {
                 label: Some(d.label),
                 timestamp_writes: timed.then(|| wgpu::ComputePassTimestampWrites {
@@ -196,8 +198,15 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
         // Profiling only: the query set and resolve buffer are made per execution, not pooled.
         query = Some((qs, resolve, staging, n));
     } else if !ctx.dispatches.is_empty() && !wall {
-        let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("geostereo"), timestamp_writes: None });
+        let desc = wgpu::ComputePassDescriptor { label: Some("geostereo"), timestamp_writes: None };
+        let mut pass = enc.begin_compute_pass(&desc).forget_lifetime();
         for (i, d) in ctx.dispatches.iter().enumerate() {
+            if ctx.copies.iter().any(|c| c.before == i) {
+                // Copies are outside compute passes: this one ends, the next begins after them.
+                drop(pass);
+                encode_copies(&mut enc, &ctx.copies, i);
+                pass = enc.begin_compute_pass(&desc).forget_lifetime();
+            }
             pass.set_pipeline(&pipes[i]);
             pass.set_bind_group(0, &groups[i], &[offsets[i]]);
             pass.dispatch_workgroups(d.groups[0], d.groups[1], d.groups[2]);
@@ -219,6 +228,7 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
     inner.check_errors()?;
     drop(ctx.temps);
     drop(ctx.textures);
+    drop(ctx.copies);
     if stagings.is_empty() && query.is_none() {
         return Ok(Vec::new());
     }
@@ -268,6 +278,29 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
         out.push(v);
     }
     Ok(out)
+}
+
+/// The buffer-to-texture copies recorded before dispatch `i`.
+fn encode_copies(enc: &mut wgpu::CommandEncoder, copies: &[TextureCopy], i: usize) {
+    for c in copies.iter().filter(|c| c.before == i) {
+        enc.copy_buffer_to_texture(
+            wgpu::TexelCopyBufferInfo {
+                buffer: &c.src.buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: c.src.offset,
+                    bytes_per_row: Some(c.bytes_per_row),
+                    rows_per_image: Some(c.size.height),
+                },
+            },
+            wgpu::TexelCopyTextureInfo {
+                texture: &c.texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            c.size,
+        );
+    }
 }
 
 /// A dispatch's row in the profile: label and entry point, with the grid when `detail`

@@ -53,6 +53,15 @@ pub(crate) struct Dispatch {
     pub label: &'static str,
 }
 
+/// A buffer-to-texture copy encoded just before dispatch `before` (`EncodeCtx::copy_to_texture`).
+pub(crate) struct TextureCopy {
+    pub before: usize,
+    pub src: BufView,
+    pub texture: wgpu::Texture,
+    pub bytes_per_row: u32,
+    pub size: wgpu::Extent3d,
+}
+
 /// Collects the dispatches of one execution.
 pub struct EncodeCtx {
     pub(crate) dev: Rc<DeviceInner>,
@@ -60,6 +69,8 @@ pub struct EncodeCtx {
     pub(crate) temps: Vec<PooledBuffer>,
     /// Scratch textures (see `temp_texture`), dropped with the temps after submission.
     pub(crate) textures: Vec<wgpu::Texture>,
+    /// Copies into scratch textures, in order, each before the dispatch it names.
+    pub(crate) copies: Vec<TextureCopy>,
 }
 
 /// Workgroup counts covering `n` invocations of `wg`-sized groups, folded into x and y so that no
@@ -111,7 +122,7 @@ impl EncodeCtx {
         params: &P,
         groups: [u32; 3],
     ) -> Result<()> {
-        self.dispatch_textures(label, entry, constants, buffers, (TexBindings::None, &[]), params, groups)
+        self.dispatch_textures(label, entry, constants, buffers, (TexBindings::NONE, &[]), params, groups)
     }
 
     /// `dispatch` with textures bound from `TEXTURE_BINDING` on (`tex.0` says how: sampled, or
@@ -160,6 +171,35 @@ impl EncodeCtx {
     /// execution is submitted: what a packing kernel writes and the next kernel reads. Check
     /// `texture_fits` first.
     pub fn temp_texture(&mut self, width: usize, height: usize, layers: usize) -> wgpu::TextureView {
+        let t = self.scratch_texture(width, height, layers);
+        t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(wgpu::TextureViewDimension::D2Array), ..Default::default() })
+    }
+
+    /// `src` copied, as it lies, into a scratch rgba32float texture of `width` texels (4 floats
+    /// each) x `height` rows x `layers`, before the next dispatch: a memcpy on lavapipe, where a
+    /// kernel pays a per-lane load for every buffer element. None where the copy's rules (rows of a
+    /// multiple of 256 bytes, a 16-byte aligned start) or the texture limits do not allow it.
+    pub fn copy_to_texture(&mut self, src: &BufView, width: usize, height: usize, layers: usize) -> Option<wgpu::TextureView> {
+        let bytes_per_row = width * 16;
+        let fits = self.texture_fits(width, height, layers) && (width * height * layers * 16) as u64 <= src.size;
+        if !fits || !bytes_per_row.is_multiple_of(256) || !src.offset.is_multiple_of(16) {
+            return None;
+        }
+        let texture = self.scratch_texture(width, height, layers);
+        let view = texture
+            .create_view(&wgpu::TextureViewDescriptor { dimension: Some(wgpu::TextureViewDimension::D2Array), ..Default::default() });
+        let size = wgpu::Extent3d { width: width as u32, height: height as u32, depth_or_array_layers: layers as u32 };
+        self.copies.push(TextureCopy {
+            before: self.dispatches.len(),
+            src: src.clone(),
+            texture,
+            bytes_per_row: bytes_per_row as u32,
+            size,
+        });
+        Some(view)
+    }
+
+    fn scratch_texture(&mut self, width: usize, height: usize, layers: usize) -> wgpu::Texture {
         let t = self.dev.device.create_texture(&wgpu::TextureDescriptor {
             label: Some("geostereo-scratch"),
             size: wgpu::Extent3d { width: width as u32, height: height as u32, depth_or_array_layers: layers as u32 },
@@ -167,12 +207,11 @@ impl EncodeCtx {
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
             format: wgpu::TextureFormat::Rgba32Float,
-            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::STORAGE_BINDING,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::STORAGE_BINDING | wgpu::TextureUsages::COPY_DST,
             view_formats: &[],
         });
-        let v = t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(wgpu::TextureViewDimension::D2Array), ..Default::default() });
-        self.textures.push(t);
-        v
+        self.textures.push(t.clone());
+        t
     }
 
     /// A scratch buffer that lives until this execution is submitted.

@@ -115,10 +115,23 @@ impl Conv2d {
         let xt = ctx.temp_texture(g.x[3], g.x[2], layers);
         let wt = ctx.temp_texture(taps * c4n, cout, 1);
         let params = g.params();
-        let (gx, gy) = (g.x[3].div_ceil(64) as u32, g.x[2] as u32);
-        let write = |t| (TexBindings::Write, [t]);
-        let (kind, views) = write(&xt);
-        ctx.dispatch_textures("conv2d", entries::conv2d::PACK_INPUT, &[], &[&ins[0]], (kind, &views), &params, [gx, gy, layers as u32])?;
+        let write = |t| (TexBindings { read: 0, write: true }, [t]);
+        // The input copied as it lies (a memcpy) and transposed texture to texture where the
+        // copy's rules allow; else packed from the buffer (a per-lane load per element).
+        let whole = g.x[0] * g.x[1];
+        let raw = if g.x[3].is_multiple_of(4) { ctx.copy_to_texture(&ins[0], g.x[3] / 4, g.x[2], whole) } else { None };
+        match raw {
+            Some(raw) => {
+                let grid = [(g.x[3] / 4).div_ceil(64) as u32, g.x[2] as u32, layers as u32];
+                let tex = (TexBindings { read: 1, write: true }, &[&raw, &xt][..]);
+                ctx.dispatch_textures("conv2d", entries::conv2d::PACK_INPUT_TEX, &[], &[&ins[0]], tex, &params, grid)?;
+            }
+            None => {
+                let (kind, views) = write(&xt);
+                let grid = [g.x[3].div_ceil(64) as u32, g.x[2] as u32, layers as u32];
+                ctx.dispatch_textures("conv2d", entries::conv2d::PACK_INPUT, &[], &[&ins[0]], (kind, &views), &params, grid)?;
+            }
+        }
         let (kind, views) = write(&wt);
         let wgrid = [(taps * c4n).div_ceil(64) as u32, cout as u32, 1];
         ctx.dispatch_textures("conv2d", entries::conv2d::PACK_WEIGHT, &[], &[&ins[1]], (kind, &views), &params, wgrid)?;
@@ -126,7 +139,15 @@ impl Conv2d {
         let cout_g = cout / groups;
         let fgrid = [cout_g.div_ceil(TEX_ROWS) as u32, npix.div_ceil(64) as u32, (g.out[0] * groups) as u32];
         let b = [&ins[0], &ins[1], bias, out];
-        ctx.dispatch_textures("conv2d", entries::conv2d::FORWARD_TEX, &c, &b, (TexBindings::Read(2), &[&xt, &wt]), &params, fgrid)?;
+        ctx.dispatch_textures(
+            "conv2d",
+            entries::conv2d::FORWARD_TEX,
+            &c,
+            &b,
+            (TexBindings { read: 2, write: false }, &[&xt, &wt]),
+            &params,
+            fgrid,
+        )?;
         Ok(true)
     }
 }
