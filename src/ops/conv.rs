@@ -93,7 +93,8 @@ struct Conv2d {
 const TEX_ROWS: usize = 16;
 
 impl Conv2d {
-    /// The subgroup implicit GEMM on packed textures (pack_input, pack_weight, forward_tex);
+    /// The subgroup implicit GEMM on packed textures (pack_input or the copy + pack_input_tex,
+    /// pack_weight, forward_tex);
     /// false where the textures or the grid would pass the device's limits.
     fn encode_tex(&self, ctx: &mut EncodeCtx, ins: &[BufView], bias: &BufView, out: &BufView) -> Result<bool> {
         let g = &self.geo;
@@ -101,7 +102,7 @@ impl Conv2d {
         let c4n = g.wt[1].div_ceil(4);
         let (taps, layers, npix) = (g.wt[2] * g.wt[3], g.x[0] * groups * c4n, g.out[2] * g.out[3]);
         let fits = ctx.texture_fits(g.x[3], g.x[2], layers) && ctx.texture_fits(taps * c4n, cout, 1);
-        // Narrow groups (depthwise) would use 1 of the tile's 32 rows: forward_dw does better.
+        // Narrow groups (depthwise) would use 1 of the tile's 16 rows: forward_dw does better.
         if !fits
             || (groups > 1 && cout / groups < 8)
             || g.x[2] > 65535
