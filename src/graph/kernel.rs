@@ -125,8 +125,9 @@ impl EncodeCtx {
         self.dispatch_textures(label, entry, constants, buffers, (TexBindings::NONE, &[]), params, groups)
     }
 
-    /// `dispatch` with textures bound from `TEXTURE_BINDING` on (`tex.0` says how: sampled, or
-    /// one write-only storage texture); the views come from `temp_texture`.
+    /// `dispatch` with textures: `tex.0` counts the sampled ones (bound from `TEXTURE_BINDING`)
+    /// and says whether one written storage texture follows (`STORAGE_TEXTURE_BINDING`); the
+    /// views, in that order, come from `temp_texture` or `copy_to_texture`.
     #[allow(clippy::too_many_arguments)]
     pub fn dispatch_textures<P: bytemuck::Pod>(
         &mut self,
@@ -171,8 +172,7 @@ impl EncodeCtx {
     /// execution is submitted: what a packing kernel writes and the next kernel reads. Check
     /// `texture_fits` first.
     pub fn temp_texture(&mut self, width: usize, height: usize, layers: usize) -> wgpu::TextureView {
-        let t = self.scratch_texture(width, height, layers);
-        t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(wgpu::TextureViewDimension::D2Array), ..Default::default() })
+        array_view(&self.scratch_texture(width, height, layers))
     }
 
     /// `src` copied, as it lies, into a scratch rgba32float texture of `width` texels (4 floats
@@ -186,8 +186,7 @@ impl EncodeCtx {
             return None;
         }
         let texture = self.scratch_texture(width, height, layers);
-        let view = texture
-            .create_view(&wgpu::TextureViewDescriptor { dimension: Some(wgpu::TextureViewDimension::D2Array), ..Default::default() });
+        let view = array_view(&texture);
         let size = wgpu::Extent3d { width: width as u32, height: height as u32, depth_or_array_layers: layers as u32 };
         self.copies.push(TextureCopy {
             before: self.dispatches.len(),
@@ -221,6 +220,11 @@ impl EncodeCtx {
         self.temps.push(b);
         v
     }
+}
+
+/// The whole texture as the 2-D array view every texture kernel binds.
+fn array_view(t: &wgpu::Texture) -> wgpu::TextureView {
+    t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(wgpu::TextureViewDimension::D2Array), ..Default::default() })
 }
 
 /// The error of a backward through a kernel that has none (a gradient kernel: no second order).
