@@ -160,7 +160,13 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         }),
     });
     // Depthwise (the light branch's inverted residuals and MSCA strips): bandwidth-bound.
-    for (k, c, h, w) in [([3, 3], q(96, 8), q(120, 16), q(160, 16)), ([1, 21], q(48, 8), q(120, 16), q(160, 32))] {
+    let dw_cases = [
+        ([3, 3], q(96, 8), q(120, 16), q(160, 16)),
+        ([1, 21], q(48, 8), q(120, 16), q(160, 32)),
+        ([1, 11], q(48, 8), q(120, 16), q(160, 16)),
+        ([11, 1], q(48, 8), q(120, 16), q(160, 16)),
+    ];
+    for (k, c, h, w) in dw_cases {
         v.push(Case {
             name: "conv2d_depthwise",
             shape: format!("(1,{c},{h},{w}) {}x{}", k[0], k[1]),

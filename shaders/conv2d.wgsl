@@ -210,6 +210,120 @@ fn forward_dw(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_
     }
 }
 
+// forward_dw where the rows hold a multiple of 4 floats (W % 4 == 0, OW % 4 == 0) and the taps
+// are one apart along x: the same grid and results, with every load a vec4. lavapipe pays a
+// per-lane loop for each load whatever its width, and runs every instruction of a loop or branch
+// under masks whether or not a lane takes it. Per tap row and output row an invocation loads the
+// aligned vec4s under its 4-pixel window once and slides the window along kx in registers, loads
+// each tap once for its DW_ROWS (= 4, unrolled by hand: indexed local arrays live in memory
+// there) rows and stores vec4s. The cost there follows the floats loaded, vec4s or not: this
+// pays for KW = 1 and KW >= 7 (strips: 11x1 -25 %, 1x11 -20 %, 1x21 -30 % in geostereo-bench),
+// not for 3x3, whose 6-float windows take 3 aligned vec4s (forward_dw keeps those).
+// wv (binding 5) views the input and gv (binding 6) the output as vec4s here (the subgroup
+// kernels of generated/conv2d_sg.wgsl read packed weights and output gradients through them).
+@group(0) @binding(5) var<storage, read_write> wv: array<vec4<f32>>;
+@group(0) @binding(6) var<storage, read_write> gv: array<vec4<f32>>;
+
+// The 4 floats starting `s` (0..3) into the 8 of lo, hi.
+fn shift4(lo: vec4<f32>, hi: vec4<f32>, s: u32) -> vec4<f32> {
+    let v1 = vec4<f32>(lo.yzw, hi.x);
+    let v2 = vec4<f32>(lo.zw, hi.xy);
+    let v3 = vec4<f32>(lo.w, hi.xyz);
+    return select(select(select(v3, v2, s == 2u), v1, s == 1u), lo, s == 0u);
+}
+
+// An invocation's window: it starts at column a4 * 4 + r (r in 0..3), so tap kx lies r + kx
+// floats past vec4 a4 of a row; xbase = the first row of its (sample, channel) plane.
+struct Dw4 { r: u32, a4: i32, w4: i32, xbase: u32, ih0: i32 }
+
+fn dw4_window(ow0: u32, oh0: u32, c: u32, n: u32) -> Dw4 {
+    let s0 = i32(ow0) - i32(p.pw);
+    let r = u32(((s0 % 4) + 4) % 4);
+    return Dw4(r, (s0 - i32(r)) / 4, i32(p.w / 4u), (n * p.cin + c) * p.h, i32(oh0 * p.sh) - i32(p.ph));
+}
+
+// The first vec4 of the input rows of tap row ky for the 4 output rows, and whether each lies in the map.
+struct Dw4Rows { base: vec4<u32>, inside: vec4<bool> }
+
+fn dw4_rows(d: Dw4, ky: u32) -> Dw4Rows {
+    let ih = vec4<i32>(d.ih0 + i32(ky * p.dh)) + vec4<i32>(0, 1, 2, 3) * i32(p.sh);
+    let inside = ih >= vec4<i32>(0) & ih < vec4<i32>(i32(p.h));
+    let base = (vec4<u32>(d.xbase) + vec4<u32>(clamp(ih, vec4<i32>(0), vec4<i32>(i32(p.h) - 1)))) * u32(d.w4);
+    return Dw4Rows(base, inside);
+}
+
+// Vec4 `iv` of the input row starting at vec4 `base`, or zeros off the row or the map.
+fn row4_at(base: u32, iv: i32, w4: i32, inside: bool) -> vec4<f32> {
+    let v = wv[base + u32(clamp(iv, 0, w4 - 1))];
+    return select(vec4<f32>(0.0), v, inside && iv >= 0 && iv < w4);
+}
+
+// Adds the bias and stores the rows of the 4 that exist.
+fn dw4_store(gid: vec3<u32>, oh0: u32, c: u32, n: u32, acc0: vec4<f32>, acc1: vec4<f32>, acc2: vec4<f32>, acc3: vec4<f32>) {
+    var bv = vec4<f32>(0.0);
+    if (HAS_BIAS == 1u) { bv = vec4<f32>(b3[c]); }
+    let ow4 = p.ow / 4u;
+    let o = ((n * p.cout + c) * p.oh + oh0) * ow4 + gid.x;
+    let rows = p.oh - oh0;
+    gv[o] = acc0 + bv;
+    if (rows > 1u) { gv[o + ow4] = acc1 + bv; }
+    if (rows > 2u) { gv[o + 2u * ow4] = acc2 + bv; }
+    if (rows > 3u) { gv[o + 3u * ow4] = acc3 + bv; }
+}
+
+@compute @workgroup_size(8, 8)
+fn forward_dw4(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let ow0 = gid.x * 4u;
+    let oh0 = gid.y * DW_ROWS;
+    if (ow0 >= p.ow || oh0 >= p.oh) { return; }
+    let c = wid.z % p.cout;
+    let n = wid.z / p.cout;
+    let d = dw4_window(ow0, oh0, c, n);
+    // Group j holds the taps r + kx in 4j .. 4j + 3; the last needs its successor only if a tap
+    // lies past its first float.
+    let ngroups = (d.r + p.kw + 3u) / 4u;
+    let last_hi = (d.r + p.kw - 1u) % 4u != 0u;
+    var acc0 = vec4<f32>(0.0);
+    var acc1 = vec4<f32>(0.0);
+    var acc2 = vec4<f32>(0.0);
+    var acc3 = vec4<f32>(0.0);
+    for (var ky = 0u; ky < p.kh; ky++) {
+        let rw = dw4_rows(d, ky);
+        var lo0 = row4_at(rw.base.x, d.a4, d.w4, rw.inside.x);
+        var lo1 = row4_at(rw.base.y, d.a4, d.w4, rw.inside.y);
+        var lo2 = row4_at(rw.base.z, d.a4, d.w4, rw.inside.z);
+        var lo3 = row4_at(rw.base.w, d.a4, d.w4, rw.inside.w);
+        let wrow = (c * p.kh + ky) * p.kw;
+        for (var j = 0u; j < ngroups; j++) {
+            var hi0 = vec4<f32>(0.0);
+            var hi1 = vec4<f32>(0.0);
+            var hi2 = vec4<f32>(0.0);
+            var hi3 = vec4<f32>(0.0);
+            if (j + 1u < ngroups || last_hi) {
+                let iv = d.a4 + i32(j) + 1;
+                hi0 = row4_at(rw.base.x, iv, d.w4, rw.inside.x);
+                hi1 = row4_at(rw.base.y, iv, d.w4, rw.inside.y);
+                hi2 = row4_at(rw.base.z, iv, d.w4, rw.inside.z);
+                hi3 = row4_at(rw.base.w, iv, d.w4, rw.inside.w);
+            }
+            for (var s = 0u; s < 4u; s++) {
+                let kx = i32(4u * j + s) - i32(d.r);
+                if (kx < 0 || kx >= i32(p.kw)) { continue; }
+                let wk = vec4<f32>(b2[wrow + u32(kx)]);
+                acc0 = fma(wk, shift4(lo0, hi0, s), acc0);
+                acc1 = fma(wk, shift4(lo1, hi1, s), acc1);
+                acc2 = fma(wk, shift4(lo2, hi2, s), acc2);
+                acc3 = fma(wk, shift4(lo3, hi3, s), acc3);
+            }
+            lo0 = hi0;
+            lo1 = hi1;
+            lo2 = hi2;
+            lo3 = hi3;
+        }
+    }
+    dw4_store(gid, oh0, c, n, acc0, acc1, acc2, acc3);
+}
+
 // Backward w.r.t. the input: b1 = grad of output, b2 = weight, b4 = grad of input. Each input
 // element gathers the output positions it fed (oh * s - p + k * d == ih), in a fixed order.
 // Grid: folded over N * Cin * H * W.

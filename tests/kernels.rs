@@ -152,6 +152,29 @@ fn conv_against_reference(dev: &geostereo::Device, x: (Vec<usize>, usize), w: (V
     ran
 }
 
+/// Depthwise strips over rows of whole vec4s run forward_dw4 (input gradients too, as convs with
+/// the flipped taps), against PyTorch; a 3x3 one keeps forward_dw.
+#[test]
+fn depthwise_strips_run_on_vec4_rows() {
+    let dev = device();
+    let mut names = Vec::new();
+    let ran = entries_run(&dev, || {
+        for fx in load_fixtures().into_iter().filter(|f| f.name.starts_with("conv2d_dw4_")) {
+            let got = registry::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
+            assert!(worst(&got["output"].data, &fx.output.data, ABS, REL).is_none(), "{}", fx.name);
+            for (k, want) in &fx.grads {
+                assert!(worst(&got[&format!("grad_{k}")].data, &want.data, ABS, REL).is_none(), "{}: grad_{k}", fx.name);
+            }
+            names.push(fx.name);
+        }
+    });
+    assert_eq!(names.len(), 5, "{names:?}");
+    let has = |e: &str| ran.iter().any(|l| l == e);
+    assert!(has("conv2d:forward_dw4") && !has("conv2d:forward_dw"), "{ran:?}");
+    let square = conv_against_reference(&dev, (vec![1, 3, 6, 8], 2), (vec![3, 1, 3, 3], 4), &[("padding", "1"), ("groups", "3")]);
+    assert!(square.iter().any(|l| l == "conv2d:forward_dw") && !square.iter().any(|l| l == "conv2d:forward_dw4"), "{square:?}");
+}
+
 /// Inputs whose rows are whole 256-byte copy rows (W % 64 == 0) are copied into a texture as
 /// they lie and packed texture to texture (pack_input_tex): grouped, with channels per group
 /// not a multiple of 4 (the pack's zero padding), a batch of 2, strided and dilated, against the

@@ -7,7 +7,7 @@
 // input samples it gathers with the zero padding masked. Needs (Cin / groups) KH KW % 4 == 0.
 // wid.x = output-channel tile (fastest, so the pixel tile stays in cache), wid.y = pixel tile,
 // wid.z = sample x group. b1 = input, b2 = weight (read as vec4 through `wv`), b3 = bias, b4 = out.
-@group(0) @binding(5) var<storage, read_write> wv: array<vec4<f32>>;
+// wv (binding 5) is declared in shaders/conv2d.wgsl, whose forward_dw4 reads through it too.
 
 // The 8 input samples of a lane for one k, zero where the tap falls in the padding.
 fn taps(base: vec4<i32>, ohs: vec4<i32>, ows: vec4<i32>, dy: i32, dx: i32, off: i32) -> vec4<f32> {
@@ -1218,7 +1218,7 @@ fn forward_tex(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_
 // them by broadcast; it owns 8 consecutive k and gathers their input taps. The (sample, pixel)
 // range is split into `nchunks` chunks (wid.z = group x chunk) whose partial sums the reduce
 // kernel adds in order. b1 = input, gv = grad output as vec4, b4 = partial (nchunks, weight).
-@group(0) @binding(6) var<storage, read_write> gv: array<vec4<f32>>;
+// gv (binding 6) is declared in shaders/conv2d.wgsl, whose forward_dw4 writes through it too.
 
 // The input samples of one output pixel (oy, ox) for a lane's 4 k, zero in the padding.
 fn taps_k(chan: vec4<i32>, dy: vec4<i32>, dx: vec4<i32>, oy: i32, ox: i32, xb: i32) -> vec4<f32> {
