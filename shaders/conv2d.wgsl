@@ -218,7 +218,7 @@ fn forward_dw(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_
 // each tap once for its DW_ROWS (= 4, unrolled by hand: indexed local arrays live in memory
 // there) rows and stores vec4s. The cost there follows the floats loaded, vec4s or not: this
 // pays for KW = 1 and KW >= 7 (strips: 11x1 -25 %, 1x11 -20 %, 1x21 -30 % in geostereo-bench),
-// not for 3x3, whose 6-float windows take 3 aligned vec4s (forward_dw keeps those).
+// not for 3x3, whose 6-float windows take 3 aligned vec4s (forward_dw3 below does those).
 // wv (binding 5) views the input and gv (binding 6) the output as vec4s here (the subgroup
 // kernels of generated/conv2d_sg.wgsl read packed weights and output gradients through them).
 @group(0) @binding(5) var<storage, read_write> wv: array<vec4<f32>>;
@@ -322,6 +322,91 @@ fn forward_dw4(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup
         }
     }
     dw4_store(gid, oh0, c, n, acc0, acc1, acc2, acc3);
+}
+
+// forward_dw3: the 3x3 depthwise conv with padding 1 and stride 1 (MobileNet blocks, and their
+// input gradients, convs of the same shape) over rows of whole vec4s. An invocation makes 8 x 4
+// outputs from 6 input rows of the 10 floats under them (a float, two vec4s, a float), each
+// loaded once: 2.2 floats loaded per output against forward_dw's 6.75, lavapipe's cost.
+// Grid: x = ceil(OW / 8) / 8, y = ceil(OH / 4) / 8, z = N * C.
+struct Row10 { a: f32, v0: vec4<f32>, v1: vec4<f32>, b: f32 }
+struct Acc8 { lo: vec4<f32>, hi: vec4<f32> }
+
+// Columns ow0 - 1 .. ow0 + 8 of input row ih of the plane starting at float `plane` (zeros
+// outside the map).
+fn row10(plane: u32, ih: i32, ow0: u32) -> Row10 {
+    let inside = ih >= 0 && ih < i32(p.h);
+    let base = plane + u32(clamp(ih, 0, i32(p.h) - 1)) * p.w;
+    let c4 = (base + ow0) / 4u;
+    let last4 = (base + p.w) / 4u - 1u;
+    let a = b1[base + max(ow0, 1u) - 1u];
+    let v0 = wv[c4];
+    let v1 = wv[min(c4 + 1u, last4)];
+    let b = b1[base + min(ow0 + 8u, p.w - 1u)];
+    return Row10(
+        select(0.0, a, inside && ow0 > 0u),
+        select(vec4<f32>(0.0), v0, inside),
+        select(vec4<f32>(0.0), v1, inside && ow0 + 4u < p.w),
+        select(0.0, b, inside && ow0 + 8u < p.w),
+    );
+}
+
+// One tap row (w = its 3 taps) of one input row into the 8 outputs: output ow0 + j reads
+// column ow0 - 1 + j + kx.
+fn taps3(acc: Acc8, r: Row10, w: vec3<f32>) -> Acc8 {
+    let l0 = vec4<f32>(r.a, r.v0.xyz);
+    let h0 = vec4<f32>(r.v0.w, r.v1.xyz);
+    let l2 = vec4<f32>(r.v0.yzw, r.v1.x);
+    let h2 = vec4<f32>(r.v1.yzw, r.b);
+    let lo = fma(vec4<f32>(w.z), l2, fma(vec4<f32>(w.y), r.v0, fma(vec4<f32>(w.x), l0, acc.lo)));
+    let hi = fma(vec4<f32>(w.z), h2, fma(vec4<f32>(w.y), r.v1, fma(vec4<f32>(w.x), h0, acc.hi)));
+    return Acc8(lo, hi);
+}
+
+@compute @workgroup_size(8, 8)
+fn forward_dw3(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let ow0 = gid.x * 8u;
+    let oh0 = gid.y * 4u;
+    if (ow0 >= p.ow || oh0 >= p.oh) { return; }
+    let c = wid.z % p.cout;
+    let n = wid.z / p.cout;
+    let plane = (n * p.cin + c) * p.h * p.w;
+    let wb = c * 9u;
+    let w0 = vec3<f32>(b2[wb], b2[wb + 1u], b2[wb + 2u]);
+    let w1 = vec3<f32>(b2[wb + 3u], b2[wb + 4u], b2[wb + 5u]);
+    let w2 = vec3<f32>(b2[wb + 6u], b2[wb + 7u], b2[wb + 8u]);
+    let ih = i32(oh0) - 1;
+    let r0 = row10(plane, ih, ow0);
+    let r1 = row10(plane, ih + 1, ow0);
+    let r2 = row10(plane, ih + 2, ow0);
+    let r3 = row10(plane, ih + 3, ow0);
+    let r4 = row10(plane, ih + 4, ow0);
+    let r5 = row10(plane, ih + 5, ow0);
+    var bv = vec4<f32>(0.0);
+    if (HAS_BIAS == 1u) { bv = vec4<f32>(b3[c]); }
+    let z = Acc8(bv, bv);
+    let a0 = taps3(taps3(taps3(z, r0, w0), r1, w1), r2, w2);
+    let a1 = taps3(taps3(taps3(z, r1, w0), r2, w1), r3, w2);
+    let a2 = taps3(taps3(taps3(z, r2, w0), r3, w1), r4, w2);
+    let a3 = taps3(taps3(taps3(z, r3, w0), r4, w1), r5, w2);
+    let o = (((n * p.cout + c) * p.oh + oh0) * p.ow + ow0) / 4u;
+    let ow4 = p.ow / 4u;
+    let rows = p.oh - oh0;
+    let hi = ow0 + 4u < p.ow;
+    gv[o] = a0.lo;
+    if (hi) { gv[o + 1u] = a0.hi; }
+    if (rows > 1u) {
+        gv[o + ow4] = a1.lo;
+        if (hi) { gv[o + ow4 + 1u] = a1.hi; }
+    }
+    if (rows > 2u) {
+        gv[o + 2u * ow4] = a2.lo;
+        if (hi) { gv[o + 2u * ow4 + 1u] = a2.hi; }
+    }
+    if (rows > 3u) {
+        gv[o + 3u * ow4] = a3.lo;
+        if (hi) { gv[o + 3u * ow4 + 1u] = a3.hi; }
+    }
 }
 
 // Backward w.r.t. the input: b1 = grad of output, b2 = weight, b4 = grad of input. Each input

@@ -152,27 +152,31 @@ fn conv_against_reference(dev: &geostereo::Device, x: (Vec<usize>, usize), w: (V
     ran
 }
 
-/// Depthwise strips over rows of whole vec4s run forward_dw4 (input gradients too, as convs with
-/// the flipped taps), against PyTorch; a 3x3 one keeps forward_dw.
+/// Depthwise convs over rows of whole vec4s: strips run forward_dw4 and 3x3s with padding 1
+/// forward_dw3 (input gradients too, as convs with the flipped taps), against PyTorch; a 3x3 over
+/// rows of 4 k + 2 floats keeps forward_dw.
 #[test]
-fn depthwise_strips_run_on_vec4_rows() {
+fn depthwise_convs_on_vec4_rows() {
     let dev = device();
-    let mut names = Vec::new();
-    let ran = entries_run(&dev, || {
-        for fx in load_fixtures().into_iter().filter(|f| f.name.starts_with("conv2d_dw4_")) {
-            let got = registry::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
-            assert!(worst(&got["output"].data, &fx.output.data, ABS, REL).is_none(), "{}", fx.name);
-            for (k, want) in &fx.grads {
-                assert!(worst(&got[&format!("grad_{k}")].data, &want.data, ABS, REL).is_none(), "{}: grad_{k}", fx.name);
+    for (prefix, entry, count) in [("conv2d_dw4_", "conv2d:forward_dw4", 5), ("conv2d_dw3_", "conv2d:forward_dw3", 3)] {
+        let mut names = Vec::new();
+        let ran = entries_run(&dev, || {
+            for fx in load_fixtures().into_iter().filter(|f| f.name.starts_with(prefix)) {
+                let got = registry::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, Some(&fx.grad_output)).unwrap();
+                assert!(worst(&got["output"].data, &fx.output.data, ABS, REL).is_none(), "{}", fx.name);
+                for (k, want) in &fx.grads {
+                    assert!(worst(&got[&format!("grad_{k}")].data, &want.data, ABS, REL).is_none(), "{}: grad_{k}", fx.name);
+                }
+                names.push(fx.name);
             }
-            names.push(fx.name);
-        }
-    });
-    assert_eq!(names.len(), 5, "{names:?}");
-    let has = |e: &str| ran.iter().any(|l| l == e);
-    assert!(has("conv2d:forward_dw4") && !has("conv2d:forward_dw"), "{ran:?}");
-    let square = conv_against_reference(&dev, (vec![1, 3, 6, 8], 2), (vec![3, 1, 3, 3], 4), &[("padding", "1"), ("groups", "3")]);
-    assert!(square.iter().any(|l| l == "conv2d:forward_dw") && !square.iter().any(|l| l == "conv2d:forward_dw4"), "{square:?}");
+        });
+        assert_eq!(names.len(), count, "{names:?}");
+        let has = |e: &str| ran.iter().any(|l| l == e);
+        assert!(has(entry) && !has("conv2d:forward_dw"), "{ran:?}");
+    }
+    let odd = conv_against_reference(&dev, (vec![1, 3, 6, 10], 2), (vec![3, 1, 3, 3], 4), &[("padding", "1"), ("groups", "3")]);
+    let vec4_kernel = |l: &String| l == "conv2d:forward_dw3" || l == "conv2d:forward_dw4";
+    assert!(odd.iter().any(|l| l == "conv2d:forward_dw") && !odd.iter().any(vec4_kernel), "{odd:?}");
 }
 
 /// Inputs whose rows are whole 256-byte copy rows (W % 64 == 0) are copied into a texture as

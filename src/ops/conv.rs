@@ -201,8 +201,16 @@ impl Kernel for Conv2d {
         if g.spec.groups == g.x[1] && g.wt[0] == g.x[1] && g.spec.stride[1] == 1 && g.out[0] * g.wt[0] <= 65535 {
             // Depthwise: 4 output rows per invocation (DW_ROWS in the shader), 8 x 8 invocations.
             let dw = [groups[0], (g.out[2].div_ceil(4) as u32).div_ceil(8), (g.out[0] * g.wt[0]) as u32];
+            let vec4_rows = g.x[3].is_multiple_of(4) && g.out[3].is_multiple_of(4);
+            let s = &g.spec;
+            if vec4_rows && g.wt[2..] == [3, 3] && s.padding == [1, 1] && s.stride == [1, 1] && s.dilation == [1, 1] {
+                // 8 x 4 outputs per invocation, 8 x 8 invocations.
+                let grid = [(g.out[3].div_ceil(8) as u32).div_ceil(8), dw[1], dw[2]];
+                let b = [&ins[0], &ins[1], bias, out, &ins[0], out];
+                return ctx.dispatch("conv2d", entries::conv2d::FORWARD_DW3, &c, &b, &g.params(), grid);
+            }
             let strip = g.wt[3] == 1 || g.wt[3] >= 7;
-            if strip && g.x[3].is_multiple_of(4) && g.out[3].is_multiple_of(4) && g.spec.dilation[1] == 1 {
+            if strip && vec4_rows && s.dilation[1] == 1 {
                 // Rows of whole vec4s: forward_dw4 reads and writes them through vec4 views.
                 let b = [&ins[0], &ins[1], bias, out, &ins[0], out];
                 return ctx.dispatch("conv2d", entries::conv2d::FORWARD_DW4, &c, &b, &g.params(), dw);
