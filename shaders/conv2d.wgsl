@@ -351,6 +351,15 @@ fn row10(plane: u32, ih: i32, ow0: u32) -> Row10 {
     );
 }
 
+// The 6 input rows under output rows oh0 .. oh0 + 3 (padding 1).
+struct Rows6 { r0: Row10, r1: Row10, r2: Row10, r3: Row10, r4: Row10, r5: Row10 }
+
+fn rows6(plane: u32, oh0: u32, ow0: u32) -> Rows6 {
+    let ih = i32(oh0) - 1;
+    return Rows6(row10(plane, ih, ow0), row10(plane, ih + 1, ow0), row10(plane, ih + 2, ow0), row10(plane, ih + 3, ow0),
+        row10(plane, ih + 4, ow0), row10(plane, ih + 5, ow0));
+}
+
 // One tap row (w = its 3 taps) of one input row into the 8 outputs: output ow0 + j reads
 // column ow0 - 1 + j + kx.
 fn taps3(acc: Acc8, r: Row10, w: vec3<f32>) -> Acc8 {
@@ -375,20 +384,14 @@ fn forward_dw3(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup
     let w0 = vec3<f32>(b2[wb], b2[wb + 1u], b2[wb + 2u]);
     let w1 = vec3<f32>(b2[wb + 3u], b2[wb + 4u], b2[wb + 5u]);
     let w2 = vec3<f32>(b2[wb + 6u], b2[wb + 7u], b2[wb + 8u]);
-    let ih = i32(oh0) - 1;
-    let r0 = row10(plane, ih, ow0);
-    let r1 = row10(plane, ih + 1, ow0);
-    let r2 = row10(plane, ih + 2, ow0);
-    let r3 = row10(plane, ih + 3, ow0);
-    let r4 = row10(plane, ih + 4, ow0);
-    let r5 = row10(plane, ih + 5, ow0);
+    let r = rows6(plane, oh0, ow0);
     var bv = vec4<f32>(0.0);
     if (HAS_BIAS == 1u) { bv = vec4<f32>(b3[c]); }
     let z = Acc8(bv, bv);
-    let a0 = taps3(taps3(taps3(z, r0, w0), r1, w1), r2, w2);
-    let a1 = taps3(taps3(taps3(z, r1, w0), r2, w1), r3, w2);
-    let a2 = taps3(taps3(taps3(z, r2, w0), r3, w1), r4, w2);
-    let a3 = taps3(taps3(taps3(z, r3, w0), r4, w1), r5, w2);
+    let a0 = taps3(taps3(taps3(z, r.r0, w0), r.r1, w1), r.r2, w2);
+    let a1 = taps3(taps3(taps3(z, r.r1, w0), r.r2, w1), r.r3, w2);
+    let a2 = taps3(taps3(taps3(z, r.r2, w0), r.r3, w1), r.r4, w2);
+    let a3 = taps3(taps3(taps3(z, r.r3, w0), r.r4, w1), r.r5, w2);
     let o = (((n * p.cout + c) * p.oh + oh0) * p.ow + ow0) / 4u;
     let ow4 = p.ow / 4u;
     let rows = p.oh - oh0;
@@ -478,6 +481,58 @@ fn backward_weight(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
         }
     }
     b4[i] = acc;
+}
+
+// backward_weight_dw3: the weight gradient of forward_dw3's convs. An invocation takes
+// forward_dw3's 8 x 4 outputs of one channel, loads their output gradients (two vec4s a row) and
+// the 6 input rows under them once, and writes its 9 sums to its own chunk of b4 = partial sums
+// (N * nx * ny chunks, weight numel; nx x ny = the grid's invocations per plane, those past the
+// map writing zeros), which the reduce kernel adds in a fixed order. b1 = input (row10's scalars),
+// wv = input and gv = output gradient as vec4s. Grid: forward_dw3's.
+fn grad8(o: u32, row_ok: bool, hi: bool) -> Acc8 {
+    let last = arrayLength(&gv) - 1u;
+    return Acc8(select(vec4<f32>(0.0), gv[min(o, last)], row_ok), select(vec4<f32>(0.0), gv[min(o + 1u, last)], row_ok && hi));
+}
+
+// The 3 taps (kx) of one output-gradient row against one input row: sum_j g[j] x[ow0 - 1 + j + kx].
+fn wtaps3(g: Acc8, r: Row10) -> vec3<f32> {
+    let t0 = dot(g.lo, vec4<f32>(r.a, r.v0.xyz)) + dot(g.hi, vec4<f32>(r.v0.w, r.v1.xyz));
+    let t1 = dot(g.lo, r.v0) + dot(g.hi, r.v1);
+    let t2 = dot(g.lo, vec4<f32>(r.v0.yzw, r.v1.x)) + dot(g.hi, vec4<f32>(r.v1.yzw, r.b));
+    return vec3<f32>(t0, t1, t2);
+}
+
+@compute @workgroup_size(8, 8)
+fn backward_weight_dw3(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let ow0 = gid.x * 8u;
+    let oh0 = gid.y * 4u;
+    let c = wid.z % p.cout;
+    let n = wid.z / p.cout;
+    let inside = ow0 < p.ow && oh0 < p.oh;
+    let plane = (n * p.cin + c) * p.h * p.w;
+    let r = rows6(plane, oh0, ow0);
+    let ow4 = p.ow / 4u;
+    let o = (((n * p.cout + c) * p.oh + oh0) * p.ow + ow0) / 4u;
+    let hi = ow0 + 4u < p.ow;
+    let g0 = grad8(o, inside, hi);
+    let g1 = grad8(o + ow4, inside && oh0 + 1u < p.oh, hi);
+    let g2 = grad8(o + 2u * ow4, inside && oh0 + 2u < p.oh, hi);
+    let g3 = grad8(o + 3u * ow4, inside && oh0 + 3u < p.oh, hi);
+    let t0 = wtaps3(g0, r.r0) + wtaps3(g1, r.r1) + wtaps3(g2, r.r2) + wtaps3(g3, r.r3);
+    let t1 = wtaps3(g0, r.r1) + wtaps3(g1, r.r2) + wtaps3(g2, r.r3) + wtaps3(g3, r.r4);
+    let t2 = wtaps3(g0, r.r2) + wtaps3(g1, r.r3) + wtaps3(g2, r.r4) + wtaps3(g3, r.r5);
+    let nx = nwg.x * 8u;
+    let ny = nwg.y * 8u;
+    let base = ((n * ny + gid.y) * nx + gid.x) * p.cout * 9u + c * 9u;
+    b4[base] = t0.x;
+    b4[base + 1u] = t0.y;
+    b4[base + 2u] = t0.z;
+    b4[base + 3u] = t1.x;
+    b4[base + 4u] = t1.y;
+    b4[base + 5u] = t1.z;
+    b4[base + 6u] = t2.x;
+    b4[base + 7u] = t2.y;
+    b4[base + 8u] = t2.z;
 }
 
 // The output gradient spread out for a strided conv's input gradient: b1 = (N, Cout, OH, OW),

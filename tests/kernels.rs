@@ -153,12 +153,13 @@ fn conv_against_reference(dev: &geostereo::Device, x: (Vec<usize>, usize), w: (V
 }
 
 /// Depthwise convs over rows of whole vec4s: strips run forward_dw4 and 3x3s with padding 1
-/// forward_dw3 (input gradients too, as convs with the flipped taps), against PyTorch; a 3x3 over
-/// rows of 4 k + 2 floats keeps forward_dw.
+/// forward_dw3 (input gradients too, as convs with the flipped taps) and backward_weight_dw3,
+/// against PyTorch; a 3x3 over rows of 4 k + 2 floats keeps forward_dw.
 #[test]
 fn depthwise_convs_on_vec4_rows() {
     let dev = device();
-    for (prefix, entry, count) in [("conv2d_dw4_", "conv2d:forward_dw4", 5), ("conv2d_dw3_", "conv2d:forward_dw3", 3)] {
+    let dw3 = ["conv2d:forward_dw3", "conv2d_backward_weight:backward_weight_dw3"];
+    for (prefix, want, count) in [("conv2d_dw4_", &["conv2d:forward_dw4"][..], 5), ("conv2d_dw3_", &dw3[..], 3)] {
         let mut names = Vec::new();
         let ran = entries_run(&dev, || {
             for fx in load_fixtures().into_iter().filter(|f| f.name.starts_with(prefix)) {
@@ -172,7 +173,7 @@ fn depthwise_convs_on_vec4_rows() {
         });
         assert_eq!(names.len(), count, "{names:?}");
         let has = |e: &str| ran.iter().any(|l| l == e);
-        assert!(has(entry) && !has("conv2d:forward_dw"), "{ran:?}");
+        assert!(want.iter().all(|e| has(e)) && !has("conv2d:forward_dw"), "{ran:?}");
     }
     let odd = conv_against_reference(&dev, (vec![1, 3, 6, 10], 2), (vec![3, 1, 3, 3], 4), &[("padding", "1"), ("groups", "3")]);
     let vec4_kernel = |l: &String| l == "conv2d:forward_dw3" || l == "conv2d:forward_dw4";

@@ -201,16 +201,13 @@ impl Kernel for Conv2d {
         if g.spec.groups == g.x[1] && g.wt[0] == g.x[1] && g.spec.stride[1] == 1 && g.out[0] * g.wt[0] <= 65535 {
             // Depthwise: 4 output rows per invocation (DW_ROWS in the shader), 8 x 8 invocations.
             let dw = [groups[0], (g.out[2].div_ceil(4) as u32).div_ceil(8), (g.out[0] * g.wt[0]) as u32];
-            let vec4_rows = g.x[3].is_multiple_of(4) && g.out[3].is_multiple_of(4);
-            let s = &g.spec;
-            if vec4_rows && g.wt[2..] == [3, 3] && s.padding == [1, 1] && s.stride == [1, 1] && s.dilation == [1, 1] {
-                // 8 x 4 outputs per invocation, 8 x 8 invocations.
-                let grid = [(g.out[3].div_ceil(8) as u32).div_ceil(8), dw[1], dw[2]];
+            if dw3_applies(g) {
+                let (gx, gy) = dw3_groups(g);
                 let b = [&ins[0], &ins[1], bias, out, &ins[0], out];
-                return ctx.dispatch("conv2d", entries::conv2d::FORWARD_DW3, &c, &b, &g.params(), grid);
+                return ctx.dispatch("conv2d", entries::conv2d::FORWARD_DW3, &c, &b, &g.params(), [gx, gy, dw[2]]);
             }
             let strip = g.wt[3] == 1 || g.wt[3] >= 7;
-            if strip && vec4_rows && s.dilation[1] == 1 {
+            if strip && vec4_rows(g) && g.spec.dilation[1] == 1 {
                 // Rows of whole vec4s: forward_dw4 reads and writes them through vec4 views.
                 let b = [&ins[0], &ins[1], bias, out, &ins[0], out];
                 return ctx.dispatch("conv2d", entries::conv2d::FORWARD_DW4, &c, &b, &g.params(), dw);
@@ -304,12 +301,39 @@ impl Kernel for Spread {
 
 /// The weight gradient of the conv2d `g` from its output gradient and input: the chunked
 /// backward-weight kernel, then an ordered sum over the chunks.
+/// Input and output rows of whole vec4s (the depthwise vec4 kernels' views).
+fn vec4_rows(g: &Geo) -> bool {
+    g.x[3].is_multiple_of(4) && g.out[3].is_multiple_of(4)
+}
+
+/// forward_dw3 and backward_weight_dw3: depthwise 3x3, padding 1, stride 1, over vec4 rows.
+fn dw3_applies(g: &Geo) -> bool {
+    let s = &g.spec;
+    let depthwise = s.groups == g.x[1] && g.wt[0] == g.x[1] && g.out[0] * g.wt[0] <= 65535;
+    depthwise && vec4_rows(g) && g.wt[2..] == [3, 3] && s.padding == [1, 1] && s.stride == [1, 1] && s.dilation == [1, 1]
+}
+
+/// forward_dw3's workgroups along x and y: 8 x 8 invocations of 8 x 4 outputs.
+fn dw3_groups(g: &Geo) -> (u32, u32) {
+    ((g.out[3].div_ceil(8) as u32).div_ceil(8), (g.out[2].div_ceil(4) as u32).div_ceil(8))
+}
+
 fn weight_grad(g: &Geo, simd: bool, grad: &Tensor, input: &Tensor) -> Result<Tensor> {
     let wn: usize = g.wt.iter().product();
     let npix = g.out[2] * g.out[3];
     let kd = g.wt[1] * g.wt[2] * g.wt[3];
-    let fast = ConvBackwardWeight::use_sg(g, simd);
-    let (chunk, nchunks) = if fast {
+    let kind = if dw3_applies(g) {
+        WeightKernel::Dw3
+    } else if ConvBackwardWeight::use_sg(g, simd) {
+        WeightKernel::Sg
+    } else {
+        WeightKernel::Direct
+    };
+    let (chunk, nchunks) = if kind == WeightKernel::Dw3 {
+        // One chunk per invocation of forward_dw3's grid.
+        let (gx, gy) = dw3_groups(g);
+        (1, g.out[0] * (gx * 8 * gy * 8) as usize)
+    } else if kind == WeightKernel::Sg {
         // GEMM tiles of 32 x 64; split the (sample, pixel / 4) range so that >= 16 workgroups run.
         let tiles = (g.wt[0] / g.spec.groups).div_ceil(32) * kd.div_ceil(64) * g.spec.groups;
         let total = g.out[0] * npix / 4;
@@ -322,7 +346,7 @@ fn weight_grad(g: &Geo, simd: bool, grad: &Tensor, input: &Tensor) -> Result<Ten
         let chunk = rows.div_ceil(nchunks);
         (chunk, rows.div_ceil(chunk.max(1)).max(1))
     };
-    let k = ConvBackwardWeight { geo: g.clone(), chunk, nchunks, fast };
+    let k = ConvBackwardWeight { geo: g.clone(), chunk, nchunks, kind };
     let partial = Tensor::record(Rc::new(k), vec![grad.clone(), input.clone()], vec![nchunks, wn])?;
     partial.sum_dims(&[0], false)?.reshape(&g.wt)
 }
@@ -349,11 +373,19 @@ impl Kernel for ConvBackwardData {
     }
 }
 
+/// The weight-gradient kernels: the direct one, the subgroup implicit GEMM, the depthwise 3x3.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum WeightKernel {
+    Direct,
+    Sg,
+    Dw3,
+}
+
 struct ConvBackwardWeight {
     geo: Geo,
     chunk: usize,
     nchunks: usize,
-    fast: bool,
+    kind: WeightKernel,
 }
 
 impl ConvBackwardWeight {
@@ -374,7 +406,13 @@ impl Kernel for ConvBackwardWeight {
         let wn: usize = self.geo.wt.iter().product();
         let p = Params { chunk: self.chunk as u32, nchunks: self.nchunks as u32, ..self.geo.params() };
         let dummy = ctx.temp(16);
-        if self.fast {
+        if self.kind == WeightKernel::Dw3 {
+            let g = &self.geo;
+            let (gx, gy) = dw3_groups(g);
+            let bufs = [&ins[1], &dummy, &dummy, out, &ins[1], &ins[0]];
+            return ctx.dispatch(self.name(), entries::conv2d::BACKWARD_WEIGHT_DW3, &[], &bufs, &p, [gx, gy, (g.out[0] * g.wt[0]) as u32]);
+        }
+        if self.kind == WeightKernel::Sg {
             let g = &self.geo;
             let kd = g.wt[1] * g.wt[2] * g.wt[3];
             let gv = ins[0].padded16();
