@@ -2,6 +2,8 @@
 // moment state stays one (2, n) tensor [m; v] without copies:
 //   adamw_moments: (grad, state, scale) -> state'   with g = grad * scale[0] (gradient clipping)
 //   adamw_param:   (param, state')      -> param'
+// and gradient clipping's sum of squares, one dispatch per parameter:
+//   grad_sq_sum:   (grad, total)        -> total + sum(grad^2)
 // An optimizer step is not differentiated: there is no backward entry point.
 struct OptimP {
     n: u32, pad0: u32, pad1: u32, pad2: u32,
@@ -34,4 +36,24 @@ fn adamw_param(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workg
     let x = b1[e] * (1.0 - p.lr_wd);
     let denom = sqrt(b2[p.n + e]) / p.bc2_sqrt + p.eps;
     b3[e] = x - p.step_size * b2[e] / denom;
+}
+
+// b1 = grad (n), b2 = the running total (1 element), b3 = b2 + sum of b1^2. One workgroup: lane l
+// sums elements l, l + 64, ..., then a tree over the lanes; the order is fixed.
+var<workgroup> sq_part: array<f32, 64>;
+
+@compute @workgroup_size(64)
+fn grad_sq_sum(@builtin(local_invocation_index) l: u32) {
+    var acc = 0.0;
+    for (var e = l; e < p.n; e += 64u) {
+        let g = b1[e];
+        acc = fma(g, g, acc);
+    }
+    sq_part[l] = acc;
+    workgroupBarrier();
+    for (var s = 32u; s > 0u; s = s / 2u) {
+        if (l < s) { sq_part[l] += sq_part[l + s]; }
+        workgroupBarrier();
+    }
+    if (l == 0u) { b3[0] = b2[0] + sq_part[0]; }
 }

@@ -110,6 +110,28 @@ fn adamw_and_clip_grad_norm_match_pytorch() {
     }
 }
 
+/// clip_grad_norm over gradients longer than its kernel's 64 lanes (and not a multiple of them)
+/// and shorter, against the f64 norm of the same values.
+#[test]
+fn clip_grad_norm_sums_long_gradients() {
+    let dev = device();
+    let vals = |n: usize, k: usize| (0..n).map(|i| ((i * 37 + k) % 101) as f32 / 25.0 - 2.0).collect::<Vec<f32>>();
+    let (ga, gb) = (vals(1000, 1), vals(3, 2));
+    let mut params = Params::default();
+    params.set("a", Tensor::zeros(&dev, &[10, 100]).unwrap().requires_grad_(true));
+    params.set("b", Tensor::zeros(&dev, &[3]).unwrap().requires_grad_(true));
+    let ta = Tensor::from_slice(&dev, &ga, &[10, 100]).unwrap();
+    let tb = Tensor::from_slice(&dev, &gb, &[3]).unwrap();
+    // sum(p * g) has gradient g.
+    let la = params.get("a").unwrap().mul(&ta).unwrap().sum().unwrap();
+    la.add(&params.get("b").unwrap().mul(&tb).unwrap().sum().unwrap()).unwrap().backward().unwrap();
+    let (norm, scale) = clip_grad_norm(&params, 1.0).unwrap().unwrap();
+    let v = dev.read(&[&norm, &scale]).unwrap();
+    let want = ga.iter().chain(&gb).map(|&x| x as f64 * x as f64).sum::<f64>().sqrt();
+    assert!((v[0][0] as f64 - want).abs() <= 1e-5 * want, "norm {} vs {want}", v[0][0]);
+    assert!((v[1][0] as f64 - 1.0 / (want + 1e-6)).abs() <= 1e-5 / want, "scale {} vs {}", v[1][0], 1.0 / want);
+}
+
 #[test]
 fn the_weights_format_lists_and_configs_match_the_code() {
     for branch in ["light", "foundation"] {

@@ -108,15 +108,17 @@ pub fn clip_grad_norm(params: &Params, max_norm: f32) -> Result<Option<(Tensor, 
     let Some(first) = grads.first() else { return Ok(None) };
     let dev = first.device().clone();
     dev.no_grad(|| {
-        let mut total: Option<Tensor> = None;
+        // One dispatch per gradient (not pow, sum and add: clipping was a third of a small
+        // model's dispatches).
+        let mut total = Tensor::scalar(&dev, 0.0)?;
         for g in &grads {
-            let s = g.pow_scalar(2.0)?.sum()?;
-            total = Some(match total {
-                Some(t) => t.add(&s)?,
-                None => s,
-            });
+            let n = g.numel();
+            let p = OptimP { n: n as u32, ..Default::default() };
+            total = Launch::new("grad_norm", entries::optim::GRAD_SQ_SUM, p, n)
+                .with_grid([1, 1, 1])
+                .record(vec![g.reshape(&[n])?, total], vec![])?;
         }
-        let norm = total.expect("at least one gradient").sqrt()?;
+        let norm = total.sqrt()?;
         let scale = norm.add_scalar(1e-6)?.pow_scalar(-1.0)?.mul_scalar(max_norm)?.clamp(None, Some(1.0))?;
         Ok(Some((norm, scale)))
     })
