@@ -16,13 +16,8 @@ struct P {
 @group(0) @binding(1) var<storage, read_write> b1: array<f32>;
 @group(0) @binding(2) var<storage, read_write> b2: array<f32>;
 
-// b1 = input, b2 = output (n = outputs x nchunks)
-@compute @workgroup_size(64)
-fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let id = lin_id(gid, nwg, 64u);
-    if (id >= p.n) { return; }
-    let o = id / p.nchunks;
-    let c = id % p.nchunks;
+// The first input element of output o.
+fn kept_base(o: u32) -> u32 {
     var rem = o;
     var base = 0u;
     for (var k = i32(p.rank_k) - 1; k >= 0; k--) {
@@ -30,6 +25,17 @@ fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroup
         base += (rem % d) * at8(p.kstride, u32(k));
         rem = rem / d;
     }
+    return base;
+}
+
+// b1 = input, b2 = output (n = outputs x nchunks)
+@compute @workgroup_size(64)
+fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let id = lin_id(gid, nwg, 64u);
+    if (id >= p.n) { return; }
+    let o = id / p.nchunks;
+    let c = id % p.nchunks;
+    let base = kept_base(o);
     let r0 = c * p.chunk;
     let r1 = min(p.count, r0 + p.chunk);
     var acc = select(0.0, -3.4028235e38, OP == 1u);
@@ -68,4 +74,29 @@ fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroup
     }
     if (OP == 0u) { acc *= p.scale; }
     b2[id] = acc;
+}
+
+// `forward` where each output's reduced range is one contiguous run (rank_r 1, stride 1) and
+// count, chunk and the kept strides are multiples of 4: the same chunks read as vec4s through
+// b3 (the input's vec4 view; lavapipe pays per load, whatever its width), as 4 running results
+// combined in a fixed order at the end.
+@group(0) @binding(3) var<storage, read_write> b3: array<vec4<f32>>;
+
+@compute @workgroup_size(64)
+fn forward_vec4(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let id = lin_id(gid, nwg, 64u);
+    if (id >= p.n) { return; }
+    let o = id / p.nchunks;
+    let c = id % p.nchunks;
+    let base = kept_base(o);
+    let r0 = c * p.chunk;
+    let r1 = min(p.count, r0 + p.chunk);
+    var acc = vec4<f32>(select(0.0, -3.4028235e38, OP == 1u));
+    for (var r = r0; r < r1; r += 4u) {
+        let v = b3[(base + r) / 4u];
+        if (OP == 1u) { acc = max(acc, v); } else { acc += v; }
+    }
+    var res = (acc.x + acc.y) + (acc.z + acc.w);
+    if (OP == 1u) { res = max(max(acc.x, acc.y), max(acc.z, acc.w)); } else { res *= p.scale; }
+    b2[id] = res;
 }

@@ -180,6 +180,29 @@ fn depthwise_convs_on_vec4_rows() {
     assert!(odd.iter().any(|l| l == "conv2d:forward_dw") && !odd.iter().any(vec4_kernel), "{odd:?}");
 }
 
+/// Reductions over one contiguous run per output in whole vec4s (a full sum, long chunked ones,
+/// long rows) read vec4s (forward_vec4), against PyTorch; a strided one keeps forward.
+#[test]
+fn contiguous_reductions_read_vec4s() {
+    let dev = device();
+    for (names, entry) in [
+        (&["sum_all_4x6", "sum_long_5000", "sum_long_rows_2x4500", "mean_long_5000", "amax_long_rows_2x4500"][..], "forward_vec4"),
+        (&["sum_d1_3x5x7", "mean_d02_keep_3x5x7"][..], "forward"),
+    ] {
+        let fixtures: Vec<_> = load_fixtures().into_iter().filter(|f| names.contains(&f.name.as_str())).collect();
+        assert_eq!(fixtures.len(), names.len());
+        for fx in fixtures {
+            let ran = entries_run(&dev, || {
+                let got = registry::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, None).unwrap();
+                assert!(worst(&got["output"].data, &fx.output.data, ABS, REL).is_none(), "{}", fx.name);
+            });
+            // (A chunked reduction's second pass adds the chunks' results on `forward`.)
+            let vec4 = ran.iter().any(|l| l.ends_with(":forward_vec4"));
+            assert_eq!(vec4, entry == "forward_vec4", "{}: {ran:?}", fx.name);
+        }
+    }
+}
+
 /// Inputs whose rows are whole 256-byte copy rows (W % 64 == 0) are copied into a texture as
 /// they lie and packed texture to texture (pack_input_tex): grouped, with channels per group
 /// not a multiple of 4 (the pack's zero padding), a batch of 2, strided and dilated, against the

@@ -97,13 +97,28 @@ impl Kernel for Reduce {
             rstride: rt,
             ..Default::default()
         };
+        // One contiguous run per output, in whole vec4s: forward_vec4 reads the input's vec4 view.
+        let vec4 = red.len() == 1
+            && red[0].1 == 1
+            && count.is_multiple_of(4)
+            && kept.iter().all(|k| k.1.is_multiple_of(4))
+            && ins[0].offset.is_multiple_of(16);
+        let first = |ctx: &mut EncodeCtx, p: &Params, dst: &BufView| {
+            let g = grid(p.n as u64, 64);
+            if vec4 {
+                let v = ins[0].padded16();
+                ctx.dispatch(self.name(), entries::reduce::FORWARD_VEC4, &opc, &[&ins[0], dst, &v], p, g)
+            } else {
+                ctx.dispatch(self.name(), entries::reduce::FORWARD, &opc, &[&ins[0], dst], p, g)
+            }
+        };
         if nchunks == 1 {
             let p = Params { n: n_out as u32, chunk: chunk as u32, nchunks: 1, scale: self.scale, ..base };
-            return ctx.dispatch(self.name(), entries::reduce::FORWARD, &opc, &[&ins[0], out], &p, grid(n_out as u64, 64));
+            return first(ctx, &p, out);
         }
         let partial = ctx.temp((n_out * nchunks * 4) as u64);
         let p1 = Params { n: (n_out * nchunks) as u32, chunk: chunk as u32, nchunks: nchunks as u32, scale: 1.0, ..base };
-        ctx.dispatch(self.name(), entries::reduce::FORWARD, &opc, &[&ins[0], &partial], &p1, grid((n_out * nchunks) as u64, 64))?;
+        first(ctx, &p1, &partial)?;
         let (ks2, kt2) = split(&[(n_out, nchunks)]);
         let (rs2, rt2) = split(&[(nchunks, 1)]);
         let p2 = Params {
