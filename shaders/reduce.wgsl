@@ -16,6 +16,13 @@ struct P {
 @group(0) @binding(1) var<storage, read_write> b1: array<f32>;
 @group(0) @binding(2) var<storage, read_write> b2: array<f32>;
 
+// Invocation id's chunk: (its output's first input element, the chunk's reduced range r0 .. r1).
+fn chunk_of(id: u32) -> vec3<u32> {
+    let c = id % p.nchunks;
+    let r0 = c * p.chunk;
+    return vec3<u32>(kept_base(id / p.nchunks), r0, min(p.count, r0 + p.chunk));
+}
+
 // The first input element of output o.
 fn kept_base(o: u32) -> u32 {
     var rem = o;
@@ -33,11 +40,10 @@ fn kept_base(o: u32) -> u32 {
 fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let id = lin_id(gid, nwg, 64u);
     if (id >= p.n) { return; }
-    let o = id / p.nchunks;
-    let c = id % p.nchunks;
-    let base = kept_base(o);
-    let r0 = c * p.chunk;
-    let r1 = min(p.count, r0 + p.chunk);
+    let ch = chunk_of(id);
+    let base = ch.x;
+    let r0 = ch.y;
+    let r1 = ch.z;
     var acc = select(0.0, -3.4028235e38, OP == 1u);
     if (p.rank_r == 1u) {
         let s = at8(p.rstride, 0u);
@@ -86,11 +92,10 @@ fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroup
 fn forward_vec4(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let id = lin_id(gid, nwg, 64u);
     if (id >= p.n) { return; }
-    let o = id / p.nchunks;
-    let c = id % p.nchunks;
-    let base = kept_base(o);
-    let r0 = c * p.chunk;
-    let r1 = min(p.count, r0 + p.chunk);
+    let ch = chunk_of(id);
+    let base = ch.x;
+    let r0 = ch.y;
+    let r1 = ch.z;
     var acc = vec4<f32>(select(0.0, -3.4028235e38, OP == 1u));
     for (var r = r0; r < r1; r += 4u) {
         let v = b3[(base + r) / 4u];
