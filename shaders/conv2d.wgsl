@@ -258,6 +258,14 @@ fn row4_at(base: u32, iv: i32, w4: i32, inside: bool) -> vec4<f32> {
     return select(vec4<f32>(0.0), v, inside && iv >= 0 && iv < w4);
 }
 
+// Vec4 `iv` of the 4 rows of `rw`.
+struct Win4 { q0: vec4<f32>, q1: vec4<f32>, q2: vec4<f32>, q3: vec4<f32> }
+
+fn win4_at(rw: Dw4Rows, d: Dw4, iv: i32) -> Win4 {
+    return Win4(row4_at(rw.base.x, iv, d.w4, rw.inside.x), row4_at(rw.base.y, iv, d.w4, rw.inside.y),
+        row4_at(rw.base.z, iv, d.w4, rw.inside.z), row4_at(rw.base.w, iv, d.w4, rw.inside.w));
+}
+
 // Adds the bias and stores the rows of the 4 that exist.
 fn dw4_store(gid: vec3<u32>, oh0: u32, c: u32, n: u32, acc0: vec4<f32>, acc1: vec4<f32>, acc2: vec4<f32>, acc3: vec4<f32>) {
     var bv = vec4<f32>(0.0);
@@ -289,36 +297,21 @@ fn forward_dw4(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup
     var acc3 = vec4<f32>(0.0);
     for (var ky = 0u; ky < p.kh; ky++) {
         let rw = dw4_rows(d, ky);
-        var lo0 = row4_at(rw.base.x, d.a4, d.w4, rw.inside.x);
-        var lo1 = row4_at(rw.base.y, d.a4, d.w4, rw.inside.y);
-        var lo2 = row4_at(rw.base.z, d.a4, d.w4, rw.inside.z);
-        var lo3 = row4_at(rw.base.w, d.a4, d.w4, rw.inside.w);
+        var lo = win4_at(rw, d, d.a4);
         let wrow = (c * p.kh + ky) * p.kw;
         for (var j = 0u; j < ngroups; j++) {
-            var hi0 = vec4<f32>(0.0);
-            var hi1 = vec4<f32>(0.0);
-            var hi2 = vec4<f32>(0.0);
-            var hi3 = vec4<f32>(0.0);
-            if (j + 1u < ngroups || last_hi) {
-                let iv = d.a4 + i32(j) + 1;
-                hi0 = row4_at(rw.base.x, iv, d.w4, rw.inside.x);
-                hi1 = row4_at(rw.base.y, iv, d.w4, rw.inside.y);
-                hi2 = row4_at(rw.base.z, iv, d.w4, rw.inside.z);
-                hi3 = row4_at(rw.base.w, iv, d.w4, rw.inside.w);
-            }
+            var hi = Win4(vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0));
+            if (j + 1u < ngroups || last_hi) { hi = win4_at(rw, d, d.a4 + i32(j) + 1); }
             for (var s = 0u; s < 4u; s++) {
                 let kx = i32(4u * j + s) - i32(d.r);
                 if (kx < 0 || kx >= i32(p.kw)) { continue; }
                 let wk = vec4<f32>(b2[wrow + u32(kx)]);
-                acc0 = fma(wk, shift4(lo0, hi0, s), acc0);
-                acc1 = fma(wk, shift4(lo1, hi1, s), acc1);
-                acc2 = fma(wk, shift4(lo2, hi2, s), acc2);
-                acc3 = fma(wk, shift4(lo3, hi3, s), acc3);
+                acc0 = fma(wk, shift4(lo.q0, hi.q0, s), acc0);
+                acc1 = fma(wk, shift4(lo.q1, hi.q1, s), acc1);
+                acc2 = fma(wk, shift4(lo.q2, hi.q2, s), acc2);
+                acc3 = fma(wk, shift4(lo.q3, hi.q3, s), acc3);
             }
-            lo0 = hi0;
-            lo1 = hi1;
-            lo2 = hi2;
-            lo3 = hi3;
+            lo = hi;
         }
     }
     dw4_store(gid, oh0, c, n, acc0, acc1, acc2, acc3);
@@ -481,6 +474,48 @@ fn backward_weight(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
         }
     }
     b4[i] = acc;
+}
+
+// backward_weight_dw4: the weight gradient of forward_dw4's convs (strips over vec4 rows). An
+// invocation takes forward_dw4's 4 x 4 outputs of one channel: their output gradients (a vec4 a
+// row) against the same sliding input windows, one sum per tap written to its own chunk of b4 =
+// partial sums (N * nx * ny chunks, weight numel; those past the map write zeros), which the
+// reduce kernel adds in a fixed order. wv = input, gv = output gradient as vec4s. Grid: forward_dw4's.
+@compute @workgroup_size(8, 8)
+fn backward_weight_dw4(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let ow0 = gid.x * 4u;
+    let oh0 = gid.y * DW_ROWS;
+    let c = wid.z % p.cout;
+    let n = wid.z / p.cout;
+    let d = dw4_window(ow0, oh0, c, n);
+    let ngroups = (d.r + p.kw + 3u) / 4u;
+    let last_hi = (d.r + p.kw - 1u) % 4u != 0u;
+    let inside = ow0 < p.ow && oh0 < p.oh;
+    let ow4 = p.ow / 4u;
+    let o = ((n * p.cout + c) * p.oh + oh0) * ow4 + gid.x;
+    let last = arrayLength(&gv) - 1u;
+    let g0 = select(vec4<f32>(0.0), gv[min(o, last)], inside);
+    let g1 = select(vec4<f32>(0.0), gv[min(o + ow4, last)], inside && oh0 + 1u < p.oh);
+    let g2 = select(vec4<f32>(0.0), gv[min(o + 2u * ow4, last)], inside && oh0 + 2u < p.oh);
+    let g3 = select(vec4<f32>(0.0), gv[min(o + 3u * ow4, last)], inside && oh0 + 3u < p.oh);
+    let wn = p.cout * p.kh * p.kw;
+    let base = ((n * nwg.y * 8u + gid.y) * nwg.x * 8u + gid.x) * wn + c * p.kh * p.kw;
+    for (var ky = 0u; ky < p.kh; ky++) {
+        let rw = dw4_rows(d, ky);
+        var lo = win4_at(rw, d, d.a4);
+        for (var j = 0u; j < ngroups; j++) {
+            var hi = Win4(vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0));
+            if (j + 1u < ngroups || last_hi) { hi = win4_at(rw, d, d.a4 + i32(j) + 1); }
+            for (var s = 0u; s < 4u; s++) {
+                let kx = i32(4u * j + s) - i32(d.r);
+                if (kx < 0 || kx >= i32(p.kw)) { continue; }
+                let t = dot(g0, shift4(lo.q0, hi.q0, s)) + dot(g1, shift4(lo.q1, hi.q1, s)) + dot(g2, shift4(lo.q2, hi.q2, s))
+                    + dot(g3, shift4(lo.q3, hi.q3, s));
+                b4[base + ky * p.kw + u32(kx)] = t;
+            }
+            lo = hi;
+        }
+    }
 }
 
 // backward_weight_dw3: the weight gradient of forward_dw3's convs. An invocation takes

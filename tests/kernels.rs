@@ -152,14 +152,15 @@ fn conv_against_reference(dev: &geostereo::Device, x: (Vec<usize>, usize), w: (V
     ran
 }
 
-/// Depthwise convs over rows of whole vec4s: strips run forward_dw4 and 3x3s with padding 1
-/// forward_dw3 (input gradients too, as convs with the flipped taps) and backward_weight_dw3,
-/// against PyTorch; a 3x3 over rows of 4 k + 2 floats keeps forward_dw.
+/// Depthwise convs over rows of whole vec4s: strips run forward_dw4 and backward_weight_dw4,
+/// 3x3s with padding 1 forward_dw3 and backward_weight_dw3 (input gradients too, as convs with
+/// the flipped taps), against PyTorch; a 3x3 over rows of 4 k + 2 floats keeps forward_dw.
 #[test]
 fn depthwise_convs_on_vec4_rows() {
     let dev = device();
     let dw3 = ["conv2d:forward_dw3", "conv2d_backward_weight:backward_weight_dw3"];
-    for (prefix, want, count) in [("conv2d_dw4_", &["conv2d:forward_dw4"][..], 5), ("conv2d_dw3_", &dw3[..], 3)] {
+    let dw4 = ["conv2d:forward_dw4", "conv2d_backward_weight:backward_weight_dw4"];
+    for (prefix, want, count) in [("conv2d_dw4_", &dw4[..], 5), ("conv2d_dw3_", &dw3[..], 3)] {
         let mut names = Vec::new();
         let ran = entries_run(&dev, || {
             for fx in load_fixtures().into_iter().filter(|f| f.name.starts_with(prefix)) {

@@ -206,8 +206,7 @@ impl Kernel for Conv2d {
                 let b = [&ins[0], &ins[1], bias, out, &ins[0], out];
                 return ctx.dispatch("conv2d", entries::conv2d::FORWARD_DW3, &c, &b, &g.params(), [gx, gy, dw[2]]);
             }
-            let strip = g.wt[3] == 1 || g.wt[3] >= 7;
-            if strip && vec4_rows(g) && g.spec.dilation[1] == 1 {
+            if dw4_applies(g) {
                 // Rows of whole vec4s: forward_dw4 reads and writes them through vec4 views.
                 let b = [&ins[0], &ins[1], bias, out, &ins[0], out];
                 return ctx.dispatch("conv2d", entries::conv2d::FORWARD_DW4, &c, &b, &g.params(), dw);
@@ -313,6 +312,20 @@ fn dw3_applies(g: &Geo) -> bool {
     depthwise && vec4_rows(g) && g.wt[2..] == [3, 3] && s.padding == [1, 1] && s.stride == [1, 1] && s.dilation == [1, 1]
 }
 
+/// forward_dw4 and backward_weight_dw4: depthwise strips (KW = 1 or >= 7), width stride and
+/// dilation 1, over vec4 rows.
+fn dw4_applies(g: &Geo) -> bool {
+    let s = &g.spec;
+    let depthwise = s.groups == g.x[1] && g.wt[0] == g.x[1] && g.out[0] * g.wt[0] <= 65535;
+    let strip = g.wt[3] == 1 || g.wt[3] >= 7;
+    depthwise && strip && vec4_rows(g) && s.stride[1] == 1 && s.dilation[1] == 1
+}
+
+/// forward_dw4's workgroups along x and y: 8 x 8 invocations of 4 x 4 outputs.
+fn dw4_groups(g: &Geo) -> (u32, u32) {
+    ((g.out[3].div_ceil(4) as u32).div_ceil(8), (g.out[2].div_ceil(4) as u32).div_ceil(8))
+}
+
 /// forward_dw3's workgroups along x and y: 8 x 8 invocations of 8 x 4 outputs.
 fn dw3_groups(g: &Geo) -> (u32, u32) {
     ((g.out[3].div_ceil(8) as u32).div_ceil(8), (g.out[2].div_ceil(4) as u32).div_ceil(8))
@@ -324,14 +337,16 @@ fn weight_grad(g: &Geo, simd: bool, grad: &Tensor, input: &Tensor) -> Result<Ten
     let kd = g.wt[1] * g.wt[2] * g.wt[3];
     let kind = if dw3_applies(g) {
         WeightKernel::Dw3
+    } else if dw4_applies(g) {
+        WeightKernel::Dw4
     } else if ConvBackwardWeight::use_sg(g, simd) {
         WeightKernel::Sg
     } else {
         WeightKernel::Direct
     };
-    let (chunk, nchunks) = if kind == WeightKernel::Dw3 {
-        // One chunk per invocation of forward_dw3's grid.
-        let (gx, gy) = dw3_groups(g);
+    let (chunk, nchunks) = if matches!(kind, WeightKernel::Dw3 | WeightKernel::Dw4) {
+        // One chunk per invocation of the forward kernel's grid.
+        let (gx, gy) = if kind == WeightKernel::Dw3 { dw3_groups(g) } else { dw4_groups(g) };
         (1, g.out[0] * (gx * 8 * gy * 8) as usize)
     } else if kind == WeightKernel::Sg {
         // GEMM tiles of 32 x 64; split the (sample, pixel / 4) range so that >= 16 workgroups run.
@@ -373,12 +388,14 @@ impl Kernel for ConvBackwardData {
     }
 }
 
-/// The weight-gradient kernels: the direct one, the subgroup implicit GEMM, the depthwise 3x3.
+/// The weight-gradient kernels: the direct one, the subgroup implicit GEMM, the depthwise 3x3s'
+/// and strips' over vec4 rows.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum WeightKernel {
     Direct,
     Sg,
     Dw3,
+    Dw4,
 }
 
 struct ConvBackwardWeight {
@@ -406,11 +423,14 @@ impl Kernel for ConvBackwardWeight {
         let wn: usize = self.geo.wt.iter().product();
         let p = Params { chunk: self.chunk as u32, nchunks: self.nchunks as u32, ..self.geo.params() };
         let dummy = ctx.temp(16);
-        if self.kind == WeightKernel::Dw3 {
+        if matches!(self.kind, WeightKernel::Dw3 | WeightKernel::Dw4) {
             let g = &self.geo;
-            let (gx, gy) = dw3_groups(g);
+            let ((gx, gy), entry) = match self.kind {
+                WeightKernel::Dw3 => (dw3_groups(g), entries::conv2d::BACKWARD_WEIGHT_DW3),
+                _ => (dw4_groups(g), entries::conv2d::BACKWARD_WEIGHT_DW4),
+            };
             let bufs = [&ins[1], &dummy, &dummy, out, &ins[1], &ins[0]];
-            return ctx.dispatch(self.name(), entries::conv2d::BACKWARD_WEIGHT_DW3, &[], &bufs, &p, [gx, gy, (g.out[0] * g.wt[0]) as u32]);
+            return ctx.dispatch(self.name(), entry, &[], &bufs, &p, [gx, gy, (g.out[0] * g.wt[0]) as u32]);
         }
         if self.kind == WeightKernel::Sg {
             let g = &self.geo;
