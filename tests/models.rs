@@ -480,7 +480,10 @@ fn the_cost_skip_lets_a_branch_train_from_scratch() {
     eprintln!(
         "after {steps} steps from scratch: held-out EPE plain {plain:.2}, with the cost skip {skip:.2}, best constant {constant:.2} px"
     );
-    assert!(skip < 0.7 * constant, "with the cost skip {skip} px, want < 0.7 x the best constant's {constant}");
+    // 100 steps from scratch at a constant lr are chaotic: kernels that only reorder float sums
+    // (depthwise and reduction variants, toggled one by one) moved `skip` over 2.10-2.46 px and
+    // `plain` over 4.07-4.31 against the constant's 3.10, so the bounds sit outside that spread.
+    assert!(skip < 0.85 * constant, "with the cost skip {skip} px, want < 0.85 x the best constant's {constant}");
     assert!(skip < 0.7 * plain, "with the cost skip {skip} px, want < 0.7 x the plain branch's {plain}");
 }
 
