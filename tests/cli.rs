@@ -242,9 +242,11 @@ fn progress_is_plain_lines_off_a_terminal() {
     let synth = |progress: Option<&str>| {
         let mut c = bin();
         c.args(["synth", "--out", d.join("s").to_str().unwrap(), "--count", "3", "--height", "32", "--width", "48"]);
-        if let Some(p) = progress {
-            c.env("GEOSTEREO_PROGRESS", p);
-        }
+        // The default is what runs without the variable, whatever the caller's shell sets.
+        match progress {
+            Some(p) => c.env("GEOSTEREO_PROGRESS", p),
+            None => c.env_remove("GEOSTEREO_PROGRESS"),
+        };
         let o = c.output().unwrap();
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         String::from_utf8(o.stderr).unwrap()
@@ -254,7 +256,8 @@ fn progress_is_plain_lines_off_a_terminal() {
     assert!(!err.contains('\r'), "{err:?}");
     let quiet = synth(Some("off"));
     assert!(!quiet.contains("synth"), "{quiet}");
-    let o = bin().args(["eval", "--data", d.join("s").to_str().unwrap(), "--stereo-only"]).output().unwrap();
+    let o =
+        bin().args(["eval", "--data", d.join("s").to_str().unwrap(), "--stereo-only"]).env_remove("GEOSTEREO_PROGRESS").output().unwrap();
     let err = String::from_utf8(o.stderr).unwrap();
     assert!(o.status.success() && err.contains("eval 3/3 done\n") && !err.contains('\r'), "{err}");
 }
