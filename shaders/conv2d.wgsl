@@ -332,13 +332,14 @@ fn row10(plane: u32, ih: i32, ow0: u32) -> Row10 {
     let base = plane + u32(clamp(ih, 0, i32(p.h) - 1)) * p.w;
     let c4 = (base + ow0) / 4u;
     let last4 = (base + p.w) / 4u - 1u;
-    let a = b1[base + max(ow0, 1u) - 1u];
-    let v0 = wv[c4];
+    let a = b1[base + min(ow0, p.w) - 1u];
+    // backward_weight_dw3's invocations past the map (ow0 >= W) read within the row too.
+    let v0 = wv[min(c4, last4)];
     let v1 = wv[min(c4 + 1u, last4)];
     let b = b1[base + min(ow0 + 8u, p.w - 1u)];
     return Row10(
-        select(0.0, a, inside && ow0 > 0u),
-        select(vec4<f32>(0.0), v0, inside),
+        select(0.0, a, inside && ow0 > 0u && ow0 <= p.w),
+        select(vec4<f32>(0.0), v0, inside && ow0 < p.w),
         select(vec4<f32>(0.0), v1, inside && ow0 + 4u < p.w),
         select(0.0, b, inside && ow0 + 8u < p.w),
     );

@@ -16,11 +16,12 @@ struct P {
 @group(0) @binding(1) var<storage, read_write> b1: array<f32>;
 @group(0) @binding(2) var<storage, read_write> b2: array<f32>;
 
-// Invocation id's chunk: (its output's first input element, the chunk's reduced range r0 .. r1).
-fn chunk_of(id: u32) -> vec3<u32> {
-    let c = id % p.nchunks;
-    let r0 = c * p.chunk;
-    return vec3<u32>(kept_base(id / p.nchunks), r0, min(p.count, r0 + p.chunk));
+// Invocation id's chunk: its output's first input element and the reduced range r0 .. r1.
+struct Chunk { base: u32, r0: u32, r1: u32 }
+
+fn chunk_of(id: u32) -> Chunk {
+    let r0 = (id % p.nchunks) * p.chunk;
+    return Chunk(kept_base(id / p.nchunks), r0, min(p.count, r0 + p.chunk));
 }
 
 // The first input element of output o.
@@ -41,14 +42,11 @@ fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroup
     let id = lin_id(gid, nwg, 64u);
     if (id >= p.n) { return; }
     let ch = chunk_of(id);
-    let base = ch.x;
-    let r0 = ch.y;
-    let r1 = ch.z;
     var acc = select(0.0, -3.4028235e38, OP == 1u);
     if (p.rank_r == 1u) {
         let s = at8(p.rstride, 0u);
-        for (var r = r0; r < r1; r++) {
-            let v = b1[base + r * s];
+        for (var r = ch.r0; r < ch.r1; r++) {
+            let v = b1[ch.base + r * s];
             if (OP == 1u) { acc = max(acc, v); } else { acc += v; }
         }
     } else if (p.rank_r == 2u) {
@@ -57,18 +55,18 @@ fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroup
         let d1 = at8(p.rshape, 1u);
         let s0 = at8(p.rstride, 0u);
         let s1 = at8(p.rstride, 1u);
-        var i0 = r0 / d1;
-        var i1 = r0 % d1;
-        for (var r = r0; r < r1; r++) {
-            let v = b1[base + i0 * s0 + i1 * s1];
+        var i0 = ch.r0 / d1;
+        var i1 = ch.r0 % d1;
+        for (var r = ch.r0; r < ch.r1; r++) {
+            let v = b1[ch.base + i0 * s0 + i1 * s1];
             if (OP == 1u) { acc = max(acc, v); } else { acc += v; }
             i1++;
             if (i1 == d1) { i1 = 0u; i0++; }
         }
     } else {
-        for (var r = r0; r < r1; r++) {
+        for (var r = ch.r0; r < ch.r1; r++) {
             var rr = r;
-            var off = base;
+            var off = ch.base;
             for (var k = i32(p.rank_r) - 1; k >= 0; k--) {
                 let d = at8(p.rshape, u32(k));
                 off += (rr % d) * at8(p.rstride, u32(k));
@@ -93,12 +91,9 @@ fn forward_vec4(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_work
     let id = lin_id(gid, nwg, 64u);
     if (id >= p.n) { return; }
     let ch = chunk_of(id);
-    let base = ch.x;
-    let r0 = ch.y;
-    let r1 = ch.z;
     var acc = vec4<f32>(select(0.0, -3.4028235e38, OP == 1u));
-    for (var r = r0; r < r1; r += 4u) {
-        let v = b3[(base + r) / 4u];
+    for (var r = ch.r0; r < ch.r1; r += 4u) {
+        let v = b3[(ch.base + r) / 4u];
         if (OP == 1u) { acc = max(acc, v); } else { acc += v; }
     }
     var res = (acc.x + acc.y) + (acc.z + acc.w);

@@ -198,7 +198,7 @@ impl Kernel for Conv2d {
             return ctx.dispatch("conv2d", entries::conv2d::FORWARD_TILED, &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups);
         }
         let groups = [(g.out[3].div_ceil(4) as u32).div_ceil(8), (g.wt[0] / cob) as u32, z as u32];
-        if g.spec.groups == g.x[1] && g.wt[0] == g.x[1] && g.spec.stride[1] == 1 && g.out[0] * g.wt[0] <= 65535 {
+        if depthwise(g) {
             // Depthwise: 4 output rows per invocation (DW_ROWS in the shader), 8 x 8 invocations.
             let dw = [groups[0], (g.out[2].div_ceil(4) as u32).div_ceil(8), (g.out[0] * g.wt[0]) as u32];
             if dw3_applies(g) {
@@ -298,8 +298,11 @@ impl Kernel for Spread {
     }
 }
 
-/// The weight gradient of the conv2d `g` from its output gradient and input: the chunked
-/// backward-weight kernel, then an ordered sum over the chunks.
+/// The depthwise kernels' case: groups == Cin == Cout, width stride 1, N * C within a grid's z.
+fn depthwise(g: &Geo) -> bool {
+    g.spec.groups == g.x[1] && g.wt[0] == g.x[1] && g.spec.stride[1] == 1 && g.out[0] * g.wt[0] <= 65535
+}
+
 /// Input and output rows of whole vec4s (the depthwise vec4 kernels' views).
 fn vec4_rows(g: &Geo) -> bool {
     g.x[3].is_multiple_of(4) && g.out[3].is_multiple_of(4)
@@ -308,17 +311,14 @@ fn vec4_rows(g: &Geo) -> bool {
 /// forward_dw3 and backward_weight_dw3: depthwise 3x3, padding 1, stride 1, over vec4 rows.
 fn dw3_applies(g: &Geo) -> bool {
     let s = &g.spec;
-    let depthwise = s.groups == g.x[1] && g.wt[0] == g.x[1] && g.out[0] * g.wt[0] <= 65535;
-    depthwise && vec4_rows(g) && g.wt[2..] == [3, 3] && s.padding == [1, 1] && s.stride == [1, 1] && s.dilation == [1, 1]
+    depthwise(g) && vec4_rows(g) && g.wt[2..] == [3, 3] && s.padding == [1, 1] && s.stride == [1, 1] && s.dilation == [1, 1]
 }
 
-/// forward_dw4 and backward_weight_dw4: depthwise strips (KW = 1 or >= 7), width stride and
-/// dilation 1, over vec4 rows.
+/// forward_dw4 and backward_weight_dw4: depthwise strips (KW = 1 or >= 7), width dilation 1,
+/// over vec4 rows.
 fn dw4_applies(g: &Geo) -> bool {
-    let s = &g.spec;
-    let depthwise = s.groups == g.x[1] && g.wt[0] == g.x[1] && g.out[0] * g.wt[0] <= 65535;
     let strip = g.wt[3] == 1 || g.wt[3] >= 7;
-    depthwise && strip && vec4_rows(g) && s.stride[1] == 1 && s.dilation[1] == 1
+    depthwise(g) && strip && vec4_rows(g) && g.spec.dilation[1] == 1
 }
 
 /// forward_dw4's workgroups along x and y: 8 x 8 invocations of 4 x 4 outputs.
@@ -331,6 +331,8 @@ fn dw3_groups(g: &Geo) -> (u32, u32) {
     ((g.out[3].div_ceil(8) as u32).div_ceil(8), (g.out[2].div_ceil(4) as u32).div_ceil(8))
 }
 
+/// The weight gradient of the conv2d `g` from its output gradient and input: the chunked
+/// backward-weight kernel, then an ordered sum over the chunks.
 fn weight_grad(g: &Geo, simd: bool, grad: &Tensor, input: &Tensor) -> Result<Tensor> {
     let wn: usize = g.wt.iter().product();
     let npix = g.out[2] * g.out[3];
