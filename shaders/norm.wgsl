@@ -9,6 +9,7 @@ override HAS_B: u32 = 0u;
 struct P {
     rows: u32, m: u32, s: u32, g: u32,
     chunk: u32, nchunks: u32, eps: f32, cpr: u32,  // cpr = m / s, affine channels per row
+    sub: u32, kpc: u32, _p0: u32, _p1: u32,        // S > 1 backward: kpc pieces of sub per S-block
 }
 @group(0) @binding(0) var<uniform> p: P;
 @group(0) @binding(1) var<storage, read_write> b1: array<f32>;
@@ -31,7 +32,7 @@ fn row_chunk(i: u32) -> vec3<u32> {
     return vec3<u32>(i / p.nchunks, j0, min(j0 + p.chunk, p.m));
 }
 
-// b1 = x, b5 = partial (rows * nchunks, 3) = (count, mean, M2). Chunks are whole S-blocks. Sums
+// b1 = x, b5 = partial (rows * nchunks, 3) = (count, mean, M2), over chunks of any length. Sums
 // are shifted by the chunk's first value (no per-element division, and no cancellation for data
 // far from zero); chunks are combined with Chan's formula below.
 @compute @workgroup_size(64)
@@ -161,13 +162,13 @@ fn backward_combine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_
 }
 
 // b1 = x, b2 = stats (with the backward row means), b3 = weight, b4 = grad y, b5 = grad x:
-// gx = rstd * (gxhat - mean(gxhat) - xhat * mean(gxhat * xhat)).
+// gx = rstd * (gxhat - mean(gxhat) - xhat * mean(gxhat * xhat)), for S == 1 (grid as forward).
 @compute @workgroup_size(256)
 fn backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    var r: u32; var c: u32; var s: u32;
-    if (p.s == 1u) { r = wid.y + wid.z * nwg.y; c = gid.x; s = 0u; if (c >= p.m || r >= p.rows) { return; } }
-    else { r = wid.z; c = wid.y; s = gid.x; if (s >= p.s) { return; } }
-    let i = r * p.m + c * p.s + s;
+    let r = wid.y + wid.z * nwg.y;
+    let c = gid.x;
+    if (c >= p.m || r >= p.rows) { return; }
+    let i = r * p.m + c;
     let rstd = b2[2u * r + 1u];
     let xhat = (b1[i] - b2[2u * r]) * rstd;
     var w = 1.0;
@@ -175,6 +176,28 @@ fn backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id
     let ma = b2[2u * p.rows + 2u * r];
     let mb = b2[2u * p.rows + 2u * r + 1u];
     b5[i] = rstd * (b4[i] * w - ma - xhat * mb);
+}
+
+// `backward` for S > 1 the way forward_blocks is: gx = a gy + b x + c with the row's and the
+// channel's constants loaded once per invocation, 4 elements 256 apart. Grid: as forward_blocks.
+@compute @workgroup_size(256)
+fn backward_blocks(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let r = wid.z;
+    let c = wid.y;
+    let mean = b2[2u * r];
+    let rstd = b2[2u * r + 1u];
+    let ma = b2[2u * p.rows + 2u * r];
+    let mb = b2[2u * p.rows + 2u * r + 1u];
+    var w = 1.0;
+    if (HAS_W == 1u) { w = b3[aff(r, c)]; }
+    let a = rstd * w;
+    let bx = -rstd * rstd * mb;
+    let cst = rstd * (mean * rstd * mb - ma);
+    let base = r * p.m + c * p.s;
+    for (var k = 0u; k < 4u; k++) {
+        let s = wid.x * 1024u + k * 256u + lid.x;
+        if (s < p.s) { b5[base + s] = fma(a, b4[base + s], fma(bx, b1[base + s], cst)); }
+    }
 }
 
 // b1 = x, b2 = stats, b4 = grad y, b5 = (2, P): grad weight then grad bias, P = G * M / S affine
@@ -203,30 +226,29 @@ fn backward_affine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
 }
 
 // S > 1 (group, instance, batch norm): one pass over (x, gy) for both the input gradient's row
-// means and the affine gradients. b1 = x, b2 = stats, b4 = grad y, b5 = per (row, channel)
-// partial (rows * cpr, 2) = (sum gy, sum gy * xhat), unweighted. Grid: as backward_stats.
+// means and the affine gradients. An invocation sums one piece (`sub` elements) of one S-block so
+// that small batches still fill the device (a whole block per lane left one core idle).
+// b1 = x, b2 = stats, b4 = grad y, b5 = partial (rows * cpr * kpc, 2) = (sum gy, sum gy * xhat),
+// unweighted, in (row, channel, piece) order.
 @compute @workgroup_size(64)
 fn backward_stats_channels(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let i = lin_id(gid, nwg, 64u);
-    if (i >= p.rows * p.nchunks) { return; }
-    let rc = row_chunk(i);
-    let r = rc.x;
-    let j0 = rc.y;
-    let j1 = rc.z;
+    if (i >= p.rows * p.cpr * p.kpc) { return; }
+    let rc = i / p.kpc;
+    let r = rc / p.cpr;
+    let j0 = (i - rc * p.kpc) * p.sub;
+    let j1 = min(j0 + p.sub, p.s);
     let mean = b2[2u * r];
-    let rstd = b2[2u * r + 1u];
-    for (var c = j0 / p.s; c < j1 / p.s; c++) {
-        var sa = 0.0;
-        var sb = 0.0;
-        let base = r * p.m + c * p.s;
-        for (var s = 0u; s < p.s; s++) {
-            let gy = b4[base + s];
-            sa += gy;
-            sb = fma(gy, b1[base + s] - mean, sb);
-        }
-        b5[2u * (r * p.cpr + c)] = sa;
-        b5[2u * (r * p.cpr + c) + 1u] = sb * rstd;
+    let base = rc * p.s;
+    var sa = 0.0;
+    var sb = 0.0;
+    for (var j = j0; j < j1; j++) {
+        let gy = b4[base + j];
+        sa += gy;
+        sb = fma(gy, b1[base + j] - mean, sb);
     }
+    b5[2u * i] = sa;
+    b5[2u * i + 1u] = sb * b2[2u * r + 1u];
 }
 
 // b1 = the partial of backward_stats_channels, b3 = weight, b5 = the stats buffer: the row means
@@ -240,8 +262,15 @@ fn backward_combine_channels(@builtin(global_invocation_id) gid: vec3<u32>, @bui
     for (var c = 0u; c < p.cpr; c++) {
         var w = 1.0;
         if (HAS_W == 1u) { w = b3[aff(r, c)]; }
-        sa += w * b1[2u * (r * p.cpr + c)];
-        sb += w * b1[2u * (r * p.cpr + c) + 1u];
+        var ca = 0.0;
+        var cb = 0.0;
+        let k0 = (r * p.cpr + c) * p.kpc;
+        for (var k = k0; k < k0 + p.kpc; k++) {
+            ca += b1[2u * k];
+            cb += b1[2u * k + 1u];
+        }
+        sa = fma(w, ca, sa);
+        sb = fma(w, cb, sb);
     }
     b5[2u * p.rows + 2u * r] = sa / f32(p.m);
     b5[2u * p.rows + 2u * r + 1u] = sb / f32(p.m);
@@ -259,8 +288,11 @@ fn backward_affine_channels(@builtin(global_invocation_id) gid: vec3<u32>, @buil
     var gw = 0.0;
     var gb = 0.0;
     for (var r = g; r < p.rows; r += p.g) {
-        gb += b1[2u * (r * p.cpr + c)];
-        gw += b1[2u * (r * p.cpr + c) + 1u];
+        let k0 = (r * p.cpr + c) * p.kpc;
+        for (var k = k0; k < k0 + p.kpc; k++) {
+            gb += b1[2u * k];
+            gw += b1[2u * k + 1u];
+        }
     }
     b5[a] = gw;
     b5[np + a] = gb;

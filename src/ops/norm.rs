@@ -18,7 +18,14 @@ struct Params {
     nchunks: u32,
     eps: f32,
     cpr: u32,
+    sub: u32,
+    kpc: u32,
+    _pad: [u32; 2],
 }
+
+/// Elements a statistics invocation sums (a loop per lane): small enough that a batch of one
+/// still spreads over every core, large enough that the combining pass stays short.
+const PIECE: usize = 256;
 
 #[derive(Clone, Copy)]
 struct Layout {
@@ -33,9 +40,9 @@ struct Layout {
 
 impl Layout {
     fn params(&self) -> Params {
-        // Few rows: split each into chunks of whole S-blocks so that enough invocations run.
-        let chunk = if self.rows < 1024 { (self.s * 1024usize.div_ceil(self.s)).min(self.m) } else { self.m };
-        let chunk = chunk.max(1);
+        // Few rows: split each into chunks so that enough invocations run.
+        let chunk = if self.rows < 1024 { PIECE.min(self.m) } else { self.m }.max(1);
+        let sub = PIECE.min(self.s).max(1);
         Params {
             rows: self.rows as u32,
             m: self.m as u32,
@@ -45,27 +52,22 @@ impl Layout {
             nchunks: self.m.div_ceil(chunk).max(1) as u32,
             eps: self.eps,
             cpr: (self.m / self.s) as u32,
+            sub: sub as u32,
+            kpc: self.s.div_ceil(sub) as u32,
+            _pad: [0; 2],
         }
     }
     fn consts(&self) -> [(&'static str, f64); 2] {
         [("HAS_W", self.has_w as u32 as f64), ("HAS_B", self.has_b as u32 as f64)]
     }
-    /// Grid of `forward` (workgroups of 256; for S > 1 each invocation does 4 elements).
+    /// Grid of `forward` and `backward` (workgroups of 256; for S > 1 each invocation does 4
+    /// elements: forward_blocks, backward_blocks).
     fn forward_groups(&self) -> [u32; 3] {
         if self.s == 1 {
             let yz = crate::graph::grid(self.rows as u64, 1);
             [(self.m as u32).div_ceil(256), yz[0], yz[1]]
         } else {
             [(self.s as u32).div_ceil(1024), (self.m / self.s) as u32, self.rows as u32]
-        }
-    }
-    /// Grid of the elementwise backward.
-    fn elementwise_groups(&self) -> [u32; 3] {
-        if self.s == 1 {
-            let yz = crate::graph::grid(self.rows as u64, 1);
-            [(self.m as u32).div_ceil(256), yz[0], yz[1]]
-        } else {
-            [(self.s as u32).div_ceil(256), (self.m / self.s) as u32, self.rows as u32]
         }
     }
     /// Affine parameters: G groups x M / S channels.
@@ -182,7 +184,7 @@ impl Kernel for NormBackward {
             &p,
             crate::graph::grid(p.rows as u64, 64),
         )?;
-        ctx.dispatch("norm_backward", entries::norm::BACKWARD, &c, &[&ins[0], &stats, &w, &gy, out], &p, l.elementwise_groups())
+        ctx.dispatch("norm_backward", entries::norm::BACKWARD, &c, &[&ins[0], &stats, &w, &gy, out], &p, l.forward_groups())
     }
 }
 
@@ -230,8 +232,8 @@ impl Kernel for NormBackwardBlocks {
         let (p, c) = (l.params(), l.consts());
         let [stats, d, w, gy] = l.backward_views(ctx, ins)?;
         let np = l.affine_len();
-        let partial = ctx.temp(p.rows as u64 * p.cpr as u64 * 8);
-        let n = p.rows as u64 * p.nchunks as u64;
+        let n = p.rows as u64 * p.cpr as u64 * p.kpc as u64;
+        let partial = ctx.temp(n * 8);
         let blocks = crate::graph::grid(n, 64);
         ctx.dispatch("norm_backward", entries::norm::BACKWARD_STATS_CHANNELS, &c, &[&ins[0], &stats, &d, &gy, &partial], &p, blocks)?;
         let rows = crate::graph::grid(p.rows as u64, 64);
@@ -242,7 +244,7 @@ impl Kernel for NormBackwardBlocks {
             let groups = crate::graph::grid(np as u64, 64);
             ctx.dispatch("norm_backward", entries::norm::BACKWARD_AFFINE_CHANNELS, &c, &[&partial, &d, &d, &d, &affine], &p, groups)?;
         }
-        ctx.dispatch("norm_backward", entries::norm::BACKWARD, &c, &[&ins[0], &stats, &w, &gy, &gx], &p, l.elementwise_groups())
+        ctx.dispatch("norm_backward", entries::norm::BACKWARD_BLOCKS, &c, &[&ins[0], &stats, &w, &gy, &gx], &p, l.forward_groups())
     }
 }
 
