@@ -1,7 +1,9 @@
 // Batched matmul C = A @ B (+ bias along N) with PyTorch batch broadcasting.
 // A (batch.., M, K), B (batch.., K, N), C (batch.., M, N), bias (N). Transposed operands for the
-// backward are materialized by the layout kernels first, so one NN kernel serves every pass.
-// All buffers are vec4 arrays. Four kernels, picked per device and shape in src/ops/matmul.rs:
+// backward are materialized by the layout kernels first, so one NN kernel serves every pass but
+// one: backward_a (shaders/generated/matmul_backward_a.wgsl) reads B along N for a small
+// broadcast A's gradient.
+// All buffers are vec4 arrays. Four forward kernels, picked per device and shape in src/ops/matmul.rs:
 // - forward_sg (CPU adapters with subgroups, K % 4 == 0, N % 4 == 0): shaders/generated/matmul_sg.wgsl.
 // - forward_vec4 (K % 4 == 0, N % 4 == 0): an 8 x 8 register block per invocation, 8 x 8 groups.
 // - forward_tiled (GPUs, any shape): 64 x 64 tiles through workgroup memory; see below.

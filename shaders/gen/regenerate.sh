@@ -9,6 +9,7 @@ gen() {
   python3 shaders/gen/attention_sg.py 4 2   # 32 query rows per workgroup, 16 in the gradient kernels
   python3 shaders/gen/conv2d_sg.py
   python3 shaders/gen/matmul_sg.py 4 2      # a 32 x 64 tile of C per workgroup
+  python3 shaders/gen/matmul_backward_a.py 8  # 8 x 8 blocks of dA per invocation
 }
 if [ "${1:-}" = "--check" ]; then
   scratch=$(mktemp -d)

@@ -1,6 +1,7 @@
 //! Batched matmul with broadcasting (torch.matmul for operands of rank >= 2) and linear
 //! (shaders/matmul.wgsl). Backward: dA = dC @ B^T and dB = A^T @ dC through the same forward kernel
-//! on materialized transposes, summed over broadcast batch dims.
+//! on materialized transposes, summed over broadcast batch dims; a small broadcast A's gradient
+//! over a long N has its own kernel (`GradA`).
 use super::binary::{aligned_shape, broadcast_shape, broadcast_strides};
 use super::{check_rank, pack8};
 use crate::error::{shape_err, Result};
@@ -95,7 +96,13 @@ impl Kernel for Matmul {
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         // Gradients are f32; f16 operands are widened for the transposes.
         let (a, b) = (&inputs[0].to_dtype(DType::F32)?, &inputs[1].to_dtype(DType::F32)?);
-        let ga = if inputs[0].requires_grad() { Some(grad.matmul(&b.transpose(-1, -2)?)?.sum_to_shape(a.shape())?) } else { None };
+        let ga = if !inputs[0].requires_grad() {
+            None
+        } else if let Some(k) = GradA::applies(self) {
+            Some(k.record(grad, b)?.reshape(a.shape())?)
+        } else {
+            Some(grad.matmul(&b.transpose(-1, -2)?)?.sum_to_shape(a.shape())?)
+        };
         let gb = if inputs[1].requires_grad() { Some(a.transpose(-1, -2)?.matmul(grad)?.sum_to_shape(b.shape())?) } else { None };
         let mut out = vec![ga, gb];
         if self.bias {
@@ -103,6 +110,55 @@ impl Kernel for Matmul {
             out.push(if g.requires_grad() { Some(grad.sum_to_shape(g.shape())?) } else { None });
         }
         Ok(out)
+    }
+}
+
+/// dA of an A broadcast over the batch when M x K is small and N long (a pointwise conv's weight
+/// gradient): `backward_a` (shaders/gen/matmul_backward_a.py: 8 x 8 blocks) reads dC and B along N, so neither is transposed, in chunks of N that
+/// fill the device; the chunks' partials are summed in order.
+struct GradA {
+    m: usize,
+    n: usize,
+    k: usize,
+    nb: usize,
+    chunk4: usize,
+    nchunks: usize,
+}
+
+impl GradA {
+    fn applies(mm: &Matmul) -> Option<GradA> {
+        let (m, n, k) = mm.mnk();
+        let nb = numel(&mm.batch);
+        let a_batch = numel(&mm.a[..mm.a.len() - 2]);
+        let b_batch = numel(&mm.b[..mm.b.len() - 2]);
+        let fits = m * k <= 64 * 64 && nb * n >= 1024 && k % 4 == 0 && n % 4 == 0 && (m * k * nb) as u64 <= u32::MAX as u64;
+        if !(fits && a_batch == 1 && b_batch == nb) {
+            return None;
+        }
+        // Enough invocations for every core (>= 512), chunks of at least 16 vec4s.
+        let (tiles, n4) = (m.div_ceil(8) * k.div_ceil(8) * nb, n / 4);
+        let want = 512usize.div_ceil(tiles).clamp(1, n4.div_ceil(16).max(1));
+        let chunk4 = n4.div_ceil(want);
+        Some(GradA { m, n, k, nb, chunk4, nchunks: n4.div_ceil(chunk4) })
+    }
+    fn record(self, grad: &Tensor, b: &Tensor) -> Result<Tensor> {
+        let shape = vec![self.nb * self.nchunks, self.m, self.k];
+        Tensor::record(Rc::new(self), vec![grad.clone(), b.clone()], shape)?.sum_dims(&[0], false)
+    }
+}
+
+impl Kernel for GradA {
+    fn name(&self) -> &'static str {
+        "matmul_backward_a"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let mut bshape = [0u32; 8];
+        bshape[..3].copy_from_slice(&[self.nb as u32, self.chunk4 as u32, self.nchunks as u32]);
+        let p = Params { m: self.m as u32, n: self.n as u32, k: self.k as u32, rank_b: 0, bshape, sa: [0; 8], sb: [0; 8] };
+        let dummy = ctx.temp(16);
+        let n = (self.m.div_ceil(8) * self.k.div_ceil(8) * self.nb * self.nchunks) as u64;
+        let bufs = [&ins[0].padded16(), &ins[1].padded16(), &out.padded16(), &dummy];
+        ctx.dispatch(self.name(), entries::matmul::BACKWARD_A, &[], &bufs, &p, crate::graph::grid(n, 64))
     }
 }
 
