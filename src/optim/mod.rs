@@ -13,7 +13,9 @@ use std::collections::BTreeMap;
 #[derive(Clone, Copy, Default, bytemuck::Pod, bytemuck::Zeroable)]
 struct OptimP {
     n: u32,
-    pad: [u32; 3],
+    /// Where the moments start in `adamw`'s output (an aligned offset, in elements).
+    at: u32,
+    pad: [u32; 2],
     beta1: f32,
     beta2: f32,
     lr_wd: f32,
@@ -67,23 +69,26 @@ impl AdamW {
                 one
             }
         };
+        // The moments' offset in each update's output must be a storage-binding offset.
+        let align = (dev.limits().min_storage_buffer_offset_alignment as usize / 4).max(4);
         let updates: Vec<(String, Tensor)> =
             params.iter().filter(|(_, t)| t.grad().is_some()).map(|(k, t)| (k.clone(), t.clone())).collect();
         dev.no_grad(|| -> Result<()> {
             for (name, param) in updates {
                 let grad = param.grad().expect("filtered on grad");
                 let n = param.numel();
-                let p = OptimP { n: n as u32, ..base };
+                let at = n.next_multiple_of(align);
+                let p = OptimP { n: n as u32, at: at as u32, ..base };
                 let state = match self.state.get(&name) {
                     Some(s) => s.clone(),
                     None => Tensor::zeros(&dev, &[2, n])?,
                 };
-                // Neither pass has a backward: an optimizer step is not differentiated.
-                let moments = Launch::new("adamw", entries::optim::ADAMW_MOMENTS, p, n)
-                    .record(vec![grad.reshape(&[n])?, state, scale.clone()], vec![2, n])?;
-                let new =
-                    Launch::new("adamw", entries::optim::ADAMW_PARAM, p, n).record(vec![param.reshape(&[n])?, moments.clone()], vec![n])?;
-                self.state.insert(name.clone(), moments);
+                // One pass for the moments and the parameter (no backward: an optimizer step is
+                // not differentiated); both results are views of its output.
+                let inputs = vec![grad.reshape(&[n])?, state, scale.clone(), param.reshape(&[n])?];
+                let flat = Launch::new("adamw", entries::optim::ADAMW, p, n).record(inputs, vec![at + 2 * n])?;
+                self.state.insert(name.clone(), flat.slice(0, at as i64, (at + 2 * n) as i64, 1)?.reshape(&[2, n])?);
+                let new = flat.slice(0, 0, n as i64, 1)?;
                 params.set(&name, new.reshape(param.shape())?.requires_grad_(true));
             }
             Ok(())
