@@ -1,4 +1,7 @@
-// Disparity heads. soft_argmin: softmax over D of logits (B, D, H, W), then sum_d d p_d -> (B, 1, H, W).
+// Disparity heads. soft_argmin: softmax over D of logits (B, D, H, W), then sum_d d p_d -> (B, 1, H, W);
+// with a radius r (p.r > 0), over the window [k - r, k + r] (clipped to 0 .. D - 1) around the first
+// maximum k only: the expectation of a multi-modal distribution is pulled towards the middle of
+// the range, the window's is not.
 // context_upsample: disparity (B, 1, h, w) and weights (B, 9, H, W) (the op takes the mask's
 // softmax with the softmax op), H = s h, W = s w; output s * sum_k w_k n_k, with n_k the 3x3
 // zero-padded neighbourhood (F.unfold's order, k = 3 ky + kx) of the low-resolution cell
@@ -48,6 +51,62 @@ fn soft_argmin_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(
     for (var dd = 0u; dd < p.d; dd++) {
         let i = (bb * p.d + dd) * hw + q;
         b4[i] = g * exp(b1[i] - st.x) * st.y * (f32(dd) - out);
+    }
+}
+
+// (lo, hi, max) of the soft-argmin window at pixel (bb, q) of the logits in b1: the first maximum
+// over D, then r candidates either side of it.
+fn argmax_window(bb: u32, q: u32) -> vec3<f32> {
+    let hw = p.h * p.w;
+    var m = b1[bb * p.d * hw + q];
+    var k = 0u;
+    for (var dd = 1u; dd < p.d; dd++) {
+        let v = b1[(bb * p.d + dd) * hw + q];
+        if (v > m) { m = v; k = dd; }
+    }
+    return vec3<f32>(f32(max(i32(k) - i32(p.r), 0)), f32(min(k + p.r, p.d - 1u)), m);
+}
+
+// b1 = logits (B, D, H, W), b2 = out (B, 1, H, W): soft_argmin over the window (p.r > 0).
+@compute @workgroup_size(64)
+fn soft_argmin_window_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let bb = e / hw;
+    let q = e % hw;
+    let win = argmax_window(bb, q);
+    var acc = 0.0;
+    var s = 0.0;
+    for (var dd = u32(win.x); dd <= u32(win.y); dd++) {
+        let x = exp(b1[(bb * p.d + dd) * hw + q] - win.z);
+        acc = fma(f32(dd), x, acc);
+        s += x;
+    }
+    b2[e] = acc / s;
+}
+
+// b1 = logits, b2 = grad output, b3 = forward output; b4 = grad logits: g p_d (d - out) inside the
+// window (p_d the window's softmax), zero outside it (the argmax is piecewise constant).
+@compute @workgroup_size(64)
+fn soft_argmin_window_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let bb = e / hw;
+    let q = e % hw;
+    let win = argmax_window(bb, q);
+    let lo = u32(win.x);
+    let hi = u32(win.y);
+    var s = 0.0;
+    for (var dd = lo; dd <= hi; dd++) { s += exp(b1[(bb * p.d + dd) * hw + q] - win.z); }
+    let g = b2[e] / s;
+    let out = b3[e];
+    for (var dd = 0u; dd < p.d; dd++) {
+        let i = (bb * p.d + dd) * hw + q;
+        var v = 0.0;
+        if (dd >= lo && dd <= hi) { v = g * exp(b1[i] - win.z) * (f32(dd) - out); }
+        b4[i] = v;
     }
 }
 

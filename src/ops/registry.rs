@@ -659,7 +659,14 @@ pub static OPS: &[OpSpec] = &[
         attrs: &[req("radius")],
         run: |x| x.t("volume")?.corr_lookup(x.t("coords")?, x.count("radius")?),
     },
-    OpSpec { multi: None, name: "soft_argmin", inputs: &["input"], optional: &[], attrs: &[], run: |x| x.t("input")?.soft_argmin() },
+    OpSpec {
+        multi: None,
+        name: "soft_argmin",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[a("radius", "0")],
+        run: |x| x.t("input")?.soft_argmin_window(x.count("radius")?),
+    },
     OpSpec {
         multi: None,
         name: "conv_gru",

@@ -39,6 +39,16 @@ pub struct LightConfig {
     /// transfer to real textures.
     #[serde(default)]
     pub zncc_window: usize,
+    /// D_init's soft-argmin over `argmin_radius` candidates either side of the most likely one
+    /// (0: over all D). The full expectation of a two-peaked distribution lands between the peaks,
+    /// pulled towards the middle of the range (near pixels too far, far ones too near); the
+    /// window's follows the stronger peak. Changes no weights, so it can be set on a trained branch.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub argmin_radius: usize,
+}
+
+fn is_zero(x: &usize) -> bool {
+    *x == 0
 }
 
 impl LightConfig {
@@ -54,6 +64,7 @@ impl LightConfig {
             instance_features: false,
             cost_skip: false,
             zncc_window: 0,
+            argmin_radius: 0,
         }
     }
     pub fn small() -> LightConfig {
@@ -68,6 +79,7 @@ impl LightConfig {
             instance_features: true,
             cost_skip: true,
             zncc_window: 8,
+            argmin_radius: 0,
         }
     }
     pub(crate) fn validate(&self) -> std::result::Result<(), String> {
@@ -284,7 +296,7 @@ impl Light {
                 logits = logits.add(&z.mul(p.get(tz)?)?)?;
             }
         }
-        let d_init_low = logits.soft_argmin()?;
+        let d_init_low = logits.soft_argmin_window(self.config.argmin_radius)?;
         let d_init = self.spx.upsample(p, &fl, &d_init_low)?;
         Ok(StereoOutput { d_init_low, d_final: d_init.clone(), d_init, iterates: Vec::new() })
     }

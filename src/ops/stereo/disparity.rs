@@ -14,6 +14,14 @@ fn soft_argmin_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) ->
     Ok(vec![gi])
 }
 
+fn soft_argmin_window_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    let gi = if_grad(&ins[0], || {
+        k.sibling(entries::disparity::SOFT_ARGMIN_WINDOW_BACKWARD, out.numel())
+            .record(vec![ins[0].clone(), g.clone(), out.clone()], ins[0].shape().to_vec())
+    })?;
+    Ok(vec![gi])
+}
+
 fn context_upsample_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
     let (d, wt) = (&ins[0], &ins[1]);
     let all = vec![d.clone(), wt.clone(), g.clone()];
@@ -37,6 +45,21 @@ impl Tensor {
         // One invocation per pixel, forward and backward (the backward writes all D gradients).
         Launch::new("soft_argmin", entries::disparity::SOFT_ARGMIN_FORWARD, p, b * h * w)
             .with_backward(soft_argmin_backward)
+            .record(vec![self.clone()], vec![b, 1, h, w])
+    }
+
+    /// Soft-argmin over the window of `radius` candidates either side of the first maximum over
+    /// dim 1 (clipped to the axis): softmax over the window, then sum_d d p_d -> (B, 1, H, W). A
+    /// multi-modal distribution's full expectation is pulled towards the middle of the range; the
+    /// window's is not. Radius 0 is the full soft_argmin; the gradient is zero outside the window.
+    pub fn soft_argmin_window(&self, radius: usize) -> Result<Tensor> {
+        let [b, d, h, w] = dims4("soft_argmin", "input", self)?;
+        if radius == 0 || radius >= d {
+            return self.soft_argmin();
+        }
+        let p = Params { b: b as u32, d: d as u32, h: h as u32, w: w as u32, r: radius as u32, ..Default::default() };
+        Launch::new("soft_argmin", entries::disparity::SOFT_ARGMIN_WINDOW_FORWARD, p, b * h * w)
+            .with_backward(soft_argmin_window_backward)
             .record(vec![self.clone()], vec![b, 1, h, w])
     }
 

@@ -101,19 +101,23 @@ pub(super) fn corr_lookup(v: &RefTensor, coords: &RefTensor, a: &Attrs) -> Resul
     Ok(RefTensor::new(vec![b, nk, h, w], out))
 }
 
-pub(super) fn soft_argmin(x: &RefTensor) -> RefTensor {
+/// soft_argmin over dim 1; with a radius r > 0, over [k - r, k + r] around the first maximum k.
+pub(super) fn soft_argmin(x: &RefTensor, a: &Attrs) -> Result<RefTensor> {
     let [b, d, h, w] = d4(x);
+    let r = a.count("radius")?;
     let hw = h * w;
     let mut out = vec![0.0; b * hw];
     for bb in 0..b {
         for q in 0..hw {
             let v: Vec<f64> = (0..d).map(|k| x.data[(bb * d + k) * hw + q]).collect();
             let m = v.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-            let s: f64 = v.iter().map(|&t| (t - m).exp()).sum();
-            out[bb * hw + q] = v.iter().enumerate().map(|(k, &t)| k as f64 * (t - m).exp() / s).sum();
+            let k = v.iter().position(|&t| t == m).unwrap();
+            let (lo, hi) = if r == 0 { (0, d - 1) } else { (k.saturating_sub(r), (k + r).min(d - 1)) };
+            let s: f64 = (lo..=hi).map(|j| (v[j] - m).exp()).sum();
+            out[bb * hw + q] = (lo..=hi).map(|j| j as f64 * (v[j] - m).exp() / s).sum();
         }
     }
-    RefTensor::new(vec![b, 1, h, w], out)
+    Ok(RefTensor::new(vec![b, 1, h, w], out))
 }
 
 pub(super) fn conv_gru(hh: &RefTensor, z: &RefTensor, q: &RefTensor) -> RefTensor {
