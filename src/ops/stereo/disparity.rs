@@ -6,20 +6,19 @@ use crate::gpu::entries;
 use crate::ops::dims4;
 use crate::tensor::Tensor;
 
-fn soft_argmin_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
-    let gi = if_grad(&ins[0], || {
-        k.sibling(entries::disparity::SOFT_ARGMIN_BACKWARD, out.numel())
-            .record(vec![ins[0].clone(), g.clone(), out.clone()], ins[0].shape().to_vec())
-    })?;
+/// The logits' gradient of a soft-argmin launch from `entry` (the full or the windowed one).
+fn logits_grad(k: &Launch, entry: crate::gpu::Entry, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    let gi =
+        if_grad(&ins[0], || k.sibling(entry, out.numel()).record(vec![ins[0].clone(), g.clone(), out.clone()], ins[0].shape().to_vec()))?;
     Ok(vec![gi])
 }
 
+fn soft_argmin_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    logits_grad(k, entries::disparity::SOFT_ARGMIN_BACKWARD, ins, out, g)
+}
+
 fn soft_argmin_window_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
-    let gi = if_grad(&ins[0], || {
-        k.sibling(entries::disparity::SOFT_ARGMIN_WINDOW_BACKWARD, out.numel())
-            .record(vec![ins[0].clone(), g.clone(), out.clone()], ins[0].shape().to_vec())
-    })?;
-    Ok(vec![gi])
+    logits_grad(k, entries::disparity::SOFT_ARGMIN_WINDOW_BACKWARD, ins, out, g)
 }
 
 fn context_upsample_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
