@@ -2,7 +2,7 @@
 // elements (a row is one (sample, group), or one layer-norm vector); a row is S-element blocks of
 // M / S affine channels (GroupNorm: S = H * W; LayerNorm: S = 1). Affine index of element j of row
 // r: (r % G) * (M / S) + j / S. Statistics use Welford per chunk, combined in a fixed order, so the
-// results are deterministic; the backward recomputes them instead of storing them.
+// results are deterministic; they are their own (rows, 2) tensor, which the backward reads.
 override HAS_W: u32 = 0u;
 override HAS_B: u32 = 0u;
 
@@ -17,6 +17,7 @@ struct P {
 @group(0) @binding(3) var<storage, read_write> b3: array<f32>;
 @group(0) @binding(4) var<storage, read_write> b4: array<f32>;
 @group(0) @binding(5) var<storage, read_write> b5: array<f32>;
+@group(0) @binding(6) var<storage, read_write> b6: array<f32>;
 
 // r % g without a division when g == 1 (layer_norm) or g == rows (batch_norm's channels-first
 // view): SIMD CPU lanes divide one lane at a time.
@@ -145,8 +146,7 @@ fn backward_stats(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_wo
     b5[2u * i + 1u] = sb;
 }
 
-// b1 = partial from `backward_stats`, b5 = the stats buffer (rows, 4): writes the row means of
-// gxhat and gxhat * xhat after (mean, rstd), at 2 rows + 2 r.
+// b1 = partial from `backward_stats`, b5 = (rows, 2): the row means of gxhat and gxhat * xhat.
 @compute @workgroup_size(64)
 fn backward_combine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let r = lin_id(gid, nwg, 64u);
@@ -157,11 +157,11 @@ fn backward_combine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_
         sa += b1[2u * (r * p.nchunks + c)];
         sb += b1[2u * (r * p.nchunks + c) + 1u];
     }
-    b5[2u * p.rows + 2u * r] = sa / f32(p.m);
-    b5[2u * p.rows + 2u * r + 1u] = sb / f32(p.m);
+    b5[2u * r] = sa / f32(p.m);
+    b5[2u * r + 1u] = sb / f32(p.m);
 }
 
-// b1 = x, b2 = stats (with the backward row means), b3 = weight, b4 = grad y, b5 = grad x:
+// b1 = x, b2 = stats, b3 = weight, b4 = grad y, b5 = grad x, b6 = the backward's row means:
 // gx = rstd * (gxhat - mean(gxhat) - xhat * mean(gxhat * xhat)), for S == 1 (grid as forward).
 @compute @workgroup_size(256)
 fn backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
@@ -173,8 +173,8 @@ fn backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id
     let xhat = (b1[i] - b2[2u * r]) * rstd;
     var w = 1.0;
     if (HAS_W == 1u) { w = b3[aff(r, c)]; }
-    let ma = b2[2u * p.rows + 2u * r];
-    let mb = b2[2u * p.rows + 2u * r + 1u];
+    let ma = b6[2u * r];
+    let mb = b6[2u * r + 1u];
     b5[i] = rstd * (b4[i] * w - ma - xhat * mb);
 }
 
@@ -186,8 +186,8 @@ fn backward_blocks(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgr
     let c = wid.y;
     let mean = b2[2u * r];
     let rstd = b2[2u * r + 1u];
-    let ma = b2[2u * p.rows + 2u * r];
-    let mb = b2[2u * p.rows + 2u * r + 1u];
+    let ma = b6[2u * r];
+    let mb = b6[2u * r + 1u];
     var w = 1.0;
     if (HAS_W == 1u) { w = b3[aff(r, c)]; }
     let a = rstd * w;
@@ -251,8 +251,8 @@ fn backward_stats_channels(@builtin(global_invocation_id) gid: vec3<u32>, @built
     b5[2u * i + 1u] = sb * b2[2u * r + 1u];
 }
 
-// b1 = the partial of backward_stats_channels, b3 = weight, b5 = the stats buffer: the row means
-// of gxhat = gy * w and gxhat * xhat (as backward_combine), channels in order.
+// b1 = the partial of backward_stats_channels, b3 = weight, b5 = (rows, 2): the row means of
+// gxhat = gy * w and gxhat * xhat (as backward_combine), channels in order.
 @compute @workgroup_size(64)
 fn backward_combine_channels(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let r = lin_id(gid, nwg, 64u);
@@ -272,8 +272,8 @@ fn backward_combine_channels(@builtin(global_invocation_id) gid: vec3<u32>, @bui
         sa = fma(w, ca, sa);
         sb = fma(w, cb, sb);
     }
-    b5[2u * p.rows + 2u * r] = sa / f32(p.m);
-    b5[2u * p.rows + 2u * r + 1u] = sb / f32(p.m);
+    b5[2u * r] = sa / f32(p.m);
+    b5[2u * r + 1u] = sb / f32(p.m);
 }
 
 // b1 = the partial of backward_stats_channels, b5 = (2, P) grad weight then grad bias (as

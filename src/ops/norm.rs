@@ -74,25 +74,42 @@ impl Layout {
     fn affine_len(&self) -> usize {
         self.g * (self.m / self.s)
     }
-    /// The views of a backward pass over inputs (x, [weight], grad y): the recorded statistics,
-    /// a dummy binding, the weight (the dummy without one) and grad y.
-    fn backward_views(&self, ctx: &mut EncodeCtx, ins: &[BufView]) -> Result<[BufView; 4]> {
-        let stats = self.encode_stats(ctx, "norm_backward", &ins[0])?;
+    /// The views of a backward pass over inputs (x, stats, [weight], grad y): the statistics,
+    /// a dummy binding, the weight (the dummy without one), grad y, and room for the backward's
+    /// row means (rows, 2).
+    fn backward_views(&self, ctx: &mut EncodeCtx, ins: &[BufView]) -> [BufView; 5] {
         let d = ctx.temp(16);
-        let (w, gy) = if self.has_w { (ins[1].clone(), ins[2].clone()) } else { (d.clone(), ins[1].clone()) };
-        Ok([stats, d, w, gy])
+        let means = ctx.temp(self.rows as u64 * 8);
+        let (w, gy) = if self.has_w { (ins[2].clone(), ins[3].clone()) } else { (d.clone(), ins[2].clone()) };
+        [ins[1].clone(), d, w, gy, means]
     }
-    /// Records the statistics (rows x 4: mean, rstd, and room for the backward's row means).
-    fn encode_stats(&self, ctx: &mut EncodeCtx, label: &'static str, x: &BufView) -> Result<BufView> {
-        let p = self.params();
+}
+
+/// The statistics (rows, 2) = (mean, rstd) of a norm's input: Welford per chunk, then Chan's
+/// combination in chunk order. Recorded without a gradient: the norm's backward accounts for them.
+struct NormStats {
+    l: Layout,
+}
+
+impl Kernel for NormStats {
+    fn name(&self) -> &'static str {
+        "norm_stats"
+    }
+    fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
+        let p = self.l.params();
         let partial = ctx.temp(p.rows as u64 * p.nchunks as u64 * 12);
-        let stats = ctx.temp(p.rows as u64 * 16);
         let d = ctx.temp(16);
-        let c = self.consts();
+        let c = self.l.consts();
         let n = p.rows as u64 * p.nchunks as u64;
-        ctx.dispatch(label, entries::norm::STATS, &c, &[x, &d, &d, &d, &partial], &p, crate::graph::grid(n, 64))?;
-        ctx.dispatch(label, entries::norm::STATS_COMBINE, &c, &[&partial, &d, &d, &d, &stats], &p, crate::graph::grid(p.rows as u64, 64))?;
-        Ok(stats)
+        ctx.dispatch("norm_stats", entries::norm::STATS, &c, &[&ins[0], &d, &d, &d, &partial], &p, crate::graph::grid(n, 64))?;
+        ctx.dispatch(
+            "norm_stats",
+            entries::norm::STATS_COMBINE,
+            &c,
+            &[&partial, &d, &d, &d, out],
+            &p,
+            crate::graph::grid(p.rows as u64, 64),
+        )
     }
 }
 
@@ -114,39 +131,39 @@ impl Kernel for Norm {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let l = &self.l;
-        let stats = l.encode_stats(ctx, self.name, &ins[0])?;
         let d = ctx.temp(16);
-        let w = if l.has_w { &ins[1] } else { &d };
-        let b = if l.has_b { &ins[1 + l.has_w as usize] } else { &d };
+        let w = if l.has_w { &ins[2] } else { &d };
+        let b = if l.has_b { &ins[2 + l.has_w as usize] } else { &d };
         let entry = if l.s == 1 { entries::norm::FORWARD } else { entries::norm::FORWARD_BLOCKS };
-        ctx.dispatch(self.name, entry, &l.consts(), &[&ins[0], &stats, w, b, out], &l.params(), l.forward_groups())
+        ctx.dispatch(self.name, entry, &l.consts(), &[&ins[0], &ins[1], w, b, out], &l.params(), l.forward_groups())
     }
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
+        // inputs: x, the statistics (no gradient: the formulas below account for them), [weight], [bias].
         let l = self.l;
-        let x = &inputs[0];
+        let (x, stats) = (&inputs[0], &inputs[1]);
         if l.s > 1 && x.requires_grad() {
             return NormBackwardBlocks::record(l, inputs, grad);
         }
         let mut out = Vec::new();
         out.push(if x.requires_grad() {
-            let mut ins = vec![x.clone()];
+            let mut ins = vec![x.clone(), stats.clone()];
             if l.has_w {
-                ins.push(inputs[1].clone());
+                ins.push(inputs[2].clone());
             }
             ins.push(grad.clone());
             Some(Tensor::record(Rc::new(NormBackward { l }), ins, x.shape().to_vec())?)
         } else {
             None
         });
+        out.push(None);
         if l.has_w || l.has_b {
             let np = l.affine_len();
-            let both = Tensor::record(Rc::new(NormAffineBackward { l }), vec![x.clone(), grad.clone()], vec![2, np])?;
+            let both = Tensor::record(Rc::new(NormAffineBackward { l }), vec![x.clone(), stats.clone(), grad.clone()], vec![2, np])?;
             if l.has_w {
-                let w = &inputs[1];
-                out.push(Some(both.slice(0, 0, 1, 1)?.reshape(w.shape())?));
+                out.push(Some(both.slice(0, 0, 1, 1)?.reshape(inputs[2].shape())?));
             }
             if l.has_b {
-                let b = &inputs[1 + l.has_w as usize];
+                let b = &inputs[2 + l.has_w as usize];
                 out.push(Some(both.slice(0, 1, 2, 1)?.reshape(b.shape())?));
             }
         }
@@ -165,7 +182,7 @@ impl Kernel for NormBackward {
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let l = &self.l;
         let (p, c) = (l.params(), l.consts());
-        let [stats, d, w, gy] = l.backward_views(ctx, ins)?;
+        let [stats, d, w, gy, means] = l.backward_views(ctx, ins);
         let partial = ctx.temp(p.rows as u64 * p.nchunks as u64 * 8);
         let n = p.rows as u64 * p.nchunks as u64;
         ctx.dispatch(
@@ -180,11 +197,11 @@ impl Kernel for NormBackward {
             "norm_backward",
             entries::norm::BACKWARD_COMBINE,
             &c,
-            &[&partial, &d, &d, &d, &stats],
+            &[&partial, &d, &d, &d, &means],
             &p,
             crate::graph::grid(p.rows as u64, 64),
         )?;
-        ctx.dispatch("norm_backward", entries::norm::BACKWARD, &c, &[&ins[0], &stats, &w, &gy, out], &p, l.forward_groups())
+        ctx.dispatch("norm_backward", entries::norm::BACKWARD, &c, &[&ins[0], &stats, &w, &gy, out, &means], &p, l.forward_groups())
     }
 }
 
@@ -204,19 +221,20 @@ impl NormBackwardBlocks {
         let at = x.numel().next_multiple_of(align);
         let np = l.affine_len();
         let affine = l.has_w || l.has_b;
-        let mut ins = vec![x.clone()];
+        let mut ins = vec![x.clone(), inputs[1].clone()];
         if l.has_w {
-            ins.push(inputs[1].clone());
+            ins.push(inputs[2].clone());
         }
         ins.push(grad.clone());
         let total = if affine { at + 2 * np } else { x.numel() };
         let flat = Tensor::record(Rc::new(NormBackwardBlocks { l, at }), ins, vec![total])?;
-        let mut out = vec![Some(flat.slice(0, 0, x.numel() as i64, 1)?.reshape(x.shape())?)];
+        // x, the statistics (none: see Norm::backward), [weight], [bias]
+        let mut out = vec![Some(flat.slice(0, 0, x.numel() as i64, 1)?.reshape(x.shape())?), None];
         if l.has_w {
-            out.push(Some(flat.slice(0, at as i64, (at + np) as i64, 1)?.reshape(inputs[1].shape())?));
+            out.push(Some(flat.slice(0, at as i64, (at + np) as i64, 1)?.reshape(inputs[2].shape())?));
         }
         if l.has_b {
-            let b = &inputs[1 + l.has_w as usize];
+            let b = &inputs[2 + l.has_w as usize];
             out.push(Some(flat.slice(0, (at + np) as i64, (at + 2 * np) as i64, 1)?.reshape(b.shape())?));
         }
         Ok(out)
@@ -230,21 +248,21 @@ impl Kernel for NormBackwardBlocks {
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let l = &self.l;
         let (p, c) = (l.params(), l.consts());
-        let [stats, d, w, gy] = l.backward_views(ctx, ins)?;
+        let [stats, d, w, gy, means] = l.backward_views(ctx, ins);
         let np = l.affine_len();
         let n = p.rows as u64 * p.cpr as u64 * p.kpc as u64;
         let partial = ctx.temp(n * 8);
         let blocks = crate::graph::grid(n, 64);
         ctx.dispatch("norm_backward", entries::norm::BACKWARD_STATS_CHANNELS, &c, &[&ins[0], &stats, &d, &gy, &partial], &p, blocks)?;
         let rows = crate::graph::grid(p.rows as u64, 64);
-        ctx.dispatch("norm_backward", entries::norm::BACKWARD_COMBINE_CHANNELS, &c, &[&partial, &d, &w, &d, &stats], &p, rows)?;
+        ctx.dispatch("norm_backward", entries::norm::BACKWARD_COMBINE_CHANNELS, &c, &[&partial, &d, &w, &d, &means], &p, rows)?;
         let gx = out.window(0, 4 * (l.rows * l.m) as u64);
         if l.has_w || l.has_b {
             let affine = out.window(4 * self.at as u64, 8 * np as u64);
             let groups = crate::graph::grid(np as u64, 64);
             ctx.dispatch("norm_backward", entries::norm::BACKWARD_AFFINE_CHANNELS, &c, &[&partial, &d, &d, &d, &affine], &p, groups)?;
         }
-        ctx.dispatch("norm_backward", entries::norm::BACKWARD_BLOCKS, &c, &[&ins[0], &stats, &w, &gy, &gx], &p, l.forward_groups())
+        ctx.dispatch("norm_backward", entries::norm::BACKWARD_BLOCKS, &c, &[&ins[0], &stats, &w, &gy, &gx, &means], &p, l.forward_groups())
     }
 }
 
@@ -258,14 +276,13 @@ impl Kernel for NormAffineBackward {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let l = &self.l;
-        let stats = l.encode_stats(ctx, "norm_affine_backward", &ins[0])?;
         let d = ctx.temp(16);
         let np = l.affine_len();
         ctx.dispatch(
             "norm_affine_backward",
             entries::norm::BACKWARD_AFFINE,
             &l.consts(),
-            &[&ins[0], &stats, &d, &ins[1], out],
+            &[&ins[0], &ins[1], &d, &ins[2], out],
             &l.params(),
             crate::graph::grid(np as u64, 64),
         )
@@ -291,10 +308,12 @@ fn record_norm(
         }
     }
     check_elementwise(name, &l)?;
-    let mut ins = vec![x.clone()];
+    let l = Layout { has_w: weight.is_some(), has_b: bias.is_some(), ..l };
+    // The statistics are a tensor of their own, kept for the backward instead of recomputed.
+    let stats = x.device().no_grad(|| Tensor::record(Rc::new(NormStats { l }), vec![x.clone()], vec![l.rows, 2]))?;
+    let mut ins = vec![x.clone(), stats];
     ins.extend(weight.cloned());
     ins.extend(bias.cloned());
-    let l = Layout { has_w: weight.is_some(), has_b: bias.is_some(), ..l };
     Tensor::record(Rc::new(Norm { name, l }), ins, x.shape().to_vec())
 }
 
