@@ -4,7 +4,9 @@
 Reads <dir>/<arm>-s<seed>/eval-<data>.json (`geostereo eval --json` of each run's model folder;
 runs/ablation.sh-style layout, default dir: this folder's results/) and prints a markdown table:
 per data set and arm, the mean over seeds of the scene-mean non-occluded EPE, D1, N_init and
-normal-branch errors, +- the sample standard deviation, and the seeds counted.
+normal-branch errors, +- the sample standard deviation, and the seeds counted; then the paired
+differences joint - stereo-only over the seeds both arms ran (the same seed draws the same pairs
+in both arms, so the pairing removes the data's share of the run-to-run noise).
 Usage: python3 assets/training/ablation/summarize.py [DIR]
 """
 import glob
@@ -44,6 +46,17 @@ def main():
             seeds = ",".join(os.path.basename(os.path.dirname(f)).split("-s")[1] for f in files)
             cells = [fmt([scene_mean(f, get) for f in files]) for _, get in METRICS]
             print(f"| {data} | {arm} | {seeds} | " + " | ".join(cells) + " |")
+    print()
+    print("| data | joint - stereo-only, paired | seeds | " + " | ".join(m for m, _ in METRICS) + " |")
+    print("|---|---|---|" + "---|" * len(METRICS))
+    for data in DATA:
+        run = lambda arm, seed: os.path.join(root, f"{arm}-s{seed}", f"eval-{data}.json")
+        both = sorted(os.path.basename(os.path.dirname(f)).split("-s")[1] for f in glob.glob(run("joint", "*")))
+        both = [k for k in both if os.path.exists(run("stereo", k))]
+        if not both:
+            continue
+        cells = [fmt([scene_mean(run("joint", k), get) - scene_mean(run("stereo", k), get) for k in both]) for _, get in METRICS]
+        print(f"| {data} | difference | {','.join(both)} | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":
