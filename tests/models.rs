@@ -114,20 +114,30 @@ fn adamw_and_clip_grad_norm_match_pytorch() {
 /// and shorter, against the f64 norm of the same values.
 #[test]
 fn clip_grad_norm_sums_long_gradients() {
+    // Six gradients: a full dispatch of four (one longer than the 64 lanes, ragged ones) and one
+    // with two unused slots.
     let dev = device();
     let vals = |n: usize, k: usize| (0..n).map(|i| ((i * 37 + k) % 101) as f32 / 25.0 - 2.0).collect::<Vec<f32>>();
-    let (ga, gb) = (vals(1000, 1), vals(3, 2));
+    let lens = [1000, 3, 64, 65, 1, 130];
     let mut params = Params::default();
-    params.set("a", Tensor::zeros(&dev, &[10, 100]).unwrap().requires_grad_(true));
-    params.set("b", Tensor::zeros(&dev, &[3]).unwrap().requires_grad_(true));
-    let ta = Tensor::from_slice(&dev, &ga, &[10, 100]).unwrap();
-    let tb = Tensor::from_slice(&dev, &gb, &[3]).unwrap();
-    // sum(p * g) has gradient g.
-    let la = params.get("a").unwrap().mul(&ta).unwrap().sum().unwrap();
-    la.add(&params.get("b").unwrap().mul(&tb).unwrap().sum().unwrap()).unwrap().backward().unwrap();
+    let mut loss: Option<Tensor> = None;
+    let mut want = 0.0f64;
+    for (k, &n) in lens.iter().enumerate() {
+        let g = vals(n, k + 1);
+        want += g.iter().map(|&x| x as f64 * x as f64).sum::<f64>();
+        let name = format!("p{k}");
+        params.set(&name, Tensor::zeros(&dev, &[n]).unwrap().requires_grad_(true));
+        // sum(p * g) has gradient g.
+        let l = params.get(&name).unwrap().mul(&Tensor::from_slice(&dev, &g, &[n]).unwrap()).unwrap().sum().unwrap();
+        loss = Some(match loss {
+            Some(a) => a.add(&l).unwrap(),
+            None => l,
+        });
+    }
+    loss.unwrap().backward().unwrap();
     let (norm, scale) = clip_grad_norm(&params, 1.0).unwrap().unwrap();
     let v = dev.read(&[&norm, &scale]).unwrap();
-    let want = ga.iter().chain(&gb).map(|&x| x as f64 * x as f64).sum::<f64>().sqrt();
+    let want = want.sqrt();
     assert!((v[0][0] as f64 - want).abs() <= 1e-5 * want, "norm {} vs {want}", v[0][0]);
     assert!((v[1][0] as f64 - 1.0 / (want + 1e-6)).abs() <= 1e-5 / want, "scale {} vs {}", v[1][0], 1.0 / want);
 }

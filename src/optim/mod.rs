@@ -12,10 +12,9 @@ use std::collections::BTreeMap;
 #[repr(C)]
 #[derive(Clone, Copy, Default, bytemuck::Pod, bytemuck::Zeroable)]
 struct OptimP {
-    n: u32,
-    /// Where the moments start in `adamw`'s output (an aligned offset, in elements).
-    at: u32,
-    pad: [u32; 2],
+    /// adamw: (elements, where the moments start in its output (an aligned offset), -, -);
+    /// grad_sq_sum: the lengths of its four gradients.
+    n: [u32; 4],
     beta1: f32,
     beta2: f32,
     lr_wd: f32,
@@ -78,7 +77,7 @@ impl AdamW {
                 let grad = param.grad().expect("filtered on grad");
                 let n = param.numel();
                 let at = n.next_multiple_of(align);
-                let p = OptimP { n: n as u32, at: at as u32, ..base };
+                let p = OptimP { n: [n as u32, at as u32, 0, 0], ..base };
                 let state = match self.state.get(&name) {
                     Some(s) => s.clone(),
                     None => Tensor::zeros(&dev, &[2, n])?,
@@ -113,15 +112,20 @@ pub fn clip_grad_norm(params: &Params, max_norm: f32) -> Result<Option<(Tensor, 
     let Some(first) = grads.first() else { return Ok(None) };
     let dev = first.device().clone();
     dev.no_grad(|| {
-        // One dispatch per gradient (not pow, sum and add: clipping was a third of a small
-        // model's dispatches).
+        // One dispatch per four gradients (not pow, sum and add per gradient: clipping was a
+        // third of a small model's dispatches); an unused slot repeats a gradient with length 0.
         let mut total = Tensor::scalar(&dev, 0.0)?;
-        for g in &grads {
-            let n = g.numel();
-            let p = OptimP { n: n as u32, ..Default::default() };
-            total = Launch::new("grad_norm", entries::optim::GRAD_SQ_SUM, p, n)
-                .with_grid([1, 1, 1])
-                .record(vec![g.reshape(&[n])?, total], vec![])?;
+        for four in grads.chunks(4) {
+            let flat = four.iter().map(|g| g.reshape(&[g.numel()])).collect::<Result<Vec<_>>>()?;
+            let mut n = [0u32; 4];
+            let mut ins = Vec::with_capacity(5);
+            for k in 0..4 {
+                n[k] = flat.get(k).map_or(0, |g| g.numel() as u32);
+                ins.push(flat.get(k).unwrap_or(&flat[0]).clone());
+            }
+            ins.push(total);
+            let p = OptimP { n, ..Default::default() };
+            total = Launch::new("grad_norm", entries::optim::GRAD_SQ_SUM, p, 64).with_grid([1, 1, 1]).record(ins, vec![])?;
         }
         let norm = total.sqrt()?;
         let scale = norm.add_scalar(1e-6)?.pow_scalar(-1.0)?.mul_scalar(max_norm)?.clamp(None, Some(1.0))?;
