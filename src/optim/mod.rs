@@ -117,12 +117,8 @@ pub fn clip_grad_norm(params: &Params, max_norm: f32) -> Result<Option<(Tensor, 
         let mut total = Tensor::scalar(&dev, 0.0)?;
         for four in grads.chunks(4) {
             let flat = four.iter().map(|g| g.reshape(&[g.numel()])).collect::<Result<Vec<_>>>()?;
-            let mut n = [0u32; 4];
-            let mut ins = Vec::with_capacity(5);
-            for k in 0..4 {
-                n[k] = flat.get(k).map_or(0, |g| g.numel() as u32);
-                ins.push(flat.get(k).unwrap_or(&flat[0]).clone());
-            }
+            let n: [u32; 4] = std::array::from_fn(|k| flat.get(k).map_or(0, |g| g.numel() as u32));
+            let mut ins: Vec<Tensor> = (0..4).map(|k| flat.get(k).unwrap_or(&flat[0]).clone()).collect();
             ins.push(total);
             let p = OptimP { n, ..Default::default() };
             total = Launch::new("grad_norm", entries::optim::GRAD_SQ_SUM, p, 64).with_grid([1, 1, 1]).record(ins, vec![])?;

@@ -8,7 +8,11 @@ candidates neutrally: zero input weights for the new volume channels, and head r
 weights whose bias is the old top candidate's, so that until training moves them the new
 candidates' logits are that bias plus the cost skip's temperature x cost.
 
-usage: widen.py IN.safetensors OUT.safetensors NEW_MAX_DISP   (numpy only)
+With --argmin-radius R it also sets the branch's argmin_radius (D_init's soft-argmin over R
+candidates either side of the most likely one; no weights change), and NEW_MAX_DISP may then be
+the current one.
+
+usage: widen.py IN.safetensors OUT.safetensors NEW_MAX_DISP [--argmin-radius R]   (numpy only)
 """
 
 import json
@@ -47,17 +51,31 @@ def write(path, meta, tensors):
 
 
 def main():
-    if len(sys.argv) != 4:
+    args = sys.argv[1:]
+    radius = None
+    if len(args) == 5 and args[3] == "--argmin-radius":
+        radius = int(args[4])
+        args = args[:3]
+    if len(args) != 3:
         sys.exit(__doc__)
-    src, dst, new_max = sys.argv[1], sys.argv[2], int(sys.argv[3])
+    src, dst, new_max = args[0], args[1], int(args[2])
     meta, t = read(src)
     cfg = json.loads(meta["geostereo.config"])
     if cfg["branch"] != "light":
         sys.exit(f"{src}: branch {cfg['branch']}, only light is supported")
     c = cfg["config"]
     d, nd = c["max_disp"] // 4, new_max // 4
-    if new_max % 4 or nd <= d:
-        sys.exit(f"new max_disp {new_max} must be a multiple of 4 above {c['max_disp']}")
+    if new_max % 4 or nd < d or (nd == d and radius is None):
+        sys.exit(f"new max_disp {new_max} must be a multiple of 4 above {c['max_disp']} (or equal, with --argmin-radius)")
+    if radius is not None:
+        if radius < 0:
+            sys.exit(f"--argmin-radius {radius} must not be negative")
+        c["argmin_radius"] = radius
+    if nd == d:
+        meta["geostereo.config"] = json.dumps(cfg, indent=2)
+        write(dst, meta, t)
+        print(f"{dst}: argmin_radius {radius}")
+        return
     volumes = 2 if c.get("zncc_window", 0) > 0 else 1
 
     w = t["aggregation.input.conv.weight"]  # (out, volumes * D + fpn, k, k)
@@ -73,7 +91,7 @@ def main():
     c["max_disp"] = new_max
     meta["geostereo.config"] = json.dumps(cfg, indent=2)
     write(dst, meta, t)
-    print(f"{dst}: max_disp {new_max} ({nd} candidates, was {d})")
+    print(f"{dst}: max_disp {new_max} ({nd} candidates, was {d}), argmin_radius {c.get('argmin_radius', 0)}")
 
 
 if __name__ == "__main__":
