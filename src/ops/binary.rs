@@ -213,6 +213,18 @@ impl Kernel for Binary {
                 out.push(None);
                 continue;
             }
+            // d(input + other) / d input = 1: the output gradient itself, summed onto the
+            // input's shape where it was broadcast (no copy of it through a kernel).
+            let shape = inputs[which as usize].shape();
+            let passes = match self.op {
+                BinaryOp::Add { alpha } => which == 0 || alpha == 1.0,
+                BinaryOp::Sub { .. } => which == 0,
+                _ => false,
+            };
+            if passes {
+                out.push(Some(grad.sum_to_shape(shape)?));
+                continue;
+            }
             let fwd = Binary { op: self.op, a: self.a.clone(), b: self.b.clone(), out: self.out.clone() };
             // With broadcasting, the gradient is grad * df on the output's grid (fast 3-D
             // coordinates), then summed onto the input's shape by the reduce kernels; only shapes
