@@ -33,8 +33,8 @@ fn every_family_has_forward_and_backward_entry_points() {
             continue; // device probes for the benchmark, not a layer
         }
         if name == "optim" {
-            // An optimizer step is not differentiated: its passes are the moments and the update.
-            assert!(entries.contains(&"adamw_moments") && entries.contains(&"adamw_param"), "optim: {entries:?}");
+            // An optimizer step is not differentiated: its passes are the update and clipping's sum.
+            assert!(entries.contains(&"adamw") && entries.contains(&"grad_sq_sum"), "optim: {entries:?}");
             continue;
         }
         let fwd = entries.iter().any(|e| e.contains("forward") || *e == "gather");
