@@ -506,3 +506,30 @@ fn the_stereo_downscale_covers_the_asked_disparity_range() {
     let e = stereo_downscale(64, 600).unwrap_err().to_string();
     assert!(e.contains("--max-disp 600") && e.contains("64"), "{e}");
 }
+
+#[test]
+fn the_light_branch_takes_d_init_over_the_argmin_window_its_config_names() {
+    let dev = device();
+    let pair = synthetic::plane_and_box(32, 64, 32.0, 3);
+    let (l, r, _) = pair_tensors(&dev, &pair);
+    let StereoConfig::Light(base) = StereoConfig::named("light", "tiny").unwrap() else { unreachable!() };
+    // A config without the field (every one written before it) reads as the full soft-argmin, and
+    // a radius of 0 is not written, so older binaries keep reading such configs.
+    let json = serde_json::to_string(&base).unwrap();
+    assert!(!json.contains("argmin_radius"), "{json}");
+    let windowed = geostereo::models::stereo::LightConfig { argmin_radius: 1, ..base.clone() };
+    let back: geostereo::models::stereo::LightConfig = serde_json::from_str(&serde_json::to_string(&windowed).unwrap()).unwrap();
+    assert_eq!(back.argmin_radius, 1);
+    let d = base.max_disp / 4;
+    let run = |radius: usize| {
+        let cfg = StereoConfig::Light(geostereo::models::stereo::LightConfig { argmin_radius: radius, ..base.clone() });
+        let net = StereoBranch::new(&cfg);
+        let params = Params::init(&dev, net.specs(), 4).unwrap();
+        dev.read(&[&net.forward(&params, &l, &r).unwrap().d_init_low]).unwrap().remove(0)
+    };
+    let (full, win, past) = (run(0), run(1), run(d));
+    assert_eq!(full, past, "a radius past D is the full soft-argmin");
+    assert!(win.iter().all(|&v| (0.0..=(d - 1) as f32).contains(&v)), "windowed D_init within the candidates");
+    let moved = full.iter().zip(&win).filter(|(a, b)| (*a - *b).abs() > 1e-4).count();
+    assert!(moved > full.len() / 10, "the window changed only {moved} of {} pixels", full.len());
+}
