@@ -42,6 +42,7 @@ fn predict_writes_every_output_for_an_odd_sized_pair_and_refuses_bad_input() {
         ascii_ply: true,
         overview: false,
         options: Options { z_far: 100.0, ..Default::default() },
+        argmin_radius: None,
     };
     let r = predict(&dev, &args("out")).unwrap();
     let stages: Vec<&str> = r.stages.iter().map(|s| s.0).collect();
@@ -159,6 +160,7 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
             stereo_only: false,
             normal_downscale: None,
             max_disp: None,
+            argmin_radius: None,
             out: Some(d.join("maps")),
         },
     )
@@ -189,6 +191,7 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
             stereo_only: false,
             normal_downscale: None,
             max_disp: None,
+            argmin_radius: None,
             out: None,
         },
     )
@@ -212,7 +215,15 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
     assert!(matches!(
         eval(
             &dev,
-            &EvalArgs { data: d.display().to_string(), weights: w, stereo_only: false, normal_downscale: None, max_disp: None, out: None }
+            &EvalArgs {
+                data: d.display().to_string(),
+                weights: w,
+                stereo_only: false,
+                normal_downscale: None,
+                max_disp: None,
+                argmin_radius: None,
+                out: None
+            }
         ),
         Err(Error::Format { .. })
     ));
@@ -242,6 +253,7 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
             stereo_only: false,
             normal_downscale: None,
             max_disp: None,
+            argmin_radius: None,
             out: None,
         },
     )
@@ -269,7 +281,15 @@ fn the_bundled_model_is_used_by_default_and_matches_synthetic_disparity() {
     let dev = device();
     let r = eval(
         &dev,
-        &EvalArgs { data: "synthetic:3".into(), weights: None, stereo_only: false, normal_downscale: None, max_disp: None, out: None },
+        &EvalArgs {
+            data: "synthetic:3".into(),
+            weights: None,
+            stereo_only: false,
+            normal_downscale: None,
+            max_disp: None,
+            argmin_radius: None,
+            out: None,
+        },
     )
     .unwrap();
     let mean = |f: &dyn Fn(&geostereo::cli::eval::SceneResult) -> f64| r.iter().map(f).sum::<f64>() / r.len() as f64;
@@ -399,6 +419,7 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
         ascii_ply: false,
         overview: false,
         options: Options { z_far: 100.0, ..Default::default() },
+        argmin_radius: None,
     };
     let normals_at = |sampling: Sampling, normal_downscale: Option<usize>, out: &str| {
         let options = Options { sampling, normal_downscale, ..a.options.clone() };
@@ -510,6 +531,7 @@ fn training_configs_name_what_is_missing() {
             stereo_only: true,
             normal_downscale: None,
             max_disp: None,
+            argmin_radius: None,
             out: None,
         },
     );
@@ -627,6 +649,7 @@ fn the_library_api_predicts_what_the_cli_writes_and_names_bad_input() {
         ascii_ply: false,
         overview: true,
         options: Options::default(),
+        argmin_radius: None,
     };
     predict(&dev, &a).unwrap();
     // The overview: left | disparity | normals | N_init, the left image first.
@@ -665,4 +688,36 @@ fn the_library_api_predicts_what_the_cli_writes_and_names_bad_input() {
     assert!(e.contains("the left image must be 3 x H x W") && e.contains("got 3 x 45 x 70 (10 values)"), "{e}");
     let e = GeoStereo::load_on(&dev, d.join("nowhere")).err().unwrap().to_string();
     assert!(e.contains("nowhere") && e.contains("no such weights file"), "{e}");
+}
+
+/// `--argmin-radius` (eval's and predict's): it changes a light branch's disparities without
+/// touching its weights, and a foundation branch, which has no argmin window, refuses it by name.
+#[test]
+fn eval_takes_the_argmin_radius_and_refuses_it_for_the_foundation_branch() {
+    use geostereo::cli::eval::{eval, EvalArgs};
+    let dev = device();
+    let d = tmp("argmin");
+    for branch in ["light", "foundation"] {
+        let net = StereoBranch::new(&StereoConfig::named(branch, "tiny").unwrap());
+        net.save(&Params::init(&dev, net.specs(), 6).unwrap(), d.join(format!("{branch}.safetensors"))).unwrap();
+    }
+    let run = |branch: &str, argmin_radius: Option<usize>| {
+        let args = EvalArgs {
+            data: "synthetic:1".into(),
+            weights: Some(d.join(format!("{branch}.safetensors"))),
+            stereo_only: true,
+            normal_downscale: None,
+            max_disp: None,
+            argmin_radius,
+            out: None,
+        };
+        eval(&dev, &args)
+    };
+    let full = run("light", None).unwrap()[0].all.epe;
+    assert_eq!(run("light", Some(0)).unwrap()[0].all.epe, full, "radius 0 is the full soft-argmin");
+    let windowed = run("light", Some(1)).unwrap()[0].all.epe;
+    assert!(windowed.is_finite() && (windowed - full).abs() > 1e-3, "radius 1 left EPE {full} at {windowed}");
+    let e = run("foundation", Some(1));
+    assert!(matches!(&e, Err(Error::Argument { msg, .. }) if msg.contains("light branch")), "{:?}", e.err());
+    std::fs::remove_dir_all(&d).unwrap();
 }

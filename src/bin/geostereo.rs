@@ -81,6 +81,10 @@ struct ModelOpts {
     /// The largest disparity; beyond the stereo branch's range the pair is downscaled by a power of 2 (at most 8).
     #[arg(long, value_name = "PX", value_parser = positive)]
     max_disp: Option<usize>,
+    /// The light branch's D_init over R candidates either side of the most likely one (0: all of
+    /// them; default: the weights' config).
+    #[arg(long, value_name = "R")]
+    argmin_radius: Option<usize>,
 }
 
 #[derive(Args)]
@@ -327,6 +331,7 @@ fn predict(a: PredictCmd) -> Result<(), Fail> {
         ascii_ply: a.ascii_ply,
         overview: a.overview,
         options,
+        argmin_radius: a.model.argmin_radius,
     };
     let dev = Device::new()?;
     let r = predict_cli::predict(&dev, &args)?;
@@ -346,6 +351,7 @@ fn eval(a: EvalCmd) -> Result<(), Fail> {
         stereo_only: a.model.stereo_only,
         normal_downscale: a.model.normal_downscale.0,
         max_disp: a.model.max_disp,
+        argmin_radius: a.model.argmin_radius,
         out: a.out,
     };
     let dev = Device::new()?;

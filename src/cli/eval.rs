@@ -23,6 +23,8 @@ pub struct EvalArgs {
     /// The largest disparity, as predict's `--max-disp`; generated scenes are rendered with
     /// disparities up to it (None: the stereo branch's range).
     pub max_disp: Option<usize>,
+    /// The light branch's argmin_radius, as predict's (None: the weights' config).
+    pub argmin_radius: Option<usize>,
     /// Writes per-scene pictures (`maps`) and the summary (table and JSON) into this folder.
     pub out: Option<PathBuf>,
 }
@@ -179,7 +181,10 @@ impl Scenes {
 }
 
 pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
-    let m = Model::load(dev, &weights_or_bundled(a.weights.as_ref()), !a.stereo_only)?;
+    let mut m = Model::load(dev, &weights_or_bundled(a.weights.as_ref()), !a.stereo_only)?;
+    if let Some(r) = a.argmin_radius {
+        m.stereo.set_argmin_radius(r)?;
+    }
     let o = Options { stereo_only: a.stereo_only, normal_downscale: a.normal_downscale, max_disp: a.max_disp, ..Default::default() };
     let branch_max = m.stereo.config().max_disp();
     let mut out = Vec::new();

@@ -25,6 +25,8 @@ pub struct PredictArgs {
     pub overview: bool,
     /// How to run the model (its `intrinsics` come from the file above).
     pub options: Options,
+    /// The light branch's argmin_radius for this run (None: the weights' config).
+    pub argmin_radius: Option<usize>,
 }
 
 /// Wall-clock seconds of each stage, in order, and the files written.
@@ -52,7 +54,11 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
     }
     let options = Options { intrinsics: a.intrinsics.as_ref().map(Intrinsics::load).transpose()?, ..a.options.clone() };
     let spin = spinner("loading the model");
-    let model = GeoStereo::new(dev, Model::load(dev, &weights_or_bundled(a.weights.as_ref()), !options.stereo_only)?);
+    let mut m = Model::load(dev, &weights_or_bundled(a.weights.as_ref()), !options.stereo_only)?;
+    if let Some(r) = a.argmin_radius {
+        m.stereo.set_argmin_radius(r)?;
+    }
+    let model = GeoStereo::new(dev, m);
     let mut stages = vec![("read inputs and model", t.elapsed().as_secs_f64())];
     if let Some(s) = &spin {
         s.set_message(if model.model().normal.is_some() && !options.stereo_only { "stereo and normal branches" } else { "stereo branch" });

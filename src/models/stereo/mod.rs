@@ -143,6 +143,17 @@ impl StereoBranch {
             StereoBranch::Foundation(m) => StereoConfig::Foundation(m.config.clone()),
         }
     }
+    /// Sets the light branch's `argmin_radius` (D_init's soft-argmin over that many candidates
+    /// either side of the most likely one; 0: all of them). It changes no weights.
+    pub fn set_argmin_radius(&mut self, radius: usize) -> Result<()> {
+        match self {
+            StereoBranch::Light(m) => {
+                m.config.argmin_radius = radius;
+                Ok(())
+            }
+            StereoBranch::Foundation(_) => crate::error::arg_err("argmin_radius", "only the light branch has an argmin window"),
+        }
+    }
     /// Disparities of the pair `left`, `right` ((B, 3, H, W) in [0, 1]).
     pub fn forward(&self, p: &Params, left: &Tensor, right: &Tensor) -> Result<StereoOutput> {
         check_pair(left, right, self.config().size_multiple())?;
