@@ -12,50 +12,8 @@
 @group(0) @binding(3) var<storage, read_write> b3: array<f32>;
 @group(0) @binding(4) var<storage, read_write> b4: array<f32>;
 
-// (max, 1 / sum exp(x - max)) over D at pixel (bb, q) of the logits in b1.
-fn softmax_stats(bb: u32, q: u32) -> vec2<f32> {
-    let hw = p.h * p.w;
-    var m = b1[bb * p.d * hw + q];
-    for (var dd = 1u; dd < p.d; dd++) { m = max(m, b1[(bb * p.d + dd) * hw + q]); }
-    var s = 0.0;
-    for (var dd = 0u; dd < p.d; dd++) { s += exp(b1[(bb * p.d + dd) * hw + q] - m); }
-    return vec2<f32>(m, 1.0 / s);
-}
-
-// b1 = logits (B, D, H, W), b2 = out (B, 1, H, W)
-@compute @workgroup_size(64)
-fn soft_argmin_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let e = lin_id(gid, nwg, 64u);
-    let hw = p.h * p.w;
-    if (e >= p.b * hw) { return; }
-    let bb = e / hw;
-    let q = e % hw;
-    let st = softmax_stats(bb, q);
-    var acc = 0.0;
-    for (var dd = 0u; dd < p.d; dd++) { acc = fma(f32(dd), exp(b1[(bb * p.d + dd) * hw + q] - st.x), acc); }
-    b2[e] = acc * st.y;
-}
-
-// b1 = logits, b2 = grad output, b3 = forward output; b4 = grad logits = g p_d (d - out). One
-// invocation per pixel: the softmax statistics are computed once for all D gradients.
-@compute @workgroup_size(64)
-fn soft_argmin_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let e = lin_id(gid, nwg, 64u);
-    let hw = p.h * p.w;
-    if (e >= p.b * hw) { return; }
-    let bb = e / hw;
-    let q = e % hw;
-    let st = softmax_stats(bb, q);
-    let g = b2[e];
-    let out = b3[e];
-    for (var dd = 0u; dd < p.d; dd++) {
-        let i = (bb * p.d + dd) * hw + q;
-        b4[i] = g * exp(b1[i] - st.x) * st.y * (f32(dd) - out);
-    }
-}
-
-// (lo, hi, max) of the soft-argmin window at pixel (bb, q) of the logits in b1: the first maximum
-// over D, then r candidates either side of it.
+// (lo, hi, max) of the soft-argmin's window at pixel (bb, q) of the logits in b1: the first
+// maximum over D, then p.r candidates either side of it (p.r == 0: all of D).
 fn argmax_window(bb: u32, q: u32) -> vec3<f32> {
     let hw = p.h * p.w;
     var m = b1[bb * p.d * hw + q];
@@ -64,12 +22,13 @@ fn argmax_window(bb: u32, q: u32) -> vec3<f32> {
         let v = b1[(bb * p.d + dd) * hw + q];
         if (v > m) { m = v; k = dd; }
     }
+    if (p.r == 0u) { return vec3<f32>(0.0, f32(p.d - 1u), m); }
     return vec3<f32>(f32(max(i32(k) - i32(p.r), 0)), f32(min(k + p.r, p.d - 1u)), m);
 }
 
-// b1 = logits (B, D, H, W), b2 = out (B, 1, H, W): soft_argmin over the window (p.r > 0).
+// b1 = logits (B, D, H, W), b2 = out (B, 1, H, W).
 @compute @workgroup_size(64)
-fn soft_argmin_window_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+fn soft_argmin_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
     if (e >= p.b * hw) { return; }
@@ -86,10 +45,11 @@ fn soft_argmin_window_forward(@builtin(global_invocation_id) gid: vec3<u32>, @bu
     b2[e] = acc / s;
 }
 
-// b1 = logits, b2 = grad output, b3 = forward output; b4 = grad logits: g p_d (d - out) inside the
-// window (p_d the window's softmax), zero outside it (the argmax is piecewise constant).
+// b1 = logits, b2 = grad output, b3 = forward output; b4 = grad logits = g p_d (d - out) inside
+// the window (p_d the window's softmax), zero outside it (the argmax is piecewise constant). One
+// invocation per pixel: the window and its softmax sum are found once for all D gradients.
 @compute @workgroup_size(64)
-fn soft_argmin_window_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+fn soft_argmin_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
     if (e >= p.b * hw) { return; }

@@ -118,29 +118,26 @@ fn forward_blocks(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgro
     }
 }
 
+// S == 1 (layer norm; S > 1 takes backward_stats_channels, whose pieces stay within a channel):
 // b1 = x, b2 = stats, b3 = weight, b4 = grad y, b5 = partial (rows * nchunks, 2) of
-// (sum gxhat, sum gxhat * xhat) with gxhat = gy * w. Chunks are whole S-blocks.
+// (sum gxhat, sum gxhat * xhat) with gxhat = gy * w, over chunks of any length.
 @compute @workgroup_size(64)
 fn backward_stats(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let i = lin_id(gid, nwg, 64u);
     if (i >= p.rows * p.nchunks) { return; }
     let rc = row_chunk(i);
     let r = rc.x;
-    let j0 = rc.y;
-    let j1 = rc.z;
     let mean = b2[2u * r];
     let rstd = b2[2u * r + 1u];
     var sa = 0.0;
     var sb = 0.0;
-    for (var c = j0 / p.s; c < j1 / p.s; c++) {
+    for (var j = rc.y; j < rc.z; j++) {
         var w = 1.0;
-        if (HAS_W == 1u) { w = b3[aff(r, c)]; }
-        for (var s = 0u; s < p.s; s++) {
-            let k = r * p.m + c * p.s + s;
-            let gx = b4[k] * w;
-            sa += gx;
-            sb += gx * (b1[k] - mean) * rstd;
-        }
+        if (HAS_W == 1u) { w = b3[aff(r, j)]; }
+        let k = r * p.m + j;
+        let gx = b4[k] * w;
+        sa += gx;
+        sb += gx * (b1[k] - mean) * rstd;
     }
     b5[2u * i] = sa;
     b5[2u * i + 1u] = sb;

@@ -60,6 +60,15 @@ impl Model {
         Model { stereo, stereo_params: p.frozen(), normal: None }
     }
 
+    /// This model with its light stereo branch's `argmin_radius` set for the run (None: the
+    /// weights' config), as predict's and eval's `--argmin-radius`.
+    pub fn with_argmin_radius(mut self, radius: Option<usize>) -> Result<Model> {
+        if let Some(r) = radius {
+            self.stereo.set_argmin_radius(r)?;
+        }
+        Ok(self)
+    }
+
     /// The stereo weights at `weights` (a weights file, a stereo stage's checkpoint, or a model
     /// folder holding `stereo.safetensors`) and the normal branch of their folder
     /// (`<folder>/normal/`, see `models::geostereo`) when it has one and `with_normal`.

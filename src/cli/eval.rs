@@ -181,10 +181,7 @@ impl Scenes {
 }
 
 pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
-    let mut m = Model::load(dev, &weights_or_bundled(a.weights.as_ref()), !a.stereo_only)?;
-    if let Some(r) = a.argmin_radius {
-        m.stereo.set_argmin_radius(r)?;
-    }
+    let m = Model::load(dev, &weights_or_bundled(a.weights.as_ref()), !a.stereo_only)?.with_argmin_radius(a.argmin_radius)?;
     let o = Options { stereo_only: a.stereo_only, normal_downscale: a.normal_downscale, max_disp: a.max_disp, ..Default::default() };
     let branch_max = m.stereo.config().max_disp();
     let mut out = Vec::new();

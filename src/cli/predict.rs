@@ -54,10 +54,7 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
     }
     let options = Options { intrinsics: a.intrinsics.as_ref().map(Intrinsics::load).transpose()?, ..a.options.clone() };
     let spin = spinner("loading the model");
-    let mut m = Model::load(dev, &weights_or_bundled(a.weights.as_ref()), !options.stereo_only)?;
-    if let Some(r) = a.argmin_radius {
-        m.stereo.set_argmin_radius(r)?;
-    }
+    let m = Model::load(dev, &weights_or_bundled(a.weights.as_ref()), !options.stereo_only)?.with_argmin_radius(a.argmin_radius)?;
     let model = GeoStereo::new(dev, m);
     let mut stages = vec![("read inputs and model", t.elapsed().as_secs_f64())];
     if let Some(s) = &spin {

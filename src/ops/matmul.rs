@@ -114,8 +114,9 @@ impl Kernel for Matmul {
 }
 
 /// dA of an A broadcast over the batch when M x K is small and N long (a pointwise conv's weight
-/// gradient): `backward_a` (shaders/gen/matmul_backward_a.py: 8 x 8 blocks) reads dC and B along N, so neither is transposed, in chunks of N that
-/// fill the device; the chunks' partials are summed in order.
+/// gradient): `backward_a` (shaders/gen/matmul_backward_a.py: 8 x 8 blocks) reads dC and B along
+/// N, so neither is transposed, in chunks of N that fill the device; the chunks' partials are
+/// summed in order.
 struct GradA {
     m: usize,
     n: usize,
@@ -131,7 +132,7 @@ impl GradA {
         let nb = numel(&mm.batch);
         let a_batch = numel(&mm.a[..mm.a.len() - 2]);
         let b_batch = numel(&mm.b[..mm.b.len() - 2]);
-        let fits = m * k <= 64 * 64 && nb * n >= 1024 && k % 4 == 0 && n % 4 == 0 && (m * k * nb) as u64 <= u32::MAX as u64;
+        let fits = m * k <= 64 * 64 && nb * n >= 1024 && k % 4 == 0 && n % 4 == 0;
         if !(fits && a_batch == 1 && b_batch == nb) {
             return None;
         }

@@ -171,6 +171,7 @@ impl Kernel for Norm {
     }
 }
 
+/// The input gradient for S == 1 (layer norm); S > 1 takes `NormBackwardBlocks`.
 struct NormBackward {
     l: Layout,
 }

@@ -6,19 +6,12 @@ use crate::gpu::entries;
 use crate::ops::dims4;
 use crate::tensor::Tensor;
 
-/// The logits' gradient of a soft-argmin launch from `entry` (the full or the windowed one).
-fn logits_grad(k: &Launch, entry: crate::gpu::Entry, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
-    let gi =
-        if_grad(&ins[0], || k.sibling(entry, out.numel()).record(vec![ins[0].clone(), g.clone(), out.clone()], ins[0].shape().to_vec()))?;
-    Ok(vec![gi])
-}
-
 fn soft_argmin_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
-    logits_grad(k, entries::disparity::SOFT_ARGMIN_BACKWARD, ins, out, g)
-}
-
-fn soft_argmin_window_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
-    logits_grad(k, entries::disparity::SOFT_ARGMIN_WINDOW_BACKWARD, ins, out, g)
+    let gi = if_grad(&ins[0], || {
+        k.sibling(entries::disparity::SOFT_ARGMIN_BACKWARD, out.numel())
+            .record(vec![ins[0].clone(), g.clone(), out.clone()], ins[0].shape().to_vec())
+    })?;
+    Ok(vec![gi])
 }
 
 fn context_upsample_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
@@ -36,15 +29,7 @@ fn context_upsample_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor)
 impl Tensor {
     /// Soft-argmin over dim 1 of logits (B, D, H, W): softmax over D, then sum_d d p_d -> (B, 1, H, W).
     pub fn soft_argmin(&self) -> Result<Tensor> {
-        let [b, d, h, w] = dims4("soft_argmin", "input", self)?;
-        if d == 0 {
-            return shape_err("soft_argmin", "the disparity axis (dim 1) is empty");
-        }
-        let p = Params { b: b as u32, d: d as u32, h: h as u32, w: w as u32, ..Default::default() };
-        // One invocation per pixel, forward and backward (the backward writes all D gradients).
-        Launch::new("soft_argmin", entries::disparity::SOFT_ARGMIN_FORWARD, p, b * h * w)
-            .with_backward(soft_argmin_backward)
-            .record(vec![self.clone()], vec![b, 1, h, w])
+        self.soft_argmin_window(0)
     }
 
     /// Soft-argmin over the window of `radius` candidates either side of the first maximum over
@@ -53,12 +38,15 @@ impl Tensor {
     /// window's is not. Radius 0 is the full soft_argmin; the gradient is zero outside the window.
     pub fn soft_argmin_window(&self, radius: usize) -> Result<Tensor> {
         let [b, d, h, w] = dims4("soft_argmin", "input", self)?;
-        if radius == 0 || radius >= d {
-            return self.soft_argmin();
+        if d == 0 {
+            return shape_err("soft_argmin", "the disparity axis (dim 1) is empty");
         }
-        let p = Params { b: b as u32, d: d as u32, h: h as u32, w: w as u32, r: radius as u32, ..Default::default() };
-        Launch::new("soft_argmin", entries::disparity::SOFT_ARGMIN_WINDOW_FORWARD, p, b * h * w)
-            .with_backward(soft_argmin_window_backward)
+        // A window as wide as the axis is the whole axis.
+        let r = if radius >= d { 0 } else { radius };
+        let p = Params { b: b as u32, d: d as u32, h: h as u32, w: w as u32, r: r as u32, ..Default::default() };
+        // One invocation per pixel, forward and backward (the backward writes all D gradients).
+        Launch::new("soft_argmin", entries::disparity::SOFT_ARGMIN_FORWARD, p, b * h * w)
+            .with_backward(soft_argmin_backward)
             .record(vec![self.clone()], vec![b, 1, h, w])
     }
 
