@@ -389,6 +389,17 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         ],
         run: Box::new(|x| grads(x[0].context_upsample(&x[1])?, &x[2], &x[..2])),
     });
+    // Full-size disparities of 0-40 px against a right view of 19-21 px (a twentieth of the pixels
+    // consistent, so long runs): the scan's cost is one interpolated lookup of the right disparity
+    // per pixel (two at the runs' ends).
+    v.push(Case {
+        name: "lr_consistency_fill",
+        shape: format!("(1,1,{fh},{fw}) max_diff=1"),
+        flops: 0.0,
+        bytes: 4.0 * (4 * fh * fw) as f64,
+        inputs: vec![scaled(rand(dev, &[1, 1, fh, fw], 95, false), 40.0, 20.0), scaled(rand(dev, &[1, 1, fh, fw], 96, false), 2.0, 20.0)],
+        run: Box::new(|x| Ok(vec![x[0].lr_consistency_fill(&x[1], 1.0)?])),
+    });
     v.push(Case {
         name: "d2n_bwd",
         shape: format!("(1,1,{fh},{fw}) k=3"),

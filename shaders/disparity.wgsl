@@ -6,6 +6,7 @@
 // softmax with the softmax op), H = s h, W = s w; output s * sum_k w_k n_k, with n_k the 3x3
 // zero-padded neighbourhood (F.unfold's order, k = 3 ky + kx) of the low-resolution cell
 // (Y / s, X / s). Backwards are gathers.
+// lr_fill: the left-right consistency check and fill of a predicted disparity (below).
 @group(0) @binding(0) var<uniform> p: StereoP;
 @group(0) @binding(1) var<storage, read_write> b1: array<f32>;
 @group(0) @binding(2) var<storage, read_write> b2: array<f32>;
@@ -131,4 +132,89 @@ fn context_upsample_backward_weights(@builtin(global_invocation_id) gid: vec3<u3
     let cy = i32((q / p.w) / p.s);
     let cx = i32((q % p.w) / p.s);
     b4[e] = b3[bb * hw + q] * f32(p.s) * low(bb, cy + i32(k / 3u) - 1, cx + i32(k % 3u) - 1);
+}
+
+// lr_fill: the left-right consistency check and fill of SGM's post-processing (OpenCV's
+// disp12MaxDiff). b1 = the left view's disparity (B, 1, H, W), b2 = the right view's (pixel x of
+// the right view is seen at x + d in the left). A left pixel u is inconsistent when u - d_L(u)
+// falls outside its row or |d_L(u) - d_R(u - d_L(u))| > p.f0 (d_R linearly interpolated). Each run
+// of inconsistent pixels takes the smaller of the two consistent disparities bounding it in its
+// row (the background behind an occlusion or a fattened edge; the left one on a tie), the one
+// that exists at a row's end, and keeps d_L where its row has no consistent pixel. One
+// invocation per row; the output (forward) or the gradient (backward) is written in one scan.
+fn lr_inconsistent(base: u32, u: u32) -> bool {
+    let x = f32(u) - b1[base + u];
+    if (!(x >= 0.0 && x <= f32(p.w - 1u))) { return true; }
+    let i0 = u32(floor(x));
+    let i1 = min(i0 + 1u, p.w - 1u);
+    let dr = mix(b2[base + i0], b2[base + i1], x - floor(x));
+    return abs(b1[base + u] - dr) > p.f0;
+}
+
+// The end (exclusive) of the run of inconsistent pixels that starts at u.
+fn lr_run_end(base: u32, u: u32) -> u32 {
+    var e = u;
+    while (e < p.w && lr_inconsistent(base, e)) { e++; }
+    return e;
+}
+
+// The pixel a run [u, e) takes its disparity from, after the consistent pixel `last` (-1: none);
+// -1 where neither bound exists.
+fn lr_source(base: u32, last: i32, e: u32) -> i32 {
+    if (e == p.w) { return last; }
+    if (last < 0 || b1[base + e] < b1[base + u32(last)]) { return i32(e); }
+    return last;
+}
+
+// b1 = left disparity, b2 = right disparity, b3 = out (B, 1, H, W).
+@compute @workgroup_size(64)
+fn lr_fill_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let row = lin_id(gid, nwg, 64u);
+    if (row >= p.b * p.h) { return; }
+    let base = row * p.w;
+    var last = -1;
+    var u = 0u;
+    while (u < p.w) {
+        if (!lr_inconsistent(base, u)) {
+            b3[base + u] = b1[base + u];
+            last = i32(u);
+            u++;
+            continue;
+        }
+        let e = lr_run_end(base, u);
+        let src = lr_source(base, last, e);
+        for (var j = u; j < e; j++) {
+            b3[base + j] = select(b1[base + j], b1[base + u32(max(src, 0))], src >= 0);
+        }
+        u = e;
+    }
+}
+
+// b1 = left disparity, b2 = right disparity, b3 = grad output; b4 = grad left disparity: a pixel's
+// own gradient where it is kept, plus the summed gradient of each run that copies it (the check
+// itself is piecewise constant: no gradient reaches the right disparity).
+@compute @workgroup_size(64)
+fn lr_fill_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let row = lin_id(gid, nwg, 64u);
+    if (row >= p.b * p.h) { return; }
+    let base = row * p.w;
+    for (var j = 0u; j < p.w; j++) { b4[base + j] = 0.0; }
+    var last = -1;
+    var u = 0u;
+    while (u < p.w) {
+        if (!lr_inconsistent(base, u)) {
+            b4[base + u] += b3[base + u];
+            last = i32(u);
+            u++;
+            continue;
+        }
+        let e = lr_run_end(base, u);
+        let src = lr_source(base, last, e);
+        var s = 0.0;
+        for (var j = u; j < e; j++) {
+            if (src < 0) { b4[base + j] = b3[base + j]; } else { s += b3[base + j]; }
+        }
+        if (src >= 0) { b4[base + u32(src)] += s; }
+        u = e;
+    }
 }

@@ -106,6 +106,10 @@ pub struct Options {
     /// The largest disparity expected, in input pixels; beyond the stereo branch's range the branch
     /// runs on the pair downscaled by `stereo_downscale`. None: the branch's range.
     pub max_disp: Option<usize>,
+    /// The left-right consistency check and fill (`Tensor::lr_consistency_fill`) with this
+    /// largest difference in pixels: the stereo branch also runs on the mirrored pair for the
+    /// right view's disparity (twice its time). None: the left view's disparity as it comes.
+    pub lr_check: Option<f32>,
     /// With intrinsics the prediction has depth and a point cloud.
     pub intrinsics: Option<Intrinsics>,
     /// Points beyond this depth (metres) are dropped from the point cloud.
@@ -119,6 +123,7 @@ impl Default for Options {
             sampling: Sampling::OneStep,
             normal_downscale: None,
             max_disp: None,
+            lr_check: None,
             intrinsics: None,
             z_far: f32::INFINITY,
         }
@@ -138,6 +143,8 @@ pub struct Plan {
     pub stereo_downscale: usize,
     /// Run the normal branch (the model has one and the options did not skip it).
     pub normals: bool,
+    /// `Options::lr_check`.
+    pub lr_check: Option<f32>,
 }
 
 impl Plan {
@@ -153,6 +160,7 @@ impl Plan {
             normal_downscale: o.normal_downscale.unwrap_or_else(|| auto_downscale(h, w)),
             stereo_downscale,
             normals: m.normal.is_some() && !o.stereo_only,
+            lr_check: o.lr_check,
         })
     }
 
@@ -218,13 +226,21 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
     let [_, _, h, w] = crate::ops::dims4("predict", "left image", l)?;
     let pool = |x: &Tensor, k: usize| x.avg_pool2d([k, k], None, [0, 0], false, true, None);
     dev.no_grad(|| {
-        let d = if s == 1 {
-            m.stereo.forward(&m.stereo_params, l, r)?.d_final
-        } else {
-            let small = m.stereo.forward(&m.stereo_params, &pool(l, s)?, &pool(r, s)?)?.d_final;
-            small.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?.mul_scalar(s as f32)?
+        let disparity = |l: &Tensor, r: &Tensor| -> Result<Tensor> {
+            let d = if s == 1 {
+                m.stereo.forward(&m.stereo_params, l, r)?.d_final
+            } else {
+                let small = m.stereo.forward(&m.stereo_params, &pool(l, s)?, &pool(r, s)?)?.d_final;
+                small.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?.mul_scalar(s as f32)?
+            };
+            d.clamp(Some(0.0), None)
         };
-        let d = d.clamp(Some(0.0), None)?;
+        let mut d = disparity(l, r)?;
+        if let Some(max_diff) = plan.lr_check {
+            // The mirrored pair (right mirrored as the left view) has the right view's disparity, mirrored.
+            let right_view = disparity(&r.flip(&[3])?, &l.flip(&[3])?)?.flip(&[3])?;
+            d = d.lr_consistency_fill(&right_view, max_diff)?;
+        }
         let Some((b, np)) = m.normal.as_ref().filter(|_| plan.normals) else {
             let n_init = geometry(r, &d, max_disp)?.0;
             return Ok(vec![d, n_init]);

@@ -217,6 +217,7 @@ fn commands_refuse_bad_input_as_processes() {
         (vec!["predict", "--left", "absent.png", "--right", im0, "--out", &o], "absent.png"),
         (vec!["predict", "--left", &notpng, "--right", im0, "--out", &o], "not a readable image"),
         (vec!["predict", "--left", im0, "--right", im0, "--out", &o, "--max-disp", "0"], "'0' for '--max-disp <PX>'"),
+        (vec!["predict", "--left", im0, "--right", im0, "--out", &o, "--lr-check=-1"], "'-1' for '--lr-check [<PX>]'"),
         (vec!["train", "--config", &bad, "--out", &o], "bad.json"),
         (vec!["train", "--config", "absent.json", "--out", &o], "absent.json"),
         (vec!["eval", "--data", "synthetic:x"], "synthetic:x needs a count"),

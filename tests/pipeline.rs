@@ -161,6 +161,7 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
             normal_downscale: None,
             max_disp: None,
             argmin_radius: None,
+            lr_check: None,
             out: Some(d.join("maps")),
         },
     )
@@ -192,6 +193,7 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
             normal_downscale: None,
             max_disp: None,
             argmin_radius: None,
+            lr_check: None,
             out: None,
         },
     )
@@ -222,6 +224,7 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
                 normal_downscale: None,
                 max_disp: None,
                 argmin_radius: None,
+                lr_check: None,
                 out: None
             }
         ),
@@ -254,6 +257,7 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
             normal_downscale: None,
             max_disp: None,
             argmin_radius: None,
+            lr_check: None,
             out: None,
         },
     )
@@ -288,6 +292,7 @@ fn the_bundled_model_is_used_by_default_and_matches_synthetic_disparity() {
             normal_downscale: None,
             max_disp: None,
             argmin_radius: None,
+            lr_check: None,
             out: None,
         },
     )
@@ -532,6 +537,7 @@ fn training_configs_name_what_is_missing() {
             normal_downscale: None,
             max_disp: None,
             argmin_radius: None,
+            lr_check: None,
             out: None,
         },
     );
@@ -709,6 +715,7 @@ fn eval_takes_the_argmin_radius_and_refuses_it_for_the_foundation_branch() {
             normal_downscale: None,
             max_disp: None,
             argmin_radius,
+            lr_check: None,
             out: None,
         };
         eval(&dev, &args)
@@ -720,4 +727,42 @@ fn eval_takes_the_argmin_radius_and_refuses_it_for_the_foundation_branch() {
     let e = run("foundation", Some(1));
     assert!(matches!(&e, Err(Error::Argument { msg, .. }) if msg.contains("light branch")), "{:?}", e.err());
     std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// `Options::lr_check` (predict's `--lr-check`): the disparity is the consistency fill of the left
+/// view's disparity against the right view's, which is the mirrored pair's disparity mirrored back
+/// (composed here from two plain predictions and the op, itself checked against PyTorch); the
+/// op names bad shapes and thresholds.
+#[test]
+fn the_lr_check_fills_the_disparity_against_the_mirrored_pairs() {
+    use geostereo::{GeoStereo, Options, Tensor};
+    let dev = device();
+    // 64 x 128 needs no padding, so the mirrored pair is exactly what the pipeline runs.
+    let (h, w) = (64, 128);
+    let p = synthetic::plane_and_box(h, w, 40.0, 21);
+    let im = |data: &[f32]| FloatImage { channels: 3, height: h, width: w, data: data.to_vec() };
+    let mirror = |x: &FloatImage| {
+        let mut m = x.clone();
+        for row in m.data.chunks_mut(w) {
+            row.reverse();
+        }
+        m
+    };
+    let (l, r) = (im(&p.left), im(&p.right));
+    let model = GeoStereo::load_on(&dev, geostereo::pipeline::BUNDLED).unwrap();
+    let plain = Options { stereo_only: true, ..Default::default() };
+    let left_view = model.predict(&l, &r, &plain).unwrap().disparity;
+    let right_view = mirror(&model.predict(&mirror(&r), &mirror(&l), &plain).unwrap().disparity);
+    let t = |x: &FloatImage| Tensor::from_slice(&dev, &x.data, &[1, 1, h, w]).unwrap();
+    let want = t(&left_view).lr_consistency_fill(&t(&right_view), 3.0).unwrap().to_vec().unwrap();
+    let got = model.predict(&l, &r, &Options { lr_check: Some(3.0), ..plain.clone() }).unwrap().disparity;
+    let changed = got.data.iter().zip(&left_view.data).filter(|(a, b)| (*a - *b).abs() > 1e-3).count();
+    assert!(changed > w, "the check changed only {changed} pixels (at least the occluded left border)");
+    for (i, (a, b)) in got.data.iter().zip(&want).enumerate() {
+        assert!((a - b).abs() <= 1e-4 * (1.0 + b.abs()), "disparity[{i}] = {a}, composed {b}");
+    }
+    let e = t(&left_view).lr_consistency_fill(&Tensor::from_slice(&dev, &right_view.data[..w], &[1, 1, 1, w]).unwrap(), 3.0);
+    assert!(matches!(&e, Err(Error::Shape { msg, .. }) if msg.contains("right_disparity")), "{:?}", e.err());
+    let e = t(&left_view).lr_consistency_fill(&t(&right_view), -1.0);
+    assert!(matches!(&e, Err(Error::Argument { msg, .. }) if msg.contains("max_diff")), "{:?}", e.err());
 }

@@ -131,6 +131,8 @@ def test_bad_input_raises_value_error_naming_it(model):
         model.predict(ok, ok, normal_seed=3)
     with pytest.raises(ValueError, match="more than 8 times the stereo branch's range"):
         model.predict(ok, ok, max_disp=100000)
+    with pytest.raises(ValueError, match="lr_check must be a number >= 0, got -1"):
+        model.predict(ok, ok, lr_check=-1.0)
     with pytest.raises(ValueError, match="intrinsics: missing 'baseline'"):
         model.predict(ok, ok, intrinsics={"fx": 1.0, "fy": 1.0, "cx": 0.0, "cy": 0.0})
     with pytest.raises(OSError, match="nowhere"):

@@ -85,6 +85,11 @@ struct ModelOpts {
     /// them; default: the weights' config).
     #[arg(long, value_name = "R")]
     argmin_radius: Option<usize>,
+    /// The left-right consistency check: the stereo branch also runs on the mirrored pair, and
+    /// pixels whose disparity differs from the right view's by more than PX (default 3) take the
+    /// smaller of the consistent disparities beside them in their row (twice the stereo time).
+    #[arg(long, value_name = "PX", num_args = 0..=1, default_missing_value = "3", value_parser = non_negative)]
+    lr_check: Option<f32>,
 }
 
 #[derive(Args)]
@@ -230,6 +235,10 @@ fn positive_f32(v: &str) -> Result<f32, String> {
     v.parse().ok().filter(|z: &f32| *z > 0.0 && z.is_finite()).ok_or_else(|| "not a positive number".into())
 }
 
+fn non_negative(v: &str) -> Result<f32, String> {
+    v.parse().ok().filter(|z: &f32| *z >= 0.0 && z.is_finite()).ok_or_else(|| "not a number >= 0".into())
+}
+
 fn key_value(v: &str) -> Result<(String, String), String> {
     v.split_once('=').map(|(k, v)| (k.to_string(), v.to_string())).ok_or_else(|| "not KEY=VALUE".into())
 }
@@ -316,6 +325,7 @@ fn predict(a: PredictCmd) -> Result<(), Fail> {
         stereo_only: a.model.stereo_only,
         normal_downscale: a.model.normal_downscale.0,
         max_disp: a.model.max_disp,
+        lr_check: a.model.lr_check,
         sampling,
         ..Default::default()
     };
@@ -352,6 +362,7 @@ fn eval(a: EvalCmd) -> Result<(), Fail> {
         normal_downscale: a.model.normal_downscale.0,
         max_disp: a.model.max_disp,
         argmin_radius: a.model.argmin_radius,
+        lr_check: a.model.lr_check,
         out: a.out,
     };
     let dev = Device::new()?;

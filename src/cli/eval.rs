@@ -25,6 +25,8 @@ pub struct EvalArgs {
     pub max_disp: Option<usize>,
     /// The light branch's argmin_radius, as predict's (None: the weights' config).
     pub argmin_radius: Option<usize>,
+    /// The left-right consistency fill's largest difference, as predict's `--lr-check`.
+    pub lr_check: Option<f32>,
     /// Writes per-scene pictures (`maps`) and the summary (table and JSON) into this folder.
     pub out: Option<PathBuf>,
 }
@@ -182,7 +184,13 @@ impl Scenes {
 
 pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
     let m = Model::load(dev, &weights_or_bundled(a.weights.as_ref()), !a.stereo_only)?.with_argmin_radius(a.argmin_radius)?;
-    let o = Options { stereo_only: a.stereo_only, normal_downscale: a.normal_downscale, max_disp: a.max_disp, ..Default::default() };
+    let o = Options {
+        stereo_only: a.stereo_only,
+        normal_downscale: a.normal_downscale,
+        max_disp: a.max_disp,
+        lr_check: a.lr_check,
+        ..Default::default()
+    };
     let branch_max = m.stereo.config().max_disp();
     let mut out = Vec::new();
     let scenes = Scenes::open(&a.data, a.max_disp.unwrap_or(branch_max) as f32)?;

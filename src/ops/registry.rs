@@ -669,6 +669,14 @@ pub static OPS: &[OpSpec] = &[
     },
     OpSpec {
         multi: None,
+        name: "lr_consistency_fill",
+        inputs: &["disparity", "right_disparity"],
+        optional: &[],
+        attrs: &[a("max_diff", "3")],
+        run: |x| x.t("disparity")?.lr_consistency_fill(x.t("right_disparity")?, x.f("max_diff")?),
+    },
+    OpSpec {
+        multi: None,
         name: "conv_gru",
         inputs: &["h", "z", "q"],
         optional: &[],

@@ -1,5 +1,6 @@
-//! Disparity heads (shaders/disparity.wgsl): soft-argmin over a disparity axis and the convex
-//! 3x3 context upsampling of FoundationStereo / LightStereo.
+//! Disparity heads (shaders/disparity.wgsl): soft-argmin over a disparity axis, the convex
+//! 3x3 context upsampling of FoundationStereo / LightStereo, and the left-right consistency fill
+//! of SGM's post-processing.
 use super::{if_grad, Launch, Params};
 use crate::error::{shape_err, Result};
 use crate::gpu::entries;
@@ -24,6 +25,16 @@ fn context_upsample_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor)
         k.sibling(entries::disparity::CONTEXT_UPSAMPLE_BACKWARD_WEIGHTS, wt.numel()).record(all.clone(), wt.shape().to_vec())
     })?;
     Ok(vec![gd, gw])
+}
+
+fn lr_fill_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    let gd = if_grad(&ins[0], || {
+        let rows = ins[0].shape()[0] * ins[0].shape()[2];
+        k.sibling(entries::disparity::LR_FILL_BACKWARD, rows)
+            .record(vec![ins[0].clone(), ins[1].clone(), g.clone()], ins[0].shape().to_vec())
+    })?;
+    // The check is piecewise constant in the right disparity.
+    Ok(vec![gd, None])
 }
 
 impl Tensor {
@@ -72,5 +83,34 @@ impl Tensor {
         Launch::new(op, entries::disparity::CONTEXT_UPSAMPLE_FORWARD, p, b * h * w)
             .with_backward(context_upsample_backward)
             .record(vec![self.clone(), weights], vec![b, 1, h, w])
+    }
+
+    /// The left-right consistency check and fill of SGM's post-processing (OpenCV's
+    /// `disp12MaxDiff`) on a left disparity (self, (B, 1, H, W)) and the right view's
+    /// (`right_disparity`, the same shape; right pixel x is seen at x + d in the left view): a
+    /// pixel u is inconsistent where u - d(u) leaves its row or differs from the right disparity
+    /// there (linearly interpolated) by more than `max_diff` pixels. Each run of inconsistent pixels
+    /// in a row takes the smaller disparity of the consistent pixels bounding it (the background
+    /// behind an occlusion or a fattened edge). The gradient reaches the left disparity only.
+    pub fn lr_consistency_fill(&self, right_disparity: &Tensor, max_diff: f32) -> Result<Tensor> {
+        let op = "lr_consistency_fill";
+        let [b, one, h, w] = dims4(op, "disparity", self)?;
+        if one != 1 || right_disparity.shape() != self.shape() {
+            return shape_err(
+                op,
+                format!(
+                    "disparity and right_disparity must both be (B, 1, H, W); got {:?} and {:?}",
+                    self.shape(),
+                    right_disparity.shape()
+                ),
+            );
+        }
+        if !(max_diff.is_finite() && max_diff >= 0.0) {
+            return Err(crate::error::Error::Argument { op: op.into(), msg: format!("max_diff must be finite and >= 0, got {max_diff}") });
+        }
+        let p = Params { b: b as u32, h: h as u32, w: w as u32, f0: max_diff, ..Default::default() };
+        Launch::new(op, entries::disparity::LR_FILL_FORWARD, p, b * h)
+            .with_backward(lr_fill_backward)
+            .record(vec![self.clone(), right_disparity.clone()], vec![b, 1, h, w])
     }
 }

@@ -226,3 +226,36 @@ pub(super) fn warp(img: &RefTensor, disp: &RefTensor) -> RefTensor {
     }
     RefTensor::new(vec![b, c, h, w], out)
 }
+
+/// The left-right consistency fill, written from its definition rather than the kernel's scan:
+/// flag every pixel, then give each flagged pixel the smaller of its nearest unflagged
+/// neighbours' disparities in the row (one of them at a row's end; its own where the row has none).
+pub(super) fn lr_consistency_fill(l: &RefTensor, r: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+    let [b, _, h, w] = d4(l);
+    let max_diff = a.f("max_diff")? as f64;
+    let mut out = l.data.clone();
+    for row in 0..b * h {
+        let (dl, dr) = (&l.data[row * w..(row + 1) * w], &r.data[row * w..(row + 1) * w]);
+        let bad: Vec<bool> = (0..w)
+            .map(|u| {
+                let x = u as f64 - dl[u];
+                if !(x >= 0.0 && x <= (w - 1) as f64) {
+                    return true;
+                }
+                let (i0, f) = (x.floor() as usize, x - x.floor());
+                let v = dr[i0] * (1.0 - f) + dr[(i0 + 1).min(w - 1)] * f;
+                (dl[u] - v).abs() > max_diff
+            })
+            .collect();
+        for u in (0..w).filter(|&u| bad[u]) {
+            let left = (0..u).rev().find(|&j| !bad[j]).map(|j| dl[j]);
+            let right = (u + 1..w).find(|&j| !bad[j]).map(|j| dl[j]);
+            out[row * w + u] = match (left, right) {
+                (Some(p), Some(q)) => p.min(q),
+                (Some(v), None) | (None, Some(v)) => v,
+                (None, None) => dl[u],
+            };
+        }
+    }
+    Ok(RefTensor { shape: l.shape.clone(), data: out })
+}
