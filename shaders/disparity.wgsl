@@ -174,19 +174,17 @@ fn lr_fill_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
     let base = row * p.w;
     var last = -1;
     var u = 0u;
+    // Each step: the (possibly empty) inconsistent run [u, e), then the consistent pixel e.
     while (u < p.w) {
-        if (!lr_inconsistent(base, u)) {
-            b3[base + u] = b1[base + u];
-            last = i32(u);
-            u++;
-            continue;
-        }
         let e = lr_run_end(base, u);
         let src = lr_source(base, last, e);
         for (var j = u; j < e; j++) {
             b3[base + j] = select(b1[base + j], b1[base + u32(max(src, 0))], src >= 0);
         }
-        u = e;
+        if (e == p.w) { break; }
+        b3[base + e] = b1[base + e];
+        last = i32(e);
+        u = e + 1u;
     }
 }
 
@@ -202,12 +200,6 @@ fn lr_fill_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_
     var last = -1;
     var u = 0u;
     while (u < p.w) {
-        if (!lr_inconsistent(base, u)) {
-            b4[base + u] += b3[base + u];
-            last = i32(u);
-            u++;
-            continue;
-        }
         let e = lr_run_end(base, u);
         let src = lr_source(base, last, e);
         var s = 0.0;
@@ -215,6 +207,9 @@ fn lr_fill_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_
             if (src < 0) { b4[base + j] = b3[base + j]; } else { s += b3[base + j]; }
         }
         if (src >= 0) { b4[base + u32(src)] += s; }
-        u = e;
+        if (e == p.w) { break; }
+        b4[base + e] += b3[base + e];
+        last = i32(e);
+        u = e + 1u;
     }
 }

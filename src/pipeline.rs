@@ -151,6 +151,9 @@ impl Plan {
     /// The plan for an unpadded (h, w) input: the downscales follow the input's size, not the
     /// padded one's.
     pub fn new(m: &Model, o: &Options, h: usize, w: usize) -> Result<Plan> {
+        if let Some(v) = o.lr_check.filter(|v| !(v.is_finite() && *v >= 0.0)) {
+            return Err(Error::Argument { op: "predict".into(), msg: format!("lr_check must be a number >= 0, got {v}") });
+        }
         let stereo_downscale = match o.max_disp {
             Some(md) => stereo_downscale(m.stereo.config().max_disp(), md)?,
             None => 1,

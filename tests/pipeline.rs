@@ -152,20 +152,8 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
     let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
     net.save(&Params::init(&dev, net.specs(), 3).unwrap(), d.join("w.safetensors")).unwrap();
     let w = Some(d.join("w.safetensors"));
-    let r = eval(
-        &dev,
-        &EvalArgs {
-            data: "synthetic:2".into(),
-            weights: w.clone(),
-            stereo_only: false,
-            normal_downscale: None,
-            max_disp: None,
-            argmin_radius: None,
-            lr_check: None,
-            out: Some(d.join("maps")),
-        },
-    )
-    .unwrap();
+    let r =
+        eval(&dev, &EvalArgs { data: "synthetic:2".into(), weights: w.clone(), out: Some(d.join("maps")), ..Default::default() }).unwrap();
     assert_eq!(r.len(), 2);
     assert!(r.iter().all(|s| s.all.pixels == 256 * 384 && s.noc.is_some_and(|n| n.pixels < s.all.pixels)));
     assert!(table(&r).contains("synthetic-1") && json(&r).starts_with("[{\"scene\": \"synthetic-0\""));
@@ -184,20 +172,7 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
     // The bundled Motorcycle scene reads as a Middlebury folder; it has no mask0nocc.png, so the
     // non-occluded pixels come from the disparity's z-buffer (most of them, not all).
     let mb = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/example/motorcycle");
-    let r = eval(
-        &dev,
-        &EvalArgs {
-            data: mb.display().to_string(),
-            weights: w.clone(),
-            stereo_only: false,
-            normal_downscale: None,
-            max_disp: None,
-            argmin_radius: None,
-            lr_check: None,
-            out: None,
-        },
-    )
-    .unwrap();
+    let r = eval(&dev, &EvalArgs { data: mb.display().to_string(), weights: w.clone(), ..Default::default() }).unwrap();
     assert_eq!(r[0].name, "motorcycle");
     assert!(r[0].noc.is_some_and(|n| n.pixels < r[0].all.pixels && n.pixels > r[0].all.pixels * 3 / 4));
     assert!(r[0].all.pixels > 300_000 && r[0].all.epe.is_finite());
@@ -214,22 +189,7 @@ fn eval_reports_metrics_on_synthetic_scenes_and_middlebury_folders() {
     let want = geostereo::eval::metrics::normals(&n, &pseudo, Some(&mask)).mean;
     let got = r[0].n_init_of_gt.expect("Motorcycle has pseudo ground truth").mean;
     assert!((got - want).abs() < 0.05 && got > 45.0, "N_init of the ground truth: {got} vs the reference's {want}");
-    assert!(matches!(
-        eval(
-            &dev,
-            &EvalArgs {
-                data: d.display().to_string(),
-                weights: w,
-                stereo_only: false,
-                normal_downscale: None,
-                max_disp: None,
-                argmin_radius: None,
-                lr_check: None,
-                out: None
-            }
-        ),
-        Err(Error::Format { .. })
-    ));
+    assert!(matches!(eval(&dev, &EvalArgs { data: d.display().to_string(), weights: w, ..Default::default() }), Err(Error::Format { .. })));
     std::fs::remove_dir_all(&d).unwrap();
 }
 
@@ -248,20 +208,9 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
     assert!((k.fx - p.intrinsics.fx).abs() < 1e-9 && (k.baseline - p.intrinsics.baseline).abs() < 1e-12);
     let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
     net.save(&Params::init(&dev, net.specs(), 3).unwrap(), d.join("w.safetensors")).unwrap();
-    let r = eval(
-        &dev,
-        &EvalArgs {
-            data: d.join("set").display().to_string(),
-            weights: Some(d.join("w.safetensors")),
-            stereo_only: false,
-            normal_downscale: None,
-            max_disp: None,
-            argmin_radius: None,
-            lr_check: None,
-            out: None,
-        },
-    )
-    .unwrap();
+    let r =
+        eval(&dev, &EvalArgs { data: d.join("set").display().to_string(), weights: Some(d.join("w.safetensors")), ..Default::default() })
+            .unwrap();
     assert_eq!(r.len(), 2);
     assert!(r
         .iter()
@@ -283,20 +232,7 @@ fn generated_scenes_on_disk_read_back_and_evaluate_with_normals() {
 fn the_bundled_model_is_used_by_default_and_matches_synthetic_disparity() {
     use geostereo::cli::eval::{eval, EvalArgs};
     let dev = device();
-    let r = eval(
-        &dev,
-        &EvalArgs {
-            data: "synthetic:3".into(),
-            weights: None,
-            stereo_only: false,
-            normal_downscale: None,
-            max_disp: None,
-            argmin_radius: None,
-            lr_check: None,
-            out: None,
-        },
-    )
-    .unwrap();
+    let r = eval(&dev, &EvalArgs { data: "synthetic:3".into(), ..Default::default() }).unwrap();
     let mean = |f: &dyn Fn(&geostereo::cli::eval::SceneResult) -> f64| r.iter().map(f).sum::<f64>() / r.len() as f64;
     let epe = mean(&|s| s.noc.unwrap().epe);
     assert!(epe < 1.0, "the bundled model's non-occluded EPE on synthetic scenes is {epe} px");
@@ -528,19 +464,7 @@ fn training_configs_name_what_is_missing() {
         }
     }
     use geostereo::cli::eval::{eval, EvalArgs};
-    let e = eval(
-        &device(),
-        &EvalArgs {
-            data: "synthetic:2:clouds".into(),
-            weights: None,
-            stereo_only: true,
-            normal_downscale: None,
-            max_disp: None,
-            argmin_radius: None,
-            lr_check: None,
-            out: None,
-        },
-    );
+    let e = eval(&device(), &EvalArgs { data: "synthetic:2:clouds".into(), stereo_only: true, ..Default::default() });
     assert!(matches!(e, Err(Error::Argument { msg, .. }) if msg.contains("clouds")));
     std::fs::remove_dir_all(&d).unwrap();
 }
@@ -712,11 +636,8 @@ fn eval_takes_the_argmin_radius_and_refuses_it_for_the_foundation_branch() {
             data: "synthetic:1".into(),
             weights: Some(d.join(format!("{branch}.safetensors"))),
             stereo_only: true,
-            normal_downscale: None,
-            max_disp: None,
             argmin_radius,
-            lr_check: None,
-            out: None,
+            ..Default::default()
         };
         eval(&dev, &args)
     };
@@ -758,9 +679,10 @@ fn the_lr_check_fills_the_disparity_against_the_mirrored_pairs() {
     let got = model.predict(&l, &r, &Options { lr_check: Some(3.0), ..plain.clone() }).unwrap().disparity;
     let changed = got.data.iter().zip(&left_view.data).filter(|(a, b)| (*a - *b).abs() > 1e-3).count();
     assert!(changed > w, "the check changed only {changed} pixels (at least the occluded left border)");
-    for (i, (a, b)) in got.data.iter().zip(&want).enumerate() {
-        assert!((a - b).abs() <= 1e-4 * (1.0 + b.abs()), "disparity[{i}] = {a}, composed {b}");
-    }
+    // The same kernels on the same inputs: bit for bit.
+    assert_eq!(got.data, want);
+    let e = model.predict(&l, &r, &Options { lr_check: Some(-1.0), ..plain.clone() }).err().unwrap().to_string();
+    assert!(e.contains("lr_check must be a number >= 0, got -1"), "{e}");
     let e = t(&left_view).lr_consistency_fill(&Tensor::from_slice(&dev, &right_view.data[..w], &[1, 1, 1, w]).unwrap(), 3.0);
     assert!(matches!(&e, Err(Error::Shape { msg, .. }) if msg.contains("right_disparity")), "{:?}", e.err());
     let e = t(&left_view).lr_consistency_fill(&t(&right_view), -1.0);

@@ -236,9 +236,6 @@ impl PyGeoStereo {
         if z_far.is_nan() || z_far <= 0.0 {
             return Err(PyValueError::new_err(format!("z_far must be a positive number, got {z_far}")));
         }
-        if let Some(v) = lr_check.filter(|v| !(v.is_finite() && *v >= 0.0)) {
-            return Err(PyValueError::new_err(format!("lr_check must be a number >= 0, got {v}")));
-        }
         let o = Options { stereo_only, sampling, normal_downscale, max_disp, lr_check, intrinsics: self::intrinsics(intrinsics)?, z_far };
         let p = self.worker.call(py, move |m| m.predict(&l, &r, &o))?;
         prediction(py, &p)
