@@ -533,3 +533,52 @@ fn the_light_branch_takes_d_init_over_the_argmin_window_its_config_names() {
     let moved = full.iter().zip(&win).filter(|(a, b)| (*a - *b).abs() > 1e-4).count();
     assert!(moved > full.len() / 10, "the window changed only {moved} of {} pixels", full.len());
 }
+
+#[test]
+fn the_refinement_stage_extends_trained_weights_as_the_identity_and_trains_end_to_end() {
+    use geostereo::models::stereo::{LightConfig, RefineConfig};
+    let dev = device();
+    let pair = synthetic::plane_and_box(32, 64, 32.0, 5);
+    let (l, r, gt) = pair_tensors(&dev, &pair);
+    let StereoConfig::Light(base) = StereoConfig::named("light", "tiny").unwrap() else { unreachable!() };
+    let refine = RefineConfig { width: 8, dilations: vec![1, 2] };
+    let with = |c: LightConfig| StereoBranch::new(&StereoConfig::Light(c));
+    let (plain, refined) = (with(base.clone()), with(LightConfig { refine: Some(refine.clone()), ..base.clone() }));
+    let dir = std::env::temp_dir().join(format!("geostereo-refine-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("stereo.safetensors");
+    let p0 = Params::init(&dev, plain.specs(), 4).unwrap();
+    plain.save(&p0, &file).unwrap();
+
+    // Extended from the plain weights, the refined branch starts where the plain one is.
+    let p1 = geostereo::models::geostereo::load_stereo_into(&dev, &file, refined.specs(), 7).unwrap();
+    let want = plain.forward(&p0, &l, &r).unwrap().d_final.to_vec().unwrap();
+    let out = refined.forward(&p1, &l, &r).unwrap();
+    assert_eq!(out.d_final.to_vec().unwrap(), want, "a zero residual at the start");
+    assert_eq!(out.iterates.len(), 1, "D_final is trained as the last iterate");
+
+    // With a non-zero output layer every parameter, old and new, gets a gradient.
+    let mut p2 = p1;
+    let w = p2.get("refine.output.weight").unwrap();
+    let noise: Vec<f32> = (0..w.numel()).map(|i| ((i * 37 % 11) as f32 - 5.0) * 0.01).collect();
+    p2.set("refine.output.weight", Tensor::from_slice(&dev, &noise, w.shape()).unwrap().requires_grad_(true));
+    let out = refined.forward(&p2, &l, &r).unwrap();
+    assert_ne!(out.d_final.to_vec().unwrap(), want);
+    out.loss(&gt, 1.0, 0.9).unwrap().backward().unwrap();
+    for (name, t) in p2.iter() {
+        let g = t.grad().unwrap_or_else(|| panic!("{name} got no gradient")).to_vec().unwrap();
+        assert!(g.iter().all(|v| v.is_finite()) && g.iter().any(|v| *v != 0.0), "{name}: gradient zero or non-finite");
+    }
+
+    // Weights that do not fit the larger branch are refused, naming the tensor.
+    let other = with(LightConfig { fpn: 8, refine: Some(refine), ..base.clone() });
+    let Err(e) = geostereo::models::geostereo::load_stereo_into(&dev, &file, other.specs(), 7) else { panic!("loaded") };
+    let e = e.to_string();
+    assert!(e.contains("mis-shaped") && e.contains("fpn.lateral1.weight"), "{e}");
+    let bad = r#"{"format": "geostereo-stereo", "version": 1, "branch": "light", "config": {"max_disp": 32,
+        "backbone": [8, 12], "expand": 2, "fpn": 8, "aggregation": [8], "strips": [], "norm_groups": 4,
+        "refine": {"width": 0, "dilations": [1]}}}"#;
+    let e = StereoConfig::from_json("cfg", bad).unwrap_err().to_string();
+    assert!(e.contains("refine needs width > 0"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -19,6 +19,7 @@ use crate::io::safetensors;
 use crate::nn::{Params, Specs};
 use crate::Device;
 use serde_json::Value;
+use std::collections::BTreeMap;
 use std::path::Path;
 
 /// The diffusers configs of a normal branch (what its folder stores).
@@ -89,13 +90,19 @@ pub fn vae_specs(b: &NormalBranch) -> &Specs {
 
 /// A stereo branch from a weights file whose metadata carries its config, or from a stereo
 /// stage's training checkpoint (its AdamW moments skipped), so a run can be evaluated mid-way.
-pub fn load_stereo(dev: &Device, path: &Path) -> Result<(StereoBranch, Params)> {
-    let what = path.display().to_string();
+/// A stereo weights file's tensors and metadata; of a stereo stage's training checkpoint, the
+/// weights without AdamW's moments.
+fn read_weights(path: &Path) -> Result<(BTreeMap<String, safetensors::HostTensor>, BTreeMap<String, String>)> {
     let (mut host, meta) = safetensors::read(path)?;
     if meta.contains_key("geostereo.step") {
-        // A stereo stage's training checkpoint: the weights beside AdamW's moments.
         host.retain(|k, _| !k.starts_with("adamw."));
     }
+    Ok((host, meta))
+}
+
+pub fn load_stereo(dev: &Device, path: &Path) -> Result<(StereoBranch, Params)> {
+    let what = path.display().to_string();
+    let (host, meta) = read_weights(path)?;
     let cfg = meta.get("geostereo.config").ok_or_else(|| Error::Format {
         path: what.clone(),
         msg: "no geostereo.config in the metadata (not a stereo weights file written by this engine)".into(),
@@ -103,6 +110,21 @@ pub fn load_stereo(dev: &Device, path: &Path) -> Result<(StereoBranch, Params)> 
     let net = StereoBranch::new(&StereoConfig::from_json(&what, cfg)?);
     let p = Params::from_host(dev, &what, host, net.specs())?;
     Ok((net, p))
+}
+
+/// A stereo weights file (or checkpoint) loaded into a larger branch's `specs`: every tensor of
+/// the file must be one of the specs, with its shape; the specs the file lacks start from their
+/// init (seeded).
+pub fn load_stereo_into(dev: &Device, path: &Path, specs: &Specs, seed: u64) -> Result<Params> {
+    let what = path.display().to_string();
+    let (host, _) = read_weights(path)?;
+    let known = Specs(specs.0.iter().filter(|s| host.contains_key(&s.name)).cloned().collect());
+    let loaded = Params::from_host(dev, &what, host, &known)?;
+    let mut p = Params::init(dev, specs, seed)?;
+    for (name, t) in loaded.iter() {
+        p.set(name, t.clone());
+    }
+    Ok(p)
 }
 
 pub use super::diffusion::load_params;

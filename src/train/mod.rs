@@ -843,6 +843,13 @@ pub fn train_on(dev: &Device, comm: &Comm, a: &TrainArgs) -> Result<()> {
     match c.stage {
         Stage::Stereo => {
             let (net, params, carry) = match c.stereo_weights() {
+                // A model config beside the weights extends them (a new refinement stage): the
+                // weights' tensors must all fit it, the rest starts from its init.
+                Some(w) if c.model.is_some() => {
+                    let net = StereoBranch::new(&c.stereo(&a.config.display().to_string())?);
+                    let p = crate::models::geostereo::load_stereo_into(dev, &w, net.specs(), c.seed)?;
+                    (net, p, None)
+                }
                 Some(w) => {
                     let (net, p) = crate::models::geostereo::load_stereo(dev, &w)?;
                     let n = c.init.as_ref().map(|d| d.join("normal"));

@@ -1,7 +1,8 @@
 //! `light`: a LightStereo-like branch. MobileNetV2 inverted-residual backbone with an FPN down to
 //! 1/4, a cosine correlation at 1/4 whose D disparities are 2-D channels, a 2-D aggregation U-Net
 //! of MSCA blocks (SegNeXt's strip-convolution attention), soft-argmin, and convex context
-//! upsampling. No iterative refinement: D_final is the upsampled D_init.
+//! upsampling; D_final is the upsampled D_init, or with `refine` its full-resolution refinement.
+use super::refine::{Refine, RefineConfig};
 use super::{normalize_image, SpxHead, StereoOutput};
 use crate::error::Result;
 use crate::nn::{Act, Conv2d, ConvBlock, Init, Params, Specs};
@@ -45,6 +46,9 @@ pub struct LightConfig {
     /// window's follows the stronger peak. Changes no weights, so it can be set on a trained branch.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub argmin_radius: usize,
+    /// A full-resolution residual refinement of the upsampled D_init (`refine`): D_final.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub refine: Option<RefineConfig>,
 }
 
 fn is_zero(x: &usize) -> bool {
@@ -65,6 +69,7 @@ impl LightConfig {
             cost_skip: false,
             zncc_window: 0,
             argmin_radius: 0,
+            refine: None,
         }
     }
     pub fn small() -> LightConfig {
@@ -80,6 +85,7 @@ impl LightConfig {
             cost_skip: true,
             zncc_window: 8,
             argmin_radius: 0,
+            refine: None,
         }
     }
     pub(crate) fn validate(&self) -> std::result::Result<(), String> {
@@ -95,7 +101,7 @@ impl LightConfig {
         if self.zncc_window != 0 && (self.zncc_window < 4 || !self.zncc_window.is_multiple_of(2)) {
             return Err(format!("zncc_window {} must be 0 (none) or even and at least 4", self.zncc_window));
         }
-        Ok(())
+        self.refine.as_ref().map_or(Ok(()), RefineConfig::validate)
     }
     pub fn size_multiple(&self) -> usize {
         (1usize << self.backbone.len()).max(4 << (self.aggregation.len() - 1))
@@ -182,6 +188,7 @@ pub struct Light {
     spx: SpxHead,
     /// The learned temperatures of the cost skip: (correlation, ZNCC).
     skip: Option<(String, Option<String>)>,
+    refine: Option<Refine>,
 }
 
 /// The skip's starting temperature: cosines in [-1, 1] times 10 make a peaked softmax over D.
@@ -238,7 +245,8 @@ impl Light {
             let corr = temperature(&mut s, "corr_temperature");
             (corr, (c.zncc_window > 0).then(|| temperature(&mut s, "zncc_temperature")))
         });
-        Light { config, specs: s, stem, stages, lateral, smooth, agg_in, down, up, head, spx, skip }
+        let refine = c.refine.as_ref().map(|r| Refine::new(&mut s, "refine", r, g, c.max_disp));
+        Light { config, specs: s, stem, stages, lateral, smooth, agg_in, down, up, head, spx, skip, refine }
     }
 
     /// ZNCC of `zncc_window`-sized windows of the grey images, centred on the 1/4 grid:
@@ -298,6 +306,12 @@ impl Light {
         }
         let d_init_low = logits.soft_argmin_window(self.config.argmin_radius)?;
         let d_init = self.spx.upsample(p, &fl, &d_init_low)?;
-        Ok(StereoOutput { d_init_low, d_final: d_init.clone(), d_init, iterates: Vec::new() })
+        match &self.refine {
+            Some(r) => {
+                let d_final = r.forward(p, left, right, &d_init)?;
+                Ok(StereoOutput { d_init_low, d_final: d_final.clone(), d_init, iterates: vec![d_final] })
+            }
+            None => Ok(StereoOutput { d_init_low, d_final: d_init.clone(), d_init, iterates: Vec::new() }),
+        }
     }
 }

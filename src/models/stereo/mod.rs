@@ -3,6 +3,7 @@
 //! the rectified pair as (B, 3, H, W) in [0, 1] and return D_init and D_final.
 pub mod foundation;
 pub mod light;
+pub mod refine;
 
 use crate::error::{shape_err, Error, Result};
 use crate::nn::{Conv2d, Params, Specs};
@@ -11,6 +12,7 @@ use serde::{Deserialize, Serialize};
 
 pub use foundation::{Foundation, FoundationConfig};
 pub use light::{Light, LightConfig};
+pub use refine::RefineConfig;
 
 /// What a stereo branch returns. Disparities are in pixels of the left view at the resolution of
 /// the tensor (`d_init_low` at 1/4: quarter-resolution pixels).
