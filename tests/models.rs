@@ -541,7 +541,7 @@ fn the_refinement_stage_extends_trained_weights_as_the_identity_and_trains_end_t
     let pair = synthetic::plane_and_box(32, 64, 32.0, 5);
     let (l, r, gt) = pair_tensors(&dev, &pair);
     let StereoConfig::Light(base) = StereoConfig::named("light", "tiny").unwrap() else { unreachable!() };
-    let refine = RefineConfig { width: 8, dilations: vec![1, 2] };
+    let refine = RefineConfig { width: 8, dilations: vec![1, 2], radius: 1 };
     let with = |c: LightConfig| StereoBranch::new(&StereoConfig::Light(c));
     let (plain, refined) = (with(base.clone()), with(LightConfig { refine: Some(refine.clone()), ..base.clone() }));
     let dir = std::env::temp_dir().join(format!("geostereo-refine-{}", std::process::id()));

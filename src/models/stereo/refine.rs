@@ -1,8 +1,8 @@
 //! A full-resolution residual refinement of the upsampled disparity (StereoNet's edge-aware
-//! refinement, fed also the right view warped by the disparity). The light branch's volume has
-//! 4-px bins at 1/4 resolution, and a peaked soft-argmin over them locks towards whole bins:
-//! slanted surfaces come out as terraces, which D2N turns into wrong normals. This stage sees
-//! every pixel and the photometric evidence of the current disparity.
+//! refinement, fed also a small full-resolution cost volume around the disparity). The light
+//! branch's volume has 4-px bins at 1/4 resolution, and a peaked soft-argmin over them locks
+//! towards whole bins: slanted surfaces come out as terraces, which D2N turns into wrong normals.
+//! This stage sees every pixel and the photometric error of the right view warped by D + k.
 use super::normalize_image;
 use crate::error::Result;
 use crate::nn::{Act, Conv2d, ConvBlock, Init, Params, Specs};
@@ -16,6 +16,14 @@ pub struct RefineConfig {
     pub width: usize,
     /// One residual 3x3 conv block per entry, at that dilation (StereoNet: 1, 2, 4, 8, 1, 1).
     pub dilations: Vec<usize>,
+    /// The photometric error of the right view warped by D + k, for every whole k with |k| <=
+    /// `radius`, is an input: the evidence for a correction below the volume's 4-px bins.
+    #[serde(default = "two")]
+    pub radius: usize,
+}
+
+fn two() -> usize {
+    2
 }
 
 impl RefineConfig {
@@ -27,9 +35,9 @@ impl RefineConfig {
     }
 }
 
-/// Inputs: the left view (3), the right view warped into the left by the disparity, zero where
-/// it samples outside (3), that mask (1) and the disparity over max_disp (1).
-const INPUTS: usize = 8;
+/// Inputs besides the 2 radius + 1 errors: the left view (3), the mask of the warp by D (1) and
+/// D over max_disp (1).
+const INPUTS: usize = 5;
 
 #[derive(Debug, Clone)]
 pub(crate) struct Refine {
@@ -37,12 +45,14 @@ pub(crate) struct Refine {
     blocks: Vec<ConvBlock>,
     output: Conv2d,
     max_disp: f32,
+    radius: i64,
 }
 
 impl Refine {
     pub fn new(s: &mut Specs, name: &str, c: &RefineConfig, norm_groups: usize, max_disp: usize) -> Refine {
         let w = c.width;
-        let input = ConvBlock::new(s, &format!("{name}.input"), INPUTS, w, 3, 1, norm_groups, Act::LeakyRelu);
+        let cin = INPUTS + 2 * c.radius + 1;
+        let input = ConvBlock::new(s, &format!("{name}.input"), cin, w, 3, 1, norm_groups, Act::LeakyRelu);
         let blocks = c
             .dilations
             .iter()
@@ -58,14 +68,19 @@ impl Refine {
         for p in s.0.iter_mut().filter(|p| p.name.starts_with(&format!("{name}.output."))) {
             p.init = Init::Const(0.0);
         }
-        Refine { input, blocks, output, max_disp: max_disp as f32 }
+        Refine { input, blocks, output, max_disp: max_disp as f32, radius: c.radius as i64 }
     }
 
-    /// D_final = D + residual(left, warped right, mask, D) for `disp` (B, 1, H, W) in pixels.
+    /// D_final = D + residual(left, errors at D + k, mask, D) for `disp` (B, 1, H, W) in pixels;
+    /// an error is the channel mean of |left - right warped by D + k| (the warp is 0 outside).
     pub fn forward(&self, p: &Params, left: &Tensor, right: &Tensor, disp: &Tensor) -> Result<Tensor> {
         let (left, right) = (normalize_image(left)?, normalize_image(right)?);
-        let (warped, mask) = right.warp_right_to_left(disp)?;
-        let x = Tensor::cat(&[left, warped, mask, disp.mul_scalar(1.0 / self.max_disp)?], 1)?;
+        let mut inputs = vec![left.clone(), right.warp_right_to_left(disp)?.1, disp.mul_scalar(1.0 / self.max_disp)?];
+        for k in -self.radius..=self.radius {
+            let warped = right.warp_right_to_left(&disp.add_scalar(k as f32)?)?.0;
+            inputs.push(left.sub(&warped)?.abs()?.mean_dims(&[1], true)?);
+        }
+        let x = Tensor::cat(&inputs, 1)?;
         let mut x = self.input.forward(p, &x)?;
         for b in &self.blocks {
             x = x.add(&b.forward(p, &x)?)?;
