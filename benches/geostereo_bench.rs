@@ -400,6 +400,20 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         inputs: vec![scaled(rand(dev, &[1, 1, fh, fw], 95, false), 40.0, 20.0), scaled(rand(dev, &[1, 1, fh, fw], 96, false), 2.0, 20.0)],
         run: Box::new(|x| Ok(vec![x[0].lr_consistency_fill(&x[1], 1.0)?])),
     });
+    // predict's sub-pixel step on a full-size pair: per offset a warp of the grey right view, the
+    // absolute difference and a 7x7 box (49 adds a pixel), then the vertex of the five costs.
+    v.push(Case {
+        name: "subpixel_refine",
+        shape: format!("(1,3,{fh},{fw}) r=2 w=7"),
+        flops: (5 * (49 + 8) * fh * fw) as f64,
+        bytes: 4.0 * ((6 + 5 * 6 + 6) * fh * fw) as f64,
+        inputs: vec![
+            rand(dev, &[1, 3, fh, fw], 97, false),
+            rand(dev, &[1, 3, fh, fw], 98, false),
+            scaled(rand(dev, &[1, 1, fh, fw], 99, false), 40.0, 20.0),
+        ],
+        run: Box::new(|x| Ok(vec![geostereo::models::stereo::subpixel::refine(&x[0], &x[1], &x[2])?])),
+    });
     v.push(Case {
         name: "d2n_bwd",
         shape: format!("(1,1,{fh},{fw}) k=3"),

@@ -671,7 +671,7 @@ fn the_lr_check_fills_the_disparity_against_the_mirrored_pairs() {
     };
     let (l, r) = (im(&p.left), im(&p.right));
     let model = GeoStereo::load_on(&dev, geostereo::pipeline::BUNDLED).unwrap();
-    let plain = Options { stereo_only: true, ..Default::default() };
+    let plain = Options { stereo_only: true, subpixel: false, ..Default::default() };
     let left_view = model.predict(&l, &r, &plain).unwrap().disparity;
     let right_view = mirror(&model.predict(&mirror(&r), &mirror(&l), &plain).unwrap().disparity);
     let t = |x: &FloatImage| Tensor::from_slice(&dev, &x.data, &[1, 1, h, w]).unwrap();
@@ -687,4 +687,68 @@ fn the_lr_check_fills_the_disparity_against_the_mirrored_pairs() {
     assert!(matches!(&e, Err(Error::Shape { msg, .. }) if msg.contains("right_disparity")), "{:?}", e.err());
     let e = t(&left_view).lr_consistency_fill(&t(&right_view), -1.0);
     assert!(matches!(&e, Err(Error::Argument { msg, .. }) if msg.contains("max_diff")), "{:?}", e.err());
+}
+
+/// The sub-pixel step (`Options::subpixel`, on by default) on a pair whose disparity is known by
+/// construction: a smooth random texture and its copy shifted by 10.3 px; from a disparity of
+/// 10 everywhere the step lands within 0.1 px of 10.3 inside the image.
+#[test]
+fn the_subpixel_step_finds_a_fractional_shift() {
+    use geostereo::models::stereo::subpixel;
+    use geostereo::Tensor;
+    let dev = device();
+    let (h, w, shift) = (24, 96, 10.3f32);
+    let mut state = 5u64;
+    let noise: Vec<f32> = (0..3 * h * w)
+        .map(|_| {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (state >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
+        })
+        .collect();
+    // Smoothed along the rows (a 5-tap box) so that linear interpolation is close to exact.
+    let tex = |c: usize, y: usize, x: f32| -> f32 {
+        let at =
+            |xi: i64| (-2..=2).map(|k| noise[(c * h + y) * w + (xi + k).clamp(0, w as i64 - 1) as usize]).sum::<f32>() / 5.0 * 0.3 + 0.5;
+        let x0 = x.floor();
+        at(x0 as i64) * (1.0 - (x - x0)) + at(x0 as i64 + 1) * (x - x0)
+    };
+    let img = |off: f32| -> Vec<f32> { (0..3 * h * w).map(|i| tex(i / (h * w), i / w % h, (i % w) as f32 + off)).collect() };
+    // The right view's pixel x shows the left view's x + shift: left u matches right u - shift.
+    let (l, r) = (img(0.0), img(shift));
+    let t = |d: &[f32], c| Tensor::from_slice(&dev, d, &[1, c, h, w]).unwrap();
+    let start = vec![10.0; h * w];
+    let got = subpixel::refine(&t(&l, 3), &t(&r, 3), &t(&start, 1)).unwrap().to_vec().unwrap();
+    let inner: Vec<f32> = (0..h * w).filter(|i| (16..w - 8).contains(&(i % w)) && (4..h - 4).contains(&(i / w))).map(|i| got[i]).collect();
+    let err = inner.iter().map(|d| (d - shift).abs()).sum::<f32>() / inner.len() as f32;
+    assert!(err < 0.1, "the step left a mean error of {err} px from {shift} (it started 0.3 off)");
+    // Outside the search range (the start 3 px off) it moves by at most RADIUS + 1/2.
+    let far = subpixel::refine(&t(&l, 3), &t(&r, 3), &t(&vec![16.0; h * w], 1)).unwrap().to_vec().unwrap();
+    assert!(far.iter().all(|d| (d - 16.0).abs() <= subpixel::RADIUS as f32 + 0.5 + 1e-4), "moved too far");
+}
+
+/// predict's default disparity is the sub-pixel step on the stereo branch's (the composition, bit
+/// for bit); N_init is the branch's own, the same with the step or without it.
+#[test]
+fn predict_applies_the_subpixel_step_after_the_stereo_branch() {
+    use geostereo::{GeoStereo, Options, Tensor};
+    let dev = device();
+    let (h, w) = (64, 128);
+    let p = synthetic::plane_and_box(h, w, 40.0, 23);
+    let im = |data: &[f32]| FloatImage { channels: 3, height: h, width: w, data: data.to_vec() };
+    let (l, r) = (im(&p.left), im(&p.right));
+    let model = GeoStereo::load_on(&dev, geostereo::pipeline::BUNDLED).unwrap();
+    let raw = Options { stereo_only: true, subpixel: false, ..Default::default() };
+    let (before, after) =
+        (model.predict(&l, &r, &raw).unwrap(), model.predict(&l, &r, &Options { subpixel: true, ..raw.clone() }).unwrap());
+    let t = |d: &[f32], c| Tensor::from_slice(&dev, d, &[1, c, h, w]).unwrap();
+    let want = geostereo::models::stereo::subpixel::refine(&t(&p.left, 3), &t(&p.right, 3), &t(&before.disparity.data, 1))
+        .unwrap()
+        .clamp(Some(0.0), None)
+        .unwrap()
+        .to_vec()
+        .unwrap();
+    assert_eq!(after.disparity.data, want);
+    assert_ne!(after.disparity.data, before.disparity.data);
+    assert_eq!(after.normals_init.data, before.normals_init.data, "N_init is the stereo branch's");
+    assert!(Options::default().subpixel, "on by default");
 }

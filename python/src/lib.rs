@@ -201,14 +201,16 @@ impl PyGeoStereo {
     }
 
     /// predict(left, right, intrinsics=None, *, stereo_only=False, normal_steps=None,
-    /// normal_seed=None, normal_downscale=None, max_disp=None, lr_check=None, z_far=inf) -> dict
+    /// normal_seed=None, normal_downscale=None, max_disp=None, lr_check=None, subpixel=True,
+    /// z_far=inf) -> dict
     ///
     /// left, right: H x W x 3 arrays (uint8, uint16, or float in [0, 1]; H x W grey and H x W x 4
     /// RGBA accepted). Returns disparity (H, W), normals and normals_init (H, W, 3), depth (H, W),
     /// points (N, 3) and colors (N, 3) uint8 (None without intrinsics), from_normal_branch,
     /// max_disp and the stage timings (seconds). lr_check: the left-right consistency check's
-    /// largest difference in pixels (the CLI's --lr-check; None: off).
-    #[pyo3(signature = (left, right, intrinsics=None, *, stereo_only=false, normal_steps=None, normal_seed=None, normal_downscale=None, max_disp=None, lr_check=None, z_far=f32::INFINITY))]
+    /// largest difference in pixels (the CLI's --lr-check; None: off). subpixel: the sub-pixel
+    /// matching step on the disparity (False: the CLI's --no-subpixel).
+    #[pyo3(signature = (left, right, intrinsics=None, *, stereo_only=false, normal_steps=None, normal_seed=None, normal_downscale=None, max_disp=None, lr_check=None, subpixel=true, z_far=f32::INFINITY))]
     #[allow(clippy::too_many_arguments)]
     fn predict<'py>(
         &self,
@@ -222,6 +224,7 @@ impl PyGeoStereo {
         normal_downscale: Option<usize>,
         max_disp: Option<usize>,
         lr_check: Option<f32>,
+        subpixel: bool,
         z_far: f32,
     ) -> PyResult<Bound<'py, PyDict>> {
         let (l, r) = (image(py, "left", left)?, image(py, "right", right)?);
@@ -236,7 +239,16 @@ impl PyGeoStereo {
         if z_far.is_nan() || z_far <= 0.0 {
             return Err(PyValueError::new_err(format!("z_far must be a positive number, got {z_far}")));
         }
-        let o = Options { stereo_only, sampling, normal_downscale, max_disp, lr_check, intrinsics: self::intrinsics(intrinsics)?, z_far };
+        let o = Options {
+            stereo_only,
+            sampling,
+            normal_downscale,
+            max_disp,
+            lr_check,
+            subpixel,
+            intrinsics: self::intrinsics(intrinsics)?,
+            z_far,
+        };
         let p = self.worker.call(py, move |m| m.predict(&l, &r, &o))?;
         prediction(py, &p)
     }

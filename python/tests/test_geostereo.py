@@ -150,6 +150,17 @@ def test_intrinsics_as_a_dict_equal_the_file(model, example):
     assert a["depth"].shape == (64, 96) and np.isfinite(a["depth"]).any()
 
 
+def test_the_subpixel_step_is_on_by_default_and_moves_the_disparity_a_little(model, example):
+    left, right = example
+    crop = (slice(0, 64), slice(0, 96))
+    on = model.predict(left[crop], right[crop], stereo_only=True)
+    off = model.predict(left[crop], right[crop], stereo_only=True, subpixel=False)
+    moved = np.abs(on["disparity"] - off["disparity"])
+    # At most the search radius (2 px) plus half a step; N_init is the stereo branch's in both.
+    assert moved.max() <= 2.5 + 1e-4 and moved.mean() > 0.01
+    np.testing.assert_array_equal(on["normals_init"], off["normals_init"])
+
+
 def test_kernel_matches_numpy_forward_and_backward():
     rng = np.random.default_rng(0)
     a, b = rng.standard_normal((3, 5)).astype(np.float32), rng.standard_normal((5, 2)).astype(np.float32)

@@ -90,6 +90,10 @@ struct ModelOpts {
     /// smaller of the consistent disparities beside them in their row (twice the stereo time).
     #[arg(long, value_name = "PX", num_args = 0..=1, default_missing_value = "3", value_parser = non_negative)]
     lr_check: Option<f32>,
+    /// The stereo branch's disparity as it comes, without the sub-pixel matching step (the sum of
+    /// absolute differences over 7 x 7 windows within 2 px of it, then the vertex of an equiangular fit).
+    #[arg(long)]
+    no_subpixel: bool,
 }
 
 #[derive(Args)]
@@ -326,6 +330,7 @@ fn predict(a: PredictCmd) -> Result<(), Fail> {
         normal_downscale: a.model.normal_downscale.0,
         max_disp: a.model.max_disp,
         lr_check: a.model.lr_check,
+        subpixel: !a.model.no_subpixel,
         sampling,
         ..Default::default()
     };
@@ -363,6 +368,7 @@ fn eval(a: EvalCmd) -> Result<(), Fail> {
         max_disp: a.model.max_disp,
         argmin_radius: a.model.argmin_radius,
         lr_check: a.model.lr_check,
+        no_subpixel: a.model.no_subpixel,
         out: a.out,
     };
     let dev = Device::new()?;

@@ -27,6 +27,8 @@ pub struct EvalArgs {
     pub argmin_radius: Option<usize>,
     /// The left-right consistency fill's largest difference, as predict's `--lr-check`.
     pub lr_check: Option<f32>,
+    /// Leaves out predict's sub-pixel step (`Options::subpixel`).
+    pub no_subpixel: bool,
     /// Writes per-scene pictures (`maps`) and the summary (table and JSON) into this folder.
     pub out: Option<PathBuf>,
 }
@@ -189,6 +191,7 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
         normal_downscale: a.normal_downscale,
         max_disp: a.max_disp,
         lr_check: a.lr_check,
+        subpixel: !a.no_subpixel,
         ..Default::default()
     };
     let branch_max = m.stereo.config().max_disp();

@@ -677,6 +677,14 @@ pub static OPS: &[OpSpec] = &[
     },
     OpSpec {
         multi: None,
+        name: "subpixel_argmin",
+        inputs: &["costs"],
+        optional: &[],
+        attrs: &[],
+        run: |x| x.t("costs")?.subpixel_argmin(),
+    },
+    OpSpec {
+        multi: None,
         name: "conv_gru",
         inputs: &["h", "z", "q"],
         optional: &[],

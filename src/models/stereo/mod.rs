@@ -4,6 +4,7 @@
 pub mod foundation;
 pub mod light;
 pub mod refine;
+pub mod subpixel;
 
 use crate::error::{shape_err, Error, Result};
 use crate::nn::{Conv2d, Params, Specs};

@@ -1,6 +1,6 @@
 //! Disparity heads (shaders/disparity.wgsl): soft-argmin over a disparity axis, the convex
-//! 3x3 context upsampling of FoundationStereo / LightStereo, and the left-right consistency fill
-//! of SGM's post-processing.
+//! 3x3 context upsampling of FoundationStereo / LightStereo, the left-right consistency fill
+//! of SGM's post-processing, and the sub-pixel vertex of a few matching costs.
 use super::{if_grad, Launch, Params};
 use crate::error::{shape_err, Result};
 use crate::gpu::entries;
@@ -35,6 +35,14 @@ fn lr_fill_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Resul
     })?;
     // The check is piecewise constant in the right disparity.
     Ok(vec![gd, None])
+}
+
+fn subpixel_argmin_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    let gc = if_grad(&ins[0], || {
+        k.sibling(entries::disparity::SUBPIXEL_ARGMIN_BACKWARD, out.numel())
+            .record(vec![ins[0].clone(), g.clone()], ins[0].shape().to_vec())
+    })?;
+    Ok(vec![gc])
 }
 
 impl Tensor {
@@ -112,5 +120,23 @@ impl Tensor {
         Launch::new(op, entries::disparity::LR_FILL_FORWARD, p, b * h)
             .with_backward(lr_fill_backward)
             .record(vec![self.clone(), right_disparity.clone()], vec![b, 1, h, w])
+    }
+
+    /// The sub-pixel offset of the minimum of matching costs (self, (B, K, H, W), K odd >= 3, at
+    /// the offsets -(K - 1) / 2 ..= (K - 1) / 2): the first minimum over K, clamped to the inner
+    /// K - 2 candidates, plus the vertex of the equiangular fit through it and its neighbours
+    /// (the sub-pixel step for absolute-difference costs; a parabola is biased towards whole
+    /// steps there): (c- - c+) / (2 max(c- - c0, c+ - c0)), clipped to +-1/2, 0 where that max is
+    /// not positive. Output (B, 1, H, W); the gradient reaches the three costs of an unclipped vertex.
+    pub fn subpixel_argmin(&self) -> Result<Tensor> {
+        let op = "subpixel_argmin";
+        let [b, k, h, w] = dims4(op, "costs", self)?;
+        if k < 3 || k.is_multiple_of(2) {
+            return shape_err(op, format!("costs must be (B, K, H, W) with K odd and at least 3, got {:?}", self.shape()));
+        }
+        let p = Params { b: b as u32, d: k as u32, h: h as u32, w: w as u32, ..Default::default() };
+        Launch::new(op, entries::disparity::SUBPIXEL_ARGMIN_FORWARD, p, b * h * w)
+            .with_backward(subpixel_argmin_backward)
+            .record(vec![self.clone()], vec![b, 1, h, w])
     }
 }

@@ -1017,6 +1017,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         "corr_lookup" => stereo::corr_lookup(t("volume")?, t("coords")?, a)?,
         "soft_argmin" => stereo::soft_argmin(input()?, a)?,
         "lr_consistency_fill" => stereo::lr_consistency_fill(t("disparity")?, t("right_disparity")?, a)?,
+        "subpixel_argmin" => stereo::subpixel_argmin(t("costs")?),
         "conv_gru" => stereo::conv_gru(t("h")?, t("z")?, t("q")?),
         "context_upsample" => stereo::context_upsample(t("disparity")?, t("mask")?),
         "d2n" => stereo::d2n(t("disparity")?, a)?,

@@ -259,3 +259,24 @@ pub(super) fn lr_consistency_fill(l: &RefTensor, r: &RefTensor, a: &Attrs) -> Re
     }
     Ok(RefTensor { shape: l.shape.clone(), data: out })
 }
+
+/// The sub-pixel step from its definition: at each pixel the first minimum of the K costs,
+/// moved inward to have two neighbours, plus the crossing of the two lines of opposite slopes
+/// through the three, the steeper side's slope (0 where neither side rises), clipped to half a step.
+pub(super) fn subpixel_argmin(c: &RefTensor) -> RefTensor {
+    let [b, k, h, w] = d4(c);
+    let hw = h * w;
+    let mut out = vec![0.0; b * hw];
+    for bb in 0..b {
+        for q in 0..hw {
+            let at = |i: usize| c.data[(bb * k + i) * hw + q];
+            let first_min = (1..k).fold(0, |m, i| if at(i) < at(m) { i } else { m });
+            let i = first_min.clamp(1, k - 2);
+            let (a, m, z) = (at(i - 1), at(i), at(i + 1));
+            let slope = (a - m).max(z - m);
+            let vertex = if slope > 0.0 { ((a - z) / (2.0 * slope)).clamp(-0.5, 0.5) } else { 0.0 };
+            out[bb * hw + q] = i as f64 - ((k - 1) / 2) as f64 + vertex;
+        }
+    }
+    RefTensor { shape: vec![b, 1, h, w], data: out }
+}

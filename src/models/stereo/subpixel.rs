@@ -1,0 +1,42 @@
+//! The sub-pixel matching step of classical stereo (SGM's), on a network's disparity: the sum of
+//! absolute differences of the grey views over a `WINDOW` x `WINDOW` box at D + k for the whole
+//! k with |k| <= `RADIUS`, and the equiangular vertex around the best k (`Tensor::subpixel_argmin`).
+//! The light branch's volume has 4-px bins and its soft-argmin locks towards them; this step
+//! needs no training, so it transfers to real textures as it is. Chosen on generated scenes
+//! (assets/training/README.md, "sub-pixel step"): radius 2 and a 7 x 7 window.
+use crate::error::Result;
+use crate::ops::conv::Padding;
+use crate::ops::PadMode;
+use crate::tensor::Tensor;
+
+pub const RADIUS: i32 = 2;
+pub const WINDOW: usize = 7;
+
+/// `disp` (B, 1, H, W) of the pair `left`, `right` ((B, 3, H, W) in [0, 1]) moved by at most
+/// RADIUS + 1/2 px to the vertex of its local matching cost. A pixel whose window samples outside
+/// the right view counts those samples at the largest difference, 1.
+pub fn refine(left: &Tensor, right: &Tensor, disp: &Tensor) -> Result<Tensor> {
+    let dev = left.device();
+    let k = (2 * RADIUS + 1) as usize;
+    // Grey as the sum of the channel slices and the box as two depthwise strips: on lavapipe both
+    // are several times faster than a channel reduction, a 1x1 conv or a 7x7 average pool.
+    let grey = |x: &Tensor| -> Result<Tensor> {
+        let c = |i: i64| x.slice(1, i, i + 1, 1);
+        c(0)?.add(&c(1)?)?.add(&c(2)?)?.mul_scalar(1.0 / 3.0)
+    };
+    let (gl, gr) = (grey(left)?, grey(right)?);
+    let diffs = (-RADIUS..=RADIUS)
+        .map(|o| {
+            let (warped, inside) = gr.warp_right_to_left(&disp.add_scalar(o as f32)?)?;
+            // |l - r| inside the view, 1 outside.
+            gl.sub(&warped)?.abs()?.add_scalar(-1.0)?.mul(&inside)?.add_scalar(1.0)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let r = (WINDOW / 2) as i64;
+    let strip = |shape: [usize; 2]| Tensor::full(dev, &[k, 1, shape[0], shape[1]], 1.0 / WINDOW as f32);
+    let costs = Tensor::cat(&diffs, 1)?
+        .pad(&[r, r, r, r], PadMode::Replicate, 0.0)?
+        .conv2d(&strip([1, WINDOW])?, None, [1, 1], Padding::Valid, [1, 1], k)?
+        .conv2d(&strip([WINDOW, 1])?, None, [1, 1], Padding::Valid, [1, 1], k)?;
+    disp.add(&costs.subpixel_argmin()?)
+}
