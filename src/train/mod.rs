@@ -473,8 +473,9 @@ pub fn validate(dev: &Device, net: &StereoBranch, p: &Params, c: &TrainConfig, n
     Ok(total / n.max(1) as f64)
 }
 
-/// Mean non-occluded EPE and D1 (%) of the stereo branch over real pairs, as `geostereo eval`
-/// computes them (the pair padded to the branch's stride, the result cropped back).
+/// Mean non-occluded EPE and D1 (%) of the stereo branch over real pairs, as `geostereo eval
+/// --no-subpixel` computes them (the pair padded to the branch's stride, the result cropped
+/// back): the branch's own disparity, as the validation's, comparable with every earlier log.
 pub fn report(dev: &Device, net: &StereoBranch, p: &Params, folders: &[PathBuf]) -> Result<(f64, f64)> {
     let model = crate::pipeline::Model::stereo_only(StereoBranch::new(&net.config()), p);
     let (mut epe, mut d1) = (0.0, 0.0);
@@ -482,7 +483,8 @@ pub fn report(dev: &Device, net: &StereoBranch, p: &Params, folders: &[PathBuf])
         let s = crate::data::middlebury::read_middlebury(f)?;
         let gt =
             s.disparity.as_ref().ok_or_else(|| Error::Format { path: f.display().to_string(), msg: "no ground-truth disparity".into() })?;
-        let inf = crate::pipeline::infer(dev, &model, &s.left, &s.right, &Default::default())?;
+        let raw = crate::pipeline::Options { subpixel: false, ..Default::default() };
+        let inf = crate::pipeline::infer(dev, &model, &s.left, &s.right, &raw)?;
         let m = crate::eval::metrics::disparity(&inf.disparity, &gt.data, s.nonoccluded.as_deref());
         (epe, d1) = (epe + m.epe / folders.len() as f64, d1 + m.d1 / folders.len() as f64);
     }
