@@ -8,6 +8,7 @@
 // (Y / s, X / s). Backwards are gathers.
 // lr_fill: the left-right consistency check and fill of a predicted disparity (below).
 // subpixel_argmin: the sub-pixel vertex around the minimum of a few costs (below).
+// median_blur: the median of a square window with replicated borders (below).
 @group(0) @binding(0) var<uniform> p: StereoP;
 @group(0) @binding(1) var<storage, read_write> b1: array<f32>;
 @group(0) @binding(2) var<storage, read_write> b2: array<f32>;
@@ -283,4 +284,75 @@ fn subpixel_argmin_backward(@builtin(global_invocation_id) gid: vec3<u32>, @buil
         if (dd == i + 1u) { x = g.z; }
         b3[(bb * p.d + dd) * hw + q] = x;
     }
+}
+
+// median_blur: a median filter with replicated borders on (N, 1, H, W) planes (p.b = N): the
+// median of the (2 p.r + 1) x (2 p.s + 1) window (rows x columns) around each pixel, at most 225
+// values (OpenCV's medianBlur is the square case). The backward routes each output's gradient
+// to the pixel its median came from: the first window position, in row-major order, holding that
+// value (a border pixel stands for all its replicated positions).
+
+// The input index of window position (dy, dx) (0 .. 2r, 0 .. 2s) around pixel (y, x) of plane n.
+fn median_source(n: u32, y: u32, x: u32, dy: u32, dx: u32) -> u32 {
+    let sy = u32(clamp(i32(y + dy) - i32(p.r), 0, i32(p.h) - 1));
+    let sx = u32(clamp(i32(x + dx) - i32(p.s), 0, i32(p.w) - 1));
+    return (n * p.h + sy) * p.w + sx;
+}
+
+// b1 = input, b2 = out. A selection sort up to the middle of the window's values.
+@compute @workgroup_size(64)
+fn median_blur_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let n = e / hw;
+    let y = (e % hw) / p.w;
+    let x = e % p.w;
+    let kh = 2u * p.r + 1u;
+    let kw = 2u * p.s + 1u;
+    var a: array<f32, 225>;
+    for (var dy = 0u; dy < kh; dy++) {
+        for (var dx = 0u; dx < kw; dx++) { a[dy * kw + dx] = b1[median_source(n, y, x, dy, dx)]; }
+    }
+    let len = kh * kw;
+    let mid = len / 2u;
+    for (var i = 0u; i <= mid; i++) {
+        var m = i;
+        for (var j = i + 1u; j < len; j++) {
+            if (a[j] < a[m]) { m = j; }
+        }
+        let t = a[i];
+        a[i] = a[m];
+        a[m] = t;
+    }
+    b2[e] = a[mid];
+}
+
+// b1 = input, b2 = forward output, b3 = grad output; b4 = grad input. One invocation per input
+// pixel gathers over the outputs whose windows can hold it, each found by rescanning its window
+// (O((kh kw)^2) a pixel: for tests and small planes; inference needs no backward).
+@compute @workgroup_size(64)
+fn median_blur_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let n = e / hw;
+    let y = (e % hw) / p.w;
+    let x = e % p.w;
+    let kw = 2u * p.s + 1u;
+    let len = (2u * p.r + 1u) * kw;
+    var acc = 0.0;
+    for (var oy = max(i32(y) - i32(p.r), 0); oy <= min(i32(y) + i32(p.r), i32(p.h) - 1); oy++) {
+        for (var ox = max(i32(x) - i32(p.s), 0); ox <= min(i32(x) + i32(p.s), i32(p.w) - 1); ox++) {
+            let o = (n * p.h + u32(oy)) * p.w + u32(ox);
+            let m = b2[o];
+            var src = 0xffffffffu;
+            for (var j = 0u; j < len && src == 0xffffffffu; j++) {
+                let s = median_source(n, u32(oy), u32(ox), j / kw, j % kw);
+                if (b1[s] == m) { src = s; }
+            }
+            if (src == e) { acc += b3[o]; }
+        }
+    }
+    b4[e] = acc;
 }

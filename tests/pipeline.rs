@@ -724,6 +724,10 @@ fn the_subpixel_step_finds_a_fractional_shift() {
     // Outside the search range (the start 3 px off) it moves by at most RADIUS + 1/2.
     let far = subpixel::refine(&t(&l, 3), &t(&r, 3), &t(&vec![16.0; h * w], 1)).unwrap().to_vec().unwrap();
     assert!(far.iter().all(|d| (d - 16.0).abs() <= subpixel::RADIUS as f32 + 0.5 + 1e-4), "moved too far");
+    let e = t(&start, 1).median_blur([2, 3]);
+    assert!(matches!(&e, Err(geostereo::Error::Argument { msg, .. }) if msg.contains("kernel_size must be odd")), "{:?}", e.err());
+    let e = t(&start, 1).median_blur([17, 15]);
+    assert!(matches!(&e, Err(geostereo::Error::Argument { msg, .. }) if msg.contains("at most 225")), "{:?}", e.err());
 }
 
 /// predict's default disparity is the sub-pixel step on the stereo branch's (the composition, bit

@@ -685,6 +685,14 @@ pub static OPS: &[OpSpec] = &[
     },
     OpSpec {
         multi: None,
+        name: "median_blur",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[req("kernel_size")],
+        run: |x| x.t("input")?.median_blur(x.pair("kernel_size")?),
+    },
+    OpSpec {
+        multi: None,
         name: "conv_gru",
         inputs: &["h", "z", "q"],
         optional: &[],

@@ -1,6 +1,6 @@
 //! Disparity heads (shaders/disparity.wgsl): soft-argmin over a disparity axis, the convex
 //! 3x3 context upsampling of FoundationStereo / LightStereo, the left-right consistency fill
-//! of SGM's post-processing, and the sub-pixel vertex of a few matching costs.
+//! of SGM's post-processing, the sub-pixel vertex of a few matching costs, and a median filter.
 use super::{if_grad, Launch, Params};
 use crate::error::{shape_err, Result};
 use crate::gpu::entries;
@@ -44,6 +44,17 @@ fn subpixel_argmin_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor
     })?;
     Ok(vec![gc])
 }
+
+fn median_blur_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    let gi = if_grad(&ins[0], || {
+        k.sibling(entries::disparity::MEDIAN_BLUR_BACKWARD, out.numel())
+            .record(vec![ins[0].clone(), out.clone(), g.clone()], ins[0].shape().to_vec())
+    })?;
+    Ok(vec![gi])
+}
+
+/// The most values of a `median_blur` window (the kernel's private array).
+pub const MEDIAN_MAX_WINDOW: usize = 225;
 
 impl Tensor {
     /// Soft-argmin over dim 1 of logits (B, D, H, W): softmax over D, then sum_d d p_d -> (B, 1, H, W).
@@ -138,5 +149,26 @@ impl Tensor {
         Launch::new(op, entries::disparity::SUBPIXEL_ARGMIN_FORWARD, p, b * h * w)
             .with_backward(subpixel_argmin_backward)
             .record(vec![self.clone()], vec![b, 1, h, w])
+    }
+
+    /// A median filter on every (H, W) plane of self ((N, C, H, W)): the median of the
+    /// kernel_size = (kh, kw) window around each pixel, borders replicated; kh and kw odd, at most
+    /// 225 values (OpenCV's `medianBlur(src, k)` is (k, k); (1, k) then (k, 1) is the separable
+    /// median). The gradient goes to the pixel each median came from (the first window position
+    /// holding it).
+    pub fn median_blur(&self, kernel_size: [usize; 2]) -> Result<Tensor> {
+        let op = "median_blur";
+        let [n, c, h, w] = dims4(op, "input", self)?;
+        let [kh, kw] = kernel_size;
+        if kh.is_multiple_of(2) || kw.is_multiple_of(2) || kh * kw > MEDIAN_MAX_WINDOW {
+            return Err(crate::error::Error::Argument {
+                op: op.into(),
+                msg: format!("kernel_size must be odd with at most {MEDIAN_MAX_WINDOW} values, got {kernel_size:?}"),
+            });
+        }
+        let p = Params { b: (n * c) as u32, h: h as u32, w: w as u32, r: (kh / 2) as u32, s: (kw / 2) as u32, ..Default::default() };
+        Launch::new(op, entries::disparity::MEDIAN_BLUR_FORWARD, p, n * c * h * w)
+            .with_backward(median_blur_backward)
+            .record(vec![self.clone()], vec![n, c, h, w])
     }
 }

@@ -1018,6 +1018,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         "soft_argmin" => stereo::soft_argmin(input()?, a)?,
         "lr_consistency_fill" => stereo::lr_consistency_fill(t("disparity")?, t("right_disparity")?, a)?,
         "subpixel_argmin" => stereo::subpixel_argmin(t("costs")?),
+        "median_blur" => stereo::median_blur(input()?, a.pair("kernel_size")?),
         "conv_gru" => stereo::conv_gru(t("h")?, t("z")?, t("q")?),
         "context_upsample" => stereo::context_upsample(t("disparity")?, t("mask")?),
         "d2n" => stereo::d2n(t("disparity")?, a)?,

@@ -280,3 +280,27 @@ pub(super) fn subpixel_argmin(c: &RefTensor) -> RefTensor {
     }
     RefTensor { shape: vec![b, 1, h, w], data: out }
 }
+
+/// The median filter from its definition: each plane's pixel takes the middle of its window's
+/// values sorted, the coordinates clamped into the plane (replicated borders).
+pub(super) fn median_blur(x: &RefTensor, [kh, kw]: [usize; 2]) -> RefTensor {
+    let [n, c, h, w] = d4(x);
+    let (r, s) = ((kh / 2) as i64, (kw / 2) as i64);
+    let mut out = vec![0.0; x.data.len()];
+    for plane in 0..n * c {
+        for y in 0..h as i64 {
+            for u in 0..w as i64 {
+                let mut v: Vec<f64> = (-r..=r)
+                    .flat_map(|dy| (-s..=s).map(move |dx| (dy, dx)))
+                    .map(|(dy, dx)| {
+                        let (sy, sx) = ((y + dy).clamp(0, h as i64 - 1) as usize, (u + dx).clamp(0, w as i64 - 1) as usize);
+                        x.data[(plane * h + sy) * w + sx]
+                    })
+                    .collect();
+                v.sort_by(f64::total_cmp);
+                out[(plane * h + y as usize) * w + u as usize] = v[v.len() / 2];
+            }
+        }
+    }
+    RefTensor { shape: x.shape.clone(), data: out }
+}
