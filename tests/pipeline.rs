@@ -400,10 +400,12 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
     let im = |data: &[f32]| FloatImage { channels: 3, height: 64, width: 96, data: data.to_vec() };
     img::write_rgb(d.join("l64.png"), &im(&p.left)).unwrap();
     img::write_rgb(d.join("r64.png"), &im(&p.right)).unwrap();
+    // N_init is D2N of the stereo branch's disparity, which predict writes without the sub-pixel step.
+    let raw = PredictArgs { options: geostereo::Options { subpixel: false, ..a.options.clone() }, ..a.clone() };
     for (weights, headroom) in [("joint", 1.0), ("headroom", 1.5)] {
         let out = d.join(format!("{weights}-init"));
         let w = Some(d.join(weights).join("stereo.safetensors"));
-        predict(&dev, &PredictArgs { left: d.join("l64.png"), right: d.join("r64.png"), weights: w, out: out.clone(), ..a.clone() })
+        predict(&dev, &PredictArgs { left: d.join("l64.png"), right: d.join("r64.png"), weights: w, out: out.clone(), ..raw.clone() })
             .unwrap();
         let disp = pfm::read(out.join("disparity.pfm")).unwrap();
         let got = pfm::read(out.join("normals_init.pfm")).unwrap();
