@@ -221,8 +221,12 @@ fn lr_fill_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_
 // the vertex of the equiangular fit through (i - 1, i, i + 1) (two lines of opposite slopes, the
 // unbiased sub-pixel fit of absolute-difference costs): delta = (c- - c+) / (2 s) with
 // s = max(c- - c0, c+ - c0), clipped to [-1/2, 1/2] (0 where s is not positive). Output
-// i - (K - 1) / 2 + delta. Returns (i, delta, s, clipped) for pixel (bb, q) of the costs in b1.
-fn subpixel_vertex(bb: u32, q: u32) -> vec4<f32> {
+// i - (K - 1) / 2 + delta. The vertex at pixel (bb, q) of the costs in b1: i, delta, and the
+// derivative of delta by (c-, c0, c+), zero where delta is clipped or 0 (the argmin itself is
+// piecewise constant).
+struct Vertex { i: u32, delta: f32, grad: vec3<f32> }
+
+fn subpixel_vertex(bb: u32, q: u32) -> Vertex {
     let hw = p.h * p.w;
     var m = b1[bb * p.d * hw + q];
     var k = 0u;
@@ -235,9 +239,13 @@ fn subpixel_vertex(bb: u32, q: u32) -> vec4<f32> {
     let c0 = b1[(bb * p.d + i) * hw + q];
     let c = b1[(bb * p.d + i + 1u) * hw + q];
     let s = max(a - c0, c - c0);
-    if (!(s > 0.0)) { return vec4<f32>(f32(i), 0.0, 0.0, 1.0); }
+    if (!(s > 0.0)) { return Vertex(i, 0.0, vec3<f32>(0.0)); }
     let raw = 0.5 * (a - c) / s;
-    return vec4<f32>(f32(i), clamp(raw, -0.5, 0.5), s, select(0.0, 1.0, abs(raw) > 0.5));
+    if (abs(raw) > 0.5) { return Vertex(i, clamp(raw, -0.5, 0.5), vec3<f32>(0.0)); }
+    // delta = (a - c) / (2 s), s = a - c0 or c - c0 (the larger).
+    var g = vec3<f32>(s, a - c, c0 - a);
+    if (a - c0 >= c - c0) { g = vec3<f32>(c - c0, a - c, -s); }
+    return Vertex(i, raw, g / (2.0 * s * s));
 }
 
 // b1 = costs (B, K, H, W), b2 = out (B, 1, H, W).
@@ -247,12 +255,11 @@ fn subpixel_argmin_forward(@builtin(global_invocation_id) gid: vec3<u32>, @built
     let hw = p.h * p.w;
     if (e >= p.b * hw) { return; }
     let v = subpixel_vertex(e / hw, e % hw);
-    b2[e] = v.x - f32((p.d - 1u) / 2u) + v.y;
+    b2[e] = f32(v.i) - f32((p.d - 1u) / 2u) + v.delta;
 }
 
-// b1 = costs, b2 = grad output; b3 = grad costs: the derivative of delta by (c-, c0, c+) at the
-// vertex's three costs where delta is not clipped, zero elsewhere (the argmin is piecewise
-// constant), per side of the max in s. One invocation per pixel writes all K gradients.
+// b1 = costs, b2 = grad output; b3 = grad costs: the vertex's derivative at its three costs,
+// zero elsewhere. One invocation per pixel writes all K gradients.
 @compute @workgroup_size(64)
 fn subpixel_argmin_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
@@ -261,27 +268,12 @@ fn subpixel_argmin_backward(@builtin(global_invocation_id) gid: vec3<u32>, @buil
     let bb = e / hw;
     let q = e % hw;
     let v = subpixel_vertex(bb, q);
-    let i = u32(v.x);
-    var g = vec3<f32>(0.0);
-    if (v.w == 0.0) {
-        let a = b1[(bb * p.d + i - 1u) * hw + q];
-        let c0 = b1[(bb * p.d + i) * hw + q];
-        let c = b1[(bb * p.d + i + 1u) * hw + q];
-        let s = v.z;
-        if (a - c0 >= c - c0) {
-            // delta = (a - c) / (2 (a - c0))
-            g = vec3<f32>(c - c0, a - c, -s) / (2.0 * s * s);
-        } else {
-            // delta = (a - c) / (2 (c - c0))
-            g = vec3<f32>(s, a - c, c0 - a) / (2.0 * s * s);
-        }
-        g *= b2[e];
-    }
+    let g = v.grad * b2[e];
     for (var dd = 0u; dd < p.d; dd++) {
         var x = 0.0;
-        if (dd + 1u == i) { x = g.x; }
-        if (dd == i) { x = g.y; }
-        if (dd == i + 1u) { x = g.z; }
+        if (dd + 1u == v.i) { x = g.x; }
+        if (dd == v.i) { x = g.y; }
+        if (dd == v.i + 1u) { x = g.z; }
         b3[(bb * p.d + dd) * hw + q] = x;
     }
 }
