@@ -400,12 +400,12 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
     let im = |data: &[f32]| FloatImage { channels: 3, height: 64, width: 96, data: data.to_vec() };
     img::write_rgb(d.join("l64.png"), &im(&p.left)).unwrap();
     img::write_rgb(d.join("r64.png"), &im(&p.right)).unwrap();
-    // N_init is D2N of the stereo branch's disparity, which predict writes without the sub-pixel step.
-    let raw = PredictArgs { options: geostereo::Options { subpixel: false, ..a.options.clone() }, ..a.clone() };
+    // N_init is D2N of the disparity predict writes (after the sub-pixel step).
+    assert!(a.options.subpixel);
     for (weights, headroom) in [("joint", 1.0), ("headroom", 1.5)] {
         let out = d.join(format!("{weights}-init"));
         let w = Some(d.join(weights).join("stereo.safetensors"));
-        predict(&dev, &PredictArgs { left: d.join("l64.png"), right: d.join("r64.png"), weights: w, out: out.clone(), ..raw.clone() })
+        predict(&dev, &PredictArgs { left: d.join("l64.png"), right: d.join("r64.png"), weights: w, out: out.clone(), ..a.clone() })
             .unwrap();
         let disp = pfm::read(out.join("disparity.pfm")).unwrap();
         let got = pfm::read(out.join("normals_init.pfm")).unwrap();
@@ -733,7 +733,7 @@ fn the_subpixel_step_finds_a_fractional_shift() {
 }
 
 /// predict's default disparity is the sub-pixel step on the stereo branch's (the composition, bit
-/// for bit); N_init is the branch's own, the same with the step or without it.
+/// for bit), and N_init is D2N of it (the f64 reference), not of the branch's own.
 #[test]
 fn predict_applies_the_subpixel_step_after_the_stereo_branch() {
     use geostereo::{GeoStereo, Options, Tensor};
@@ -749,12 +749,15 @@ fn predict_applies_the_subpixel_step_after_the_stereo_branch() {
     let t = |d: &[f32], c| Tensor::from_slice(&dev, d, &[1, c, h, w]).unwrap();
     let want = geostereo::models::stereo::subpixel::refine(&t(&p.left, 3), &t(&p.right, 3), &t(&before.disparity.data, 1))
         .unwrap()
-        .clamp(Some(0.0), None)
-        .unwrap()
         .to_vec()
         .unwrap();
     assert_eq!(after.disparity.data, want);
     assert_ne!(after.disparity.data, before.disparity.data);
-    assert_eq!(after.normals_init.data, before.normals_init.data, "N_init is the stereo branch's");
+    for (p, what) in [(&before, "without the step"), (&after, "with the step")] {
+        // Stereo only: D2N over the branch's range, without the normal branch's headroom.
+        let want = reference_d2n(&p.disparity.data, h, w, p.max_disp as f64);
+        let worst = p.normals_init.data.iter().zip(&want).map(|(g, w)| (*g as f64 - w).abs()).fold(0.0, f64::max);
+        assert!(worst < 1e-4, "{what}: N_init differs from D2N of the disparity by {worst}");
+    }
     assert!(Options::default().subpixel, "on by default");
 }

@@ -99,6 +99,11 @@ pub struct TrainConfig {
     /// trained, replacing its config's or init folder's (`NormalBranch::d2n_headroom`).
     #[serde(default)]
     pub d2n_headroom: Option<f32>,
+    /// The normal and joint stages: the normal branch takes the disparity after the sub-pixel
+    /// step (`models::stereo::subpixel`), as predict gives it by default. Off in configs before
+    /// it, which trained on the stereo branch's own disparity.
+    #[serde(default)]
+    pub subpixel: bool,
     /// The vae stage: the weight of the image reconstruction next to the normal maps' (the
     /// normal branch decodes only normals; images are only encoded, as conditioning).
     #[serde(default = "one")]

@@ -68,6 +68,15 @@ impl NormalStage {
     }
 }
 
+/// The disparity the normal branch takes: D_final, after the sub-pixel step where `c.subpixel`.
+fn stepped(c: &TrainConfig, left: &Tensor, right: &Tensor, d: Tensor) -> Result<Tensor> {
+    if c.subpixel {
+        crate::models::stereo::subpixel::refine(left, right, &d)
+    } else {
+        Ok(d)
+    }
+}
+
 impl Trainer for NormalStage {
     fn groups(&mut self) -> &mut [Group] {
         &mut self.groups
@@ -98,9 +107,9 @@ impl Trainer for NormalStage {
                 let (d, l_disp) = if joint {
                     let out = self.stereo().forward(&sp, &l, &r)?;
                     let ld = out.loss(&gt, c.lambda_init, c.gamma)?;
-                    (out.d_final, Some(ld))
+                    (stepped(c, &l, &r, out.d_final)?, Some(ld))
                 } else {
-                    (dev.no_grad(|| self.stereo().forward(&sp.frozen(), &l, &r))?.d_final, None)
+                    (dev.no_grad(|| stepped(c, &l, &r, self.stereo().forward(&sp.frozen(), &l, &r)?.d_final))?, None)
                 };
                 let cond = {
                     let mk = || -> Result<Tensor> {
@@ -148,7 +157,7 @@ impl Trainer for NormalStage {
                 continue;
             }
             let (pred, n_init, d) = dev.no_grad(|| -> Result<(Tensor, Tensor, Tensor)> {
-                let d = self.stereo().forward(&sp, &l, &r)?.d_final;
+                let d = stepped(c, &l, &r, self.stereo().forward(&sp, &l, &r)?.d_final)?;
                 let (pred, n_init) = self.branch.predict(&np, [&l, &r, &d], self.max_disp(), self.sampling(c, k))?;
                 Ok((pred, n_init, d))
             })?;

@@ -17,8 +17,9 @@ pub const WINDOW: usize = 7;
 pub const MEDIAN: usize = 11;
 
 /// `disp` (B, 1, H, W) of the pair `left`, `right` ((B, 3, H, W) in [0, 1]) moved by at most
-/// RADIUS + 1/2 px to the vertex of its local matching cost, then median-filtered. A pixel whose
-/// window samples outside the right view counts those samples at the largest difference, 1.
+/// RADIUS + 1/2 px to the vertex of its local matching cost, then median-filtered and clamped at 0.
+/// A pixel whose window samples outside the right view counts those samples at the largest
+/// difference, 1.
 pub fn refine(left: &Tensor, right: &Tensor, disp: &Tensor) -> Result<Tensor> {
     let dev = left.device();
     let k = (2 * RADIUS + 1) as usize;
@@ -42,5 +43,5 @@ pub fn refine(left: &Tensor, right: &Tensor, disp: &Tensor) -> Result<Tensor> {
         .pad(&[r, r, r, r], PadMode::Replicate, 0.0)?
         .conv2d(&strip([1, WINDOW])?, None, [1, 1], Padding::Valid, [1, 1], k)?
         .conv2d(&strip([WINDOW, 1])?, None, [1, 1], Padding::Valid, [1, 1], k)?;
-    disp.add(&costs.subpixel_argmin()?)?.median_blur([1, MEDIAN])?.median_blur([MEDIAN, 1])
+    disp.add(&costs.subpixel_argmin()?)?.median_blur([1, MEDIAN])?.median_blur([MEDIAN, 1])?.clamp(Some(0.0), None)
 }
