@@ -319,6 +319,18 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         inputs: vec![feat(60), feat(61)],
         run: Box::new(move |x| Ok(vec![x[0].group_corr(&x[1], 8, sd, true)?])),
     });
+    // The light branch's volume (one group of 32 channels, 16 disparities at 1/4): rows longer
+    // than 4 x D take the direct kernel, not the matmul route.
+    let (lc, ld) = (q(32, 8), q(16, 4));
+    let lvol = (ld * sh * sw) as f64;
+    v.push(Case {
+        name: "group_corr_direct",
+        shape: format!("(1,{lc},{sh},{sw}) G=1 D={ld}"),
+        flops: 2.0 * lvol * lc as f64,
+        bytes: 4.0 * lvol + 8.0 * (lc * sh * sw) as f64,
+        inputs: vec![rand(dev, &[1, lc, sh, sw], 65, false), rand(dev, &[1, lc, sh, sw], 66, false)],
+        run: Box::new(move |x| Ok(vec![x[0].group_corr(&x[1], 1, ld, false)?])),
+    });
     v.push(Case {
         name: "group_corr_bwd",
         shape: format!("(1,{sc},{sh},{sw}) G=8 D={sd}"),
@@ -649,6 +661,7 @@ fn main() {
                 let rest: f64 = prof.kernels[rows..].iter().map(|k| k.total_ms).sum();
                 println!("    ({} more kernels: {rest:.3} ms)", prof.kernels.len() - rows);
             }
+            print!("{}", geostereo::gpu::scope_table(&prof, "    "));
         }
         let gflops = flops / ms / 1e6;
         let gbs = c.bytes / ms / 1e6;

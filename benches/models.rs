@@ -62,6 +62,7 @@ fn bundled(dev: &Device, hw: (usize, usize), weights: Option<&std::path::Path>) 
     let img = |seed| rand(dev, &[1, 3, h, w], seed, false).add_scalar(0.5).expect("an image");
     let np = m.num_parameters();
     let steps = match plan.sampling {
+        _ if !plan.normals => "stereo only".to_string(),
         Sampling::OneStep => "one-step normal branch".to_string(),
         Sampling::Ddim { steps, .. } => format!("{steps} DDIM steps"),
     };

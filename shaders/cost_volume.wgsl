@@ -26,24 +26,55 @@ fn bchw(e: u32) -> vec4<u32> {
     return vec4<u32>(e / (p.w * p.h * p.c), (e / (p.w * p.h)) % p.c, (e / p.w) % p.h, e % p.w);
 }
 
-// b1 = left, b2 = right, b3 = out (B, G, D, H, W)
+// b1 = left, b2 = right, b3 = out (B, G, D, H, W). One invocation: a tile of 8 disparities x 4
+// pixels of a row, so that each channel's 4 left and 11 right values feed 32 products (the plain
+// gather read 2 per product; on lavapipe a storage read is a per-lane load).
+const CORR_TD: u32 = 8u;
+const CORR_TW: u32 = 4u;
 @compute @workgroup_size(64)
 fn group_corr_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
-    if (e >= p.b * p.g * p.d * p.h * p.w) { return; }
-    let ww = e % p.w;
-    let hh = (e / p.w) % p.h;
-    let dd = (e / (p.w * p.h)) % p.d;
-    let gi = (e / (p.w * p.h * p.d)) % p.g;
-    let bb = e / (p.w * p.h * p.d * p.g);
-    if (dd > ww) { b3[e] = 0.0; return; }
+    let wq = (p.w + CORR_TW - 1u) / CORR_TW;
+    let dq = (p.d + CORR_TD - 1u) / CORR_TD;
+    if (e >= p.b * p.g * dq * p.h * wq) { return; }
+    let w0 = (e % wq) * CORR_TW;
+    let hh = (e / wq) % p.h;
+    let d0 = ((e / (wq * p.h)) % dq) * CORR_TD;
+    let gi = (e / (wq * p.h * dq)) % p.g;
+    let bb = e / (wq * p.h * dq * p.g);
     let cpg = p.c / p.g;
-    var acc = 0.0;
+    // acc[dj * CORR_TW + wi]: disparity d0 + dj at pixel w0 + wi, which reads right pixel
+    // w0 + wi - d0 - dj = (w0 - d0 - 7) + r[wi - dj + 7].
+    var acc: array<f32, 32>;
+    for (var k = 0u; k < 32u; k++) { acc[k] = 0.0; }
     for (var j = 0u; j < cpg; j++) {
-        let ch = gi * cpg + j;
-        acc = fma(b1[feat(bb, ch, hh, ww)], b2[feat(bb, ch, hh, ww - dd)], acc);
+        let row = ((bb * p.c + gi * cpg + j) * p.h + hh) * p.w;
+        var l: array<f32, 4>;
+        for (var wi = 0u; wi < CORR_TW; wi++) {
+            l[wi] = select(0.0, b1[row + min(w0 + wi, p.w - 1u)], w0 + wi < p.w);
+        }
+        var r: array<f32, 11>;
+        for (var k = 0u; k < CORR_TW + CORR_TD - 1u; k++) {
+            // Right pixel w0 - d0 - 7 + k; outside the row it only meets outputs written as 0.
+            let x = i32(w0) - i32(d0) - i32(CORR_TD - 1u) + i32(k);
+            r[k] = select(0.0, b2[row + u32(clamp(x, 0, i32(p.w) - 1))], x >= 0 && x < i32(p.w));
+        }
+        for (var dj = 0u; dj < CORR_TD; dj++) {
+            for (var wi = 0u; wi < CORR_TW; wi++) {
+                acc[dj * CORR_TW + wi] = fma(l[wi], r[wi + CORR_TD - 1u - dj], acc[dj * CORR_TW + wi]);
+            }
+        }
     }
-    b3[e] = acc / f32(cpg);
+    for (var dj = 0u; dj < CORR_TD; dj++) {
+        let dd = d0 + dj;
+        if (dd >= p.d) { break; }
+        for (var wi = 0u; wi < CORR_TW; wi++) {
+            let ww = w0 + wi;
+            if (ww >= p.w) { break; }
+            let o = (((bb * p.g + gi) * p.d + dd) * p.h + hh) * p.w + ww;
+            b3[o] = select(acc[dj * CORR_TW + wi] / f32(cpg), 0.0, dd > ww);
+        }
+    }
 }
 
 // b1 = left, b2 = right, b3 = grad output; b4 = grad left (B, C, H, W).

@@ -41,10 +41,11 @@ pub const BUNDLED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/model/ste
 /// The seed of the normal branch's sampling noise in DDIM mode unless asked otherwise.
 pub const NOISE_SEED: u64 = 0x5a3d;
 
-/// The largest side the normal branch runs at by default: it was trained on crops of about 100 x
-/// 200 and is as accurate at half the size of synthetic 256 x 384 scenes (see the README), at a
-/// quarter of the cost.
-pub const AUTO_MAX_SIDE: usize = 400;
+/// The largest side the normal branch runs at by default. It trains on 64 x 128 scenes; on
+/// synthetic 256 x 384 scenes the bundled branch is more accurate at half size than at full size
+/// (mean of `synthetic:16`, `:hard`, `:floor` 21.18 against 21.75 degrees; at a quarter size
+/// 20.82, but worse on two of the three), at a quarter of the cost.
+pub const AUTO_MAX_SIDE: usize = 200;
 
 /// A loaded model's weights: the stereo branch and, when the model folder has one, the normal
 /// branch (all frozen).
@@ -112,7 +113,7 @@ pub struct Options {
     pub lr_check: Option<f32>,
     /// The sub-pixel matching step on the disparity (`models::stereo::subpixel`). N_init and the
     /// normal branch take the disparity after it: D2N of the stepped and median-filtered
-    /// disparity is 4-11 degrees better on generated scenes than of the branch's own.
+    /// disparity is 3-11 degrees better on generated scenes than of the branch's own.
     pub subpixel: bool,
     /// With intrinsics the prediction has depth and a point cloud.
     pub intrinsics: Option<Intrinsics>,
@@ -238,36 +239,40 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
     let pool = |x: &Tensor, k: usize| x.avg_pool2d([k, k], None, [0, 0], false, true, None);
     dev.no_grad(|| {
         let disparity = |l: &Tensor, r: &Tensor| -> Result<Tensor> {
-            let d = if s == 1 {
-                m.stereo.forward(&m.stereo_params, l, r)?.d_final
-            } else {
-                let small = m.stereo.forward(&m.stereo_params, &pool(l, s)?, &pool(r, s)?)?.d_final;
-                small.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?.mul_scalar(s as f32)?
-            };
-            d.clamp(Some(0.0), None)
+            dev.scope("stereo branch", || {
+                let d = if s == 1 {
+                    m.stereo.forward(&m.stereo_params, l, r)?.d_final
+                } else {
+                    let small = m.stereo.forward(&m.stereo_params, &pool(l, s)?, &pool(r, s)?)?.d_final;
+                    small.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?.mul_scalar(s as f32)?
+                };
+                d.clamp(Some(0.0), None)
+            })
         };
         let mut d = disparity(l, r)?;
         if let Some(max_diff) = plan.lr_check {
             // The mirrored pair (right mirrored as the left view) has the right view's disparity, mirrored.
             let right_view = disparity(&r.flip(&[3])?, &l.flip(&[3])?)?.flip(&[3])?;
-            d = d.lr_consistency_fill(&right_view, max_diff)?;
+            d = dev.scope("lr check", || d.lr_consistency_fill(&right_view, max_diff))?;
         }
         if plan.subpixel {
-            d = crate::models::stereo::subpixel::refine(l, r, &d)?;
+            d = dev.scope("sub-pixel step", || crate::models::stereo::subpixel::refine(l, r, &d))?;
         }
         let Some((b, np)) = m.normal.as_ref().filter(|_| plan.normals) else {
-            let n_init = geometry(r, &d, max_disp)?.0;
+            let n_init = dev.scope("D2N", || geometry(r, &d, max_disp))?.0;
             return Ok(vec![d, n_init]);
         };
-        if k == 1 {
-            let (normals, n_init) = b.predict(np, [l, r, &d], max_disp, plan.sampling)?;
-            return Ok(vec![d, n_init, normals]);
-        }
-        let ds = pool(&d, k)?.mul_scalar(1.0 / k as f32)?;
-        let (small, _) = b.predict(np, [&pool(l, k)?, &pool(r, k)?, &ds], max_disp / k as f32, plan.sampling)?;
-        let normals = l2_normalize(&small.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?, 1e-6)?;
-        let n_init = b.geometry(r, &d, max_disp)?.0;
-        Ok(vec![d, n_init, normals])
+        dev.scope("normal branch", || {
+            if k == 1 {
+                let (normals, n_init) = b.predict(np, [l, r, &d], max_disp, plan.sampling)?;
+                return Ok(vec![d.clone(), n_init, normals]);
+            }
+            let ds = pool(&d, k)?.mul_scalar(1.0 / k as f32)?;
+            let (small, _) = b.predict(np, [&pool(l, k)?, &pool(r, k)?, &ds], max_disp / k as f32, plan.sampling)?;
+            let normals = l2_normalize(&small.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?, 1e-6)?;
+            let n_init = dev.scope("N_init at full size", || b.geometry(r, &d, max_disp))?.0;
+            Ok(vec![d.clone(), n_init, normals])
+        })
     })
 }
 

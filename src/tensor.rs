@@ -55,6 +55,8 @@ pub(crate) enum State {
 pub(crate) struct Node {
     pub(crate) kernel: Rc<dyn Kernel>,
     pub(crate) inputs: Vec<Tensor>,
+    /// The scope path it was recorded in (`Device::scope`), for the profile.
+    pub(crate) scope: Option<Rc<str>>,
 }
 
 pub fn numel(shape: &[usize]) -> usize {
@@ -176,7 +178,7 @@ impl Tensor {
         let dtype = if kernel.is_alias() { inputs[0].dtype() } else { dtype };
         Self::check_size(&dev, kernel.name(), &shape, dtype)?;
         let track = dev.grad_enabled() && inputs.iter().any(|t| t.requires_grad());
-        let node = Node { kernel, inputs };
+        let node = Node { kernel, inputs, scope: dev.current_scope() };
         let t = Self::make(&dev, shape, dtype, State::Pending(node.clone()));
         if track {
             *t.0.grad_fn.borrow_mut() = Some(node);
@@ -246,7 +248,7 @@ impl Tensor {
                 t.0.offset.set(self.0.offset.get());
                 State::Ready(b.clone())
             }
-            _ => State::Pending(Node { kernel: Rc::new(crate::graph::Alias), inputs: vec![self.clone()] }),
+            _ => State::Pending(Node { kernel: Rc::new(crate::graph::Alias), inputs: vec![self.clone()], scope: None }),
         };
         t
     }

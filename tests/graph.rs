@@ -431,3 +431,36 @@ fn subgroup_kernels_are_refused_where_the_subgroup_size_is_not_8() {
         dev.set_simd_subgroups(false).unwrap();
     }
 }
+
+/// `Device::scope` labels the nodes recorded inside it: the profile totals each scope path with
+/// the scopes inside it, as a tree in the order the scopes ran; ops outside every scope count
+/// only per kernel, and the scope ends with its closure.
+#[test]
+fn profile_scopes_total_the_dispatches_recorded_inside_them() {
+    let dev = device();
+    let mut seed = 3;
+    let x = randn(&dev, &[4, 5], 1.0, &mut seed);
+    dev.set_profiling_wall_clock(true);
+    let y = x.add_scalar(1.0).unwrap();
+    let z = dev.scope("outer", || {
+        let a = y.mul_scalar(2.0).unwrap();
+        let b = dev.scope("inner", || {
+            assert_eq!(dev.current_scope().as_deref(), Some("outer/inner"));
+            a.relu().unwrap().add(&a).unwrap()
+        });
+        b.sub(&y).unwrap()
+    });
+    let w = dev.scope("last", || z.abs().unwrap());
+    assert_eq!(dev.current_scope(), None, "the scope ends with its closure");
+    w.to_vec().unwrap();
+    let p = dev.take_profile();
+    dev.set_profiling_wall_clock(false);
+    let got: Vec<(&str, u64)> = p.scopes.iter().map(|s| (s.label.as_str(), s.calls)).collect();
+    assert_eq!(got, [("outer", 4), ("outer/inner", 2), ("last", 1)]);
+    let kernels: u64 = p.kernels.iter().map(|k| k.calls).sum();
+    assert_eq!(kernels, 6, "add_scalar outside every scope counts per kernel: {:?}", p.kernels);
+    let ms = |label: &str| p.scopes.iter().find(|s| s.label == label).unwrap().total_ms;
+    assert!(ms("outer") >= ms("outer/inner") && ms("outer/inner") > 0.0);
+    let table = geostereo::gpu::scope_table(&p, "");
+    assert!(table.lines().nth(2).is_some_and(|l| l.trim_start().starts_with("inner")), "{table}");
+}

@@ -74,7 +74,7 @@ struct ModelOpts {
     /// The stereo branch alone (normals: N_init, the normals of the disparity).
     #[arg(long)]
     stereo_only: bool,
-    /// The normal branch runs on the pair downscaled by this factor (auto: to a larger side <= 400 px),
+    /// The normal branch runs on the pair downscaled by this factor (auto: to a larger side <= 200 px),
     /// its normals upsampled back.
     #[arg(long, value_name = "auto|1|2|4|8", default_value = "auto", value_parser = downscale)]
     normal_downscale: Downscale,

@@ -23,6 +23,8 @@ pub(crate) struct DeviceInner {
     pub(crate) pool: RefCell<Pool>,
     pub(crate) pipelines: RefCell<PipelineCache>,
     pub(crate) profiler: RefCell<Option<Profiler>>,
+    /// The path of the scopes being recorded in (`Device::scope`), None outside every scope.
+    pub(crate) scope: RefCell<Option<Rc<str>>>,
     /// >0 while inside `no_grad` / inference mode: ops record no backward state.
     pub(crate) no_grad_depth: Cell<u32>,
     pub(crate) errors: Arc<Mutex<Vec<String>>>,
@@ -190,6 +192,7 @@ impl Device {
                 pool: RefCell::new(Pool::default()),
                 pipelines: RefCell::new(PipelineCache::default()),
                 profiler: RefCell::new(None),
+                scope: RefCell::new(None),
                 no_grad_depth: Cell::new(0),
                 errors,
                 next_id: Cell::new(1),
@@ -281,6 +284,26 @@ impl Device {
 
     pub fn grad_enabled(&self) -> bool {
         self.inner.no_grad_depth.get() == 0
+    }
+
+    /// Runs `f` with the ops it records inside the scope `name` (within the scopes around this
+    /// call: their path joined by `profiler::SCOPE_SEPARATOR`). The profile (`take_profile`)
+    /// totals each scope's dispatches beside each kernel's; outside profiling a scope only
+    /// labels the nodes. Like `torch.profiler.record_function`.
+    pub fn scope<T>(&self, name: &str, f: impl FnOnce() -> T) -> T {
+        let path: Rc<str> = match &*self.inner.scope.borrow() {
+            Some(outer) => format!("{outer}{}{name}", super::profiler::SCOPE_SEPARATOR).into(),
+            None => name.into(),
+        };
+        let outer = self.inner.scope.replace(Some(path));
+        let out = f();
+        *self.inner.scope.borrow_mut() = outer;
+        out
+    }
+
+    /// The path of the scopes being recorded in (`scope`), None outside every scope.
+    pub fn current_scope(&self) -> Option<Rc<str>> {
+        self.inner.scope.borrow().clone()
     }
 
     /// Turns per-kernel timestamp profiling on (each dispatch in its own timed pass) or off.

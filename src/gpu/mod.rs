@@ -12,4 +12,4 @@ pub(crate) use pipeline::PipelineKey;
 pub use pipeline::{TexBindings, STORAGE_TEXTURE_BINDING, TEXTURE_BINDING};
 pub use pool::MemStats;
 pub(crate) use pool::{BufKind, PooledBuffer};
-pub use profiler::{KernelTiming, Profile};
+pub use profiler::{scope_table, KernelTiming, Profile, SCOPE_SEPARATOR};

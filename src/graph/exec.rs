@@ -69,7 +69,11 @@ pub(crate) fn execute(dev: &Device, roots: &[&Tensor], reads: &[&Tensor]) -> Res
             let ins = node.inputs.iter().map(view).collect::<Result<Vec<_>>>()?;
             let out = Rc::new(PooledBuffer::new(inner, t.nbytes(), BufKind::Storage));
             let ov = BufView { buffer: out.buffer.clone(), offset: 0, size: t.nbytes().max(4) };
+            let first = ctx.dispatches.len();
             node.kernel.encode(&mut ctx, &ins, &ov)?;
+            for d in &mut ctx.dispatches[first..] {
+                d.scope.clone_from(&node.scope);
+            }
             Ok(out)
         })();
         match result {
@@ -157,7 +161,7 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
             device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| Error::Device(format!("poll: {e}")))?;
             let ms = t0.elapsed().as_secs_f64() * 1e3;
             if let Some(p) = inner.profiler.borrow_mut().as_mut() {
-                p.add(&profile_label(d, detail), ms);
+                p.add(&profile_label(d, detail), d.scope.as_deref(), ms);
             }
         }
     }
@@ -254,7 +258,7 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
                 for (i, d) in ctx.dispatches.iter().enumerate() {
                     if 2 * i + 1 < n as usize {
                         let dt = ts[2 * i + 1].saturating_sub(ts[2 * i]) as f64 * period / 1e6;
-                        p.add(&profile_label(d, detail), dt);
+                        p.add(&profile_label(d, detail), d.scope.as_deref(), dt);
                     }
                 }
             }

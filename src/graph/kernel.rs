@@ -51,6 +51,8 @@ pub(crate) struct Dispatch {
     pub params: Vec<u8>,
     pub groups: [u32; 3],
     pub label: &'static str,
+    /// The scope path of the node that encoded it (`Device::scope`).
+    pub scope: Option<std::rc::Rc<str>>,
 }
 
 /// A buffer-to-texture copy encoded just before dispatch `before` (`EncodeCtx::copy_to_texture`).
@@ -157,6 +159,7 @@ impl EncodeCtx {
             params: bytemuck::bytes_of(params).to_vec(),
             groups,
             label,
+            scope: None,
         });
         Ok(())
     }

@@ -730,6 +730,7 @@ pub(crate) fn run(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs, sta
                     100.0 * k.total_ms / p.total_ms().max(1e-9)
                 );
             }
+            eprint!("{}", crate::gpu::scope_table(&p, "    "));
         }
         if !v.is_finite() {
             return Err(Error::NonFinite { what: format!("the training loss at step {step}") });

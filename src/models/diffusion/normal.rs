@@ -216,15 +216,16 @@ impl NormalBranch {
         max_disp: f32,
         sampling: Sampling,
     ) -> Result<(Tensor, Tensor)> {
-        let (n_init, warped) = self.geometry(right, disparity, max_disp)?;
-        let cond = self.condition(p, left, &n_init, &warped)?;
+        let dev = left.device();
+        let (n_init, warped) = dev.scope("D2N and warp", || self.geometry(right, disparity, max_disp))?;
+        let cond = dev.scope("encoder", || self.condition(p, left, &n_init, &warped))?;
         let [b, c, h, w] = crate::ops::dims4("normal branch", "conditioning latents", &cond)?;
         let ctx = self.context(cond.device(), b)?;
-        let z = match sampling {
-            Sampling::OneStep => self.one_step_latent(p, &cond, &ctx)?,
-            Sampling::Ddim { steps, seed } => self.sample(p, &gaussian(cond.device(), &[b, c / 3, h, w], seed)?, &cond, &ctx, steps)?,
-        };
-        Ok((self.decode_normals(p, &z)?, n_init))
+        let z = dev.scope("U-Net", || match sampling {
+            Sampling::OneStep => self.one_step_latent(p, &cond, &ctx),
+            Sampling::Ddim { steps, seed } => self.sample(p, &gaussian(dev, &[b, c / 3, h, w], seed)?, &cond, &ctx, steps),
+        })?;
+        Ok((dev.scope("decoder", || self.decode_normals(p, &z))?, n_init))
     }
 
     /// DDIM sampling from `x_t` over `steps` steps: the clean normal latent.

@@ -281,34 +281,44 @@ impl Light {
 
     pub fn forward(&self, p: &Params, left: &Tensor, right: &Tensor) -> Result<StereoOutput> {
         let d = self.config.max_disp / 4;
-        let (fl, fr) = super::pair_features(left, right, |x| self.features(p, x))?;
+        let dev = left.device();
+        let (fl, fr) = dev.scope("features", || super::pair_features(left, right, |x| self.features(p, x)))?;
         let [b, _, h, w] = crate::ops::dims4("light", "features", &fl)?;
-        let corr = fl.group_corr(&fr, 1, d, true)?.reshape(&[b, d, h, w])?;
-        let zncc = if self.config.zncc_window > 0 { Some(self.zncc(left, right, d)?) } else { None };
-        let volumes: Vec<Tensor> = [Some(corr.clone()), zncc.clone(), Some(fl.clone())].into_iter().flatten().collect();
-        let mut x = self.agg_in.forward(p, &Tensor::cat(&volumes, 1)?)?;
-        let mut skips = Vec::new();
-        for (conv, msca) in &self.down {
-            skips.push(x.clone());
-            x = msca.forward(p, &conv.forward(p, &x)?)?;
-        }
-        for (conv, msca) in &self.up {
-            let skip = skips.pop().unwrap();
-            let up = conv.forward(p, &x)?.interpolate(Some(&skip.shape()[2..]), None, "bilinear", Some(false))?;
-            x = msca.forward(p, &skip.add(&up)?)?;
-        }
-        let mut logits = self.head.forward(p, &x)?;
-        if let Some((tc, tz)) = &self.skip {
-            logits = logits.add(&corr.mul(p.get(tc)?)?)?;
-            if let (Some(tz), Some(z)) = (tz, &zncc) {
-                logits = logits.add(&z.mul(p.get(tz)?)?)?;
+        let (corr, zncc) = dev.scope("cost volume", || -> Result<_> {
+            let corr = fl.group_corr(&fr, 1, d, true)?.reshape(&[b, d, h, w])?;
+            let zncc = if self.config.zncc_window > 0 { Some(self.zncc(left, right, d)?) } else { None };
+            Ok((corr, zncc))
+        })?;
+        let logits = dev.scope("aggregation", || -> Result<_> {
+            let volumes: Vec<Tensor> = [Some(corr.clone()), zncc.clone(), Some(fl.clone())].into_iter().flatten().collect();
+            let mut x = self.agg_in.forward(p, &Tensor::cat(&volumes, 1)?)?;
+            let mut skips = Vec::new();
+            for (conv, msca) in &self.down {
+                skips.push(x.clone());
+                x = msca.forward(p, &conv.forward(p, &x)?)?;
             }
-        }
-        let d_init_low = logits.soft_argmin_window(self.config.argmin_radius)?;
-        let d_init = self.spx.upsample(p, &fl, &d_init_low)?;
+            for (conv, msca) in &self.up {
+                let skip = skips.pop().unwrap();
+                let up = conv.forward(p, &x)?.interpolate(Some(&skip.shape()[2..]), None, "bilinear", Some(false))?;
+                x = msca.forward(p, &skip.add(&up)?)?;
+            }
+            let mut logits = self.head.forward(p, &x)?;
+            if let Some((tc, tz)) = &self.skip {
+                logits = logits.add(&corr.mul(p.get(tc)?)?)?;
+                if let (Some(tz), Some(z)) = (tz, &zncc) {
+                    logits = logits.add(&z.mul(p.get(tz)?)?)?;
+                }
+            }
+            Ok(logits)
+        })?;
+        let (d_init_low, d_init) = dev.scope("soft-argmin and upsampling", || -> Result<_> {
+            let d_init_low = logits.soft_argmin_window(self.config.argmin_radius)?;
+            let d_init = self.spx.upsample(p, &fl, &d_init_low)?;
+            Ok((d_init_low, d_init))
+        })?;
         match &self.refine {
             Some(r) => {
-                let d_final = r.forward(p, left, right, &d_init)?;
+                let d_final = dev.scope("refinement", || r.forward(p, left, right, &d_init))?;
                 Ok(StereoOutput { d_init_low, d_final: d_final.clone(), d_init, iterates: vec![d_final] })
             }
             None => Ok(StereoOutput { d_init_low, d_final: d_init.clone(), d_init, iterates: Vec::new() }),

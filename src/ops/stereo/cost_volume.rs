@@ -107,7 +107,9 @@ impl Tensor {
                 .with_backward(band_backward)
                 .record(vec![rows], shape);
         }
-        Launch::new(op, entries::cost_volume::GROUP_CORR_FORWARD, p, shape.iter().product())
+        // One invocation per tile of 8 disparities x 4 pixels (shaders/cost_volume.wgsl).
+        let tiles = b * groups * max_disp.div_ceil(8) * h * w.div_ceil(4);
+        Launch::new(op, entries::cost_volume::GROUP_CORR_FORWARD, p, tiles)
             .with_backward(group_corr_backward)
             .record(vec![self.clone(), right.clone()], shape)
     }
