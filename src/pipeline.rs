@@ -267,13 +267,26 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
                 let (normals, n_init) = b.predict(np, [l, r, &d], max_disp, plan.sampling)?;
                 return Ok(vec![d.clone(), n_init, normals]);
             }
-            let ds = pool(&d, k)?.mul_scalar(1.0 / k as f32)?;
-            let (small, _) = b.predict(np, [&pool(l, k)?, &pool(r, k)?, &ds], max_disp / k as f32, plan.sampling)?;
-            let normals = l2_normalize(&small.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?, 1e-6)?;
+            let small = downscale_for_normals([l, r, &d], k)?;
+            let (normals, _) = b.predict(np, [&small[0], &small[1], &small[2]], max_disp / k as f32, plan.sampling)?;
+            let normals = upscale_normals(&normals, [h, w])?;
             let n_init = dev.scope("N_init at full size", || b.geometry(r, &d, max_disp))?.0;
             Ok(vec![d.clone(), n_init, normals])
         })
     })
+}
+
+/// The normal branch's inputs at a downscale `k` (a power of 2): the pair by a k x k box filter,
+/// the disparity too and divided by k (pixels of the smaller view). The normal and joint stages'
+/// `normal_downscale` trains on what this gives.
+pub fn downscale_for_normals([left, right, disparity]: [&Tensor; 3], k: usize) -> Result<[Tensor; 3]> {
+    let pool = |x: &Tensor| x.avg_pool2d([k, k], None, [0, 0], false, true, None);
+    Ok([pool(left)?, pool(right)?, pool(disparity)?.mul_scalar(1.0 / k as f32)?])
+}
+
+/// The normal branch's normals (B, 3, h, w) at a downscale, back at (H, W): bilinear, unit length.
+pub fn upscale_normals(normals: &Tensor, [h, w]: [usize; 2]) -> Result<Tensor> {
+    l2_normalize(&normals.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?, 1e-6)
 }
 
 /// The multiple of the input size that `forward_at` needs: the stereo branch's times its downscale

@@ -329,6 +329,24 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
         }
     }
     assert!(v0.iter().any(|(k, t)| k.starts_with("decoder.") && t != &v1[k]), "the normal stage did not train the decoder");
+    // The normal branch on the scene at half size, after the sub-pixel step, as predict runs it on
+    // larger pairs: it trains (another loss than at full size) and validates at the full size.
+    let at = |extra: &str| cfg("normal", r#""init": "vae","#, &format!("{residual}, {one_step} {extra}"), 2);
+    write("normal-half.json", at(r#""subpixel": true, "normal_downscale": 2,"#));
+    run("normal-half.json", "normal-half", false);
+    let losses = |out: &str| -> Vec<f64> {
+        let log = std::fs::read_to_string(d.join(out).join("train.log")).unwrap();
+        geostereo::train::plot::series(&log)
+            .into_iter()
+            .filter(|(n, _)| n == "loss" || n == "val_normal_deg")
+            .map(|(_, s)| s[0].1)
+            .collect()
+    };
+    let (full, half) = (losses("normal"), losses("normal-half"));
+    assert!(half.len() == 2 && half.iter().all(|v| v.is_finite()) && half[0] != full[0], "{full:?} vs {half:?}");
+    write("normal-bad.json", at(r#""normal_downscale": 3,"#));
+    let e = train(&dev, &TrainArgs { config: d.join("normal-bad.json"), out: d.join("normal-bad"), resume: false }).err();
+    assert!(e.as_ref().is_some_and(|e| e.to_string().contains("normal_downscale must be a power of 2")), "{e:?}");
     run("joint4.json", "joint", false);
     for stage in ["normal", "joint"] {
         let options = std::fs::read_to_string(d.join(stage).join("normal/geostereo.json")).unwrap();

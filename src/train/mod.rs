@@ -104,6 +104,13 @@ pub struct TrainConfig {
     /// it, which trained on the stereo branch's own disparity.
     #[serde(default)]
     pub subpixel: bool,
+    /// The normal and joint stages: the normal branch trains on the scene downscaled by this
+    /// power of 2 (`pipeline::downscale_for_normals`: the stereo branch, the sub-pixel step and
+    /// N_init at the full size, the normal branch on the pooled views, disparity and ground-truth
+    /// normals), as predict runs it on pairs larger than `pipeline::AUTO_MAX_SIDE`. Validation
+    /// upsamples its normals back, as predict does.
+    #[serde(default = "one_step")]
+    pub normal_downscale: usize,
     /// The vae stage: the weight of the image reconstruction next to the normal maps' (the
     /// normal branch decodes only normals; images are only encoded, as conditioning).
     #[serde(default = "one")]
@@ -271,6 +278,13 @@ impl TrainConfig {
             return bad(format!(
                 "warmup and erase must be within [0, 1], colour and jitter >= 0, y_shift within [0, 16]; got {}, {}, {}, {}, {}",
                 c.warmup, c.erase, c.colour, c.jitter, c.y_shift
+            ));
+        }
+        let k = c.normal_downscale;
+        if !(k.is_power_of_two() && k <= 8 && c.height.is_multiple_of(k) && c.width.is_multiple_of(k)) {
+            return bad(format!(
+                "normal_downscale must be a power of 2 up to 8 that divides height and width ({} x {}), got {k}",
+                c.height, c.width
             ));
         }
         if c.train_decoder && !c.one_step {

@@ -15,7 +15,7 @@ use crate::data::synthetic::Pair;
 use crate::data::texture::Rng;
 use crate::error::{Error, Result};
 use crate::eval::metrics;
-use crate::models::diffusion::normal::{gaussian, NormalBranch, NormalParams, Sampling};
+use crate::models::diffusion::normal::{gaussian, l2_normalize, NormalBranch, NormalParams, Sampling};
 use crate::models::geostereo::{self, NormalSpec};
 use crate::models::stereo::StereoBranch;
 use crate::nn::{loss, Params};
@@ -111,9 +111,19 @@ impl Trainer for NormalStage {
                 } else {
                     (dev.no_grad(|| stepped(c, &l, &r, self.stereo().forward(&sp.frozen(), &l, &r)?.d_final))?, None)
                 };
+                // The normal branch's view of the scene (`normal_downscale`), as predict's.
+                let k = c.normal_downscale;
+                let (l, r, d, nrm) = if k == 1 {
+                    (l, r, d, nrm)
+                } else {
+                    let [l, r, d] = crate::pipeline::downscale_for_normals([&l, &r, &d], k)?;
+                    let nrm = l2_normalize(&nrm.avg_pool2d([k, k], None, [0, 0], false, true, None)?, 1e-6)?;
+                    (l, r, d, nrm)
+                };
+                let max_disp = self.max_disp() / k as f32;
                 let cond = {
                     let mk = || -> Result<Tensor> {
-                        let (n_init, warped) = self.branch.geometry(&r, &d, self.max_disp())?;
+                        let (n_init, warped) = self.branch.geometry(&r, &d, max_disp)?;
                         self.branch.condition(&np, &l, &n_init, &warped)
                     };
                     if joint {
@@ -158,7 +168,16 @@ impl Trainer for NormalStage {
             }
             let (pred, n_init, d) = dev.no_grad(|| -> Result<(Tensor, Tensor, Tensor)> {
                 let d = stepped(c, &l, &r, self.stereo().forward(&sp, &l, &r)?.d_final)?;
-                let (pred, n_init) = self.branch.predict(&np, [&l, &r, &d], self.max_disp(), self.sampling(c, k))?;
+                let (pred, n_init) = match c.normal_downscale {
+                    1 => self.branch.predict(&np, [&l, &r, &d], self.max_disp(), self.sampling(c, k))?,
+                    n => {
+                        let small = crate::pipeline::downscale_for_normals([&l, &r, &d], n)?;
+                        let (pred, _) =
+                            self.branch.predict(&np, [&small[0], &small[1], &small[2]], self.max_disp() / n as f32, self.sampling(c, k))?;
+                        let [_, _, h, w] = crate::ops::dims4("validation", "left", &l)?;
+                        (crate::pipeline::upscale_normals(&pred, [h, w])?, self.branch.geometry(&r, &d, self.max_disp())?.0)
+                    }
+                };
                 Ok((pred, n_init, d))
             })?;
             let v = dev.read(&[&pred, &n_init, &d])?;
