@@ -93,7 +93,7 @@ pub fn scope_table(p: &Profile, indent: &str) -> String {
     for s in &p.scopes {
         let depth = s.label.matches(SCOPE_SEPARATOR).count();
         let name = s.label.rsplit(SCOPE_SEPARATOR).next().unwrap_or(&s.label);
-        let pad = 30usize.saturating_sub(2 * depth);
+        let pad = 36usize.saturating_sub(2 * depth);
         out += &format!(
             "{indent}  {:w$}{name:<pad$} {:>5} calls {:>10.3} ms {:>5.1}%\n",
             "",

@@ -421,17 +421,24 @@ impl Foundation {
     }
 
     pub fn forward(&self, p: &Params, left: &Tensor, right: &Tensor) -> Result<StereoOutput> {
-        let c = &self.config;
         let b = left.shape()[0] as i64;
-        let both = self.features(p, &Tensor::cat(&[left.clone(), right.clone()], 0)?)?;
+        let dev = left.device();
+        let both = dev.scope("features", || self.features(p, &Tensor::cat(&[left.clone(), right.clone()], 0)?))?;
         let fl: Vec<Tensor> = both.iter().map(|t| t.slice(0, 0, b, 1)).collect::<Result<_>>()?;
         let fr4 = both[0].slice(0, b, 2 * b, 1)?;
-        let d_init_low = self.aggregate(p, &fl, &fr4)?.soft_argmin()?;
-        let d_init = self.spx.upsample(p, &fl[0], &d_init_low)?;
+        let d_init_low = dev.scope("hybrid volume and 3-D aggregation", || self.aggregate(p, &fl, &fr4)?.soft_argmin())?;
+        let d_init = dev.scope("soft-argmin and upsampling", || self.spx.upsample(p, &fl[0], &d_init_low))?;
+        dev.scope("ConvGRU refinement", || self.refine(p, left, &fl, &fr4, d_init_low, d_init))
+    }
+
+    /// The ConvGRU iterations over the correlation pyramid, from D_init.
+    fn refine(&self, p: &Params, left: &Tensor, fl: &[Tensor], fr4: &Tensor, d_init_low: Tensor, d_init: Tensor) -> Result<StereoOutput> {
+        let c = &self.config;
+        let b = left.shape()[0] as i64;
 
         // RAFT-Stereo's correlation pyramid: pooling along the right image's W.
         let [_, _, h, w] = crate::ops::dims4("foundation", "features", &fl[0])?;
-        let mut pyramid = vec![fl[0].corr_volume_1d(&fr4)?];
+        let mut pyramid = vec![fl[0].corr_volume_1d(fr4)?];
         for _ in 1..c.corr_levels {
             let last = pyramid.last().unwrap();
             let w2 = last.shape()[3];
