@@ -366,6 +366,13 @@ fn taps3(acc: Acc8, r: Row10, w: vec3<f32>) -> Acc8 {
     return Acc8(lo, hi);
 }
 
+// The 3 tap rows of channel c's 3x3 depthwise kernel.
+fn taps3x3(c: u32) -> array<vec3<f32>, 3> {
+    let wb = c * 9u;
+    return array<vec3<f32>, 3>(vec3<f32>(b2[wb], b2[wb + 1u], b2[wb + 2u]), vec3<f32>(b2[wb + 3u], b2[wb + 4u], b2[wb + 5u]),
+        vec3<f32>(b2[wb + 6u], b2[wb + 7u], b2[wb + 8u]));
+}
+
 @compute @workgroup_size(8, 8)
 fn forward_dw3(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
     let ow0 = gid.x * 8u;
@@ -374,10 +381,10 @@ fn forward_dw3(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup
     let c = wid.z % p.cout;
     let n = wid.z / p.cout;
     let plane = (n * p.cin + c) * p.h * p.w;
-    let wb = c * 9u;
-    let w0 = vec3<f32>(b2[wb], b2[wb + 1u], b2[wb + 2u]);
-    let w1 = vec3<f32>(b2[wb + 3u], b2[wb + 4u], b2[wb + 5u]);
-    let w2 = vec3<f32>(b2[wb + 6u], b2[wb + 7u], b2[wb + 8u]);
+    let w = taps3x3(c);
+    let w0 = w[0];
+    let w1 = w[1];
+    let w2 = w[2];
     let r = rows6(plane, oh0, ow0);
     var bv = vec4<f32>(0.0);
     if (HAS_BIAS == 1u) { bv = vec4<f32>(b3[c]); }
@@ -404,6 +411,61 @@ fn forward_dw3(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup
         gv[o + 3u * ow4] = a3.lo;
         if (hi) { gv[o + 3u * ow4 + 1u] = a3.hi; }
     }
+}
+
+// forward_dw3s2: the 3x3 depthwise conv with padding 1 and stride 2 (the downsampling MobileNet
+// blocks) over rows of whole vec4s (W % 4 == 0, so OW = W / 2; OW % 4 == 0). An invocation makes
+// 4 x 4 outputs; each of its 9 input rows (columns 2 ow0 - 1 .. 2 ow0 + 7: a float and two
+// aligned vec4s) is loaded once: 1.7 floats per output against forward's 9 scalar loads, in
+// workgroups of 64 instead of forward's 8. Grid: x = ceil(OW / 4) / 8, y = ceil(OH / 4) / 8, z = N * C.
+struct Row9 { a: f32, v0: vec4<f32>, v1: vec4<f32> }
+
+// Columns 2 ow0 - 1 .. 2 ow0 + 7 of input row ih of the plane starting at float `plane`.
+fn row9(plane: u32, ih: i32, ow0: u32) -> Row9 {
+    let inside = ih >= 0 && ih < i32(p.h);
+    let base = plane + u32(clamp(ih, 0, i32(p.h) - 1)) * p.w;
+    let c4 = (base + 2u * ow0) / 4u;
+    let a = b1[base + max(2u * ow0, 1u) - 1u];
+    return Row9(select(0.0, a, inside && ow0 > 0u), select(vec4<f32>(0.0), wv[c4], inside), select(vec4<f32>(0.0), wv[c4 + 1u], inside));
+}
+
+// One tap row (w = its 3 taps) of one input row into the 4 outputs: output ow0 + q reads
+// column 2 (ow0 + q) - 1 + kx.
+fn taps3s2(acc: vec4<f32>, r: Row9, w: vec3<f32>) -> vec4<f32> {
+    let t0 = vec4<f32>(r.a, r.v0.y, r.v0.w, r.v1.y);
+    let t1 = vec4<f32>(r.v0.x, r.v0.z, r.v1.x, r.v1.z);
+    let t2 = vec4<f32>(r.v0.y, r.v0.w, r.v1.y, r.v1.w);
+    return fma(vec4<f32>(w.z), t2, fma(vec4<f32>(w.y), t1, fma(vec4<f32>(w.x), t0, acc)));
+}
+
+@compute @workgroup_size(8, 8)
+fn forward_dw3s2(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let ow0 = gid.x * 4u;
+    let oh0 = gid.y * 4u;
+    if (ow0 >= p.ow || oh0 >= p.oh) { return; }
+    let c = wid.z % p.cout;
+    let n = wid.z / p.cout;
+    let w = taps3x3(c);
+    let ih = 2 * i32(oh0) - 1;
+    let plane = (n * p.cin + c) * p.h * p.w;
+    let r0 = row9(plane, ih, ow0);
+    let r1 = row9(plane, ih + 1, ow0);
+    let r2 = row9(plane, ih + 2, ow0);
+    let r3 = row9(plane, ih + 3, ow0);
+    let r4 = row9(plane, ih + 4, ow0);
+    let r5 = row9(plane, ih + 5, ow0);
+    let r6 = row9(plane, ih + 6, ow0);
+    let r7 = row9(plane, ih + 7, ow0);
+    let r8 = row9(plane, ih + 8, ow0);
+    var bv = vec4<f32>(0.0);
+    if (HAS_BIAS == 1u) { bv = vec4<f32>(b3[c]); }
+    let ow4 = p.ow / 4u;
+    let o = (((n * p.cout + c) * p.oh + oh0) * p.ow + ow0) / 4u;
+    let rows = p.oh - oh0;
+    gv[o] = taps3s2(taps3s2(taps3s2(bv, r0, w[0]), r1, w[1]), r2, w[2]);
+    if (rows > 1u) { gv[o + ow4] = taps3s2(taps3s2(taps3s2(bv, r2, w[0]), r3, w[1]), r4, w[2]); }
+    if (rows > 2u) { gv[o + 2u * ow4] = taps3s2(taps3s2(taps3s2(bv, r4, w[0]), r5, w[1]), r6, w[2]); }
+    if (rows > 3u) { gv[o + 3u * ow4] = taps3s2(taps3s2(taps3s2(bv, r6, w[0]), r7, w[1]), r8, w[2]); }
 }
 
 // Backward w.r.t. the input: b1 = grad of output, b2 = weight, b4 = grad of input. Each input

@@ -5,6 +5,9 @@
 // results are deterministic; they are their own (rows, 2) tensor, which the backward reads.
 override HAS_W: u32 = 0u;
 override HAS_B: u32 = 0u;
+// The forward's epilogue (Kernel::with_epilogue): 0 none, 1 relu, 2 relu6, 3 leaky_relu (SLOPE), 4 silu.
+override ACT: u32 = 0u;
+override SLOPE: f32 = 0.0;
 
 struct P {
     rows: u32, m: u32, s: u32, g: u32,
@@ -18,6 +21,9 @@ struct P {
 @group(0) @binding(4) var<storage, read_write> b4: array<f32>;
 @group(0) @binding(5) var<storage, read_write> b5: array<f32>;
 @group(0) @binding(6) var<storage, read_write> b6: array<f32>;
+// Vec4 views of x and y (stats4, forward_blocks4).
+@group(0) @binding(7) var<storage, read_write> x4: array<vec4<f32>>;
+@group(0) @binding(8) var<storage, read_write> y4: array<vec4<f32>>;
 
 // r % g without a division when g == 1 (layer_norm) or g == rows (batch_norm's channels-first
 // view): SIMD CPU lanes divide one lane at a time.
@@ -60,6 +66,29 @@ fn stats(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups)
     b5[3u * i + 2u] = max(s2 - cnt * dm * dm, 0.0);
 }
 
+// `stats` where M % 4 == 0 (so every chunk starts and ends on a vec4): x through its vec4 view
+// (binding 7), four running sums per lane added at the end: a quarter of the loads.
+@compute @workgroup_size(64)
+fn stats4(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = lin_id(gid, nwg, 64u);
+    if (i >= p.rows * p.nchunks) { return; }
+    let rc = row_chunk(i);
+    let base = rc.x * p.m;
+    let shift = b1[base + min(rc.y, p.m - 1u)];
+    var s1 = vec4<f32>(0.0);
+    var s2 = vec4<f32>(0.0);
+    for (var j = (base + rc.y) / 4u; j < (base + rc.z) / 4u; j++) {
+        let d = x4[j] - vec4<f32>(shift);
+        s1 += d;
+        s2 = fma(d, d, s2);
+    }
+    let cnt = f32(rc.z - rc.y);
+    let dm = (s1.x + s1.y + s1.z + s1.w) / max(cnt, 1.0);
+    b5[3u * i] = cnt;
+    b5[3u * i + 1u] = shift + dm;
+    b5[3u * i + 2u] = max((s2.x + s2.y + s2.z + s2.w) - cnt * dm * dm, 0.0);
+}
+
 // b1 = partial from `stats`, b5 = (rows, 2) = (mean, rstd), Chan's combination in chunk order.
 @compute @workgroup_size(64)
 fn stats_combine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
@@ -82,6 +111,26 @@ fn stats_combine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_wor
     b5[2u * r + 1u] = 1.0 / sqrt(m2 / max(cnt, 1.0) + p.eps);
 }
 
+fn act(v: f32) -> f32 {
+    switch ACT {
+        case 1u: { return max(v, 0.0); }
+        case 2u: { return clamp(v, 0.0, 6.0); }
+        case 3u: { return select(v * SLOPE, v, v > 0.0); }
+        case 4u: { return v * sigmoid_(v); }
+        default: { return v; }
+    }
+}
+
+fn act4(v: vec4<f32>) -> vec4<f32> {
+    switch ACT {
+        case 1u: { return max(v, vec4<f32>(0.0)); }
+        case 2u: { return clamp(v, vec4<f32>(0.0), vec4<f32>(6.0)); }
+        case 3u: { return select(v * SLOPE, v, v > vec4<f32>(0.0)); }
+        case 4u: { return vec4<f32>(act(v.x), act(v.y), act(v.z), act(v.w)); }
+        default: { return v; }
+    }
+}
+
 // b1 = x, b2 = stats (rows, 2), b3 = weight, b4 = bias, b5 = y, for S == 1 (layer_norm).
 // Grid: x = element / 256, y = row (folded with z).
 @compute @workgroup_size(256)
@@ -94,27 +143,49 @@ fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id)
     let a = aff(r, c);
     if (HAS_W == 1u) { v *= b3[a]; }
     if (HAS_B == 1u) { v += b4[a]; }
-    b5[i] = v;
+    b5[i] = act(v);
 }
 
 // The same for S > 1 (group, instance, batch norm): an invocation does 4 elements 256 apart (lanes
 // stay on consecutive elements) with the row's statistics and the channel's affine loaded once and
 // folded into one scale and shift (loads that are the same for every lane still cost a gather on
 // SIMD CPUs: 2x faster at (1, 320, 64, 64)). Grid: x = s / 1024, y = channel in row, z = row.
-@compute @workgroup_size(256)
-fn forward_blocks(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
-    let r = wid.z;
-    let c = wid.y;
+// Row r's statistics and channel c's affine folded into y = x * scale + shift.
+fn block_scale_shift(r: u32, c: u32) -> vec2<f32> {
     let rstd = b2[2u * r + 1u];
     var scale = rstd;
     var shift = -b2[2u * r] * rstd;
     let a = aff(r, c);
     if (HAS_W == 1u) { let w = b3[a]; scale *= w; shift *= w; }
     if (HAS_B == 1u) { shift += b4[a]; }
+    return vec2<f32>(scale, shift);
+}
+
+@compute @workgroup_size(256)
+fn forward_blocks(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let r = wid.z;
+    let c = wid.y;
+    let ss = block_scale_shift(r, c);
     let base = r * p.m + c * p.s;
     for (var k = 0u; k < 4u; k++) {
         let s = wid.x * 1024u + k * 256u + lid.x;
-        if (s < p.s) { b5[base + s] = fma(b1[base + s], scale, shift); }
+        if (s < p.s) { b5[base + s] = act(fma(b1[base + s], ss.x, ss.y)); }
+    }
+}
+
+// forward_blocks where S % 4 == 0: x and y through their vec4 views, an invocation doing 4
+// vec4s 256 apart (lavapipe's cost follows the loads, whatever their width).
+// Grid: x = (S / 4) / 1024, y = channel in row, z = row.
+@compute @workgroup_size(256)
+fn forward_blocks4(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let r = wid.z;
+    let c = wid.y;
+    let ss = block_scale_shift(r, c);
+    let s4 = p.s / 4u;
+    let base = (r * p.m + c * p.s) / 4u;
+    for (var k = 0u; k < 4u; k++) {
+        let s = wid.x * 1024u + k * 256u + lid.x;
+        if (s < s4) { y4[base + s] = act4(fma(x4[base + s], vec4<f32>(ss.x), vec4<f32>(ss.y))); }
     }
 }
 

@@ -187,6 +187,21 @@ impl Tensor {
         Ok(t)
     }
 
+    /// `e` applied to this tensor by the kernel that computes it (`Kernel::with_epilogue`), where
+    /// no gradient is tracked through it, it is still pending and its kernel fuses `e`; else None.
+    /// The pending node stays as it is: another consumer computes it on its own.
+    pub(crate) fn fused_epilogue(&self, e: crate::graph::Epilogue) -> Result<Option<Tensor>> {
+        let dev = &self.0.dev;
+        if !dev.epilogue_fusion() || (dev.grad_enabled() && self.requires_grad()) {
+            return Ok(None);
+        }
+        let fused = match &*self.0.state.borrow() {
+            State::Pending(node) => node.kernel.with_epilogue(e).map(|k| (k, node.inputs.clone())),
+            _ => None,
+        };
+        fused.map(|(k, inputs)| Tensor::record_as(k, inputs, self.shape().to_vec(), self.dtype())).transpose()
+    }
+
     pub fn shape(&self) -> &[usize] {
         &self.0.shape
     }

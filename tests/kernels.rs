@@ -154,13 +154,15 @@ fn conv_against_reference(dev: &geostereo::Device, x: (Vec<usize>, usize), w: (V
 
 /// Depthwise convs over rows of whole vec4s: strips run forward_dw4 and backward_weight_dw4,
 /// 3x3s with padding 1 forward_dw3 and backward_weight_dw3 (input gradients too, as convs with
-/// the flipped taps), against PyTorch; a 3x3 over rows of 4 k + 2 floats keeps forward_dw.
+/// the flipped taps), strided 3x3s forward_dw3s2, against PyTorch (and the f64 reference); a 3x3
+/// over rows of 4 k + 2 floats keeps forward_dw, a strided one the general forward.
 #[test]
 fn depthwise_convs_on_vec4_rows() {
     let dev = device();
     let dw3 = ["conv2d:forward_dw3", "conv2d_backward_weight:backward_weight_dw3"];
     let dw4 = ["conv2d:forward_dw4", "conv2d_backward_weight:backward_weight_dw4"];
-    for (prefix, want, count) in [("conv2d_dw4_", &dw4[..], 5), ("conv2d_dw3_", &dw3[..], 3)] {
+    let dw3s2 = ["conv2d:forward_dw3s2"];
+    for (prefix, want, count) in [("conv2d_dw4_", &dw4[..], 5), ("conv2d_dw3_", &dw3[..], 3), ("conv2d_dw3s2_", &dw3s2[..], 2)] {
         let mut names = Vec::new();
         let ran = entries_run(&dev, || {
             for fx in load_fixtures().into_iter().filter(|f| f.name.starts_with(prefix)) {
@@ -177,8 +179,18 @@ fn depthwise_convs_on_vec4_rows() {
         assert!(want.iter().all(|e| has(e)) && !has("conv2d:forward_dw"), "{ran:?}");
     }
     let odd = conv_against_reference(&dev, (vec![1, 3, 6, 10], 2), (vec![3, 1, 3, 3], 4), &[("padding", "1"), ("groups", "3")]);
-    let vec4_kernel = |l: &String| l == "conv2d:forward_dw3" || l == "conv2d:forward_dw4";
+    let vec4_kernel = |l: &String| l == "conv2d:forward_dw3" || l == "conv2d:forward_dw4" || l == "conv2d:forward_dw3s2";
     assert!(odd.iter().any(|l| l == "conv2d:forward_dw") && !odd.iter().any(vec4_kernel), "{odd:?}");
+    // Stride 2: odd heights (the last output row's taps past the map), one and several
+    // workgroups of columns, two rows in all; rows of 4 k + 2 outputs keep the general kernel.
+    let s2 = [("padding", "1"), ("stride", "2")];
+    for (x, c) in [(vec![1, 3, 9, 16], 3), (vec![2, 5, 7, 72], 5), (vec![1, 2, 2, 8], 2)] {
+        let groups = c.to_string();
+        let ran = conv_against_reference(&dev, (x, 3), (vec![c, 1, 3, 3], 1), &[s2[0], s2[1], ("groups", &groups)]);
+        assert!(ran.iter().any(|l| l == "conv2d:forward_dw3s2") && !ran.iter().any(|l| l == "conv2d:forward"), "{ran:?}");
+    }
+    let ran = conv_against_reference(&dev, (vec![1, 2, 6, 12], 3), (vec![2, 1, 3, 3], 1), &[s2[0], s2[1], ("groups", "2")]);
+    assert!(ran.iter().any(|l| l == "conv2d:forward") && !ran.iter().any(vec4_kernel), "{ran:?}");
 }
 
 /// Reductions over one contiguous run per output in whole vec4s (a full sum, long chunked ones,
@@ -380,6 +392,62 @@ fn attention_with_padded_head_dims_matches_the_f64_reference() {
                 .collect();
             let g = &gpu[&format!("grad_{name}")];
             assert!(worst(&g.data, &fd, 1e-4, 1e-3).is_none(), "D = {d}: grad_{name} off the finite differences");
+        }
+    }
+}
+
+/// An activation recorded on a pending norm output where no gradient is tracked runs inside the
+/// norm's kernel (`Kernel::with_epilogue`): PyTorch's norm outputs with each activation applied in
+/// f64, on channel blocks of whole vec4s (forward_blocks4, one and two workgroups per block),
+/// ragged ones (forward_blocks) and layer norm's rows (forward); with a gradient to track, the
+/// activation stays its own kernel.
+#[test]
+fn norm_epilogues_fuse_activations_where_no_gradient_is_tracked() {
+    use geostereo::Tensor;
+    let dev = device();
+    let names = ["group_norm_instance_2x5x6x8", "group_norm_pieces_2x4x17x19", "group_norm_long_1x2x80x80", "layer_norm_3x5x8"];
+    let fixtures: Vec<_> = load_fixtures().into_iter().filter(|f| names.contains(&f.name.as_str())).collect();
+    assert_eq!(fixtures.len(), names.len());
+    type Act = (&'static str, fn(f64) -> f64);
+    let acts: [Act; 4] = [
+        ("relu", |v| v.max(0.0)),
+        ("relu6", |v| v.clamp(0.0, 6.0)),
+        ("leaky_relu", |v| if v > 0.0 { v } else { 0.2 * v }),
+        ("silu", |v| v / (1.0 + (-v).exp())),
+    ];
+    for fx in &fixtures {
+        let t = |k: &str| fx.inputs.get(k).map(|h| Tensor::from_slice(&dev, &h.data, &h.shape).unwrap());
+        let (x, w, b) = (t("input").unwrap(), t("weight"), t("bias"));
+        let norm = |x: &Tensor| -> Tensor {
+            if fx.op == "layer_norm" {
+                x.layer_norm(&x.shape()[2..], w.as_ref(), b.as_ref(), 1e-5).unwrap()
+            } else {
+                x.group_norm(fx.attrs["num_groups"].parse().unwrap(), w.as_ref(), b.as_ref(), 1e-5).unwrap()
+            }
+        };
+        for (name, f) in acts {
+            let apply = |y: Tensor| match name {
+                "relu" => y.relu(),
+                "relu6" => y.relu6(),
+                "leaky_relu" => y.leaky_relu(0.2),
+                _ => y.silu(),
+            };
+            let want: Vec<f32> = fx.output.data.iter().map(|&v| f(v as f64) as f32).collect();
+            let mut got = Vec::new();
+            let ran = entries_run(&dev, || got = dev.no_grad(|| apply(norm(&x))).unwrap().to_vec().unwrap());
+            assert!(worst(&got, &want, ABS, REL).is_none(), "{} {name}: {got:?} vs {want:?}", fx.name);
+            assert!(!ran.iter().any(|l| l.starts_with(&format!("{name}:"))), "{} {name}: {ran:?}", fx.name);
+            let entry = match (fx.op.as_str(), x.numel() / x.shape()[..2].iter().product::<usize>()) {
+                ("layer_norm", _) => "forward",
+                (_, s) if s % 4 == 0 => "forward_blocks4",
+                _ => "forward_blocks",
+            };
+            assert!(ran.iter().any(|l| l == &format!("{}:{entry}", fx.op.replace("instance_norm", "group_norm"))), "{ran:?}");
+            // Tracked: the activation's own kernel, and the same values.
+            let xg = x.detach().requires_grad_(true);
+            let ran = entries_run(&dev, || got = apply(norm(&xg)).unwrap().to_vec().unwrap());
+            assert!(worst(&got, &want, ABS, REL).is_none(), "{} {name} tracked", fx.name);
+            assert!(ran.iter().any(|l| l.starts_with(&format!("{name}:"))), "{} {name}: {ran:?}", fx.name);
         }
     }
 }

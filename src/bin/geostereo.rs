@@ -348,11 +348,20 @@ fn predict(a: PredictCmd) -> Result<(), Fail> {
         options,
         argmin_radius: a.model.argmin_radius,
     };
+    let t = std::time::Instant::now();
     let dev = Device::new()?;
+    let device_s = t.elapsed().as_secs_f64();
     let r = predict_cli::predict(&dev, &args)?;
+    println!("{:<28} {device_s:>8.3} s", "open the device");
     for (stage, s) in &r.stages {
         println!("{stage:<28} {s:>8.3} s");
     }
+    println!(
+        "{:<28} {:>8.3} s ({} pipelines; inside the stages above)",
+        "of which kernel compiles",
+        dev.pipeline_compile_seconds(),
+        dev.pipelines_compiled()
+    );
     for f in &r.files {
         println!("wrote {}", f.display());
     }

@@ -38,6 +38,12 @@ pub(crate) struct DeviceInner {
     /// The subgroup kernels that read their operands from packed textures (see
     /// `Device::set_texture_kernels`).
     pub(crate) texture_kernels: Cell<bool>,
+    /// Activations folded into the kernel before them where no gradient is tracked (see
+    /// `Device::set_epilogue_fusion`).
+    pub(crate) epilogue_fusion: Cell<bool>,
+    /// Threads that compile a submission's new pipelines (GEOSTEREO_COMPILE_THREADS, default the
+    /// cores up to 8; 1 compiles each on first use).
+    pub(crate) compile_threads: usize,
 }
 
 /// What `geostereo info` prints.
@@ -198,9 +204,11 @@ impl Device {
                 next_id: Cell::new(1),
                 submissions: Cell::new(0),
                 flops: Cell::new(0.0),
+                compile_threads: compile_threads(),
                 simd_subgroups: Cell::new(simd),
                 tiled_kernels: Cell::new(tiled),
                 texture_kernels: Cell::new(textures),
+                epilogue_fusion: Cell::new(std::env::var_os("GEOSTEREO_FUSION").is_none_or(|v| v != "0")),
             }),
         })
     }
@@ -376,6 +384,18 @@ impl Device {
         self.inner.texture_kernels.get()
     }
 
+    /// Chooses whether an activation (relu, relu6, leaky_relu, silu) recorded on the pending
+    /// output of a kernel that can apply it before its store (the norms) runs inside that kernel
+    /// where no gradient is tracked: inference saves a read and a write of the tensor. On by
+    /// default (GEOSTEREO_FUSION=0 turns it off); the results are the same either way.
+    pub fn set_epilogue_fusion(&self, on: bool) {
+        self.inner.epilogue_fusion.set(on);
+    }
+
+    pub fn epilogue_fusion(&self) -> bool {
+        self.inner.epilogue_fusion.get()
+    }
+
     /// FLOPs (2 per multiply-add) of the conv2d, matmul and attention nodes recorded so far, the
     /// benchmark's work count for whole models. Backward kernels are not counted.
     pub fn flops(&self) -> f64 {
@@ -394,6 +414,11 @@ impl Device {
     /// Compute pipelines compiled so far (each shader variant once).
     pub fn pipelines_compiled(&self) -> usize {
         self.inner.pipelines.borrow().len()
+    }
+
+    /// Wall-clock seconds spent compiling those pipelines (included in the first run of each).
+    pub fn pipeline_compile_seconds(&self) -> f64 {
+        self.inner.pipelines.borrow().compile_seconds()
     }
 
     /// Blocks until all submitted work has finished.
@@ -420,6 +445,11 @@ impl DeviceInner {
         self.next_id.set(id + 1);
         id
     }
+}
+
+fn compile_threads() -> usize {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get()).min(8);
+    std::env::var("GEOSTEREO_COMPILE_THREADS").ok().and_then(|v| v.parse().ok()).unwrap_or(cores).max(1)
 }
 
 #[cfg(test)]

@@ -70,6 +70,9 @@ pub(crate) struct PipelineCache {
     modules: HashMap<&'static str, Rc<wgpu::ShaderModule>>,
     layouts: HashMap<(u32, TexBindings), (Rc<wgpu::BindGroupLayout>, Rc<wgpu::PipelineLayout>)>,
     pipelines: HashMap<PipelineKey, Rc<wgpu::ComputePipeline>>,
+    /// Wall-clock seconds spent creating shader modules and pipelines (WGSL translation and the
+    /// driver's compile, or its cache lookup): what a process pays once before its first result.
+    compile_s: f64,
 }
 
 impl PipelineCache {
@@ -123,33 +126,94 @@ impl PipelineCache {
         if let Some(p) = self.pipelines.get(key) {
             return Ok(p.clone());
         }
-        let module = match self.modules.get(key.shader) {
-            Some(m) => m.clone(),
-            None => {
-                let src = shaders::source(key.shader).ok_or_else(|| Error::Device(format!("no shader named {}", key.shader)))?;
-                let m = Rc::new(device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                    label: Some(key.shader),
-                    source: wgpu::ShaderSource::Wgsl(src.into()),
-                }));
-                self.modules.insert(key.shader, m.clone());
-                m
-            }
-        };
+        let t = std::time::Instant::now();
+        if !self.modules.contains_key(key.shader) {
+            let m = shader_module(device, key.shader)?;
+            self.modules.insert(key.shader, Rc::new(m));
+        }
         let (_, layout) = self.layout(device, key.n_storage, key.textures);
-        let constants: Vec<(&str, f64)> = key.constants.iter().map(|(n, b)| (*n, f64::from_bits(*b))).collect();
-        let p = Rc::new(device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some(key.entry),
-            layout: Some(&layout),
-            module: &module,
-            entry_point: Some(key.entry),
-            compilation_options: wgpu::PipelineCompilationOptions { constants: &constants, zero_initialize_workgroup_memory: false },
-            cache: None,
-        }));
+        let p = Rc::new(compute_pipeline(device, key, &self.modules[key.shader], &layout));
         self.pipelines.insert(key.clone(), p.clone());
+        self.compile_s += t.elapsed().as_secs_f64();
         Ok(p)
+    }
+
+    /// Compiles the pipelines of `keys` that are not cached yet on up to `threads` threads (shader
+    /// modules, then pipelines), so that a process's first submission does not translate and
+    /// compile dozens of kernels one after another on one core. wgpu's device is thread-safe;
+    /// the cache itself stays on the caller's thread.
+    pub(crate) fn prepare(&mut self, device: &wgpu::Device, keys: &[&PipelineKey], threads: usize) -> Result<()> {
+        let mut missing: Vec<&PipelineKey> = Vec::new();
+        for &k in keys {
+            if !self.pipelines.contains_key(k) && !missing.contains(&k) {
+                missing.push(k);
+            }
+        }
+        if missing.len() < 2 || threads < 2 {
+            return Ok(());
+        }
+        let t = std::time::Instant::now();
+        let mut shaders: Vec<&'static str> = missing.iter().map(|k| k.shader).filter(|s| !self.modules.contains_key(s)).collect();
+        shaders.sort_unstable();
+        shaders.dedup();
+        for (name, m) in shaders.iter().zip(in_parallel(&shaders, threads, |s| shader_module(device, s))) {
+            self.modules.insert(name, Rc::new(m?));
+        }
+        let layouts: Vec<Rc<wgpu::PipelineLayout>> = missing.iter().map(|k| self.layout(device, k.n_storage, k.textures).1).collect();
+        let jobs: Vec<(&PipelineKey, &wgpu::ShaderModule, &wgpu::PipelineLayout)> =
+            missing.iter().zip(&layouts).map(|(k, l)| (*k, &*self.modules[k.shader], &**l)).collect();
+        let built = in_parallel(&jobs, threads, |(k, m, l)| compute_pipeline(device, k, m, l));
+        for (k, p) in missing.into_iter().zip(built) {
+            self.pipelines.insert(k.clone(), Rc::new(p));
+        }
+        self.compile_s += t.elapsed().as_secs_f64();
+        Ok(())
+    }
+
+    pub(crate) fn compile_seconds(&self) -> f64 {
+        self.compile_s
     }
 
     pub(crate) fn len(&self) -> usize {
         self.pipelines.len()
     }
+}
+
+fn shader_module(device: &wgpu::Device, shader: &'static str) -> Result<wgpu::ShaderModule> {
+    let src = shaders::source(shader).ok_or_else(|| Error::Device(format!("no shader named {shader}")))?;
+    Ok(device.create_shader_module(wgpu::ShaderModuleDescriptor { label: Some(shader), source: wgpu::ShaderSource::Wgsl(src.into()) }))
+}
+
+fn compute_pipeline(
+    device: &wgpu::Device,
+    key: &PipelineKey,
+    module: &wgpu::ShaderModule,
+    layout: &wgpu::PipelineLayout,
+) -> wgpu::ComputePipeline {
+    let constants: Vec<(&str, f64)> = key.constants.iter().map(|(n, b)| (*n, f64::from_bits(*b))).collect();
+    device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some(key.entry),
+        layout: Some(layout),
+        module,
+        entry_point: Some(key.entry),
+        compilation_options: wgpu::PipelineCompilationOptions { constants: &constants, zero_initialize_workgroup_memory: false },
+        cache: None,
+    })
+}
+
+/// `f` of each item, in order, over `threads` scoped threads taking every threads-th item.
+fn in_parallel<T: Sync, R: Send>(items: &[T], threads: usize, f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    let threads = threads.min(items.len()).max(1);
+    let mut parts: Vec<Vec<(usize, R)>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let f = &f;
+                s.spawn(move || items.iter().enumerate().skip(t).step_by(threads).map(|(i, x)| (i, f(x))).collect::<Vec<_>>())
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))).collect()
+    });
+    let mut all: Vec<(usize, R)> = parts.drain(..).flatten().collect();
+    all.sort_by_key(|(i, _)| *i);
+    all.into_iter().map(|(_, r)| r).collect()
 }

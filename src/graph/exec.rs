@@ -3,7 +3,7 @@
 //! handle was its consumer's input goes back to the pool for the rest of the batch.
 use super::kernel::{BufView, Dispatch, EncodeCtx, TextureCopy};
 use crate::error::{Error, Result};
-use crate::gpu::{BufKind, Device, PooledBuffer};
+use crate::gpu::{BufKind, Device, PipelineKey, PooledBuffer};
 use crate::tensor::{DType, State, Tensor};
 use std::collections::HashSet;
 use std::rc::Rc;
@@ -111,6 +111,8 @@ fn submit(dev: &Device, ctx: EncodeCtx, reads: &[&Tensor]) -> Result<Vec<Vec<f32
     let mut groups = Vec::with_capacity(ctx.dispatches.len());
     {
         let mut cache = inner.pipelines.borrow_mut();
+        let keys: Vec<&PipelineKey> = ctx.dispatches.iter().map(|d| &d.key).collect();
+        cache.prepare(device, &keys, inner.compile_threads)?;
         for d in &ctx.dispatches {
             let pipe = cache.pipeline(device, &d.key)?;
             let bgl = cache.bind_group_layout(device, &d.key);
@@ -307,11 +309,11 @@ fn encode_copies(enc: &mut wgpu::CommandEncoder, copies: &[TextureCopy], i: usiz
     }
 }
 
-/// A dispatch's row in the profile: label and entry point, with the grid when `detail`
-/// (GEOSTEREO_PROFILE_GRID=1: tells the calls of one kernel apart).
+/// A dispatch's row in the profile: label and entry point, with the grid and the scope it was
+/// recorded in when `detail` (GEOSTEREO_PROFILE_GRID=1: tells the calls of one kernel apart).
 fn profile_label(d: &Dispatch, detail: bool) -> String {
     if detail {
-        format!("{}:{} grid {:?}", d.label, d.key.entry, d.groups)
+        format!("{}:{} grid {:?} in {}", d.label, d.key.entry, d.groups, d.scope.as_deref().unwrap_or("-"))
     } else {
         format!("{}:{}", d.label, d.key.entry)
     }

@@ -257,6 +257,36 @@ pub trait Kernel: 'static {
     fn accepts_f16(&self) -> bool {
         false
     }
+    /// The same kernel applying `e` to each output before it stores it, where it can: an
+    /// elementwise activation recorded on a pending output with no gradient to track takes its
+    /// place (`Tensor::unary`), a pass over the tensor saved. The fused kernel has no backward.
+    fn with_epilogue(&self, _e: Epilogue) -> Option<Rc<dyn Kernel>> {
+        None
+    }
+}
+
+/// An activation a kernel can apply before its store (`Kernel::with_epilogue`); in the shaders
+/// the override constants ACT (0 none, 1 relu, 2 relu6, 3 leaky_relu, 4 silu) and SLOPE.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Epilogue {
+    Relu,
+    Relu6,
+    LeakyRelu(f32),
+    Silu,
+}
+
+impl Epilogue {
+    /// ACT and SLOPE of `e` (none: 0).
+    pub(crate) fn constants(e: Option<Epilogue>) -> [(&'static str, f64); 2] {
+        let (act, slope) = match e {
+            None => (0.0, 0.0),
+            Some(Epilogue::Relu) => (1.0, 0.0),
+            Some(Epilogue::Relu6) => (2.0, 0.0),
+            Some(Epilogue::LeakyRelu(s)) => (3.0, s as f64),
+            Some(Epilogue::Silu) => (4.0, 0.0),
+        };
+        [("ACT", act), ("SLOPE", slope)]
+    }
 }
 
 /// Same data, new shape or identity.

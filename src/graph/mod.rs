@@ -7,5 +7,5 @@ mod kernel;
 mod launch;
 
 pub(crate) use kernel::Alias;
-pub use kernel::{grid, BufView, EncodeCtx, Kernel};
+pub use kernel::{grid, BufView, EncodeCtx, Epilogue, Kernel};
 pub use launch::{Backward, Launch};

@@ -213,6 +213,11 @@ impl Kernel for Conv2d {
             }
             return ctx.dispatch("conv2d", entries::conv2d::FORWARD_DW, &c, &[&ins[0], &ins[1], bias, out], &g.params(), dw);
         }
+        if dw3s2_applies(g) {
+            let dw = [(g.out[3].div_ceil(4) as u32).div_ceil(8), (g.out[2].div_ceil(4) as u32).div_ceil(8), (g.out[0] * g.wt[0]) as u32];
+            let b = [&ins[0], &ins[1], bias, out, &ins[0], out];
+            return ctx.dispatch("conv2d", entries::conv2d::FORWARD_DW3S2, &c, &b, &g.params(), dw);
+        }
         ctx.dispatch("conv2d", entries::conv2d::FORWARD, &c, &[&ins[0], &ins[1], bias, out], &g.params(), groups)
     }
     fn accepts_f16(&self) -> bool {
@@ -312,6 +317,14 @@ fn vec4_rows(g: &Geo) -> bool {
 fn dw3_applies(g: &Geo) -> bool {
     let s = &g.spec;
     depthwise(g) && vec4_rows(g) && g.wt[2..] == [3, 3] && s.padding == [1, 1] && s.stride == [1, 1] && s.dilation == [1, 1]
+}
+
+/// forward_dw3s2: depthwise 3x3, padding 1, stride 2, over vec4 rows (MobileNet's downsampling
+/// blocks; its gradients keep the general kernels).
+fn dw3s2_applies(g: &Geo) -> bool {
+    let s = &g.spec;
+    let dw = s.groups == g.x[1] && g.wt[0] == g.x[1] && g.out[0] * g.wt[0] <= 65535;
+    dw && vec4_rows(g) && g.wt[2..] == [3, 3] && s.padding == [1, 1] && s.stride == [2, 2] && s.dilation == [1, 1]
 }
 
 /// forward_dw4 and backward_weight_dw4: depthwise strips (KW = 1 or >= 7), width dilation 1,

@@ -3,7 +3,7 @@
 //! each row S-element blocks of M / S affine channels.
 use crate::error::{arg_err, shape_err, Result};
 use crate::gpu::entries;
-use crate::graph::{BufView, EncodeCtx, Kernel};
+use crate::graph::{BufView, EncodeCtx, Epilogue, Kernel};
 use crate::tensor::{numel, Tensor};
 use std::rc::Rc;
 
@@ -101,7 +101,12 @@ impl Kernel for NormStats {
         let d = ctx.temp(16);
         let c = self.l.consts();
         let n = p.rows as u64 * p.nchunks as u64;
-        ctx.dispatch("norm_stats", entries::norm::STATS, &c, &[&ins[0], &d, &d, &d, &partial], &p, crate::graph::grid(n, 64))?;
+        if self.l.m.is_multiple_of(4) {
+            let b = [&ins[0], &d, &d, &d, &partial, &d, &ins[0]];
+            ctx.dispatch("norm_stats", entries::norm::STATS4, &c, &b, &p, crate::graph::grid(n, 64))?;
+        } else {
+            ctx.dispatch("norm_stats", entries::norm::STATS, &c, &[&ins[0], &d, &d, &d, &partial], &p, crate::graph::grid(n, 64))?;
+        }
         ctx.dispatch(
             "norm_stats",
             entries::norm::STATS_COMBINE,
@@ -123,6 +128,8 @@ fn check_elementwise(op: &str, l: &Layout) -> Result<()> {
 struct Norm {
     name: &'static str,
     l: Layout,
+    /// An activation applied before the store (`Kernel::with_epilogue`; inference only).
+    act: Option<Epilogue>,
 }
 
 impl Kernel for Norm {
@@ -134,12 +141,38 @@ impl Kernel for Norm {
         let d = ctx.temp(16);
         let w = if l.has_w { &ins[2] } else { &d };
         let b = if l.has_b { &ins[2 + l.has_w as usize] } else { &d };
-        let entry = if l.s == 1 { entries::norm::FORWARD } else { entries::norm::FORWARD_BLOCKS };
-        ctx.dispatch(self.name, entry, &l.consts(), &[&ins[0], &ins[1], w, b, out], &l.params(), l.forward_groups())
+        let [hw, hb] = l.consts();
+        let [act, slope] = Epilogue::constants(self.act);
+        let c = [hw, hb, act, slope];
+        if l.s == 1 {
+            return ctx.dispatch(self.name, entries::norm::FORWARD, &c, &[&ins[0], &ins[1], w, b, out], &l.params(), l.forward_groups());
+        }
+        if l.s.is_multiple_of(4) {
+            // Channel blocks of whole vec4s: x and y through vec4 views (bindings 7 and 8).
+            let groups = [(l.s as u32 / 4).div_ceil(1024), (l.m / l.s) as u32, l.rows as u32];
+            return ctx.dispatch(
+                self.name,
+                entries::norm::FORWARD_BLOCKS4,
+                &c,
+                &[&ins[0], &ins[1], w, b, out, &d, &ins[0], out],
+                &l.params(),
+                groups,
+            );
+        }
+        ctx.dispatch(self.name, entries::norm::FORWARD_BLOCKS, &c, &[&ins[0], &ins[1], w, b, out], &l.params(), l.forward_groups())
+    }
+    fn with_epilogue(&self, e: Epilogue) -> Option<Rc<dyn Kernel>> {
+        match self.act {
+            None => Some(Rc::new(Norm { name: self.name, l: self.l, act: Some(e) })),
+            Some(_) => None,
+        }
     }
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
         // inputs: x, the statistics (no gradient: the formulas below account for them), [weight], [bias].
         let l = self.l;
+        if self.act.is_some() {
+            return Err(crate::error::Error::Device(format!("internal: {} with a fused activation has no backward", self.name)));
+        }
         let (x, stats) = (&inputs[0], &inputs[1]);
         if l.s > 1 && x.requires_grad() {
             return NormBackwardBlocks::record(l, inputs, grad);
@@ -315,7 +348,7 @@ fn record_norm(
     let mut ins = vec![x.clone(), stats];
     ins.extend(weight.cloned());
     ins.extend(bias.cloned());
-    Tensor::record(Rc::new(Norm { name, l }), ins, x.shape().to_vec())
+    Tensor::record(Rc::new(Norm { name, l, act: None }), ins, x.shape().to_vec())
 }
 
 impl Tensor {

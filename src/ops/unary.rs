@@ -2,7 +2,7 @@
 //! max_storage_buffer_binding_size, so they work past the binding limit.
 use crate::error::{arg_err, Result};
 use crate::gpu::{entries, Entry};
-use crate::graph::{grid, BufView, EncodeCtx, Kernel};
+use crate::graph::{grid, BufView, EncodeCtx, Epilogue, Kernel};
 use crate::tensor::Tensor;
 use std::rc::Rc;
 
@@ -185,6 +185,16 @@ impl Kernel for UnaryBackward {
 impl Tensor {
     pub fn unary(&self, op: UnaryOp) -> Result<Tensor> {
         super::check_rank(op.name(), self.shape())?;
+        let epilogue = match op {
+            UnaryOp::Relu => Some(Epilogue::Relu),
+            UnaryOp::Relu6 => Some(Epilogue::Relu6),
+            UnaryOp::LeakyRelu { negative_slope } => Some(Epilogue::LeakyRelu(negative_slope)),
+            UnaryOp::Silu => Some(Epilogue::Silu),
+            _ => None,
+        };
+        if let Some(t) = epilogue.map(|e| self.fused_epilogue(e)).transpose()?.flatten() {
+            return Ok(t);
+        }
         Tensor::record(Rc::new(Unary { op, n: self.numel() }), vec![self.clone()], self.shape().to_vec())
     }
     pub fn neg(&self) -> Result<Tensor> {
