@@ -31,6 +31,30 @@ fn forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroup
     }
 }
 
+// `forward` over 4 neighbouring rows where inner % 4 == 0: x (binding 4) and y (binding 5) as
+// vec4s, a quarter of the loads. Grid: outer * inner / 4 invocations.
+@group(0) @binding(4) var<storage, read_write> x4: array<vec4<f32>>;
+@group(0) @binding(5) var<storage, read_write> y4: array<vec4<f32>>;
+
+@compute @workgroup_size(64)
+fn forward4(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let id = lin_id(gid, nwg, 64u);
+    if (id >= p.n / 4u) { return; }
+    let inner4 = p.inner / 4u;
+    let base = (id / inner4) * p.d * inner4 + id % inner4;
+    var m = vec4<f32>(-3.4028235e38);
+    for (var k = 0u; k < p.d; k++) { m = max(m, x4[base + k * inner4]); }
+    var s = vec4<f32>(0.0);
+    for (var k = 0u; k < p.d; k++) { s += exp(x4[base + k * inner4] - m); }
+    if (LOG == 1u) {
+        let ls = log(s);
+        for (var k = 0u; k < p.d; k++) { let i = base + k * inner4; y4[i] = x4[i] - m - ls; }
+    } else {
+        let inv = vec4<f32>(1.0) / s;
+        for (var k = 0u; k < p.d; k++) { let i = base + k * inner4; y4[i] = exp(x4[i] - m) * inv; }
+    }
+}
+
 // b1 = output y, b2 = grad of output, b3 = grad of input.
 // softmax: gx = y * (gy - sum(gy * y)); log_softmax: gx = gy - exp(y) * sum(gy).
 @compute @workgroup_size(64)

@@ -451,3 +451,24 @@ fn norm_epilogues_fuse_activations_where_no_gradient_is_tracked() {
         }
     }
 }
+
+/// F.normalize and softmax over columns of 4 k neighbours read vec4s (forward4), others one float
+/// at a time.
+#[test]
+fn column_ops_read_vec4s() {
+    let dev = device();
+    for (name, entry) in [
+        ("normalize_dim1_2x5x3x4", "normalize:forward4"),
+        ("normalize_last_3x7", "normalize:forward"),
+        ("softmax_vec4_2x3x8", "softmax:forward4"),
+        ("log_softmax_vec4_1x5x2x6", "log_softmax:forward4"),
+        ("softmax_d1_3x5x7", "softmax:forward"),
+    ] {
+        let fx = load_fixtures().into_iter().find(|f| f.name == name).unwrap();
+        let ran = entries_run(&dev, || {
+            let got = registry::run_op(&dev, &fx.op, &fx.inputs, &fx.attrs, None).unwrap();
+            assert!(worst(&got["output"].data, &fx.output.data, ABS, REL).is_none(), "{}", fx.name);
+        });
+        assert_eq!(ran, [entry], "{name}");
+    }
+}

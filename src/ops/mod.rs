@@ -9,6 +9,7 @@ pub mod grid_sample;
 pub mod layout;
 pub mod matmul;
 pub mod norm;
+pub mod normalize;
 pub mod peak;
 pub mod reduce;
 pub mod registry;

@@ -316,6 +316,14 @@ pub static OPS: &[OpSpec] = &[
     },
     OpSpec {
         multi: None,
+        name: "normalize",
+        inputs: &["input"],
+        optional: &[],
+        attrs: &[a("p", "2.0"), a("dim", "1"), a("eps", "1e-12")],
+        run: |x| x.t("input")?.normalize(x.f("p")?, x.i("dim")?, x.f("eps")?),
+    },
+    OpSpec {
+        multi: None,
         name: "log_softmax",
         inputs: &["input"],
         optional: &[],

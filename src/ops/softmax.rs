@@ -42,6 +42,10 @@ impl Kernel for Softmax {
     }
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let p = self.params();
+        if p.inner.is_multiple_of(4) {
+            let b = [&ins[0], out, &ins[0], &ins[0], out];
+            return ctx.dispatch(self.name(), entries::softmax::FORWARD4, &self.consts(), &b, &p, grid(p.n as u64 / 4, 64));
+        }
         ctx.dispatch(self.name(), entries::softmax::FORWARD, &self.consts(), &[&ins[0], out], &p, grid(p.n as u64, 64))
     }
     fn backward(&self, _: &[Tensor], output: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {

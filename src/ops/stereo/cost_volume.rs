@@ -74,11 +74,7 @@ impl Tensor {
         if normalize {
             // The cosine: unit group vectors (F.normalize), then the sum over the group = cpg x mean.
             let cpg = c / groups;
-            let unit = |t: &Tensor| -> Result<Tensor> {
-                let t5 = t.reshape(&[b, groups, cpg, h, w])?;
-                let n = t5.mul(&t5)?.sum_dims(&[2], true)?.sqrt()?.clamp(Some(1e-12), None)?;
-                t5.div(&n)?.reshape(&[b, c, h, w])
-            };
+            let unit = |t: &Tensor| t.reshape(&[b, groups, cpg, h, w])?.normalize(2.0, 2, 1e-12)?.reshape(&[b, c, h, w]);
             return unit(self)?.group_corr(&unit(right)?, groups, max_disp, false)?.mul_scalar(cpg as f32);
         }
         let cpg = c / groups;

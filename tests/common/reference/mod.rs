@@ -156,6 +156,27 @@ fn softmax(x: &RefTensor, dim: i64, log: bool) -> Result<RefTensor> {
     Ok(RefTensor::new(x.shape.clone(), out))
 }
 
+/// F.normalize with p = 2: x / max(||x||, eps) along `dim`.
+fn normalize(x: &RefTensor, dim: i64, eps: f64) -> Result<RefTensor> {
+    if x.shape.is_empty() {
+        let v = x.data[0];
+        return Ok(RefTensor::new(vec![], vec![v / v.abs().max(eps)]));
+    }
+    let d = norm("normalize", dim, x.shape.len())?;
+    let (outer, n, inner) = (numel(&x.shape[..d]), x.shape[d], numel(&x.shape[d + 1..]));
+    let mut out = x.data.clone();
+    for o in 0..outer {
+        for i in 0..inner {
+            let idx = |k: usize| (o * n + k) * inner + i;
+            let norm = (0..n).map(|k| x.data[idx(k)] * x.data[idx(k)]).sum::<f64>().sqrt().max(eps);
+            for k in 0..n {
+                out[idx(k)] = x.data[idx(k)] / norm;
+            }
+        }
+    }
+    Ok(RefTensor::new(x.shape.clone(), out))
+}
+
 fn matmul(a: &RefTensor, b: &RefTensor) -> Result<RefTensor> {
     let a2 = if a.shape.len() == 1 { RefTensor::new(vec![1, a.shape[0]], a.data.clone()) } else { a.clone() };
     let b2 = if b.shape.len() == 1 { RefTensor::new(vec![b.shape[0], 1], b.data.clone()) } else { b.clone() };
@@ -810,6 +831,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         "mean" => reduce(input()?, &a.ints("dim")?, a.b("keepdim")?, 0.0, |p, q| p + q, true)?,
         "amax" => reduce(input()?, &a.ints("dim")?, a.b("keepdim")?, f64::NEG_INFINITY, f64::max, false)?,
         "softmax" => softmax(input()?, a.i("dim")?, false)?,
+        "normalize" => normalize(input()?, a.i("dim")?, a.f("eps")? as f64)?,
         "log_softmax" => softmax(input()?, a.i("dim")?, true)?,
         "matmul" => matmul(input()?, t("other")?)?,
         "linear" => {
