@@ -3,7 +3,8 @@
 //! family. Writes `$OUT_DIR/shaders.rs` with the family table and one typed constant per compute
 //! entry point (`entries::<family>::<ENTRY>`), so a misspelt shader or entry name is a compile
 //! error, not a failure at run time. Entry points inside `// #ifdef SUBGROUPS` sections belong
-//! to the `<family>+subgroups` module (src/gpu/shaders.rs).
+//! to the `<family>+subgroups` module, each generated one to a module of its own,
+//! `<family>[+subgroups]:<entry>` (src/gpu/shaders.rs).
 use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -22,32 +23,9 @@ fn stem(p: &Path) -> String {
     p.file_stem().expect("a file name").to_string_lossy().into_owned()
 }
 
-/// (entry name, inside a SUBGROUPS section) of each `@compute` function, in order.
-fn compute_entries(src: &str) -> Vec<(String, bool)> {
-    let (mut out, mut in_sg, mut pending) = (Vec::new(), false, false);
-    for line in src.lines() {
-        let t = line.trim();
-        match t {
-            "// #ifdef SUBGROUPS" => in_sg = true,
-            "// #endif" => in_sg = false,
-            _ => {}
-        }
-        if t.starts_with("//") {
-            continue;
-        }
-        if t.contains("@compute") {
-            pending = true;
-        }
-        if pending {
-            if let Some(i) = t.find("fn ") {
-                let name: String = t[i + 3..].chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
-                out.push((name, in_sg));
-                pending = false;
-            }
-        }
-    }
-    out
-}
+#[allow(dead_code)] // without_entries is for src/gpu/shaders.rs
+#[path = "src/gpu/wgsl_scan.rs"]
+mod wgsl_scan;
 
 fn main() {
     let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR"));
@@ -73,15 +51,19 @@ fn main() {
         let files: Vec<&PathBuf> = std::iter::once(path).chain(parts).collect();
         let includes: Vec<String> = files.iter().map(|p| format!("include_str!({:?})", p.display().to_string())).collect();
         writeln!(table, "    ({fam:?}, &[{}]),", includes.join(", ")).unwrap();
-        let src: String = files.iter().map(|p| fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))).collect();
         writeln!(consts, "    pub mod {fam} {{\n        use crate::gpu::Entry;").unwrap();
         let mut names = Vec::new();
-        for (name, sg) in compute_entries(&src) {
-            let module = if sg { format!("{fam}+subgroups") } else { fam.clone() };
-            let c = name.to_uppercase();
-            writeln!(consts, "        pub const {c}: Entry = Entry {{ module: {module:?}, name: {name:?} }};").unwrap();
-            writeln!(all, "    entries::{fam}::{c},").unwrap();
-            names.push(c);
+        for (i, file) in files.iter().enumerate() {
+            let src = fs::read_to_string(file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
+            for (name, sg) in wgsl_scan::compute_entries(&src) {
+                let family = if sg { format!("{fam}+subgroups") } else { fam.clone() };
+                // A generated entry is a module of its own (src/gpu/shaders.rs).
+                let module = if i == 0 { family } else { format!("{family}:{name}") };
+                let c = name.to_uppercase();
+                writeln!(consts, "        pub const {c}: Entry = Entry {{ module: {module:?}, name: {name:?} }};").unwrap();
+                writeln!(all, "    entries::{fam}::{c},").unwrap();
+                names.push(c);
+            }
         }
         writeln!(consts, "        pub const ALL: &[Entry] = &[{}];", names.join(", ")).unwrap();
         consts += "        /// The entry called `name`, found at compile time in a const context (a misspelt name\n";

@@ -26,20 +26,26 @@ fn every_shader_validates_with_naga() {
 
 #[test]
 fn every_family_has_forward_and_backward_entry_points() {
+    // A family's entries over its modules: plain, `+subgroups`, and one per generated entry.
+    let mut families: std::collections::BTreeMap<&str, Vec<String>> = Default::default();
     for (name, src) in shaders::all() {
         let module = naga::front::wgsl::parse_str(src).unwrap();
-        let entries: Vec<&str> = module.entry_points.iter().map(|e| e.name.as_str()).collect();
+        let family = name.split(':').next().unwrap_or(name).trim_end_matches("+subgroups");
+        families.entry(family).or_default().extend(module.entry_points.iter().map(|e| e.name.clone()));
+    }
+    for (name, entries) in &families {
+        let entries: Vec<&str> = entries.iter().map(|e| e.as_str()).collect();
         if name.starts_with("peak") {
             continue; // device probes for the benchmark, not a layer
         }
-        if name == "optim" {
+        if *name == "optim" {
             // An optimizer step is not differentiated: its passes are the update and clipping's sum.
             assert!(entries.contains(&"adamw") && entries.contains(&"grad_sq_sum"), "optim: {entries:?}");
             continue;
         }
         let fwd = entries.iter().any(|e| e.contains("forward") || *e == "gather");
         // matmul and reduce backward through other ops; a cast's backward is the opposite cast.
-        let bwd = entries.iter().any(|e| e.contains("backward")) || name.starts_with("matmul") || name == "reduce" || name == "cast";
+        let bwd = entries.iter().any(|e| e.contains("backward")) || name.starts_with("matmul") || *name == "reduce" || *name == "cast";
         assert!(fwd && bwd, "{name}: entry points {entries:?}");
     }
 }
@@ -85,16 +91,21 @@ fn every_shader_translates_to_msl_hlsl_and_spirv() {
 
 /// The typed entry constants that build.rs writes (what every dispatch names) are exactly the
 /// compute entry points naga finds: each constant names a compute entry of its module, and each
-/// compute entry of a module has a constant (a SUBGROUPS-section entry only in `<family>+subgroups`).
+/// compute entry of a module has a constant (a SUBGROUPS-section entry only in `<family>+subgroups`,
+/// a generated one only in its own module, `<family>[+subgroups]:<entry>`).
 #[test]
 fn the_typed_entry_constants_are_the_modules_entry_points() {
     use std::collections::BTreeSet;
     let mut found = BTreeSet::new();
     for (name, src) in shaders::all() {
         let module = naga::front::wgsl::parse_str(src).unwrap();
-        let family = name.trim_end_matches("+subgroups");
+        let family_of = |m: &'static str| m.split(':').next().unwrap_or(m).trim_end_matches("+subgroups");
+        let family = family_of(name);
+        if name.contains(':') {
+            assert_eq!(module.entry_points.len(), 1, "{name}: one generated entry per module");
+        }
         for e in module.entry_points.iter().filter(|e| e.stage == naga::ShaderStage::Compute) {
-            let here = shaders::ENTRIES.iter().find(|c| c.name == e.name && c.module.trim_end_matches("+subgroups") == family);
+            let here = shaders::ENTRIES.iter().find(|c| c.name == e.name && family_of(c.module) == family);
             let c = here.unwrap_or_else(|| panic!("{name}: entry point {} has no constant in gpu::entries", e.name));
             assert!(c.module == name || c.module == family, "{name}: {} is declared in module {}", e.name, c.module);
             found.insert((c.module, c.name));
@@ -104,7 +115,8 @@ fn the_typed_entry_constants_are_the_modules_entry_points() {
     assert_eq!(constants.len(), shaders::ENTRIES.len(), "a constant is listed twice");
     let missing: Vec<_> = constants.difference(&found).collect();
     assert!(missing.is_empty(), "constants without a compute entry point: {missing:?}");
-    assert_eq!(shaders::entries::matmul::FORWARD_SG.module, "matmul+subgroups");
+    assert_eq!(shaders::entries::matmul::FORWARD_SG.module, "matmul+subgroups:forward_sg");
+    assert_eq!(shaders::entries::conv2d::FORWARD_DW3S2.module, "conv2d");
     assert_eq!(shaders::entries::matmul::FORWARD.module, "matmul");
     assert_eq!(shaders::entries::attention::named("forward_lanes_8"), shaders::entries::attention::FORWARD_LANES_8);
 }

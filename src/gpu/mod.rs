@@ -4,6 +4,7 @@ mod pipeline;
 mod pool;
 mod profiler;
 pub mod shaders;
+mod wgsl_scan;
 pub use shaders::{entries, Entry};
 
 pub(crate) use device::DeviceInner;

@@ -1,6 +1,7 @@
 //! Every WGSL module, embedded at build time from shaders/ (build.rs). Each module is the shared
 //! prelude (bindings, indexing helpers) followed by one kernel family's forward and backward entry
 //! points: its hand-written file and the generated parts of shaders/generated/.
+use super::wgsl_scan::{compute_entries, without_entries};
 use std::sync::OnceLock;
 
 const PRELUDE: &str = include_str!("../../shaders/prelude.wgsl");
@@ -39,17 +40,27 @@ include!(concat!(env!("OUT_DIR"), "/shaders.rs"));
 
 /// Families with a section between `// #ifdef SUBGROUPS` and `// #endif` get a second module,
 /// `<name>+subgroups`, that keeps it; the plain module drops it, so that devices without the
-/// SUBGROUP feature can still create it.
+/// SUBGROUP feature can still create it. Each generated entry point (shaders/generated/, unrolled
+/// per size: hundreds of kB for attention) is a module of its own, `<family>[+subgroups]:<entry>`:
+/// the family's declarations and helpers with that one entry, so that a process parses the
+/// variants it runs and not every one of them (WGSL parsing is most of a first run's compile time).
 fn composed() -> &'static Vec<(&'static str, String)> {
     static ALL: OnceLock<Vec<(&'static str, String)>> = OnceLock::new();
     ALL.get_or_init(|| {
         let mut v = Vec::new();
         for (n, files) in FAMILIES {
-            let s = files.join("\n");
+            let (hand, generated) = (files[0], &files[1..]);
+            let s =
+                std::iter::once(hand.to_string()).chain(generated.iter().map(|g| without_entries(g, None))).collect::<Vec<_>>().join("\n");
             v.push((*n, compose(&section(&s, false))));
             if s.contains("// #ifdef SUBGROUPS") {
                 let name: &'static str = Box::leak(format!("{n}+subgroups").into_boxed_str());
                 v.push((name, compose(&section(&s, true))));
+            }
+            for (entry, sg) in generated.iter().flat_map(|g| compute_entries(g)) {
+                let name: &'static str = Box::leak(format!("{n}{}:{entry}", if sg { "+subgroups" } else { "" }).into_boxed_str());
+                let src: Vec<String> = files.iter().map(|f| without_entries(f, Some(&entry))).collect();
+                v.push((name, compose(&section(&src.join("\n"), sg))));
             }
         }
         v
