@@ -693,6 +693,14 @@ pub static OPS: &[OpSpec] = &[
     },
     OpSpec {
         multi: None,
+        name: "warp_costs",
+        inputs: &["left", "right", "disparity"],
+        optional: &[],
+        attrs: &[a("radius", "2")],
+        run: |x| x.t("left")?.warp_costs(x.t("right")?, x.t("disparity")?, x.count("radius")?),
+    },
+    OpSpec {
+        multi: None,
         name: "median_blur",
         inputs: &["input"],
         optional: &[],

@@ -30,16 +30,11 @@ pub fn refine(left: &Tensor, right: &Tensor, disp: &Tensor) -> Result<Tensor> {
         c(0)?.add(&c(1)?)?.add(&c(2)?)?.mul_scalar(1.0 / 3.0)
     };
     let (gl, gr) = (grey(left)?, grey(right)?);
-    let diffs = (-RADIUS..=RADIUS)
-        .map(|o| {
-            let (warped, inside) = gr.warp_right_to_left(&disp.add_scalar(o as f32)?)?;
-            // |l - r| inside the view, 1 outside.
-            gl.sub(&warped)?.abs()?.add_scalar(-1.0)?.mul(&inside)?.add_scalar(1.0)
-        })
-        .collect::<Result<Vec<_>>>()?;
+    // |l - r| at D + o inside the view, 1 outside, for every offset in one pass.
+    let diffs = gl.warp_costs(&gr, disp, RADIUS as usize)?;
     let r = (WINDOW / 2) as i64;
     let strip = |shape: [usize; 2]| Tensor::full(dev, &[k, 1, shape[0], shape[1]], 1.0 / WINDOW as f32);
-    let costs = Tensor::cat(&diffs, 1)?
+    let costs = diffs
         .pad(&[r, r, r, r], PadMode::Replicate, 0.0)?
         .conv2d(&strip([1, WINDOW])?, None, [1, 1], Padding::Valid, [1, 1], k)?
         .conv2d(&strip([WINDOW, 1])?, None, [1, 1], Padding::Valid, [1, 1], k)?;
