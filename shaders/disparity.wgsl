@@ -79,22 +79,45 @@ fn low(bb: u32, y: i32, x: i32) -> f32 {
     return b1[(bb * p.h2 + u32(y)) * p.w2 + u32(x)];
 }
 
-// b1 = disparity (B, 1, h2, w2), b2 = weights (B, 9, H, W) (the mask's softmax), b3 = out
-// (B, 1, H, W); s = p.s.
-@compute @workgroup_size(64)
-fn context_upsample_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let e = lin_id(gid, nwg, 64u);
+// Output pixel e of the upsampling: b1 = disparity (B, 1, h2, w2), b2 = the weights (B, 9, H, W)
+// (the mask's softmax), or with `logits` the mask itself, its softmax over the 9 taken here as
+// softmax's kernel computes it (where no gradient is tracked: the softmax pass saved); s = p.s.
+fn context_upsample_at(e: u32, logits: bool) -> f32 {
     let hw = p.h * p.w;
-    if (e >= p.b * hw) { return; }
     let bb = e / hw;
     let q = e % hw;
     let cy = i32((q / p.w) / p.s);
     let cx = i32((q % p.w) / p.s);
+    var m = -3.4028235e38;
+    var inv = 1.0;
+    if (logits) {
+        for (var k = 0u; k < 9u; k++) { m = max(m, b2[(bb * 9u + k) * hw + q]); }
+        var sum = 0.0;
+        for (var k = 0u; k < 9u; k++) { sum += exp(b2[(bb * 9u + k) * hw + q] - m); }
+        inv = 1.0 / sum;
+    }
     var acc = 0.0;
     for (var k = 0u; k < 9u; k++) {
-        acc = fma(b2[(bb * 9u + k) * hw + q], low(bb, cy + i32(k / 3u) - 1, cx + i32(k % 3u) - 1), acc);
+        let x = b2[(bb * 9u + k) * hw + q];
+        let wk = select(x, exp(x - m) * inv, logits);
+        acc = fma(wk, low(bb, cy + i32(k / 3u) - 1, cx + i32(k % 3u) - 1), acc);
     }
-    b3[e] = acc * f32(p.s);
+    return acc * f32(p.s);
+}
+
+// b3 = out (B, 1, H, W).
+@compute @workgroup_size(64)
+fn context_upsample_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * p.h * p.w) { return; }
+    b3[e] = context_upsample_at(e, false);
+}
+
+@compute @workgroup_size(64)
+fn context_upsample_logits_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * p.h * p.w) { return; }
+    b3[e] = context_upsample_at(e, true);
 }
 
 // b1 = disparity, b2 = weights, b3 = grad output; b4 = grad disparity (B, 1, h2, w2). Low-res

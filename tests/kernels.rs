@@ -472,3 +472,26 @@ fn column_ops_read_vec4s() {
         assert_eq!(ran, [entry], "{name}");
     }
 }
+
+/// Where no gradient is tracked, context_upsample takes the mask's softmax inside its kernel
+/// (one pass): the PyTorch fixtures' outputs on that path, and the softmax op's path otherwise.
+#[test]
+fn untracked_context_upsample_takes_the_softmax_inline() {
+    use geostereo::Tensor;
+    let dev = device();
+    let fixtures: Vec<_> = load_fixtures().into_iter().filter(|f| f.op == "context_upsample").collect();
+    assert_eq!(fixtures.len(), 3);
+    for fx in fixtures {
+        let t = |k: &str| Tensor::from_slice(&dev, &fx.inputs[k].data, &fx.inputs[k].shape).unwrap();
+        let (disp, mask) = (t("disparity"), t("mask"));
+        for tracked in [false, true] {
+            let mask = if tracked { mask.detach().requires_grad_(true) } else { mask.clone() };
+            let mut got = Vec::new();
+            let ran = entries_run(&dev, || got = disp.context_upsample(&mask).unwrap().to_vec().unwrap());
+            assert!(worst(&got, &fx.output.data, ABS, REL).is_none(), "{} tracked {tracked}", fx.name);
+            let inline = ran.iter().any(|l| l == "context_upsample:context_upsample_logits_forward");
+            assert_eq!(inline, !tracked, "{}: {ran:?}", fx.name);
+            assert_eq!(ran.iter().any(|l| l.starts_with("softmax:")), tracked, "{}: {ran:?}", fx.name);
+        }
+    }
+}

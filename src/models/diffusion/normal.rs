@@ -47,8 +47,7 @@ impl Autoencoder {
 
 /// x / max(||x||_2 over dim 1, eps) (F.normalize(x, dim=1)).
 pub fn l2_normalize(x: &Tensor, eps: f32) -> Result<Tensor> {
-    let n = x.pow_scalar(2.0)?.sum_dims(&[1], true)?.sqrt()?.clamp(Some(eps), None)?;
-    x.div(&n)
+    x.normalize(2.0, 1, eps)
 }
 
 /// The geometric inputs of the normal branch from a disparity (B, 1, H, W) (clamped at 0): N_init,

@@ -97,6 +97,11 @@ impl Tensor {
             return shape_err(op, format!("mask size {h}x{w} must be the disparity size {h2}x{w2} times one integer factor"));
         }
         let p = Params { b: b as u32, h: h as u32, w: w as u32, h2: h2 as u32, w2: w2 as u32, s: (h / h2) as u32, ..Default::default() };
+        if !(self.device().grad_enabled() && (self.requires_grad() || mask.requires_grad())) {
+            // Nothing to differentiate: the softmax inside the kernel, one pass over the mask.
+            let k = Launch::new(op, entries::disparity::CONTEXT_UPSAMPLE_LOGITS_FORWARD, p, b * h * w);
+            return k.record(vec![self.clone(), mask.clone()], vec![b, 1, h, w]);
+        }
         // The weights are the softmax op's (its own backward); the kernel is the convex combination.
         let weights = mask.softmax(1)?;
         Launch::new(op, entries::disparity::CONTEXT_UPSAMPLE_FORWARD, p, b * h * w)
