@@ -5,7 +5,7 @@
 // results are deterministic; they are their own (rows, 2) tensor, which the backward reads.
 override HAS_W: u32 = 0u;
 override HAS_B: u32 = 0u;
-// The forward's epilogue (Kernel::with_epilogue): 0 none, 1 relu, 2 relu6, 3 leaky_relu (SLOPE), 4 silu.
+// The forward's epilogue (Kernel::with_epilogue): the prelude's `activation` of code ACT (0: none).
 override ACT: u32 = 0u;
 override SLOPE: f32 = 0.0;
 
@@ -112,23 +112,11 @@ fn stats_combine(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_wor
 }
 
 fn act(v: f32) -> f32 {
-    switch ACT {
-        case 1u: { return max(v, 0.0); }
-        case 2u: { return clamp(v, 0.0, 6.0); }
-        case 3u: { return select(v * SLOPE, v, v > 0.0); }
-        case 4u: { return v * sigmoid_(v); }
-        default: { return v; }
-    }
+    return activation(ACT, v, SLOPE);
 }
 
 fn act4(v: vec4<f32>) -> vec4<f32> {
-    switch ACT {
-        case 1u: { return max(v, vec4<f32>(0.0)); }
-        case 2u: { return clamp(v, vec4<f32>(0.0), vec4<f32>(6.0)); }
-        case 3u: { return select(v * SLOPE, v, v > vec4<f32>(0.0)); }
-        case 4u: { return vec4<f32>(act(v.x), act(v.y), act(v.z), act(v.w)); }
-        default: { return v; }
-    }
+    return vec4<f32>(act(v.x), act(v.y), act(v.z), act(v.w));
 }
 
 // b1 = x, b2 = stats (rows, 2), b3 = weight, b4 = bias, b5 = y, for S == 1 (layer_norm).

@@ -44,6 +44,19 @@ fn sigmoid_(x: f32) -> f32 {
     return e / (1.0 + e);
 }
 
+// The activations that unary.wgsl runs and other kernels apply before their store
+// (Kernel::with_epilogue), by UnaryOp's code (src/ops/unary.rs): 1 relu, 2 relu6, 3 leaky_relu
+// (alpha = negative_slope), 6 silu; any other code is the identity.
+fn activation(op: u32, x: f32, alpha: f32) -> f32 {
+    switch op {
+        case 1u: { return max(x, 0.0); }
+        case 2u: { return clamp(x, 0.0, 6.0); }
+        case 3u: { return select(x * alpha, x, x > 0.0); }
+        case 6u: { return x * sigmoid_(x); }
+        default: { return x; }
+    }
+}
+
 // Parameters of the stereo families (cost_volume, disparity, gru, geometry): one layout, the fields
 // each kernel reads documented at its entry point (src/ops/stereo/mod.rs mirrors it).
 struct StereoP {

@@ -25,12 +25,9 @@ fn erf_(x: f32) -> f32 {
 fn f(x: f32) -> f32 {
     switch OP {
         case 0u: { return -x; }
-        case 1u: { return max(x, 0.0); }
-        case 2u: { return clamp(x, 0.0, 6.0); }
-        case 3u: { return select(x * p.alpha, x, x > 0.0); }
+        case 1u, 2u, 3u, 6u: { return activation(OP, x, p.alpha); }
         case 4u: { return 0.5 * x * (1.0 + erf_(x * INV_SQRT_2)); }
         case 5u: { return 0.5 * x * (1.0 + tanh_(SQRT_2_OVER_PI * (x + 0.044715 * x * x * x))); }
-        case 6u: { return x * sigmoid_(x); }
         case 7u: { return sigmoid_(x); }
         case 8u: { return tanh_(x); }
         case 9u: { return exp(x); }

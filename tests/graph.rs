@@ -464,3 +464,13 @@ fn profile_scopes_total_the_dispatches_recorded_inside_them() {
     let table = geostereo::gpu::scope_table(&p, "");
     assert!(table.lines().nth(2).is_some_and(|l| l.trim_start().starts_with("inner")), "{table}");
 }
+
+/// A scope ends with its closure, a panic inside it included: later nodes are not labelled with it.
+#[test]
+fn a_scope_is_left_when_its_closure_panics() {
+    let dev = device();
+    let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| dev.scope("outer", || dev.scope("inner", || panic!("inside")))));
+    assert!(caught.is_err());
+    assert_eq!(dev.current_scope(), None);
+    dev.scope("outer", || assert_eq!(dev.current_scope().as_deref(), Some("outer")));
+}

@@ -303,10 +303,15 @@ impl Device {
             Some(outer) => format!("{outer}{}{name}", super::profiler::SCOPE_SEPARATOR).into(),
             None => name.into(),
         };
-        let outer = self.inner.scope.replace(Some(path));
-        let out = f();
-        *self.inner.scope.borrow_mut() = outer;
-        out
+        // Restored on the way out, a panic inside `f` included.
+        struct Restore<'a>(&'a RefCell<Option<Rc<str>>>, Option<Rc<str>>);
+        impl Drop for Restore<'_> {
+            fn drop(&mut self) {
+                *self.0.borrow_mut() = self.1.take();
+            }
+        }
+        let _restore = Restore(&self.inner.scope, self.inner.scope.replace(Some(path)));
+        f()
     }
 
     /// The path of the scopes being recorded in (`scope`), None outside every scope.

@@ -265,27 +265,20 @@ pub trait Kernel: 'static {
     }
 }
 
-/// An activation a kernel can apply before its store (`Kernel::with_epilogue`); in the shaders
-/// the override constants ACT (0 none, 1 relu, 2 relu6, 3 leaky_relu, 4 silu) and SLOPE.
+/// An activation a kernel can apply before its store (`Kernel::with_epilogue`): `UnaryOp`'s code
+/// and scalar (`UnaryOp::epilogue`), which the shaders' override constants ACT and SLOPE carry to
+/// the prelude's `activation`, the function unary.wgsl runs too.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Epilogue {
-    Relu,
-    Relu6,
-    LeakyRelu(f32),
-    Silu,
+pub struct Epilogue {
+    pub(crate) code: u32,
+    pub(crate) alpha: f32,
 }
 
 impl Epilogue {
-    /// ACT and SLOPE of `e` (none: 0).
+    /// ACT and SLOPE of `e` (none: ACT 0, the identity).
     pub(crate) fn constants(e: Option<Epilogue>) -> [(&'static str, f64); 2] {
-        let (act, slope) = match e {
-            None => (0.0, 0.0),
-            Some(Epilogue::Relu) => (1.0, 0.0),
-            Some(Epilogue::Relu6) => (2.0, 0.0),
-            Some(Epilogue::LeakyRelu(s)) => (3.0, s as f64),
-            Some(Epilogue::Silu) => (4.0, 0.0),
-        };
-        [("ACT", act), ("SLOPE", slope)]
+        let e = e.unwrap_or(Epilogue { code: 0, alpha: 0.0 });
+        [("ACT", e.code as f64), ("SLOPE", e.alpha as f64)]
     }
 }
 

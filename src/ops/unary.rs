@@ -62,6 +62,12 @@ impl UnaryOp {
         }
     }
 
+    /// The activations another kernel may apply before its store (the prelude's `activation`).
+    pub(crate) fn epilogue(self) -> Option<Epilogue> {
+        let (code, alpha, _) = self.code();
+        matches!(self, UnaryOp::Relu | UnaryOp::Relu6 | UnaryOp::LeakyRelu { .. } | UnaryOp::Silu).then_some(Epilogue { code, alpha })
+    }
+
     pub fn name(self) -> &'static str {
         use UnaryOp::*;
         match self {
@@ -185,14 +191,7 @@ impl Kernel for UnaryBackward {
 impl Tensor {
     pub fn unary(&self, op: UnaryOp) -> Result<Tensor> {
         super::check_rank(op.name(), self.shape())?;
-        let epilogue = match op {
-            UnaryOp::Relu => Some(Epilogue::Relu),
-            UnaryOp::Relu6 => Some(Epilogue::Relu6),
-            UnaryOp::LeakyRelu { negative_slope } => Some(Epilogue::LeakyRelu(negative_slope)),
-            UnaryOp::Silu => Some(Epilogue::Silu),
-            _ => None,
-        };
-        if let Some(t) = epilogue.map(|e| self.fused_epilogue(e)).transpose()?.flatten() {
+        if let Some(t) = op.epilogue().map(|e| self.fused_epilogue(e)).transpose()?.flatten() {
             return Ok(t);
         }
         Tensor::record(Rc::new(Unary { op, n: self.numel() }), vec![self.clone()], self.shape().to_vec())

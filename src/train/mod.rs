@@ -109,7 +109,7 @@ pub struct TrainConfig {
     /// N_init at the full size, the normal branch on the pooled views, disparity and ground-truth
     /// normals), as predict runs it on pairs larger than `pipeline::AUTO_MAX_SIDE`. Validation
     /// upsamples its normals back, as predict does.
-    #[serde(default = "one_step")]
+    #[serde(default = "full_size")]
     pub normal_downscale: usize,
     /// The vae stage: the weight of the image reconstruction next to the normal maps' (the
     /// normal branch decodes only normals; images are only encoded, as conditioning).
@@ -219,6 +219,9 @@ fn one() -> f32 {
     1.0
 }
 fn one_step() -> usize {
+    1
+}
+fn full_size() -> usize {
     1
 }
 fn gamma() -> f32 {
