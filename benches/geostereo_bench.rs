@@ -412,13 +412,15 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         inputs: vec![scaled(rand(dev, &[1, 1, fh, fw], 95, false), 40.0, 20.0), scaled(rand(dev, &[1, 1, fh, fw], 96, false), 2.0, 20.0)],
         run: Box::new(|x| Ok(vec![x[0].lr_consistency_fill(&x[1], 1.0)?])),
     });
-    // predict's sub-pixel step on a full-size pair: per offset a warp of the grey right view, the
-    // absolute difference and a 7x7 box (49 adds a pixel), then the vertex of the five costs.
+    // predict's matching step on a full-size pair: the census of both grey views (48 comparisons a
+    // pixel each), the band's 11 Hamming distances, SGM's four paths (about 8 operations per
+    // candidate and path; each pass reads the costs and the running sum and writes the sum), the
+    // vertex and the separable median (45 compare-exchanges a pixel each).
     v.push(Case {
         name: "subpixel_refine",
-        shape: format!("(1,3,{fh},{fw}) r=2 w=7"),
-        flops: (5 * (49 + 8) * fh * fw) as f64,
-        bytes: 4.0 * ((6 + 5 * 6 + 6) * fh * fw) as f64,
+        shape: format!("(1,3,{fh},{fw}) band=5 census=7 paths=4"),
+        flops: ((2 * 48 + 11 * 4 + 4 * 11 * 8 + 8 + 2 * 90) * fh * fw) as f64,
+        bytes: 4.0 * ((6 + 4 + 16 + 4 * 34 + 12 + 4) * fh * fw) as f64,
         inputs: vec![
             rand(dev, &[1, 3, fh, fw], 97, false),
             rand(dev, &[1, 3, fh, fw], 98, false),

@@ -343,6 +343,46 @@ fn median_blur_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(n
     b2[e] = a[mid];
 }
 
+// Compare-exchange: (a, b) = (min, max).
+fn cx(a: ptr<function, f32>, b: ptr<function, f32>) {
+    let lo = min(*a, *b);
+    *b = max(*a, *b);
+    *a = lo;
+}
+
+// b1 = input, b2 = out: windows of exactly 11 values (the separable median's 1 x 11 and 11 x 1).
+// The same selection as median_blur_forward as compare-exchanges written out (registers and
+// min / max instead of a private array indexed per lane), and without the two integer
+// divisions per tap of a general window (per lane on a CPU).
+@compute @workgroup_size(64)
+fn median_blur_forward11(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let n = e / hw;
+    let y = (e % hw) / p.w;
+    let x = e % p.w;
+    // One row or one column: the window position is j along it (no division per tap).
+    let along_row = p.s > 0u;
+    var a: array<f32, 11>;
+    for (var j = 0u; j < 11u; j++) { a[j] = b1[median_source(n, y, x, select(j, 0u, along_row), select(0u, j, along_row))]; }
+    // Written out: LLVM keeps a looped version in memory. After row i, a[i] is the i-th smallest.
+    var v0 = a[0]; var v1 = a[1]; var v2 = a[2]; var v3 = a[3]; var v4 = a[4]; var v5 = a[5];
+    var v6 = a[6]; var v7 = a[7]; var v8 = a[8]; var v9 = a[9]; var v10 = a[10];
+    cx(&v0, &v1); cx(&v0, &v2); cx(&v0, &v3); cx(&v0, &v4); cx(&v0, &v5);
+    cx(&v0, &v6); cx(&v0, &v7); cx(&v0, &v8); cx(&v0, &v9); cx(&v0, &v10);
+    cx(&v1, &v2); cx(&v1, &v3); cx(&v1, &v4); cx(&v1, &v5); cx(&v1, &v6);
+    cx(&v1, &v7); cx(&v1, &v8); cx(&v1, &v9); cx(&v1, &v10);
+    cx(&v2, &v3); cx(&v2, &v4); cx(&v2, &v5); cx(&v2, &v6); cx(&v2, &v7);
+    cx(&v2, &v8); cx(&v2, &v9); cx(&v2, &v10);
+    cx(&v3, &v4); cx(&v3, &v5); cx(&v3, &v6); cx(&v3, &v7); cx(&v3, &v8);
+    cx(&v3, &v9); cx(&v3, &v10);
+    cx(&v4, &v5); cx(&v4, &v6); cx(&v4, &v7); cx(&v4, &v8); cx(&v4, &v9);
+    cx(&v4, &v10);
+    cx(&v5, &v6); cx(&v5, &v7); cx(&v5, &v8); cx(&v5, &v9); cx(&v5, &v10);
+    b2[e] = v5;
+}
+
 // b1 = input, b2 = forward output, b3 = grad output; b4 = grad input. One invocation per input
 // pixel gathers over the outputs whose windows can hold it, each found by rescanning its window
 // (O((kh kw)^2) a pixel: for tests and small planes; inference needs no backward).

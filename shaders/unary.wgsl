@@ -37,6 +37,7 @@ fn f(x: f32) -> f32 {
         case 13u: { return min(max(x, p.alpha), p.beta); }
         case 14u: { return abs(x); }
         case 15u: { return p.alpha * x + p.beta; }
+        case 16u: { return round(x); }
         default: { return x; }
     }
 }
@@ -64,6 +65,7 @@ fn df(x: f32) -> f32 {
         case 13u: { return select(0.0, 1.0, x >= p.alpha && x <= p.beta); }
         case 14u: { return sign(x); }
         case 15u: { return p.alpha; }
+        case 16u: { return 0.0; }
         default: { return 1.0; }
     }
 }

@@ -711,7 +711,8 @@ fn the_lr_check_fills_the_disparity_against_the_mirrored_pairs() {
 
 /// The sub-pixel step (`Options::subpixel`, on by default) on a pair whose disparity is known by
 /// construction: a smooth random texture and its copy shifted by 10.3 px; from a disparity of
-/// 10 everywhere the step lands within 0.1 px of 10.3 inside the image.
+/// 10 everywhere, or of 14 (3.7 px off, inside the band), the step lands within 0.15 px of 10.3
+/// inside the image: it at least halves the 0.3 px that the nearest whole disparity is off.
 #[test]
 fn the_subpixel_step_finds_a_fractional_shift() {
     use geostereo::models::stereo::subpixel;
@@ -737,13 +738,16 @@ fn the_subpixel_step_finds_a_fractional_shift() {
     let (l, r) = (img(0.0), img(shift));
     let t = |d: &[f32], c| Tensor::from_slice(&dev, d, &[1, c, h, w]).unwrap();
     let start = vec![10.0; h * w];
-    let got = subpixel::refine(&t(&l, 3), &t(&r, 3), &t(&start, 1)).unwrap().to_vec().unwrap();
-    let inner: Vec<f32> = (0..h * w).filter(|i| (16..w - 8).contains(&(i % w)) && (4..h - 4).contains(&(i / w))).map(|i| got[i]).collect();
-    let err = inner.iter().map(|d| (d - shift).abs()).sum::<f32>() / inner.len() as f32;
-    assert!(err < 0.1, "the step left a mean error of {err} px from {shift} (it started 0.3 off)");
-    // Outside the search range (the start 3 px off) it moves by at most RADIUS + 1/2.
-    let far = subpixel::refine(&t(&l, 3), &t(&r, 3), &t(&vec![16.0; h * w], 1)).unwrap().to_vec().unwrap();
-    assert!(far.iter().all(|d| (d - 16.0).abs() <= subpixel::RADIUS as f32 + 0.5 + 1e-4), "moved too far");
+    for from in [10.0f32, 14.0] {
+        let got = subpixel::refine(&t(&l, 3), &t(&r, 3), &t(&vec![from; h * w], 1)).unwrap().to_vec().unwrap();
+        let inner: Vec<f32> =
+            (0..h * w).filter(|i| (16..w - 8).contains(&(i % w)) && (4..h - 4).contains(&(i / w))).map(|i| got[i]).collect();
+        let err = inner.iter().map(|d| (d - shift).abs()).sum::<f32>() / inner.len() as f32;
+        assert!(err < 0.15, "the step left a mean error of {err} px from {shift} (it started at {from})");
+    }
+    // Outside the band (the start 6.7 px off) it moves by at most BAND + 1/2.
+    let far = subpixel::refine(&t(&l, 3), &t(&r, 3), &t(&vec![17.0; h * w], 1)).unwrap().to_vec().unwrap();
+    assert!(far.iter().all(|d| (d - 17.0).abs() <= subpixel::BAND as f32 + 0.5 + 1e-4), "moved too far");
     let e = t(&start, 1).median_blur([2, 3]);
     assert!(matches!(&e, Err(geostereo::Error::Argument { msg, .. }) if msg.contains("kernel_size must be odd")), "{:?}", e.err());
     let e = t(&start, 1).median_blur([17, 15]);

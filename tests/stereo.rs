@@ -212,9 +212,53 @@ fn bad_stereo_inputs_are_errors_that_name_the_op() {
         (t(&[1, 1, 3, 4]).d2n(64.0, 1e-3, 4), "d2n"),
         (t(&[1, 1, 3, 4]).d2n(0.0, 1e-3, 3), "d2n"),
         (t(&[1, 3, 4, 5]).warp_right_to_left(&t(&[1, 1, 4, 6])).map(|r| r.0), "warp_right_to_left"),
+        (t(&[1, 1, 3, 4]).census_costs(&t(&[1, 1, 3, 5]), &t(&[1, 1, 3, 4]), 2, 3), "census_costs"),
+        (t(&[1, 1, 3, 4]).census_costs(&t(&[1, 1, 3, 4]), &t(&[1, 1, 3, 4]), 2, 4), "census_costs"),
+        (t(&[1, 1, 3, 4]).census_costs(&t(&[1, 1, 3, 4]), &t(&[1, 1, 3, 4]), 17, 3), "census_costs"),
+        (t(&[1, 4, 3, 4]).sgm_path(&t(&[1, 1, 3, 4]), 0, 0.1, 1.0), "sgm_path"),
+        (t(&[1, 5, 3, 4]).sgm_path(&t(&[1, 1, 4, 3]), 0, 0.1, 1.0), "sgm_path"),
+        (t(&[1, 5, 3, 4]).sgm_path(&t(&[1, 1, 3, 4]), 4, 0.1, 1.0), "sgm_path"),
+        (t(&[1, 5, 3, 4]).sgm_aggregate(&t(&[1, 1, 3, 4]), f32::NAN, 1.0), "sgm_path"),
     ];
     for (i, (r, op)) in cases.into_iter().enumerate() {
         let e = r.expect_err(&format!("case {i} should fail")).to_string();
         assert!(e.starts_with(op), "case {i}: '{e}' does not name {op}");
     }
+}
+
+/// SGM's aggregation (each direction adding to the sum in its own pass) is the sum of the four
+/// `sgm_path`s (each checked against PyTorch by its fixtures), forward and backward: the costs'
+/// gradient of the sum is the sum of the paths' gradients.
+#[test]
+fn sgm_aggregate_sums_the_four_paths() {
+    let dev = device();
+    let (k, h, w) = (5, 7, 6);
+    let mut seed = 11u64;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 40) as f32 / (1u64 << 24) as f32
+    };
+    let costs: Vec<f32> = (0..2 * k * h * w).map(|_| rnd()).collect();
+    let disp: Vec<f32> = (0..2 * h * w).map(|_| rnd() * 6.0).collect();
+    let gout: Vec<f32> = (0..2 * k * h * w).map(|_| rnd() - 0.5).collect();
+    let d = Tensor::from_slice(&dev, &disp, &[2, 1, h, w]).unwrap();
+    let g = Tensor::from_slice(&dev, &gout, &[2, k, h, w]).unwrap();
+    let run = |f: &dyn Fn(&Tensor) -> Tensor| -> (Vec<f32>, Vec<f32>) {
+        let c = Tensor::from_slice(&dev, &costs, &[2, k, h, w]).unwrap().requires_grad_(true);
+        let out = f(&c);
+        out.mul(&g).unwrap().sum().unwrap().backward().unwrap();
+        (out.to_vec().unwrap(), c.grad().unwrap().to_vec().unwrap())
+    };
+    let (p1, p2) = (0.1, 0.6);
+    let (agg, agg_grad) = run(&|c| c.sgm_aggregate(&d, p1, p2).unwrap());
+    let (sum, sum_grad) = run(&|c| {
+        let path = |dir| c.sgm_path(&d, dir, p1, p2).unwrap();
+        path(0).add(&path(1)).unwrap().add(&path(2)).unwrap().add(&path(3)).unwrap()
+    });
+    for (name, a, b) in [("forward", &agg, &sum), ("gradient", &agg_grad, &sum_grad)] {
+        for (i, (x, y)) in a.iter().zip(b.iter()).enumerate() {
+            assert!((x - y).abs() <= 1e-5 * (1.0 + y.abs()), "{name}[{i}]: {x} vs {y}");
+        }
+    }
+    assert!(agg_grad.iter().any(|v| v.abs() > 0.1), "the gradient is zero everywhere");
 }

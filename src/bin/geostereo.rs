@@ -90,8 +90,8 @@ struct ModelOpts {
     /// smaller of the consistent disparities beside them in their row (twice the stereo time).
     #[arg(long, value_name = "PX", num_args = 0..=1, default_missing_value = "3", value_parser = non_negative)]
     lr_check: Option<f32>,
-    /// The stereo branch's disparity as it comes, without the sub-pixel matching step (the sum of
-    /// absolute differences over 7 x 7 windows within 2 px of it, then the vertex of an equiangular fit).
+    /// The stereo branch's disparity as it comes, without the matching step (census costs within
+    /// 5 px of it, SGM's aggregation along four scanlines, the vertex of an equiangular fit, a median).
     #[arg(long)]
     no_subpixel: bool,
 }

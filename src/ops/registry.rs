@@ -235,6 +235,7 @@ pub static OPS: &[OpSpec] = &[
     unary_spec!("log", log),
     unary_spec!("sqrt", sqrt),
     unary_spec!("abs", abs),
+    unary_spec!("round", round),
     OpSpec {
         multi: None,
         name: "clamp",
@@ -698,6 +699,22 @@ pub static OPS: &[OpSpec] = &[
         optional: &[],
         attrs: &[a("radius", "2")],
         run: |x| x.t("left")?.warp_costs(x.t("right")?, x.t("disparity")?, x.count("radius")?),
+    },
+    OpSpec {
+        multi: None,
+        name: "census_costs",
+        inputs: &["left", "right", "disparity"],
+        optional: &[],
+        attrs: &[a("radius", "5"), a("census_radius", "3")],
+        run: |x| x.t("left")?.census_costs(x.t("right")?, x.t("disparity")?, x.count("radius")?, x.count("census_radius")?),
+    },
+    OpSpec {
+        multi: None,
+        name: "sgm_path",
+        inputs: &["costs", "disparity"],
+        optional: &[],
+        attrs: &[req("direction"), a("p1", "0.04"), a("p2", "0.8")],
+        run: |x| x.t("costs")?.sgm_path(x.t("disparity")?, x.count("direction")? as u32, x.f("p1")?, x.f("p2")?),
     },
     OpSpec {
         multi: None,

@@ -32,6 +32,8 @@ pub enum UnaryOp {
         max: f32,
     },
     Abs,
+    /// torch.round: to the nearest whole number, halves to even; zero gradient.
+    Round,
     /// alpha * x + beta (scalar multiply and add).
     Affine {
         alpha: f32,
@@ -59,6 +61,7 @@ impl UnaryOp {
             Clamp { min, max } => (13, min, max),
             Abs => (14, 0.0, 0.0),
             Affine { alpha, beta } => (15, alpha, beta),
+            Round => (16, 0.0, 0.0),
         }
     }
 
@@ -86,6 +89,7 @@ impl UnaryOp {
             Clamp { .. } => "clamp",
             Abs => "abs",
             Affine { .. } => "affine",
+            Round => "round",
         }
     }
 }
@@ -236,6 +240,9 @@ impl Tensor {
     }
     pub fn abs(&self) -> Result<Tensor> {
         self.unary(UnaryOp::Abs)
+    }
+    pub fn round(&self) -> Result<Tensor> {
+        self.unary(UnaryOp::Round)
     }
     /// Elementwise power with a scalar exponent (torch.pow(input, exponent: float)).
     pub fn pow_scalar(&self, exponent: f32) -> Result<Tensor> {

@@ -172,8 +172,8 @@ impl Tensor {
             });
         }
         let p = Params { b: (n * c) as u32, h: h as u32, w: w as u32, r: (kh / 2) as u32, s: (kw / 2) as u32, ..Default::default() };
-        Launch::new(op, entries::disparity::MEDIAN_BLUR_FORWARD, p, n * c * h * w)
-            .with_backward(median_blur_backward)
-            .record(vec![self.clone()], vec![n, c, h, w])
+        // The separable median's 11-value windows take the kernel over constant indices.
+        let entry = if kh * kw == 11 { entries::disparity::MEDIAN_BLUR_FORWARD11 } else { entries::disparity::MEDIAN_BLUR_FORWARD };
+        Launch::new(op, entry, p, n * c * h * w).with_backward(median_blur_backward).record(vec![self.clone()], vec![n, c, h, w])
     }
 }

@@ -1,12 +1,14 @@
 //! Stereo-specific kernels (paper sections 3.3 and 3.4): cost volumes and the correlation lookup
 //! (shaders/cost_volume.wgsl), disparity heads (shaders/disparity.wgsl), the ConvGRU gate
 //! (shaders/gru.wgsl) and the geometry couplings D2N and the right-to-left warp
-//! (shaders/coupling.wgsl). Every kernel here is a `Launch`: one entry point, one invocation per
+//! (shaders/coupling.wgsl), and classical matching on a network's disparity (census costs,
+//! SGM; shaders/matching.wgsl). Every kernel here is a `Launch`: one entry point, one invocation per
 //! output element (or row), the inputs bound in order and the output last.
 pub mod cost_volume;
 pub mod coupling;
 pub mod disparity;
 pub mod gru;
+pub mod matching;
 
 use crate::error::Result;
 use crate::tensor::Tensor;

@@ -787,6 +787,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         "log" => input()?.map(f64::ln),
         "sqrt" => input()?.map(f64::sqrt),
         "abs" => input()?.map(f64::abs),
+        "round" => input()?.map(f64::round_ties_even),
         "clamp" => {
             let (lo, hi) = (a.opt_f("min")?.map(|v| v as f64), a.opt_f("max")?.map(|v| v as f64));
             input()?.map(|v| {
@@ -1042,6 +1043,8 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         "subpixel_argmin" => stereo::subpixel_argmin(t("costs")?),
         "median_blur" => stereo::median_blur(input()?, a.pair("kernel_size")?),
         "warp_costs" => stereo::warp_costs(t("left")?, t("right")?, t("disparity")?, a)?,
+        "census_costs" => stereo::census_costs(t("left")?, t("right")?, t("disparity")?, a)?,
+        "sgm_path" => stereo::sgm_path(t("costs")?, t("disparity")?, a)?,
         "conv_gru" => stereo::conv_gru(t("h")?, t("z")?, t("q")?),
         "context_upsample" => stereo::context_upsample(t("disparity")?, t("mask")?),
         "d2n" => stereo::d2n(t("disparity")?, a)?,

@@ -326,3 +326,91 @@ pub(super) fn median_blur(x: &RefTensor, [kh, kw]: [usize; 2]) -> RefTensor {
     }
     RefTensor { shape: x.shape.clone(), data: out }
 }
+
+/// The whole disparity at the middle of a pixel's matching band: round(max(d, 0)), halves to even.
+fn band_base(d: f64) -> i64 {
+    d.max(0.0).round_ties_even() as i64
+}
+
+/// Census costs from their definition: each pixel's census as the list of its window's
+/// comparisons with the centre (replicated borders), and the share of them that differ between
+/// the left pixel and the right pixel at each whole disparity of its band (1 outside the view).
+pub(super) fn census_costs(l: &RefTensor, r: &RefTensor, disp: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+    let [b, _, h, w] = d4(l);
+    let (radius, s) = (a.i("radius")?, a.i("census_radius")?);
+    let census = |img: &RefTensor, bb: usize, y: i64, x: i64| -> Vec<bool> {
+        let at = |yy: i64, xx: i64| img.data[(bb * h + yy.clamp(0, h as i64 - 1) as usize) * w + xx.clamp(0, w as i64 - 1) as usize];
+        let c = at(y, x);
+        (-s..=s).flat_map(|dy| (-s..=s).map(move |dx| (dy, dx))).filter(|&o| o != (0, 0)).map(|(dy, dx)| at(y + dy, x + dx) < c).collect()
+    };
+    let n = (2 * radius + 1) as usize;
+    let mut out = vec![0.0; b * n * h * w];
+    for bb in 0..b {
+        for y in 0..h {
+            for x in 0..w {
+                let cl = census(l, bb, y as i64, x as i64);
+                let base = band_base(disp.data[(bb * h + y) * w + x]);
+                for k in 0..n {
+                    let xr = x as i64 - (base + k as i64 - radius);
+                    out[((bb * n + k) * h + y) * w + x] = if (0..w as i64).contains(&xr) {
+                        let cr = census(r, bb, y as i64, xr);
+                        cl.iter().zip(&cr).filter(|(p, q)| p != q).count() as f64 / cl.len() as f64
+                    } else {
+                        1.0
+                    };
+                }
+            }
+        }
+    }
+    Ok(RefTensor::new(vec![b, n, h, w], out))
+}
+
+/// SGM's path costs from the recurrence, one line at a time in the path's order: the previous
+/// pixel's costs looked up by whole disparity (absent outside its band).
+pub(super) fn sgm_path(c: &RefTensor, disp: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+    let [b, k, h, w] = d4(c);
+    let dir = a.i("direction")?;
+    let (p1, p2) = (a.f("p1")? as f64, a.f("p2")? as f64);
+    let (lines, len) = if dir >= 2 { (w, h) } else { (h, w) };
+    let pixel = |line: usize, t: usize| -> (usize, usize) {
+        let t = if dir == 1 || dir == 3 { len - 1 - t } else { t };
+        if dir >= 2 {
+            (t, line)
+        } else {
+            (line, t)
+        }
+    };
+    let mut out = vec![0.0; c.data.len()];
+    for bb in 0..b {
+        let idx = |i: usize, (y, x): (usize, usize)| ((bb * k + i) * h + y) * w + x;
+        for line in 0..lines {
+            let mut prev: Option<(Vec<f64>, i64)> = None;
+            for t in 0..len {
+                let yx = pixel(line, t);
+                let base = band_base(disp.data[(bb * h + yx.0) * w + yx.1]);
+                let cur: Vec<f64> = (0..k)
+                    .map(|i| {
+                        let cost = c.data[idx(i, yx)];
+                        let Some((lp, pb)) = &prev else { return cost };
+                        let m = lp.iter().cloned().fold(f64::INFINITY, f64::min);
+                        let at = |d: i64| -> f64 {
+                            let j = d - (pb - (k as i64 - 1) / 2);
+                            if (0..k as i64).contains(&j) {
+                                lp[j as usize]
+                            } else {
+                                f64::INFINITY
+                            }
+                        };
+                        let d = base + i as i64 - (k as i64 - 1) / 2;
+                        cost + at(d).min(at(d - 1) + p1).min(at(d + 1) + p1).min(m + p2) - m
+                    })
+                    .collect();
+                for (i, v) in cur.iter().enumerate() {
+                    out[idx(i, yx)] = *v;
+                }
+                prev = Some((cur, base));
+            }
+        }
+    }
+    Ok(RefTensor::new(vec![b, k, h, w], out))
+}

@@ -1,0 +1,162 @@
+#!/usr/bin/env python3
+"""The matching step's prototype (numpy + scipy): census costs over a band of whole disparities
+around the stereo branch's, SGM's path aggregation of the band, the equiangular vertex and the
+separable median, against the engine's step, on generated scenes held out from training.
+
+    python3 assets/training/matching-step/prototype.py [--bin target/release/geostereo] [--kinds scenes,hard,floor,dense]
+
+Renders 6 scenes of each kind at seed 770001 (`geostereo synth`), predicts each with
+`--stereo-only --no-subpixel` (the branch's raw disparity) and with `--stereo-only` (the engine's
+step), and prints non-occluded EPE / D1 of the raw disparity, the engine's step and the variants
+below. `refine` is the engine's formulation (src/models/stereo/subpixel.rs); the engine matches it
+to float rounding."""
+import argparse, glob, os, subprocess, sys
+import numpy as np
+from PIL import Image
+from scipy.ndimage import median_filter, uniform_filter
+
+
+def pfm(path):
+    with open(path, "rb") as f:
+        kind = f.readline().strip()
+        w, h = (int(v) for v in f.readline().split())
+        scale = float(f.readline())
+        shape = (h, w, 3) if kind == b"PF" else (h, w)
+        return np.flipud(np.fromfile(f, "<f4" if scale < 0 else ">f4").reshape(shape)).astype(np.float64)
+
+
+def grey(path):
+    return np.asarray(Image.open(path).convert("RGB"), np.float64).mean(2) / 255
+
+
+def census(img, r):
+    h, w = img.shape
+    padded = np.pad(img, r, mode="edge")
+    return np.stack([padded[r + dy:r + dy + h, r + dx:r + dx + w] < img
+                     for dy in range(-r, r + 1) for dx in range(-r, r + 1) if (dy, dx) != (0, 0)])
+
+
+def band_costs(cl, cr, base, radius):
+    """Hamming distance / bits at the whole disparities base + k - radius; 1 outside the view."""
+    bits, h, w = cl.shape
+    xs, ys = np.arange(w)[None, :], np.broadcast_to(np.arange(h)[:, None], (h, w))
+    out = np.ones((2 * radius + 1, h, w))
+    for k in range(2 * radius + 1):
+        xr = xs - (base + k - radius)
+        ham = (cl != cr[:, ys, np.clip(xr, 0, w - 1)]).sum(0) / bits
+        out[k] = np.where((xr >= 0) & (xr < w), ham, 1.0)
+    return out
+
+
+def sad_costs(il, ir, base, radius, win=7):
+    h, w = il.shape
+    xs, ys = np.arange(w)[None, :], np.broadcast_to(np.arange(h)[:, None], (h, w))
+    out = np.ones((2 * radius + 1, h, w))
+    for k in range(2 * radius + 1):
+        xr = xs - (base + k - radius)
+        diff = np.where((xr >= 0) & (xr < w), np.abs(il - ir[ys, np.clip(xr, 0, w - 1)]), 1.0)
+        out[k] = uniform_filter(diff, win, mode="nearest")
+    return out
+
+
+def step(prev, bprev, bcur, p1, p2):
+    """min(L'(d), L'(d -+ 1) + P1, m + P2) - m over the previous pixel's band, by whole disparity."""
+    k = prev.shape[0]
+    m = prev.min(0)
+
+    def at(j):
+        v = np.take_along_axis(prev, np.clip(j, 0, k - 1)[None], 0)[0]
+        return np.where((j >= 0) & (j < k), v, np.inf)
+    out = np.empty_like(prev)
+    for i in range(k):
+        j = i + bcur - bprev
+        out[i] = np.minimum(np.minimum(at(j), np.minimum(at(j - 1), at(j + 1)) + p1), m + p2) - m
+    return out
+
+
+def path(c, base, p1, p2, axis, reverse):
+    """One scanline direction: along x (axis 2) or y (axis 1), forwards or backwards."""
+    c, base = np.moveaxis(c, axis, 1), np.moveaxis(base, axis - 1, 0)
+    order = range(c.shape[1] - 1, -1, -1) if reverse else range(c.shape[1])
+    out, prev = np.empty_like(c), None
+    for t in order:
+        out[:, t] = c[:, t] if prev is None else c[:, t] + step(out[:, prev], base[prev], base[t], p1, p2)
+        prev = t
+    return np.moveaxis(out, 1, axis)
+
+
+def sgm(c, base, p1, p2):
+    return sum(path(c, base, p1, p2, axis, rev) for axis in (1, 2) for rev in (False, True))
+
+
+def vertex(s, parabola=False):
+    k = s.shape[0]
+    i = np.clip(s.argmin(0), 1, k - 2)
+    a, c0, c = (np.take_along_axis(s, (i + o)[None], 0)[0] for o in (-1, 0, 1))
+    den = (a - 2 * c0 + c) if parabola else 2 * np.maximum(a - c0, c - c0)
+    delta = np.where(den > 0, np.clip((a - c) / np.where(den > 0, den, 1) * (0.5 if parabola else 1.0), -0.5, 0.5), 0)
+    return i - (k - 1) // 2 + delta
+
+
+def median(d, n=11):
+    return median_filter(median_filter(d, size=(1, n), mode="nearest"), size=(n, 1), mode="nearest")
+
+
+def refine(il, ir, d, radius=5, r=3, p1=0.04, p2=0.8, cost="census", parabola=False, n=11):
+    base = np.round(np.maximum(d, 0)).astype(int)
+    c = band_costs(census(il, r), census(ir, r), base, radius) if cost == "census" else sad_costs(il, ir, base, radius)
+    out = base + vertex(sgm(c, base, p1, p2), parabola)
+    return np.maximum(median(out, n) if n else out, 0)
+
+
+VARIANTS = {
+    "census 7x7, band 5, P1 0.04, P2 0.8 (chosen)": lambda s: refine(s["l"], s["r"], s["raw"]),
+    "P1 0.02, P2 0.4": lambda s: refine(s["l"], s["r"], s["raw"], p1=0.02, p2=0.4),
+    "P1 0.08, P2 1.6": lambda s: refine(s["l"], s["r"], s["raw"], p1=0.08, p2=1.6),
+    "band 4": lambda s: refine(s["l"], s["r"], s["raw"], radius=4),
+    "census 5x5": lambda s: refine(s["l"], s["r"], s["raw"], r=2),
+    "parabola": lambda s: refine(s["l"], s["r"], s["raw"], parabola=True),
+    "no median": lambda s: refine(s["l"], s["r"], s["raw"], n=0),
+    "SAD 7x7 instead of census, P1 0.01, P2 0.2": lambda s: refine(s["l"], s["r"], s["raw"], cost="sad", p1=0.01, p2=0.2),
+}
+
+
+def nonoccluded(folder, gt):
+    m = np.asarray(Image.open(os.path.join(folder, "mask0nocc.png")).convert("L"))
+    return (m > 200) & np.isfinite(gt)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--bin", default="target/release/geostereo")
+    ap.add_argument("--kinds", default="scenes,hard,floor,dense")
+    ap.add_argument("--work", default="/tmp/matching-step")
+    a = ap.parse_args()
+    env = dict(os.environ, GEOSTEREO_PROGRESS="off")
+    for kind in a.kinds.split(","):
+        root = os.path.join(a.work, kind)
+        if not os.path.isdir(root):
+            subprocess.run([a.bin, "synth", "--out", root, "--count", "6", "--kind", kind, "--seed", "770001"], check=True, env=env, capture_output=True)
+        rows = {}
+        for folder in sorted(glob.glob(os.path.join(root, "*/"))):
+            for name, extra in (("raw", ["--no-subpixel"]), ("engine", [])):
+                if not os.path.exists(os.path.join(folder, name, "disparity.pfm")):
+                    subprocess.run([a.bin, "predict", "--left", folder + "im0.png", "--right", folder + "im1.png", "--stereo-only",
+                                    "--out", os.path.join(folder, name)] + extra, check=True, env=env, capture_output=True)
+            s = {"l": grey(folder + "im0.png"), "r": grey(folder + "im1.png"), "raw": pfm(folder + "raw/disparity.pfm")}
+            gt = pfm(folder + "disp0.pfm")
+            m = nonoccluded(folder, gt)
+            preds = {"raw (the branch's disparity)": s["raw"], "engine's step": pfm(folder + "engine/disparity.pfm")}
+            preds.update({k: f(s) for k, f in VARIANTS.items()})
+            for k, p in preds.items():
+                e = np.abs(p - gt)[m]
+                rows.setdefault(k, []).append((e.mean(), 100 * ((e > 3) & (e > 0.05 * gt[m])).mean()))
+        print(f"== {kind} (6 scenes, seed 770001; non-occluded EPE px / D1 %)")
+        for k, v in rows.items():
+            v = np.array(v)
+            print(f"  {k:46s} {v[:, 0].mean():.3f} / {v[:, 1].mean():.2f}")
+        sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,280 @@
+// Classical matching on a network's disparity: the census costs of a band of whole disparities
+// around it, and semi-global aggregation (SGM) of those costs along one scanline direction.
+//
+// The band: at pixel (y, x) with disparity D, candidate k (0 .. K - 1, K = 2 p.r + 1) is the
+// whole disparity round(max(D, 0)) + k - p.r (round: half to even, as WGSL's, numpy's and
+// PyTorch's). Neighbouring pixels' bands are offset by the difference of their bases.
+@group(0) @binding(0) var<uniform> p: StereoP;
+@group(0) @binding(1) var<storage, read_write> b1: array<f32>;
+@group(0) @binding(2) var<storage, read_write> b2: array<f32>;
+@group(0) @binding(3) var<storage, read_write> b3: array<f32>;
+@group(0) @binding(4) var<storage, read_write> b4: array<f32>;
+@group(0) @binding(5) var<storage, read_write> b5: array<f32>;
+
+fn band_base(d: f32) -> i32 {
+    return i32(round(max(d, 0.0)));
+}
+
+// census_costs: left and right grey views (B, 1, H, W), disparity (B, 1, H, W); out (B, K, H, W)
+// = the Hamming distance between the census bit strings of the left pixel and of the right pixel
+// (y, x - d), divided by the bit count, or 1 where x - d is outside the view. The census of a
+// pixel: one bit per other pixel of its (2 p.s + 1)^2 window (p.s <= 3: at most 48 bits, in
+// row-major order), set where that neighbour is darker than the centre; borders replicated.
+// Two passes: census_words writes each view's bit strings, 24 bits to a word (B, 2, H, W) (whole
+// numbers below 2^24, exact in an f32), then census_costs_forward compares them: 2 K + 3 loads a
+// pixel instead of K + 1 windows. Piecewise constant in every input: no backward.
+
+// b1 = grey view (B, 1, H, W), b2 = out (B, 2, H, W). One invocation per CENSUS_RUN pixels of a
+// row: each window row is loaded once for all of them (CENSUS_RUN + 2 p.s floats, not
+// CENSUS_RUN (2 p.s + 1)).
+const CENSUS_RUN: u32 = 8u;
+
+@compute @workgroup_size(64)
+fn census_words(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let runs = (p.w + CENSUS_RUN - 1u) / CENSUS_RUN;
+    if (e >= p.b * p.h * runs) { return; }
+    let row = e / runs;  // bb * H + y
+    let y = i32(row % p.h);
+    let plane = row - u32(y);
+    let x0 = i32((e % runs) * CENSUS_RUN);
+    let s = i32(p.s);
+    var centre: array<f32, 8>;
+    for (var j = 0u; j < CENSUS_RUN; j++) {
+        centre[j] = b1[row * p.w + u32(min(x0 + i32(j), i32(p.w) - 1))];
+    }
+    var lo: array<u32, 8>;
+    var hi: array<u32, 8>;
+    var seg: array<f32, 14>;
+    var n = 0u;
+    for (var dy = -s; dy <= s; dy++) {
+        let yy = u32(clamp(y + dy, 0, i32(p.h) - 1));
+        for (var t = 0; t < i32(CENSUS_RUN) + 2 * s; t++) {
+            seg[t] = b1[(plane + yy) * p.w + u32(clamp(x0 - s + t, 0, i32(p.w) - 1))];
+        }
+        for (var dx = -s; dx <= s; dx++) {
+            if (dy == 0 && dx == 0) { continue; }
+            for (var j = 0u; j < CENSUS_RUN; j++) {
+                let bit = select(0u, 1u, seg[i32(j) + dx + s] < centre[j]);
+                if (n < 24u) { lo[j] |= bit << n; } else { hi[j] |= bit << (n - 24u); }
+            }
+            n++;
+        }
+    }
+    let hw = p.h * p.w;
+    let bb = row / p.h;
+    for (var j = 0u; j < CENSUS_RUN; j++) {
+        let x = u32(x0) + j;
+        if (x < p.w) {
+            let q = u32(y) * p.w + x;
+            b2[(bb * 2u) * hw + q] = f32(lo[j]);
+            b2[(bb * 2u + 1u) * hw + q] = f32(hi[j]);
+        }
+    }
+}
+
+// b1 = left words, b2 = right words (B, 2, H, W), b3 = disparity, b4 = out. One invocation per
+// pixel writes its K costs.
+@compute @workgroup_size(64)
+fn census_costs_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let bb = e / hw;
+    let q = e % hw;
+    let x = i32(q % p.w);
+    let w0 = (bb * 2u) * hw;
+    let w1 = w0 + hw;
+    let cl = vec2<u32>(u32(b1[w0 + q]), u32(b1[w1 + q]));
+    let nbits = f32((2u * p.s + 1u) * (2u * p.s + 1u) - 1u);
+    let base = band_base(b3[e]) - i32(p.r);
+    let k = 2u * p.r + 1u;
+    for (var i = 0u; i < k; i++) {
+        let xr = x - (base + i32(i));
+        var cost = 1.0;
+        if (xr >= 0 && xr < i32(p.w)) {
+            let j = q - u32(x) + u32(xr);
+            let cr = vec2<u32>(u32(b2[w0 + j]), u32(b2[w1 + j]));
+            cost = f32(countOneBits(cl.x ^ cr.x) + countOneBits(cl.y ^ cr.y)) / nbits;
+        }
+        b4[(bb * k + i) * hw + q] = cost;
+    }
+}
+
+// sgm_path: the path costs of SGM along one direction (p.flag: 0 left to right, 1 right to left,
+// 2 top to bottom, 3 bottom to top) for band costs C (B, K, H, W) (b1) at the bands of the
+// disparity (b2): L(x0, k) = C(x0, k) at a line's first pixel, then
+//   L(x, k) = C(x, k) + min(L'(d), L'(d - 1) + P1, L'(d + 1) + P1, m + P2) - m,
+// where L'(d) is the previous pixel's L at the same whole disparity d as candidate k (absent
+// outside its band), m the minimum of the previous pixel's L, P1 = p.f0, P2 = p.f1.
+// One invocation per line; K <= SGM_MAX_K.
+const SGM_MAX_K: u32 = 33u;
+
+// The number of lines and the step along a line of direction p.flag, and a line's first pixel.
+fn sgm_lines() -> u32 {
+    return p.b * select(p.h, p.w, p.flag >= 2u);
+}
+
+fn sgm_len() -> u32 {
+    return select(p.w, p.h, p.flag >= 2u);
+}
+
+// The pixel (offset in a (B, 1, H, W) plane) of position t along line l.
+fn sgm_pixel(l: u32, t: u32) -> u32 {
+    let n = sgm_len();
+    let tt = select(t, n - 1u - t, p.flag == 1u || p.flag == 3u);
+    if (p.flag < 2u) {
+        return l * p.w + tt;  // l = bb * H + y
+    }
+    let bb = l / p.w;
+    return (bb * p.h + tt) * p.w + l % p.w;
+}
+
+// The previous pixel's candidate at the same disparity as candidate k, given both bases: its
+// index j; the caller checks 0 <= j < K.
+fn sgm_prev_index(k: u32, base: i32, prev_base: i32) -> i32 {
+    return i32(k) + base - prev_base;
+}
+
+// The index the min of L(x, k)'s recurrence takes in the previous pixel's candidates (prev, its
+// minimum m at index im): the same disparity, then the one below, then the one above, then the
+// minimum (+ P2); ties to the earlier of that order.
+fn sgm_choice(prev: ptr<function, array<f32, 33>>, kk: u32, j: i32, m: f32, im: u32) -> vec2<f32> {
+    var best = m + p.f1;
+    var idx = i32(im);
+    let k = i32(kk);
+    if (j + 1 >= 0 && j + 1 < k) {
+        let v = (*prev)[j + 1] + p.f0;
+        if (v <= best) { best = v; idx = j + 1; }
+    }
+    if (j - 1 >= 0 && j - 1 < k) {
+        let v = (*prev)[j - 1] + p.f0;
+        if (v <= best) { best = v; idx = j - 1; }
+    }
+    if (j >= 0 && j < k) {
+        let v = (*prev)[j];
+        if (v <= best) { best = v; idx = j; }
+    }
+    return vec2<f32>(best, f32(idx));
+}
+
+// One step of the forward recurrence: the path costs `cur` at pixel q of batch bb (band base
+// `base`) from the previous pixel's `prev` (band base `prev_base`; none at a line's start). The
+// previous band is first shifted onto this one (sh[t] = prev[t + base - prev_base - 1], a large
+// value outside it): K + 2 reads at a per-pixel index, then the minima at indices the same for
+// every lane (a CPU gathers a per-lane index lane by lane).
+const SGM_FAR: f32 = 1e30;
+
+fn sgm_advance(cur: ptr<function, array<f32, 33>>, prev: ptr<function, array<f32, 33>>, start: bool, base: i32, prev_base: i32, bb: u32, q: u32) {
+    let hw = p.h * p.w;
+    let k = p.d;
+    if (start) {
+        for (var i = 0u; i < k; i++) { (*cur)[i] = b1[(bb * k + i) * hw + q]; }
+        return;
+    }
+    var m = (*prev)[0];
+    for (var i = 1u; i < k; i++) { m = min(m, (*prev)[i]); }
+    var sh: array<f32, 35>;
+    let shift = base - prev_base - 1;
+    for (var t = 0u; t < k + 2u; t++) {
+        let j = i32(t) + shift;
+        sh[t] = select(SGM_FAR, (*prev)[clamp(j, 0, i32(k) - 1)], j >= 0 && j < i32(k));
+    }
+    let jump = m + p.f1;
+    for (var i = 0u; i < k; i++) {
+        let best = min(min(sh[i + 1u], min(sh[i], sh[i + 2u]) + p.f0), jump);
+        (*cur)[i] = b1[(bb * k + i) * hw + q] + best - m;
+    }
+}
+
+// Position t of line l: the path costs there into `cur` from `prev`; returns the pixel.
+fn sgm_visit(l: u32, t: u32, cur: ptr<function, array<f32, 33>>, prev: ptr<function, array<f32, 33>>, prev_base: ptr<function, i32>) -> u32 {
+    let hw = p.h * p.w;
+    let px = sgm_pixel(l, t);
+    let base = band_base(b2[px]);
+    sgm_advance(cur, prev, t == 0u, base, *prev_base, px / hw, px % hw);
+    *prev_base = base;
+    return px;
+}
+
+// b1 = costs, b2 = disparity, b3 = out (B, K, H, W).
+@compute @workgroup_size(64)
+fn sgm_path_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let l = lin_id(gid, nwg, 64u);
+    if (l >= sgm_lines()) { return; }
+    let hw = p.h * p.w;
+    var prev: array<f32, 33>;
+    var cur: array<f32, 33>;
+    var prev_base = 0;
+    for (var t = 0u; t < sgm_len(); t++) {
+        let px = sgm_visit(l, t, &cur, &prev, &prev_base);
+        for (var i = 0u; i < p.d; i++) { b3[((px / hw) * p.d + i) * hw + px % hw] = cur[i]; }
+        prev = cur;
+    }
+}
+
+// b1 = costs, b2 = disparity, b3 = the sum of other directions' path costs, b4 = out = b3 + L
+// (the aggregation of several directions without a pass per sum).
+@compute @workgroup_size(64)
+fn sgm_path_accumulate(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let l = lin_id(gid, nwg, 64u);
+    if (l >= sgm_lines()) { return; }
+    let hw = p.h * p.w;
+    var prev: array<f32, 33>;
+    var cur: array<f32, 33>;
+    var prev_base = 0;
+    for (var t = 0u; t < sgm_len(); t++) {
+        let px = sgm_visit(l, t, &cur, &prev, &prev_base);
+        for (var i = 0u; i < p.d; i++) {
+            let at = ((px / hw) * p.d + i) * hw + px % hw;
+            b4[at] = b3[at] + cur[i];
+        }
+        prev = cur;
+    }
+}
+
+// b1 = costs, b2 = disparity, b3 = forward output L, b4 = grad output; b5 = grad costs. The
+// reverse sweep of a line: the total gradient of L at a pixel is its own output gradient plus,
+// through the next pixel's recurrence, +G(k) at the index each next candidate k chose and -G(k)
+// at the minimum's index, with G the next pixel's total; the gradient of C is that total.
+@compute @workgroup_size(64)
+fn sgm_path_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let l = lin_id(gid, nwg, 64u);
+    if (l >= sgm_lines()) { return; }
+    let hw = p.h * p.w;
+    let k = p.d;
+    let n = sgm_len();
+    var next_g: array<f32, 33>;
+    var next_base = 0;
+    for (var s = 0u; s < n; s++) {
+        let t = n - 1u - s;
+        let px = sgm_pixel(l, t);
+        let bb = px / hw;
+        let q = px % hw;
+        let base = band_base(b2[px]);
+        var tot: array<f32, 33>;
+        var prev: array<f32, 33>;
+        for (var i = 0u; i < k; i++) {
+            tot[i] = b4[(bb * k + i) * hw + q];
+            prev[i] = b3[(bb * k + i) * hw + q];
+        }
+        if (s > 0u) {
+            var m = prev[0];
+            var im = 0u;
+            for (var i = 1u; i < k; i++) {
+                if (prev[i] < m) { m = prev[i]; im = i; }
+            }
+            for (var i = 0u; i < k; i++) {
+                let c = sgm_choice(&prev, k, sgm_prev_index(i, next_base, base), m, im);
+                let idx = u32(c.y);
+                tot[idx] += next_g[i];
+                tot[im] -= next_g[i];
+            }
+        }
+        for (var i = 0u; i < k; i++) {
+            b5[(bb * k + i) * hw + q] = tot[i];
+        }
+        next_g = tot;
+        next_base = base;
+    }
+}
