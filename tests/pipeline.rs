@@ -754,6 +754,40 @@ fn the_subpixel_step_finds_a_fractional_shift() {
     assert!(matches!(&e, Err(geostereo::Error::Argument { msg, .. }) if msg.contains("at most 225")), "{:?}", e.err());
 }
 
+/// The matching step compares census bit strings, which depend on the order of intensities
+/// only: a right view under another gain, offset and gamma (any increasing map, as between two
+/// real cameras) gives the same disparity, where absolute differences would be thrown off.
+#[test]
+fn the_matching_step_ignores_gain_and_gamma_of_the_right_view() {
+    use geostereo::models::stereo::subpixel;
+    use geostereo::Tensor;
+    let dev = device();
+    let (h, w) = (20, 64);
+    let mut state = 9u64;
+    let mut rnd = || {
+        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (state >> 40) as f32 / (1u64 << 24) as f32
+    };
+    // A random texture and its copy shifted by 6 px; the grey of a pixel is the mean of its channels, so
+    // the three channels are equal (a grey image) and the map applies to the grey itself.
+    let tex: Vec<f32> = (0..h * (w + 8)).map(|_| 0.1 + 0.8 * rnd()).collect();
+    let img = |off: usize, f: &dyn Fn(f32) -> f32| -> Vec<f32> {
+        let plane: Vec<f32> = (0..h * w).map(|i| f(tex[(i / w) * (w + 8) + i % w + off])).collect();
+        plane.iter().chain(&plane).chain(&plane).copied().collect()
+    };
+    // Left pixel u shows tex(u) and the right view's pixel u - 6 shows the same.
+    let (l, r) = (img(0, &|v| v), img(6, &|v| v));
+    let r_other = img(6, &|v| 0.05 + 0.6 * v.powf(2.2));
+    let t = |d: &[f32], c| Tensor::from_slice(&dev, d, &[1, c, h, w]).unwrap();
+    let start = t(&vec![7.4; h * w], 1);
+    let same = subpixel::refine(&t(&l, 3), &t(&r, 3), &start).unwrap().to_vec().unwrap();
+    let other = subpixel::refine(&t(&l, 3), &t(&r_other, 3), &start).unwrap().to_vec().unwrap();
+    assert_eq!(same, other, "the disparity changed with the right view's gain and gamma");
+    let inner: Vec<f32> = (0..h * w).filter(|i| (12..w - 4).contains(&(i % w))).map(|i| same[i]).collect();
+    let err = inner.iter().map(|d| (d - 6.0).abs()).sum::<f32>() / inner.len() as f32;
+    assert!(err < 0.25, "mean error {err} px from the true 6 px (started 1.4 off)");
+}
+
 /// predict's default disparity is the sub-pixel step on the stereo branch's (the composition, bit
 /// for bit), and N_init is D2N of it (the f64 reference), not of the branch's own.
 #[test]
