@@ -261,10 +261,10 @@ fn subpixel_vertex(bb: u32, q: u32) -> Vertex {
     let a = b1[(bb * p.d + i - 1u) * hw + q];
     let c0 = b1[(bb * p.d + i) * hw + q];
     let c = b1[(bb * p.d + i + 1u) * hw + q];
+    let delta = equiangular(a, c0, c);
     let s = max(a - c0, c - c0);
-    if (!(s > 0.0)) { return Vertex(i, 0.0, vec3<f32>(0.0)); }
-    let raw = 0.5 * (a - c) / s;
-    if (abs(raw) > 0.5) { return Vertex(i, clamp(raw, -0.5, 0.5), vec3<f32>(0.0)); }
+    if (!(s > 0.0) || abs(0.5 * (a - c) / s) > 0.5) { return Vertex(i, delta, vec3<f32>(0.0)); }
+    let raw = delta;
     // delta = (a - c) / (2 s), s = a - c0 or c - c0 (the larger).
     var g = vec3<f32>(s, a - c, c0 - a);
     if (a - c0 >= c - c0) { g = vec3<f32>(c - c0, a - c, -s); }

@@ -233,6 +233,37 @@ fn sgm_path_accumulate(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(n
     }
 }
 
+// b1 = costs, b2 = disparity, b3 = the sum of the other directions' path costs, b4 = out
+// (B, 1, H, W): the aggregation's last direction and its disparity in one pass (inference: no
+// gradient), round(max(D, 0)) + subpixel_argmin of b3 + L, without writing the sum.
+@compute @workgroup_size(64)
+fn sgm_path_vertex(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let l = lin_id(gid, nwg, 64u);
+    if (l >= sgm_lines()) { return; }
+    let hw = p.h * p.w;
+    var prev: array<f32, 33>;
+    var cur: array<f32, 33>;
+    var prev_base = 0;
+    for (var t = 0u; t < sgm_len(); t++) {
+        let px = sgm_visit(l, t, &cur, &prev, &prev_base);
+        let at = (px / hw) * p.d * hw + px % hw;
+        // subpixel_argmin's rule: the first minimum, clamped to the inner candidates.
+        var m = b3[at] + cur[0];
+        var k = 0u;
+        var sum: array<f32, 33>;
+        sum[0] = m;
+        for (var i = 1u; i < p.d; i++) {
+            let v = b3[at + i * hw] + cur[i];
+            sum[i] = v;
+            if (v < m) { m = v; k = i; }
+        }
+        let i = clamp(k, 1u, p.d - 2u);
+        let delta = equiangular(sum[i - 1u], sum[i], sum[i + 1u]);
+        b4[px] = f32(band_base(b2[px])) + (f32(i) - f32((p.d - 1u) / 2u) + delta);
+        prev = cur;
+    }
+}
+
 // b1 = costs, b2 = disparity, b3 = forward output L, b4 = grad output; b5 = grad costs. The
 // reverse sweep of a line: the total gradient of L at a pixel is its own output gradient plus,
 // through the next pixel's recurrence, +G(k) at the index each next candidate k chose and -G(k)

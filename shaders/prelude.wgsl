@@ -6,6 +6,15 @@ fn lin_id(gid: vec3<u32>, nwg: vec3<u32>, wg: u32) -> u32 {
     return gid.x + gid.y * nwg.x * wg;
 }
 
+// The equiangular vertex through costs (a, c0, c) at offsets (-1, 0, 1) around a minimum c0:
+// (a - c) / (2 s), s = max(a - c0, c - c0), clipped to [-1/2, 1/2], 0 where s is not positive
+// (the unbiased sub-pixel fit of absolute-difference costs).
+fn equiangular(a: f32, c0: f32, c: f32) -> f32 {
+    let s = max(a - c0, c - c0);
+    if (!(s > 0.0)) { return 0.0; }
+    return clamp(0.5 * (a - c) / s, -0.5, 0.5);
+}
+
 // Element i of an 8-entry index array packed as two vec4 (uniform arrays need a 16-byte stride).
 fn at8(a: array<vec4<u32>, 2>, i: u32) -> u32 {
     return a[i / 4u][i % 4u];

@@ -262,3 +262,32 @@ fn sgm_aggregate_sums_the_four_paths() {
     }
     assert!(agg_grad.iter().any(|v| v.abs() > 0.1), "the gradient is zero everywhere");
 }
+
+/// `sgm_disparity` without a tracked gradient takes the vertex inside the last direction's pass;
+/// with one it composes round, sgm_aggregate and subpixel_argmin: both give the same disparity.
+#[test]
+fn sgm_disparity_fused_and_composed_agree() {
+    let dev = device();
+    let (k, h, w) = (7, 9, 13);
+    let mut seed = 5u64;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 40) as f32 / (1u64 << 24) as f32
+    };
+    let costs: Vec<f32> = (0..2 * k * h * w).map(|_| rnd()).collect();
+    let disp: Vec<f32> = (0..2 * h * w).map(|_| rnd() * 9.0 - 1.0).collect();
+    let d = Tensor::from_slice(&dev, &disp, &[2, 1, h, w]).unwrap();
+    let c = |grad| Tensor::from_slice(&dev, &costs, &[2, k, h, w]).unwrap().requires_grad_(grad);
+    let fused = c(false).sgm_disparity(&d, 0.1, 0.7).unwrap().to_vec().unwrap();
+    let composed = c(true).sgm_disparity(&d, 0.1, 0.7).unwrap().to_vec().unwrap();
+    for (i, (a, b)) in fused.iter().zip(&composed).enumerate() {
+        assert!((a - b).abs() <= 1e-5, "pixel {i}: fused {a}, composed {b}");
+    }
+    // Every disparity is its band's base plus a vertex within the inner candidates.
+    for (i, v) in fused.iter().enumerate() {
+        let base = disp[i].max(0.0).round_ties_even();
+        assert!((v - base).abs() <= ((k - 3) / 2) as f32 + 0.5 + 1e-5, "pixel {i}: {v} from base {base}");
+    }
+    let e = c(false).sgm_disparity(&Tensor::zeros(&dev, &[2, 1, h, w + 1]).unwrap(), 0.1, 0.7);
+    assert!(e.is_err_and(|e| e.to_string().starts_with("sgm_disparity")));
+}

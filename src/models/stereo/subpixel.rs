@@ -2,7 +2,8 @@
 //! views over a band of whole disparities round(D) - `BAND` ..= round(D) + `BAND`
 //! (`Tensor::census_costs`, `CENSUS` x `CENSUS` windows), semi-global aggregation of that band
 //! along the four scanlines (`Tensor::sgm_aggregate`, penalties `P1`, `P2`), the equiangular
-//! vertex around the best candidate (`Tensor::subpixel_argmin`), then the separable 11-tap median.
+//! vertex around the best candidate (`Tensor::subpixel_argmin`; both in `Tensor::sgm_disparity`,
+//! which takes the vertex inside the last pass at inference), then the separable 11-tap median.
 //! The network places the band (its errors are mostly within a few pixels, and it knows where
 //! the textureless and occluded regions go); the classical part needs no training, so it transfers
 //! to real textures as it is: census depends on the order of intensities only, and SGM's
@@ -31,7 +32,7 @@ pub fn refine(left: &Tensor, right: &Tensor, disp: &Tensor) -> Result<Tensor> {
         c(0)?.add(&c(1)?)?.add(&c(2)?)?.mul_scalar(1.0 / 3.0)
     };
     let (gl, gr) = (grey(left)?, grey(right)?);
-    let costs = gl.census_costs(&gr, disp, BAND, CENSUS / 2)?.sgm_aggregate(disp, P1, P2)?;
-    let base = disp.clamp(Some(0.0), None)?.round()?;
-    base.add(&costs.subpixel_argmin()?)?.median_blur([1, MEDIAN])?.median_blur([MEDIAN, 1])?.clamp(Some(0.0), None)
+    // round(max(D, 0)) + the vertex of the aggregated band (`Tensor::sgm_disparity`).
+    let stepped = gl.census_costs(&gr, disp, BAND, CENSUS / 2)?.sgm_disparity(disp, P1, P2)?;
+    stepped.median_blur([1, MEDIAN])?.median_blur([MEDIAN, 1])?.clamp(Some(0.0), None)
 }

@@ -69,6 +69,12 @@ fn sgm_accumulate_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -
     Ok(vec![gc, None, sum.requires_grad().then(|| g.clone())])
 }
 
+/// sum + sgm_path(costs, direction) in one pass.
+fn accumulate(costs: &Tensor, disparity: &Tensor, direction: u32, p1: f32, p2: f32, sum: Tensor) -> Result<Tensor> {
+    let launch = Launch { entry: entries::matching::SGM_PATH_ACCUMULATE, ..path_launch(costs, disparity, direction, p1, p2)? };
+    launch.with_backward(sgm_accumulate_backward).record(vec![costs.clone(), disparity.clone(), sum], costs.shape().to_vec())
+}
+
 impl Tensor {
     /// Census matching costs of the left grey view (self, (B, 1, H, W)) against the right one
     /// (the same shape) over the band of whole disparities round(max(D, 0)) + k - radius,
@@ -123,15 +129,33 @@ impl Tensor {
             .record(vec![self.clone(), disparity.clone()], self.shape().to_vec())
     }
 
+    /// The disparity of SGM's aggregation of band costs (self, (B, K, H, W), K >= 3) around
+    /// `disparity`: round(max(D, 0)) + subpixel_argmin(sgm_aggregate(costs)), (B, 1, H, W). With no
+    /// gradient to track, the last direction's pass takes the vertex itself (the summed costs are
+    /// never written); else the ops compose, and the gradient reaches the costs.
+    pub fn sgm_disparity(&self, disparity: &Tensor, p1: f32, p2: f32) -> Result<Tensor> {
+        let [_, k, _, _] = band_dims("sgm_disparity", self, disparity)?;
+        if k < 3 {
+            return shape_err("sgm_disparity", format!("costs need at least 3 candidates for a vertex, got {:?}", self.shape()));
+        }
+        if self.device().grad_enabled() && self.requires_grad() {
+            return disparity.clamp(Some(0.0), None)?.round()?.add(&self.sgm_aggregate(disparity, p1, p2)?.subpixel_argmin()?);
+        }
+        let mut sum = self.sgm_path(disparity, 0, p1, p2)?;
+        for direction in 1..3 {
+            sum = accumulate(self, disparity, direction, p1, p2, sum)?;
+        }
+        let launch = Launch { entry: entries::matching::SGM_PATH_VERTEX, ..path_launch(self, disparity, 3, p1, p2)? };
+        launch.record(vec![self.clone(), disparity.clone(), sum], disparity.shape().to_vec())
+    }
+
     /// Semi-global aggregation of band costs (self, (B, K, H, W)) over the four scanline
     /// directions: the sum of their `sgm_path`s, each direction adding its path costs to the sum
     /// of the ones before in its own pass (no separate additions).
     pub fn sgm_aggregate(&self, disparity: &Tensor, p1: f32, p2: f32) -> Result<Tensor> {
         let mut sum = self.sgm_path(disparity, 0, p1, p2)?;
         for direction in 1..4 {
-            let launch = Launch { entry: entries::matching::SGM_PATH_ACCUMULATE, ..path_launch(self, disparity, direction, p1, p2)? };
-            sum =
-                launch.with_backward(sgm_accumulate_backward).record(vec![self.clone(), disparity.clone(), sum], self.shape().to_vec())?;
+            sum = accumulate(self, disparity, direction, p1, p2, sum)?;
         }
         Ok(sum)
     }
