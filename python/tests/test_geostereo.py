@@ -156,9 +156,9 @@ def test_the_subpixel_step_is_on_by_default_and_moves_the_disparity_a_little(mod
     on = model.predict(left[crop], right[crop], stereo_only=True)
     off = model.predict(left[crop], right[crop], stereo_only=True, subpixel=False)
     moved = np.abs(on["disparity"] - off["disparity"])
-    # Within the search radius (2 px) plus half a step but where the median takes a neighbour's
-    # value (edges).
-    assert np.mean(moved <= 2.5 + 1e-4) > 0.95 and moved.mean() > 0.01
+    # Within the band (5 px) plus half a step but where the median takes a neighbour's value
+    # (edges).
+    assert np.mean(moved <= 5.5 + 1e-4) > 0.95 and moved.mean() > 0.01
     # N_init is D2N of the disparity returned: it follows the step.
     assert not np.array_equal(on["normals_init"], off["normals_init"])
     np.testing.assert_allclose(np.linalg.norm(on["normals_init"], axis=-1), 1.0, atol=1e-4)
