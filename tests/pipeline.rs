@@ -713,12 +713,9 @@ fn the_lr_check_fills_the_disparity_against_the_mirrored_pairs() {
 /// construction: a smooth random texture and its copy shifted by 10.3 px; from a disparity of
 /// 10 everywhere, or of 14 (3.7 px off, inside the band), the step lands within 0.15 px of 10.3
 /// inside the image: it at least halves the 0.3 px that the nearest whole disparity is off.
-#[test]
-fn the_subpixel_step_finds_a_fractional_shift() {
-    use geostereo::models::stereo::subpixel;
-    use geostereo::Tensor;
-    let dev = device();
-    let (h, w, shift) = (24, 96, 10.3f32);
+/// A smooth random texture (3, h, w) and its copy shifted by `shift` px (left u matches right
+/// u - shift), smoothed along the rows (a 5-tap box) so that linear interpolation is close to exact.
+fn shifted_pair(h: usize, w: usize, shift: f32) -> (Vec<f32>, Vec<f32>) {
     let mut state = 5u64;
     let noise: Vec<f32> = (0..3 * h * w)
         .map(|_| {
@@ -726,7 +723,6 @@ fn the_subpixel_step_finds_a_fractional_shift() {
             (state >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
         })
         .collect();
-    // Smoothed along the rows (a 5-tap box) so that linear interpolation is close to exact.
     let tex = |c: usize, y: usize, x: f32| -> f32 {
         let at =
             |xi: i64| (-2..=2).map(|k| noise[(c * h + y) * w + (xi + k).clamp(0, w as i64 - 1) as usize]).sum::<f32>() / 5.0 * 0.3 + 0.5;
@@ -734,8 +730,16 @@ fn the_subpixel_step_finds_a_fractional_shift() {
         at(x0 as i64) * (1.0 - (x - x0)) + at(x0 as i64 + 1) * (x - x0)
     };
     let img = |off: f32| -> Vec<f32> { (0..3 * h * w).map(|i| tex(i / (h * w), i / w % h, (i % w) as f32 + off)).collect() };
-    // The right view's pixel x shows the left view's x + shift: left u matches right u - shift.
-    let (l, r) = (img(0.0), img(shift));
+    (img(0.0), img(shift))
+}
+
+#[test]
+fn the_subpixel_step_finds_a_fractional_shift() {
+    use geostereo::models::stereo::subpixel;
+    use geostereo::Tensor;
+    let dev = device();
+    let (h, w, shift) = (24, 96, 10.3f32);
+    let (l, r) = shifted_pair(h, w, shift);
     let t = |d: &[f32], c| Tensor::from_slice(&dev, d, &[1, c, h, w]).unwrap();
     let start = vec![10.0; h * w];
     for from in [10.0f32, 14.0] {
@@ -752,6 +756,33 @@ fn the_subpixel_step_finds_a_fractional_shift() {
     assert!(matches!(&e, Err(geostereo::Error::Argument { msg, .. }) if msg.contains("kernel_size must be odd")), "{:?}", e.err());
     let e = t(&start, 1).median_blur([17, 15]);
     assert!(matches!(&e, Err(geostereo::Error::Argument { msg, .. }) if msg.contains("at most 225")), "{:?}", e.err());
+}
+
+/// A pair taller than its strips (what a device's binding limit forces on full-size pairs)
+/// runs the step strip by strip: each strip's rows with their context, put back in order. From
+/// 10 everywhere it still lands within 0.15 px of a known 10.3 px shift, row after row, and off
+/// the strips' borders it is the one-pass step.
+#[test]
+fn the_matching_step_runs_in_strips_where_the_pair_is_taller_than_they_are() {
+    use geostereo::models::stereo::subpixel;
+    use geostereo::Tensor;
+    let dev = device();
+    let (h, w, shift) = (150, 80, 10.3f32);
+    let (l, r) = shifted_pair(h, w, shift);
+    let t = |d: &[f32], c| Tensor::from_slice(&dev, d, &[1, c, h, w]).unwrap();
+    let start = t(&vec![10.0; h * w], 1);
+    let max_rows = 2 * subpixel::STRIP_OVERLAP + 20;
+    let strips = subpixel::refine_in_strips(&t(&l, 3), &t(&r, 3), &start, max_rows).unwrap();
+    assert_eq!(strips.shape(), &[1, 1, h, w]);
+    let strips = strips.to_vec().unwrap();
+    for y in (0..h).step_by(10) {
+        let row = &strips[y * w + 16..y * w + w - 8];
+        let err = row.iter().map(|d| (d - shift).abs()).sum::<f32>() / row.len() as f32;
+        assert!(err < 0.15, "row {y}: mean error {err} px from {shift}");
+    }
+    let whole = subpixel::refine(&t(&l, 3), &t(&r, 3), &start).unwrap().to_vec().unwrap();
+    let close = strips.iter().zip(&whole).filter(|(a, b)| (*a - *b).abs() <= 0.05).count();
+    assert!(close as f32 > 0.95 * (h * w) as f32, "only {close} of {} pixels as the one-pass step", h * w);
 }
 
 /// The matching step compares census bit strings, which depend on the order of intensities

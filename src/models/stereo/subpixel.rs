@@ -21,10 +21,44 @@ pub const P1: f32 = 0.04;
 pub const P2: f32 = 0.8;
 pub const MEDIAN: usize = 11;
 
+/// Rows of context a strip carries above and below the rows it keeps (`refine_in_strips`): the
+/// census and median windows need 3 and 5, the vertical SGM paths as many as they can get.
+pub const STRIP_OVERLAP: usize = 32;
+
 /// `disp` (B, 1, H, W) of the pair `left`, `right` ((B, 3, H, W) in [0, 1]) moved by at most
 /// BAND + 1/2 px to the vertex of its aggregated matching cost, then median-filtered and clamped
-/// at 0.
+/// at 0. A pair whose band costs would exceed the device's largest storage binding (full-size
+/// Middlebury pairs on lavapipe's 128 MiB) runs in horizontal strips that do fit.
 pub fn refine(left: &Tensor, right: &Tensor, disp: &Tensor) -> Result<Tensor> {
+    let [b, _, _, w] = crate::ops::dims4("subpixel::refine", "left", left)?;
+    let limit = left.device().limits().max_storage_buffer_binding_size as usize;
+    refine_in_strips(left, right, disp, limit / (b * (2 * BAND + 1) * w * 4).max(1))
+}
+
+/// `refine` over strips of at most `max_rows` rows (STRIP_OVERLAP of them context on each
+/// inner side), each keeping its middle rows: the vertical SGM paths see only their strip, so
+/// the result is the whole-image step's up to those paths' reach across the strip borders.
+pub fn refine_in_strips(left: &Tensor, right: &Tensor, disp: &Tensor, max_rows: usize) -> Result<Tensor> {
+    let h = left.shape()[2];
+    if h <= max_rows || max_rows <= 2 * STRIP_OVERLAP {
+        // One pass (which reports the device limit if even a minimal strip is over it).
+        return refine_strip(left, right, disp);
+    }
+    let keep = max_rows - 2 * STRIP_OVERLAP;
+    let mut parts = Vec::new();
+    let mut y0 = 0;
+    while y0 < h {
+        let y1 = (y0 + keep).min(h);
+        let (a, z) = (y0.saturating_sub(STRIP_OVERLAP), (y1 + STRIP_OVERLAP).min(h));
+        let rows = |t: &Tensor| t.slice(2, a as i64, z as i64, 1);
+        let strip = refine_strip(&rows(left)?, &rows(right)?, &rows(disp)?)?;
+        parts.push(strip.slice(2, (y0 - a) as i64, (y1 - a) as i64, 1)?);
+        y0 = y1;
+    }
+    Tensor::cat(&parts, 2)
+}
+
+fn refine_strip(left: &Tensor, right: &Tensor, disp: &Tensor) -> Result<Tensor> {
     // Grey as the sum of the channel slices: on lavapipe several times faster than a channel
     // reduction or a 1x1 conv.
     let grey = |x: &Tensor| -> Result<Tensor> {
