@@ -6,14 +6,11 @@
 //     The op d2n (src/ops/stereo/coupling.rs) makes Z from the disparity with ordinary ops.
 //   warp: out(u, v) = I_r(u - D(u, v), v), linear along the row, zero outside; mask = 1 where
 //     0 <= u - D <= W - 1.
-//   warp_costs: the sub-pixel step's matching costs, |I_l(u, v) - I_r(u - D - o, v)| for the
-//     offsets |o| <= R (channel o + R), 1 where the sample leaves the view.
 @group(0) @binding(0) var<uniform> p: StereoP;
 @group(0) @binding(1) var<storage, read_write> b1: array<f32>;
 @group(0) @binding(2) var<storage, read_write> b2: array<f32>;
 @group(0) @binding(3) var<storage, read_write> b3: array<f32>;
 @group(0) @binding(4) var<storage, read_write> b4: array<f32>;
-@group(0) @binding(5) var<storage, read_write> b5: array<f32>;
 
 fn ncoord(i: u32, n: u32) -> f32 {
     if (n < 2u) { return 0.0; }
@@ -185,93 +182,4 @@ fn warp_backward_disparity(@builtin(global_invocation_id) gid: vec3<u32>, @built
         acc = fma(g, img(bb, ch, v, i0 + 1) - img(bb, ch, v, i0), acc);
     }
     b4[e] = -acc;
-}
-
-// warp_costs: b1 = right, b2 = disparity, b3 = left (each (B, 1, H, W)), b4 = costs
-// (B, 2R + 1, H, W). One invocation per pixel writes its 2R + 1 costs: the 5 warps, masks and
-// elementwise passes of the composition in one.
-struct Sample { inside: bool, i0: i32, a: f32, x: f32 }
-
-fn sample_at(bb: u32, v: u32, u: u32, o: f32) -> Sample {
-    let x = f32(u) - clamp(b2[(bb * p.h + v) * p.w + u] + o, -1048576.0, 1048576.0);
-    let x0 = floor(x);
-    return Sample(x >= 0.0 && x <= f32(p.w - 1u), i32(x0), x - x0, x);
-}
-
-// The right view (b1) at the sample, linear along the row.
-fn sampled(bb: u32, v: u32, s: Sample) -> f32 {
-    return img(bb, 0u, v, s.i0) * (1.0 - s.a) + img(bb, 0u, v, s.i0 + 1) * s.a;
-}
-
-@compute @workgroup_size(64)
-fn warp_costs_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let e = lin_id(gid, nwg, 64u);
-    if (e >= p.b * p.h * p.w) { return; }
-    let u = e % p.w;
-    let v = (e / p.w) % p.h;
-    let bb = e / (p.w * p.h);
-    let l = b3[e];
-    let n = 2u * p.r + 1u;
-    for (var k = 0u; k < n; k++) {
-        let s = sample_at(bb, v, u, f32(k) - f32(p.r));
-        b4[((bb * n + k) * p.h + v) * p.w + u] = select(1.0, abs(l - sampled(bb, v, s)), s.inside);
-    }
-}
-
-// The costs' gradient at (bb, v, u) w.r.t. the warped sample of offset k: -sign(l - w) g inside
-// the view, 0 outside (b4 = grad costs).
-fn warp_costs_gw(bb: u32, v: u32, u: u32, k: u32, s: Sample) -> f32 {
-    let n = 2u * p.r + 1u;
-    let g = b4[((bb * n + k) * p.h + v) * p.w + u];
-    return select(0.0, -sign(b3[(bb * p.h + v) * p.w + u] - sampled(bb, v, s)) * g, s.inside);
-}
-
-// (grad left, grad disparity) of pixel e: sums over k of -gw_k (d|l - w| / dl = sign(l - w)) and
-// of gw_k dw/dD with dw/dD = -(I(x0 + 1) - I(x0)).
-fn warp_costs_pixel_grads(e: u32) -> vec2<f32> {
-    let u = e % p.w;
-    let v = (e / p.w) % p.h;
-    let bb = e / (p.w * p.h);
-    var acc = vec2<f32>(0.0);
-    for (var k = 0u; k <= 2u * p.r; k++) {
-        let s = sample_at(bb, v, u, f32(k) - f32(p.r));
-        let gw = warp_costs_gw(bb, v, u, k, s);
-        acc -= gw * vec2<f32>(1.0, img(bb, 0u, v, s.i0 + 1) - img(bb, 0u, v, s.i0));
-    }
-    return acc;
-}
-
-// b5 = grad left.
-@compute @workgroup_size(64)
-fn warp_costs_backward_left(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let e = lin_id(gid, nwg, 64u);
-    if (e >= p.b * p.h * p.w) { return; }
-    b5[e] = warp_costs_pixel_grads(e).x;
-}
-
-// b5 = grad disparity.
-@compute @workgroup_size(64)
-fn warp_costs_backward_disparity(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let e = lin_id(gid, nwg, 64u);
-    if (e >= p.b * p.h * p.w) { return; }
-    b5[e] = warp_costs_pixel_grads(e).y;
-}
-
-// b5 = grad right: one invocation owns a (b, v) row and adds each sample's weights in (u, k) order.
-@compute @workgroup_size(64)
-fn warp_costs_backward_right(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let row = lin_id(gid, nwg, 64u);
-    if (row >= p.b * p.h) { return; }
-    let v = row % p.h;
-    let bb = row / p.h;
-    let base = row * p.w;
-    for (var x = 0u; x < p.w; x++) { b5[base + x] = 0.0; }
-    for (var u = 0u; u < p.w; u++) {
-        for (var k = 0u; k <= 2u * p.r; k++) {
-            let s = sample_at(bb, v, u, f32(k) - f32(p.r));
-            let gw = warp_costs_gw(bb, v, u, k, s);
-            if (s.i0 >= 0 && s.i0 < i32(p.w)) { b5[base + u32(s.i0)] += gw * (1.0 - s.a); }
-            if (s.i0 + 1 >= 0 && s.i0 + 1 < i32(p.w)) { b5[base + u32(s.i0 + 1)] += gw * s.a; }
-        }
-    }
 }

@@ -262,13 +262,13 @@ fn subpixel_vertex(bb: u32, q: u32) -> Vertex {
     let c0 = b1[(bb * p.d + i) * hw + q];
     let c = b1[(bb * p.d + i + 1u) * hw + q];
     let delta = equiangular(a, c0, c);
+    // Its derivative where the fit is not flat (s > 0) nor clipped (|a - c| <= s).
     let s = max(a - c0, c - c0);
-    if (!(s > 0.0) || abs(0.5 * (a - c) / s) > 0.5) { return Vertex(i, delta, vec3<f32>(0.0)); }
-    let raw = delta;
+    if (!(s > 0.0) || abs(a - c) > s) { return Vertex(i, delta, vec3<f32>(0.0)); }
     // delta = (a - c) / (2 s), s = a - c0 or c - c0 (the larger).
     var g = vec3<f32>(s, a - c, c0 - a);
     if (a - c0 >= c - c0) { g = vec3<f32>(c - c0, a - c, -s); }
-    return Vertex(i, raw, g / (2.0 * s * s));
+    return Vertex(i, delta, g / (2.0 * s * s));
 }
 
 // b1 = costs (B, K, H, W), b2 = out (B, 1, H, W).
@@ -343,6 +343,13 @@ fn median_blur_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(n
     b2[e] = a[mid];
 }
 
+// Tap j of a one-row (p.s > 0) or one-column window around pixel (y, x) of plane n: position j
+// along it, no division per tap.
+fn median_tap(n: u32, y: u32, x: u32, j: u32) -> f32 {
+    let along_row = p.s > 0u;
+    return b1[median_source(n, y, x, select(j, 0u, along_row), select(0u, j, along_row))];
+}
+
 // Compare-exchange: (a, b) = (min, max).
 fn cx(a: ptr<function, f32>, b: ptr<function, f32>) {
     let lo = min(*a, *b);
@@ -362,13 +369,11 @@ fn median_blur_forward11(@builtin(global_invocation_id) gid: vec3<u32>, @builtin
     let n = e / hw;
     let y = (e % hw) / p.w;
     let x = e % p.w;
-    // One row or one column: the window position is j along it (no division per tap).
-    let along_row = p.s > 0u;
-    var a: array<f32, 11>;
-    for (var j = 0u; j < 11u; j++) { a[j] = b1[median_source(n, y, x, select(j, 0u, along_row), select(0u, j, along_row))]; }
-    // Written out: LLVM keeps a looped version in memory. After row i, a[i] is the i-th smallest.
-    var v0 = a[0]; var v1 = a[1]; var v2 = a[2]; var v3 = a[3]; var v4 = a[4]; var v5 = a[5];
-    var v6 = a[6]; var v7 = a[7]; var v8 = a[8]; var v9 = a[9]; var v10 = a[10];
+    // Written out: LLVM keeps a looped version in memory. After row i, v_i is the i-th smallest.
+    var v0 = median_tap(n, y, x, 0u); var v1 = median_tap(n, y, x, 1u); var v2 = median_tap(n, y, x, 2u);
+    var v3 = median_tap(n, y, x, 3u); var v4 = median_tap(n, y, x, 4u); var v5 = median_tap(n, y, x, 5u);
+    var v6 = median_tap(n, y, x, 6u); var v7 = median_tap(n, y, x, 7u); var v8 = median_tap(n, y, x, 8u);
+    var v9 = median_tap(n, y, x, 9u); var v10 = median_tap(n, y, x, 10u);
     cx(&v0, &v1); cx(&v0, &v2); cx(&v0, &v3); cx(&v0, &v4); cx(&v0, &v5);
     cx(&v0, &v6); cx(&v0, &v7); cx(&v0, &v8); cx(&v0, &v9); cx(&v0, &v10);
     cx(&v1, &v2); cx(&v1, &v3); cx(&v1, &v4); cx(&v1, &v5); cx(&v1, &v6);

@@ -39,13 +39,13 @@ fn census_words(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_work
     let plane = row - u32(y);
     let x0 = i32((e % runs) * CENSUS_RUN);
     let s = i32(p.s);
-    var centre: array<f32, 8>;
+    var centre: array<f32, CENSUS_RUN>;
     for (var j = 0u; j < CENSUS_RUN; j++) {
         centre[j] = b1[row * p.w + u32(min(x0 + i32(j), i32(p.w) - 1))];
     }
-    var lo: array<u32, 8>;
-    var hi: array<u32, 8>;
-    var seg: array<f32, 14>;
+    var lo: array<u32, CENSUS_RUN>;
+    var hi: array<u32, CENSUS_RUN>;
+    var seg: array<f32, CENSUS_RUN + 6u>;  // CENSUS_RUN + 2 p.s, p.s <= 3
     var n = 0u;
     for (var dy = -s; dy <= s; dy++) {
         let yy = u32(clamp(y + dy, 0, i32(p.h) - 1));
@@ -107,10 +107,10 @@ fn census_costs_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(
 //   L(x, k) = C(x, k) + min(L'(d), L'(d - 1) + P1, L'(d + 1) + P1, m + P2) - m,
 // where L'(d) is the previous pixel's L at the same whole disparity d as candidate k (absent
 // outside its band), m the minimum of the previous pixel's L, P1 = p.f0, P2 = p.f1.
-// One invocation per line; K <= SGM_MAX_K.
+// One invocation per line; K <= SGM_MAX_K (the private arrays' size).
 const SGM_MAX_K: u32 = 33u;
 
-// The number of lines and the step along a line of direction p.flag, and a line's first pixel.
+// The number of lines of direction p.flag (rows or columns of every batch) and their length.
 fn sgm_lines() -> u32 {
     return p.b * select(p.h, p.w, p.flag >= 2u);
 }
@@ -130,19 +130,14 @@ fn sgm_pixel(l: u32, t: u32) -> u32 {
     return (bb * p.h + tt) * p.w + l % p.w;
 }
 
-// The previous pixel's candidate at the same disparity as candidate k, given both bases: its
-// index j; the caller checks 0 <= j < K.
-fn sgm_prev_index(k: u32, base: i32, prev_base: i32) -> i32 {
-    return i32(k) + base - prev_base;
-}
-
 // The index the min of L(x, k)'s recurrence takes in the previous pixel's candidates (prev, its
-// minimum m at index im): the same disparity, then the one below, then the one above, then the
-// minimum (+ P2); ties to the earlier of that order.
-fn sgm_choice(prev: ptr<function, array<f32, 33>>, kk: u32, j: i32, m: f32, im: u32) -> vec2<f32> {
+// minimum m at index im; j is the previous candidate at candidate k's disparity, maybe outside
+// 0 .. K - 1): the same disparity, then the one below, then the one above, then the minimum
+// (+ P2); ties to the earlier of that order (the backward's routing; the forward takes the value).
+fn sgm_choice(prev: ptr<function, array<f32, SGM_MAX_K>>, j: i32, m: f32, im: u32) -> u32 {
     var best = m + p.f1;
     var idx = i32(im);
-    let k = i32(kk);
+    let k = i32(p.d);
     if (j + 1 >= 0 && j + 1 < k) {
         let v = (*prev)[j + 1] + p.f0;
         if (v <= best) { best = v; idx = j + 1; }
@@ -155,7 +150,7 @@ fn sgm_choice(prev: ptr<function, array<f32, 33>>, kk: u32, j: i32, m: f32, im: 
         let v = (*prev)[j];
         if (v <= best) { best = v; idx = j; }
     }
-    return vec2<f32>(best, f32(idx));
+    return u32(idx);
 }
 
 // One step of the forward recurrence: the path costs `cur` at pixel q of batch bb (band base
@@ -165,7 +160,7 @@ fn sgm_choice(prev: ptr<function, array<f32, 33>>, kk: u32, j: i32, m: f32, im: 
 // every lane (a CPU gathers a per-lane index lane by lane).
 const SGM_FAR: f32 = 1e30;
 
-fn sgm_advance(cur: ptr<function, array<f32, 33>>, prev: ptr<function, array<f32, 33>>, start: bool, base: i32, prev_base: i32, bb: u32, q: u32) {
+fn sgm_advance(cur: ptr<function, array<f32, SGM_MAX_K>>, prev: ptr<function, array<f32, SGM_MAX_K>>, start: bool, base: i32, prev_base: i32, bb: u32, q: u32) {
     let hw = p.h * p.w;
     let k = p.d;
     if (start) {
@@ -174,7 +169,7 @@ fn sgm_advance(cur: ptr<function, array<f32, 33>>, prev: ptr<function, array<f32
     }
     var m = (*prev)[0];
     for (var i = 1u; i < k; i++) { m = min(m, (*prev)[i]); }
-    var sh: array<f32, 35>;
+    var sh: array<f32, SGM_MAX_K + 2u>;
     let shift = base - prev_base - 1;
     for (var t = 0u; t < k + 2u; t++) {
         let j = i32(t) + shift;
@@ -188,7 +183,7 @@ fn sgm_advance(cur: ptr<function, array<f32, 33>>, prev: ptr<function, array<f32
 }
 
 // Position t of line l: the path costs there into `cur` from `prev`; returns the pixel.
-fn sgm_visit(l: u32, t: u32, cur: ptr<function, array<f32, 33>>, prev: ptr<function, array<f32, 33>>, prev_base: ptr<function, i32>) -> u32 {
+fn sgm_visit(l: u32, t: u32, cur: ptr<function, array<f32, SGM_MAX_K>>, prev: ptr<function, array<f32, SGM_MAX_K>>, prev_base: ptr<function, i32>) -> u32 {
     let hw = p.h * p.w;
     let px = sgm_pixel(l, t);
     let base = band_base(b2[px]);
@@ -203,8 +198,8 @@ fn sgm_path_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_
     let l = lin_id(gid, nwg, 64u);
     if (l >= sgm_lines()) { return; }
     let hw = p.h * p.w;
-    var prev: array<f32, 33>;
-    var cur: array<f32, 33>;
+    var prev: array<f32, SGM_MAX_K>;
+    var cur: array<f32, SGM_MAX_K>;
     var prev_base = 0;
     for (var t = 0u; t < sgm_len(); t++) {
         let px = sgm_visit(l, t, &cur, &prev, &prev_base);
@@ -220,8 +215,8 @@ fn sgm_path_accumulate(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(n
     let l = lin_id(gid, nwg, 64u);
     if (l >= sgm_lines()) { return; }
     let hw = p.h * p.w;
-    var prev: array<f32, 33>;
-    var cur: array<f32, 33>;
+    var prev: array<f32, SGM_MAX_K>;
+    var cur: array<f32, SGM_MAX_K>;
     var prev_base = 0;
     for (var t = 0u; t < sgm_len(); t++) {
         let px = sgm_visit(l, t, &cur, &prev, &prev_base);
@@ -241,8 +236,8 @@ fn sgm_path_vertex(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
     let l = lin_id(gid, nwg, 64u);
     if (l >= sgm_lines()) { return; }
     let hw = p.h * p.w;
-    var prev: array<f32, 33>;
-    var cur: array<f32, 33>;
+    var prev: array<f32, SGM_MAX_K>;
+    var cur: array<f32, SGM_MAX_K>;
     var prev_base = 0;
     for (var t = 0u; t < sgm_len(); t++) {
         let px = sgm_visit(l, t, &cur, &prev, &prev_base);
@@ -250,7 +245,7 @@ fn sgm_path_vertex(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
         // subpixel_argmin's rule: the first minimum, clamped to the inner candidates.
         var m = b3[at] + cur[0];
         var k = 0u;
-        var sum: array<f32, 33>;
+        var sum: array<f32, SGM_MAX_K>;
         sum[0] = m;
         for (var i = 1u; i < p.d; i++) {
             let v = b3[at + i * hw] + cur[i];
@@ -275,7 +270,7 @@ fn sgm_path_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num
     let hw = p.h * p.w;
     let k = p.d;
     let n = sgm_len();
-    var next_g: array<f32, 33>;
+    var next_g: array<f32, SGM_MAX_K>;
     var next_base = 0;
     for (var s = 0u; s < n; s++) {
         let t = n - 1u - s;
@@ -283,21 +278,22 @@ fn sgm_path_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num
         let bb = px / hw;
         let q = px % hw;
         let base = band_base(b2[px]);
-        var tot: array<f32, 33>;
-        var prev: array<f32, 33>;
+        // tot: this pixel's total gradient; here: its path costs (the next pixel's previous ones).
+        var tot: array<f32, SGM_MAX_K>;
+        var here: array<f32, SGM_MAX_K>;
         for (var i = 0u; i < k; i++) {
             tot[i] = b4[(bb * k + i) * hw + q];
-            prev[i] = b3[(bb * k + i) * hw + q];
+            here[i] = b3[(bb * k + i) * hw + q];
         }
         if (s > 0u) {
-            var m = prev[0];
+            var m = here[0];
             var im = 0u;
             for (var i = 1u; i < k; i++) {
-                if (prev[i] < m) { m = prev[i]; im = i; }
+                if (here[i] < m) { m = here[i]; im = i; }
             }
             for (var i = 0u; i < k; i++) {
-                let c = sgm_choice(&prev, k, sgm_prev_index(i, next_base, base), m, im);
-                let idx = u32(c.y);
+                // The next pixel's candidate i sits at index i + next_base - base here.
+                let idx = sgm_choice(&here, i32(i) + next_base - base, m, im);
                 tot[idx] += next_g[i];
                 tot[im] -= next_g[i];
             }

@@ -3,7 +3,7 @@
 //! finite-difference check of every backward against the f64 CPU reference.
 mod common;
 use common::reference::{eval, RefTensor};
-use common::{device, load_fixtures, worst};
+use common::{device, entries_run, load_fixtures, worst};
 use geostereo::ops::registry::{self, resolve_attrs};
 use std::collections::BTreeMap;
 
@@ -104,15 +104,6 @@ fn subgroup_device() -> Option<geostereo::Device> {
         return None;
     }
     Some(dev)
-}
-
-/// Kernel entry points that ran while `f` did (wall-clock profiling records every dispatch).
-fn entries_run(dev: &geostereo::Device, f: impl FnOnce()) -> Vec<String> {
-    dev.set_profiling_wall_clock(true);
-    f();
-    let names = dev.take_profile().kernels.into_iter().map(|k| k.label).collect();
-    dev.set_profiling_wall_clock(false);
-    names
 }
 
 /// On CPU adapters with 8-lane subgroups conv2d packs its operands into textures and runs

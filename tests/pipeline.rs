@@ -2,7 +2,7 @@
 //! half-written files) and `train` (resuming from a checkpoint gives the same weights as not
 //! stopping).
 mod common;
-use common::device;
+use common::{device, uniform};
 use geostereo::cli::predict::{predict, PredictArgs};
 use geostereo::data::synthetic;
 use geostereo::io::pfm::{self, FloatImage};
@@ -709,20 +709,11 @@ fn the_lr_check_fills_the_disparity_against_the_mirrored_pairs() {
     assert!(matches!(&e, Err(Error::Argument { msg, .. }) if msg.contains("max_diff")), "{:?}", e.err());
 }
 
-/// The sub-pixel step (`Options::subpixel`, on by default) on a pair whose disparity is known by
-/// construction: a smooth random texture and its copy shifted by 10.3 px; from a disparity of
-/// 10 everywhere, or of 14 (3.7 px off, inside the band), the step lands within 0.15 px of 10.3
-/// inside the image: it at least halves the 0.3 px that the nearest whole disparity is off.
 /// A smooth random texture (3, h, w) and its copy shifted by `shift` px (left u matches right
 /// u - shift), smoothed along the rows (a 5-tap box) so that linear interpolation is close to exact.
 fn shifted_pair(h: usize, w: usize, shift: f32) -> (Vec<f32>, Vec<f32>) {
-    let mut state = 5u64;
-    let noise: Vec<f32> = (0..3 * h * w)
-        .map(|_| {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (state >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
-        })
-        .collect();
+    let mut rnd = uniform(5);
+    let noise: Vec<f32> = (0..3 * h * w).map(|_| rnd() * 2.0 - 1.0).collect();
     let tex = |c: usize, y: usize, x: f32| -> f32 {
         let at =
             |xi: i64| (-2..=2).map(|k| noise[(c * h + y) * w + (xi + k).clamp(0, w as i64 - 1) as usize]).sum::<f32>() / 5.0 * 0.3 + 0.5;
@@ -733,6 +724,10 @@ fn shifted_pair(h: usize, w: usize, shift: f32) -> (Vec<f32>, Vec<f32>) {
     (img(0.0), img(shift))
 }
 
+/// The sub-pixel step (`Options::subpixel`, on by default) on a pair whose disparity is known by
+/// construction: a smooth random texture and its copy shifted by 10.3 px; from a disparity of
+/// 10 everywhere, or of 14 (3.7 px off, inside the band), the step lands within 0.15 px of 10.3
+/// inside the image: it at least halves the 0.3 px that the nearest whole disparity is off.
 #[test]
 fn the_subpixel_step_finds_a_fractional_shift() {
     use geostereo::models::stereo::subpixel;
@@ -794,11 +789,7 @@ fn the_matching_step_ignores_gain_and_gamma_of_the_right_view() {
     use geostereo::Tensor;
     let dev = device();
     let (h, w) = (20, 64);
-    let mut state = 9u64;
-    let mut rnd = || {
-        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (state >> 40) as f32 / (1u64 << 24) as f32
-    };
+    let mut rnd = uniform(9);
     // A random texture and its copy shifted by 6 px; the grey of a pixel is the mean of its channels, so
     // the three channels are equal (a grey image) and the map applies to the grey itself.
     let tex: Vec<f32> = (0..h * (w + 8)).map(|_| 0.1 + 0.8 * rnd()).collect();

@@ -2,8 +2,8 @@
 //! into disparity, the warp on a synthetic pair with known disparity, and the gradient of a loss
 //! on N_init and I_{r->l} reaching the disparity (finite differences of the f64 references).
 mod common;
-use common::device;
 use common::reference::{eval, RefTensor};
+use common::{device, entries_run, uniform};
 use geostereo::ops::registry::{self, resolve_attrs};
 use geostereo::Tensor;
 use std::collections::BTreeMap;
@@ -141,11 +141,8 @@ fn warp_reproduces_the_left_image_where_visible() {
 fn losses_on_n_init_and_the_warp_reach_the_disparity() {
     let dev = device();
     let (c, h, w) = (3, 6, 9);
-    let mut seed = 7u64;
-    let mut rnd = || {
-        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (seed >> 40) as f64 / (1u64 << 24) as f64
-    };
+    let mut uniform7 = uniform(7);
+    let mut rnd = || uniform7() as f64;
     // A slanted disparity whose sample position u - D has its fraction in [0.2, 0.8] (the warp's
     // kinks are at integer positions): D = u - (floor(u - D0) + fraction).
     let disp: Vec<f64> = (0..h * w)
@@ -233,11 +230,7 @@ fn bad_stereo_inputs_are_errors_that_name_the_op() {
 fn sgm_aggregate_sums_the_four_paths() {
     let dev = device();
     let (k, h, w) = (5, 7, 6);
-    let mut seed = 11u64;
-    let mut rnd = || {
-        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (seed >> 40) as f32 / (1u64 << 24) as f32
-    };
+    let mut rnd = uniform(11);
     let costs: Vec<f32> = (0..2 * k * h * w).map(|_| rnd()).collect();
     let disp: Vec<f32> = (0..2 * h * w).map(|_| rnd() * 6.0).collect();
     let gout: Vec<f32> = (0..2 * k * h * w).map(|_| rnd() - 0.5).collect();
@@ -269,17 +262,20 @@ fn sgm_aggregate_sums_the_four_paths() {
 fn sgm_disparity_fused_and_composed_agree() {
     let dev = device();
     let (k, h, w) = (7, 9, 13);
-    let mut seed = 5u64;
-    let mut rnd = || {
-        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (seed >> 40) as f32 / (1u64 << 24) as f32
-    };
+    let mut rnd = uniform(5);
     let costs: Vec<f32> = (0..2 * k * h * w).map(|_| rnd()).collect();
     let disp: Vec<f32> = (0..2 * h * w).map(|_| rnd() * 9.0 - 1.0).collect();
     let d = Tensor::from_slice(&dev, &disp, &[2, 1, h, w]).unwrap();
     let c = |grad| Tensor::from_slice(&dev, &costs, &[2, k, h, w]).unwrap().requires_grad_(grad);
-    let fused = c(false).sgm_disparity(&d, 0.1, 0.7).unwrap().to_vec().unwrap();
-    let composed = c(true).sgm_disparity(&d, 0.1, 0.7).unwrap().to_vec().unwrap();
+    let run = |grad| {
+        let mut out = Vec::new();
+        let ran = entries_run(&dev, || out = c(grad).sgm_disparity(&d, 0.1, 0.7).unwrap().to_vec().unwrap());
+        (out, ran.iter().any(|e| e == "sgm_path:sgm_path_vertex"), ran.iter().any(|e| e.starts_with("subpixel_argmin:")))
+    };
+    let (fused, vertex_pass, separate) = run(false);
+    assert!(vertex_pass && !separate, "untracked: the vertex in the last pass");
+    let (composed, vertex_pass, separate) = run(true);
+    assert!(!vertex_pass && separate, "tracked: sgm_aggregate, then subpixel_argmin");
     for (i, (a, b)) in fused.iter().zip(&composed).enumerate() {
         assert!((a - b).abs() <= 1e-5, "pixel {i}: fused {a}, composed {b}");
     }

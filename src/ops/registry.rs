@@ -694,14 +694,6 @@ pub static OPS: &[OpSpec] = &[
     },
     OpSpec {
         multi: None,
-        name: "warp_costs",
-        inputs: &["left", "right", "disparity"],
-        optional: &[],
-        attrs: &[a("radius", "2")],
-        run: |x| x.t("left")?.warp_costs(x.t("right")?, x.t("disparity")?, x.count("radius")?),
-    },
-    OpSpec {
-        multi: None,
         name: "census_costs",
         inputs: &["left", "right", "disparity"],
         optional: &[],

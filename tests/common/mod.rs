@@ -11,6 +11,24 @@ pub fn device() -> Device {
     Device::new().unwrap_or_else(|e| panic!("no GPU adapter (CI installs mesa-vulkan-drivers for lavapipe): {e}"))
 }
 
+/// Kernel entry points that ran while `f` did (wall-clock profiling records every dispatch).
+pub fn entries_run(dev: &Device, f: impl FnOnce()) -> Vec<String> {
+    dev.set_profiling_wall_clock(true);
+    f();
+    let names = dev.take_profile().kernels.into_iter().map(|k| k.label).collect();
+    dev.set_profiling_wall_clock(false);
+    names
+}
+
+/// A seeded stream of values in [0, 1) on a 2^-24 grid (an LCG: test inputs without a rand crate).
+pub fn uniform(seed: u64) -> impl FnMut() -> f32 {
+    let mut state = seed;
+    move || {
+        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (state >> 40) as f32 / (1u64 << 24) as f32
+    }
+}
+
 pub struct Fixture {
     pub name: String,
     pub op: String,

@@ -1,6 +1,5 @@
 //! The couplings from the stereo branch to the normal branch (shaders/coupling.wgsl), both
-//! differentiable w.r.t. the disparity: D2N (disparity to normals) and the right-to-left warp;
-//! and the sub-pixel step's matching costs, a warp of the grey views at D + o.
+//! differentiable w.r.t. the disparity: D2N (disparity to normals) and the right-to-left warp.
 use super::{if_grad, Launch, Params};
 use crate::error::{arg_err, shape_err, Result};
 use crate::gpu::entries;
@@ -24,44 +23,7 @@ fn warp_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<V
     Ok(vec![gi, gd])
 }
 
-fn warp_costs_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
-    // ins: right, disparity, left (the forward's binding order).
-    let all = vec![ins[0].clone(), ins[1].clone(), ins[2].clone(), g.clone()];
-    let [b, _, h, _] = dims4("warp_costs", "right", &ins[0])?;
-    let shape = ins[0].shape().to_vec();
-    let n = ins[0].numel();
-    let gr = if_grad(&ins[0], || k.sibling(entries::coupling::WARP_COSTS_BACKWARD_RIGHT, b * h).record(all.clone(), shape.clone()))?;
-    let gd = if_grad(&ins[1], || k.sibling(entries::coupling::WARP_COSTS_BACKWARD_DISPARITY, n).record(all.clone(), shape.clone()))?;
-    let gl = if_grad(&ins[2], || k.sibling(entries::coupling::WARP_COSTS_BACKWARD_LEFT, n).record(all.clone(), shape.clone()))?;
-    Ok(vec![gr, gd, gl])
-}
-
 impl Tensor {
-    /// The matching costs of the sub-pixel step: for the left grey view (self, (B, 1, H, W)), the
-    /// right one and the left disparity (both (B, 1, H, W)), output (B, 2 radius + 1, H, W) with
-    /// channel o + radius = |left(u, v) - right(u - D(u, v) - o, v)| for the whole offsets
-    /// |o| <= radius (the right view linear along the row, as `warp_right_to_left`), and 1 where
-    /// the sample leaves the view (0 <= u - D - o <= W - 1 fails). Gradients to all three.
-    pub fn warp_costs(&self, right: &Tensor, disparity: &Tensor, radius: usize) -> Result<Tensor> {
-        let op = "warp_costs";
-        let [b, one, h, w] = dims4(op, "left", self)?;
-        if one != 1 {
-            return shape_err(op, format!("left must be one grey channel (B, 1, H, W), got {:?}", self.shape()));
-        }
-        for (name, t) in [("right", right), ("disparity", disparity)] {
-            if t.shape() != self.shape() {
-                return shape_err(op, format!("{name} must have left's shape {:?}, got {:?}", self.shape(), t.shape()));
-            }
-        }
-        if radius > 32 {
-            return arg_err(op, format!("radius {radius} is over 32"));
-        }
-        let p = Params { b: b as u32, c: 1, h: h as u32, w: w as u32, r: radius as u32, ..Default::default() };
-        Launch::new(op, entries::coupling::WARP_COSTS_FORWARD, p, b * h * w)
-            .with_backward(warp_costs_backward)
-            .record(vec![right.clone(), disparity.clone(), self.clone()], vec![b, 2 * radius + 1, h, w])
-    }
-
     /// Disparity to normals (paper eq. 4-6): D_bar = clip(D / max_disp, eps, 1), Z = -log D_bar,
     /// Z smoothed by a kernel_size x kernel_size box with replicated borders, P = Z (x, y, 1) on
     /// x = 2u / (W - 1) - 1, y = 2v / (H - 1) - 1, central differences (one-sided at the borders),

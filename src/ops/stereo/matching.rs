@@ -69,10 +69,15 @@ fn sgm_accumulate_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -
     Ok(vec![gc, None, sum.requires_grad().then(|| g.clone())])
 }
 
-/// sum + sgm_path(costs, direction) in one pass.
-fn accumulate(costs: &Tensor, disparity: &Tensor, direction: u32, p1: f32, p2: f32, sum: Tensor) -> Result<Tensor> {
-    let launch = Launch { entry: entries::matching::SGM_PATH_ACCUMULATE, ..path_launch(costs, disparity, direction, p1, p2)? };
-    launch.with_backward(sgm_accumulate_backward).record(vec![costs.clone(), disparity.clone(), sum], costs.shape().to_vec())
+/// The sum of the path costs of directions 0 .. n: the first pass writes its path, each later one
+/// adds its own to the sum (no separate additions).
+fn sum_paths(costs: &Tensor, disparity: &Tensor, n: u32, p1: f32, p2: f32) -> Result<Tensor> {
+    let mut sum = costs.sgm_path(disparity, 0, p1, p2)?;
+    for direction in 1..n {
+        let launch = Launch { entry: entries::matching::SGM_PATH_ACCUMULATE, ..path_launch(costs, disparity, direction, p1, p2)? };
+        sum = launch.with_backward(sgm_accumulate_backward).record(vec![costs.clone(), disparity.clone(), sum], costs.shape().to_vec())?;
+    }
+    Ok(sum)
 }
 
 impl Tensor {
@@ -141,10 +146,7 @@ impl Tensor {
         if self.device().grad_enabled() && self.requires_grad() {
             return disparity.clamp(Some(0.0), None)?.round()?.add(&self.sgm_aggregate(disparity, p1, p2)?.subpixel_argmin()?);
         }
-        let mut sum = self.sgm_path(disparity, 0, p1, p2)?;
-        for direction in 1..3 {
-            sum = accumulate(self, disparity, direction, p1, p2, sum)?;
-        }
+        let sum = sum_paths(self, disparity, 3, p1, p2)?;
         let launch = Launch { entry: entries::matching::SGM_PATH_VERTEX, ..path_launch(self, disparity, 3, p1, p2)? };
         launch.record(vec![self.clone(), disparity.clone(), sum], disparity.shape().to_vec())
     }
@@ -153,10 +155,6 @@ impl Tensor {
     /// directions: the sum of their `sgm_path`s, each direction adding its path costs to the sum
     /// of the ones before in its own pass (no separate additions).
     pub fn sgm_aggregate(&self, disparity: &Tensor, p1: f32, p2: f32) -> Result<Tensor> {
-        let mut sum = self.sgm_path(disparity, 0, p1, p2)?;
-        for direction in 1..4 {
-            sum = accumulate(self, disparity, direction, p1, p2, sum)?;
-        }
-        Ok(sum)
+        sum_paths(self, disparity, 4, p1, p2)
     }
 }

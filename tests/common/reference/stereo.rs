@@ -227,28 +227,6 @@ pub(super) fn warp(img: &RefTensor, disp: &RefTensor) -> RefTensor {
     RefTensor::new(vec![b, c, h, w], out)
 }
 
-/// The sub-pixel step's costs from their definition: |left - warp(right, D + o)| where the
-/// sample is inside the view, else 1, for each whole offset |o| <= radius.
-pub(super) fn warp_costs(l: &RefTensor, r: &RefTensor, disp: &RefTensor, a: &Attrs) -> Result<RefTensor> {
-    let [b, _, h, w] = d4(l);
-    let radius = a.i("radius")?;
-    let n = (2 * radius + 1) as usize;
-    let mut out = vec![0.0; b * n * h * w];
-    for (k, o) in (-radius..=radius).enumerate() {
-        let shifted = RefTensor::new(disp.shape.clone(), disp.data.iter().map(|d| d + o as f64).collect());
-        let warped = warp(r, &shifted);
-        for bb in 0..b {
-            for i in 0..h * w {
-                let x = (i % w) as f64 - shifted.data[bb * h * w + i];
-                let inside = x >= 0.0 && x <= (w - 1) as f64;
-                let j = bb * h * w + i;
-                out[(bb * n + k) * h * w + i] = if inside { (l.data[j] - warped.data[j]).abs() } else { 1.0 };
-            }
-        }
-    }
-    Ok(RefTensor::new(vec![b, n, h, w], out))
-}
-
 /// The left-right consistency fill, written from its definition rather than the kernel's scan:
 /// flag every pixel, then give each flagged pixel the smaller of its nearest unflagged
 /// neighbours' disparities in the row (one of them at a row's end; its own where the row has none).
