@@ -412,21 +412,25 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         inputs: vec![scaled(rand(dev, &[1, 1, fh, fw], 95, false), 40.0, 20.0), scaled(rand(dev, &[1, 1, fh, fw], 96, false), 2.0, 20.0)],
         run: Box::new(|x| Ok(vec![x[0].lr_consistency_fill(&x[1], 1.0)?])),
     });
-    // predict's matching step on a full-size pair: the census of both grey views (48 comparisons a
-    // pixel each), the band's 11 Hamming distances, SGM's four paths (about 8 operations per
-    // candidate and path; each pass reads the costs and the running sum and writes the sum), the
-    // vertex and the separable median (45 compare-exchanges a pixel each).
+    // predict's matching step on a full-size pair. Fine level: the census of both grey views (48
+    // comparisons a pixel each), the band's 11 Hamming distances, SGM's four paths (about 8
+    // operations per candidate and path; each pass reads the costs and the running sum and writes
+    // the sum), the vertex and the separable median (45 compare-exchanges a pixel each). Coarse
+    // level at a quarter of the pixels: 24-bit census, 33 distances, the prior (5 operations a
+    // candidate, one read and write of the costs), four paths over 33 candidates, a 5-tap median.
+    let coarse_flops = (2 * 24 + 33 * 4 + 33 * 5 + 4 * 33 * 8 + 2 * 20) * fh * fw / 4;
+    let coarse_bytes = 4 * (6 + 33 + 2 * 33 + 4 * 67 + 4) * fh * fw / 4;
     v.push(Case {
         name: "subpixel_refine",
-        shape: format!("(1,3,{fh},{fw}) band=5 census=7 paths=4"),
-        flops: ((2 * 48 + 11 * 4 + 4 * 11 * 8 + 8 + 2 * 90) * fh * fw) as f64,
-        bytes: 4.0 * ((6 + 4 + 16 + 4 * 34 + 12 + 4) * fh * fw) as f64,
+        shape: format!("(1,3,{fh},{fw}) coarse=1/2 band=5 census=7 paths=4"),
+        flops: ((2 * 48 + 11 * 4 + 4 * 11 * 8 + 8 + 2 * 90) * fh * fw + coarse_flops) as f64,
+        bytes: (4 * (6 + 4 + 16 + 4 * 34 + 12 + 4) * fh * fw + coarse_bytes) as f64,
         inputs: vec![
             rand(dev, &[1, 3, fh, fw], 97, false),
             rand(dev, &[1, 3, fh, fw], 98, false),
             scaled(rand(dev, &[1, 1, fh, fw], 99, false), 40.0, 20.0),
         ],
-        run: Box::new(|x| Ok(vec![geostereo::models::stereo::subpixel::refine(&x[0], &x[1], &x[2])?])),
+        run: Box::new(|x| Ok(vec![geostereo::models::stereo::subpixel::refine(&x[0], &x[1], &x[2], 64.0)?])),
     });
     v.push(Case {
         name: "d2n_bwd",

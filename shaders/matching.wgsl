@@ -305,3 +305,42 @@ fn sgm_path_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num
         next_base = base;
     }
 }
+
+// disparity_prior: whole-range costs C (B, K, H, W) (b1), candidate k at disparity k, plus a
+// truncated L1 prior towards a disparity D (B, 1, H, W) (b2): out (b3) = C + p.f0 min(|k - D| /
+// p.f1, 1). One invocation per pixel writes its K costs (D read once).
+@compute @workgroup_size(64)
+fn disparity_prior_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let q = e % hw;
+    let bb = e / hw;
+    let d = b2[e];
+    for (var k = 0u; k < p.d; k++) {
+        let i = (bb * p.d + k) * hw + q;
+        b3[i] = b1[i] + p.f0 * min(abs(f32(k) - d) / p.f1, 1.0);
+    }
+}
+
+// The prior's gradient for D: b1 = D, b2 = the output's gradient (B, K, H, W), b3 = D's gradient
+// (B, 1, H, W) = -p.f0 / p.f1 sum_k g(k) sign(k - D) over the candidates where |k - D| / p.f1 <= 1
+// (a clamp passes the gradient at its bound, as PyTorch's). One invocation per pixel. (The costs'
+// gradient is the output's: no kernel.)
+@compute @workgroup_size(64)
+fn disparity_prior_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let q = e % hw;
+    let bb = e / hw;
+    let d = b1[e];
+    var acc = 0.0;
+    for (var k = 0u; k < p.d; k++) {
+        let diff = f32(k) - d;
+        if (abs(diff) / p.f1 <= 1.0) {
+            acc += b2[(bb * p.d + k) * hw + q] * sign(diff);
+        }
+    }
+    b3[e] = -p.f0 / p.f1 * acc;
+}

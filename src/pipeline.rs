@@ -256,7 +256,7 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
             d = dev.scope("lr check", || d.lr_consistency_fill(&right_view, max_diff))?;
         }
         if plan.subpixel {
-            d = dev.scope("sub-pixel step", || crate::models::stereo::subpixel::refine(l, r, &d))?;
+            d = dev.scope("sub-pixel step", || crate::models::stereo::subpixel::refine(l, r, &d, max_disp))?;
         }
         let Some((b, np)) = m.normal.as_ref().filter(|_| plan.normals) else {
             let n_init = dev.scope("D2N", || geometry(r, &d, max_disp))?.0;

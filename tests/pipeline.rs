@@ -724,10 +724,13 @@ fn shifted_pair(h: usize, w: usize, shift: f32) -> (Vec<f32>, Vec<f32>) {
     (img(0.0), img(shift))
 }
 
-/// The sub-pixel step (`Options::subpixel`, on by default) on a pair whose disparity is known by
-/// construction: a smooth random texture and its copy shifted by 10.3 px; from a disparity of
-/// 10 everywhere, or of 14 (3.7 px off, inside the band), the step lands within 0.15 px of 10.3
-/// inside the image: it at least halves the 0.3 px that the nearest whole disparity is off.
+/// The matching step (`Options::subpixel`, on by default) on a pair whose disparity is known by
+/// construction: a smooth random texture and its copy shifted by 10.3 px; from a network
+/// disparity of 10 everywhere, of 14 (3.7 px off, inside the band) and of 30 (19.7 px off: only
+/// the coarse level's search over the whole range reaches it), the step lands within 0.15 px of
+/// 10.3 inside the image: it at least halves the 0.3 px that the nearest whole disparity is off.
+/// (Inside: from column 40, where even the start of 30 matches inside the right view; nearer the
+/// border the band stays around the network's disparity, `subpixel::BORDER`.)
 #[test]
 fn the_subpixel_step_finds_a_fractional_shift() {
     use geostereo::models::stereo::subpixel;
@@ -737,20 +740,45 @@ fn the_subpixel_step_finds_a_fractional_shift() {
     let (l, r) = shifted_pair(h, w, shift);
     let t = |d: &[f32], c| Tensor::from_slice(&dev, d, &[1, c, h, w]).unwrap();
     let start = vec![10.0; h * w];
-    for from in [10.0f32, 14.0] {
-        let got = subpixel::refine(&t(&l, 3), &t(&r, 3), &t(&vec![from; h * w], 1)).unwrap().to_vec().unwrap();
+    for from in [10.0f32, 14.0, 30.0] {
+        let got = subpixel::refine(&t(&l, 3), &t(&r, 3), &t(&vec![from; h * w], 1), 64.0).unwrap().to_vec().unwrap();
         let inner: Vec<f32> =
-            (0..h * w).filter(|i| (16..w - 8).contains(&(i % w)) && (4..h - 4).contains(&(i / w))).map(|i| got[i]).collect();
+            (0..h * w).filter(|i| (40..w - 8).contains(&(i % w)) && (4..h - 4).contains(&(i / w))).map(|i| got[i]).collect();
         let err = inner.iter().map(|d| (d - shift).abs()).sum::<f32>() / inner.len() as f32;
         assert!(err < 0.15, "the step left a mean error of {err} px from {shift} (it started at {from})");
     }
-    // Outside the band (the start 6.7 px off) it moves by at most BAND + 1/2.
-    let far = subpixel::refine(&t(&l, 3), &t(&r, 3), &t(&vec![17.0; h * w], 1)).unwrap().to_vec().unwrap();
-    assert!(far.iter().all(|d| (d - 17.0).abs() <= subpixel::BAND as f32 + 0.5 + 1e-4), "moved too far");
+    let e = subpixel::refine(&t(&l, 3), &t(&r, 3), &t(&start, 1), 0.0);
+    assert!(matches!(&e, Err(geostereo::Error::Argument { msg, .. }) if msg.contains("max_disp must be > 0")), "{:?}", e.err());
     let e = t(&start, 1).median_blur([2, 3]);
     assert!(matches!(&e, Err(geostereo::Error::Argument { msg, .. }) if msg.contains("kernel_size must be odd")), "{:?}", e.err());
     let e = t(&start, 1).median_blur([17, 15]);
     assert!(matches!(&e, Err(geostereo::Error::Argument { msg, .. }) if msg.contains("at most 225")), "{:?}", e.err());
+}
+
+/// Where the images alone do not decide, the network does: on a texture that repeats every 16
+/// px, shifted by 6 px, the disparities 6, 22 and 38 match equally well; the coarse level's prior
+/// picks the one nearest the network's disparity (7, 21 or 37 everywhere), and the band keeps it.
+#[test]
+fn the_matching_step_takes_the_network_s_side_where_matches_repeat() {
+    use geostereo::models::stereo::subpixel;
+    use geostereo::Tensor;
+    let dev = device();
+    let (h, w, period) = (24, 128, 16);
+    let mut rnd = uniform(13);
+    let tile: Vec<f32> = (0..h * period).map(|_| 0.1 + 0.8 * rnd()).collect();
+    let img = |off: usize| -> Vec<f32> {
+        let plane: Vec<f32> = (0..h * w).map(|i| tile[(i / w) * period + (i % w + off) % period]).collect();
+        plane.iter().chain(&plane).chain(&plane).copied().collect()
+    };
+    let (l, r) = (img(0), img(6));
+    let t = |d: &[f32], c| Tensor::from_slice(&dev, d, &[1, c, h, w]).unwrap();
+    for (from, want) in [(7.0f32, 6.0f32), (21.0, 22.0), (37.0, 38.0)] {
+        let got = subpixel::refine(&t(&l, 3), &t(&r, 3), &t(&vec![from; h * w], 1), 64.0).unwrap().to_vec().unwrap();
+        let inner: Vec<f32> =
+            (0..h * w).filter(|i| (44..w - 8).contains(&(i % w)) && (4..h - 4).contains(&(i / w))).map(|i| got[i]).collect();
+        let err = inner.iter().map(|d| (d - want).abs()).sum::<f32>() / inner.len() as f32;
+        assert!(err < 0.25, "from {from}: mean error {err} px from the repeat at {want}");
+    }
 }
 
 /// A pair taller than its strips (what a device's binding limit forces on full-size pairs)
@@ -767,7 +795,7 @@ fn the_matching_step_runs_in_strips_where_the_pair_is_taller_than_they_are() {
     let t = |d: &[f32], c| Tensor::from_slice(&dev, d, &[1, c, h, w]).unwrap();
     let start = t(&vec![10.0; h * w], 1);
     let max_rows = 2 * subpixel::STRIP_OVERLAP + 20;
-    let strips = subpixel::refine_in_strips(&t(&l, 3), &t(&r, 3), &start, max_rows).unwrap();
+    let strips = subpixel::refine_in_strips(&t(&l, 3), &t(&r, 3), &start, 64.0, max_rows).unwrap();
     assert_eq!(strips.shape(), &[1, 1, h, w]);
     let strips = strips.to_vec().unwrap();
     for y in (0..h).step_by(10) {
@@ -775,7 +803,7 @@ fn the_matching_step_runs_in_strips_where_the_pair_is_taller_than_they_are() {
         let err = row.iter().map(|d| (d - shift).abs()).sum::<f32>() / row.len() as f32;
         assert!(err < 0.15, "row {y}: mean error {err} px from {shift}");
     }
-    let whole = subpixel::refine(&t(&l, 3), &t(&r, 3), &start).unwrap().to_vec().unwrap();
+    let whole = subpixel::refine(&t(&l, 3), &t(&r, 3), &start, 64.0).unwrap().to_vec().unwrap();
     let close = strips.iter().zip(&whole).filter(|(a, b)| (*a - *b).abs() <= 0.05).count();
     assert!(close as f32 > 0.95 * (h * w) as f32, "only {close} of {} pixels as the one-pass step", h * w);
 }
@@ -802,8 +830,8 @@ fn the_matching_step_ignores_gain_and_gamma_of_the_right_view() {
     let r_other = img(6, &|v| 0.05 + 0.6 * v.powf(2.2));
     let t = |d: &[f32], c| Tensor::from_slice(&dev, d, &[1, c, h, w]).unwrap();
     let start = t(&vec![7.4; h * w], 1);
-    let same = subpixel::refine(&t(&l, 3), &t(&r, 3), &start).unwrap().to_vec().unwrap();
-    let other = subpixel::refine(&t(&l, 3), &t(&r_other, 3), &start).unwrap().to_vec().unwrap();
+    let same = subpixel::refine(&t(&l, 3), &t(&r, 3), &start, 64.0).unwrap().to_vec().unwrap();
+    let other = subpixel::refine(&t(&l, 3), &t(&r_other, 3), &start, 64.0).unwrap().to_vec().unwrap();
     assert_eq!(same, other, "the disparity changed with the right view's gain and gamma");
     let inner: Vec<f32> = (0..h * w).filter(|i| (12..w - 4).contains(&(i % w))).map(|i| same[i]).collect();
     let err = inner.iter().map(|d| (d - 6.0).abs()).sum::<f32>() / inner.len() as f32;
@@ -825,7 +853,7 @@ fn predict_applies_the_subpixel_step_after_the_stereo_branch() {
     let (before, after) =
         (model.predict(&l, &r, &raw).unwrap(), model.predict(&l, &r, &Options { subpixel: true, ..raw.clone() }).unwrap());
     let t = |d: &[f32], c| Tensor::from_slice(&dev, d, &[1, c, h, w]).unwrap();
-    let want = geostereo::models::stereo::subpixel::refine(&t(&p.left, 3), &t(&p.right, 3), &t(&before.disparity.data, 1))
+    let want = geostereo::models::stereo::subpixel::refine(&t(&p.left, 3), &t(&p.right, 3), &t(&before.disparity.data, 1), before.max_disp)
         .unwrap()
         .to_vec()
         .unwrap();

@@ -209,7 +209,8 @@ impl PyGeoStereo {
     /// points (N, 3) and colors (N, 3) uint8 (None without intrinsics), from_normal_branch,
     /// max_disp and the stage timings (seconds). lr_check: the left-right consistency check's
     /// largest difference in pixels (the CLI's --lr-check; None: off). subpixel: the matching
-    /// step on the disparity (census and SGM within 5 px of it; False: the CLI's --no-subpixel).
+    /// step on the disparity (census and SGM over the whole range at half size with the network's
+    /// disparity as a prior, then within 5 px of that; False: the CLI's --no-subpixel).
     #[pyo3(signature = (left, right, intrinsics=None, *, stereo_only=false, normal_steps=None, normal_seed=None, normal_downscale=None, max_disp=None, lr_check=None, subpixel=true, z_far=f32::INFINITY))]
     #[allow(clippy::too_many_arguments)]
     fn predict<'py>(

@@ -90,8 +90,9 @@ struct ModelOpts {
     /// smaller of the consistent disparities beside them in their row (twice the stereo time).
     #[arg(long, value_name = "PX", num_args = 0..=1, default_missing_value = "3", value_parser = non_negative)]
     lr_check: Option<f32>,
-    /// The stereo branch's disparity as it comes, without the matching step (census costs within
-    /// 5 px of it, SGM's aggregation along four scanlines, the vertex of an equiangular fit, a median).
+    /// The stereo branch's disparity as it comes, without the matching step (census costs and SGM
+    /// over the whole range at half size with the branch's disparity as a prior, then within 5 px
+    /// of that at full size, the vertex of an equiangular fit, a median).
     #[arg(long)]
     no_subpixel: bool,
 }

@@ -710,6 +710,14 @@ pub static OPS: &[OpSpec] = &[
     },
     OpSpec {
         multi: None,
+        name: "disparity_prior",
+        inputs: &["costs", "disparity"],
+        optional: &[],
+        attrs: &[req("weight"), req("truncation")],
+        run: |x| x.t("costs")?.disparity_prior(x.t("disparity")?, x.f("weight")?, x.f("truncation")?),
+    },
+    OpSpec {
+        multi: None,
         name: "median_blur",
         inputs: &["input"],
         optional: &[],

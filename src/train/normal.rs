@@ -69,9 +69,9 @@ impl NormalStage {
 }
 
 /// The disparity the normal branch takes: D_final, after the sub-pixel step where `c.subpixel`.
-fn stepped(c: &TrainConfig, left: &Tensor, right: &Tensor, d: Tensor) -> Result<Tensor> {
+fn stepped(c: &TrainConfig, left: &Tensor, right: &Tensor, d: Tensor, max_disp: f32) -> Result<Tensor> {
     if c.subpixel {
-        crate::models::stereo::subpixel::refine(left, right, &d)
+        crate::models::stereo::subpixel::refine(left, right, &d, max_disp)
     } else {
         Ok(d)
     }
@@ -107,9 +107,9 @@ impl Trainer for NormalStage {
                 let (d, l_disp) = if joint {
                     let out = self.stereo().forward(&sp, &l, &r)?;
                     let ld = out.loss(&gt, c.lambda_init, c.gamma)?;
-                    (stepped(c, &l, &r, out.d_final)?, Some(ld))
+                    (stepped(c, &l, &r, out.d_final, self.max_disp())?, Some(ld))
                 } else {
-                    (dev.no_grad(|| stepped(c, &l, &r, self.stereo().forward(&sp.frozen(), &l, &r)?.d_final))?, None)
+                    (dev.no_grad(|| stepped(c, &l, &r, self.stereo().forward(&sp.frozen(), &l, &r)?.d_final, self.max_disp()))?, None)
                 };
                 // The normal branch's view of the scene (`normal_downscale`), as predict's.
                 let k = c.normal_downscale;
@@ -167,7 +167,7 @@ impl Trainer for NormalStage {
                 continue;
             }
             let (pred, n_init, d) = dev.no_grad(|| -> Result<(Tensor, Tensor, Tensor)> {
-                let d = stepped(c, &l, &r, self.stereo().forward(&sp, &l, &r)?.d_final)?;
+                let d = stepped(c, &l, &r, self.stereo().forward(&sp, &l, &r)?.d_final, self.max_disp())?;
                 let (pred, n_init) = match c.normal_downscale {
                     1 => self.branch.predict(&np, [&l, &r, &d], self.max_disp(), self.sampling(c, k))?,
                     n => {

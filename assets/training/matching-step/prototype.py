@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""The matching step's prototype (numpy + scipy): census costs over a band of whole disparities
-around the stereo branch's, SGM's path aggregation of the band, the equiangular vertex and the
-separable median, against the engine's step, on generated scenes held out from training.
+"""The matching step's prototype (numpy + scipy), against the engine's step, on generated scenes
+held out from training. Two levels: the coarse one searches the whole range at half size with the
+stereo branch's disparity as a truncated prior; the fine one takes census costs over a band of
+whole disparities around the coarse result, SGM's path aggregation of the band, the equiangular
+vertex and the separable median.
 
-    python3 assets/training/matching-step/prototype.py [--bin target/release/geostereo] [--kinds scenes,hard,floor,dense]
+    python3 assets/training/matching-step/prototype.py [--bin target/release/geostereo] [--kinds scenes,hard,floor,dense] [--variants two-level|band]
 
 Renders 6 scenes of each kind at seed 770001 (`geostereo synth`), predicts each with
 `--stereo-only --no-subpixel` (the branch's raw disparity) and with `--stereo-only` (the engine's
@@ -102,7 +104,34 @@ def median(d, n=11):
     return median_filter(median_filter(d, size=(1, n), mode="nearest"), size=(n, 1), mode="nearest")
 
 
-def refine(il, ir, d, radius=5, r=3, p1=0.04, p2=0.8, cost="census", parabola=False, n=11):
+def box(img, f):
+    """f x f box filter of replicated borders up to a multiple of f."""
+    h, w = img.shape
+    img = np.pad(img, ((0, -h % f), (0, -w % f)), mode="edge")
+    return img.reshape(img.shape[0] // f, f, img.shape[1] // f, f).mean((1, 3))
+
+
+def coarse(il, ir, d, max_disp=64, f=2, lam=0.3, tau=4.0, p1=0.04, p2=0.8, cr=2, cn=5, border=4.0):
+    """The coarse level: every whole disparity at 1/f size (candidates 0 ..= 2 half), plus the
+    network's disparity as a prior lam * min(|k - D / f| / tau, 1); SGM, vertex, separable
+    median, back at full size. Where the network's match is within `border` px of the right
+    view's left edge, its disparity stays."""
+    h, w = il.shape
+    half = int(np.ceil(max_disp / (2 * f)))
+    sl, sr, sd = box(il, f), box(ir, f), box(d, f) / f
+    middle = np.full(sl.shape, half)
+    c = band_costs(census(sl, cr), census(sr, cr), middle, half)
+    c = c + lam * np.minimum(np.abs(np.arange(2 * half + 1)[:, None, None] - sd[None]) / tau, 1.0)
+    out = middle + vertex(sgm(c, middle, p1, p2))
+    out = median(out, cn) if cn else out
+    up = np.repeat(np.repeat(out, f, 0), f, 1)[:h, :w] * f
+    inside = np.clip(np.arange(w)[None, :] - d - border, 0, 1)
+    return d + (up - d) * inside
+
+
+def refine(il, ir, d, radius=5, r=3, p1=0.04, p2=0.8, cost="census", parabola=False, n=11, levels=2, **coarse_args):
+    if levels == 2:
+        d = coarse(il, ir, d, **coarse_args)
     base = np.round(np.maximum(d, 0)).astype(int)
     c = band_costs(census(il, r), census(ir, r), base, radius) if cost == "census" else sad_costs(il, ir, base, radius)
     out = base + vertex(sgm(c, base, p1, p2), parabola)
@@ -110,14 +139,25 @@ def refine(il, ir, d, radius=5, r=3, p1=0.04, p2=0.8, cost="census", parabola=Fa
 
 
 VARIANTS = {
-    "census 7x7, band 5, P1 0.04, P2 0.8 (chosen)": lambda s: refine(s["l"], s["r"], s["raw"]),
-    "P1 0.02, P2 0.4": lambda s: refine(s["l"], s["r"], s["raw"], p1=0.02, p2=0.4),
-    "P1 0.08, P2 1.6": lambda s: refine(s["l"], s["r"], s["raw"], p1=0.08, p2=1.6),
-    "band 4": lambda s: refine(s["l"], s["r"], s["raw"], radius=4),
-    "census 5x5": lambda s: refine(s["l"], s["r"], s["raw"], r=2),
-    "parabola": lambda s: refine(s["l"], s["r"], s["raw"], parabola=True),
-    "no median": lambda s: refine(s["l"], s["r"], s["raw"], n=0),
-    "SAD 7x7 instead of census, P1 0.01, P2 0.2": lambda s: refine(s["l"], s["r"], s["raw"], cost="sad", p1=0.01, p2=0.2),
+    "the band alone (session 21's step)": lambda s: refine(s["l"], s["r"], s["raw"], levels=1),
+    "coarse level: prior 0.3, truncated at 4 (chosen)": lambda s: refine(s["l"], s["r"], s["raw"]),
+    "coarse level: no prior": lambda s: refine(s["l"], s["r"], s["raw"], lam=0.0, tau=2.0),
+    "coarse level: prior 0.1, truncated at 2": lambda s: refine(s["l"], s["r"], s["raw"], lam=0.1, tau=2.0),
+    "coarse level: prior 0.2, truncated at 2": lambda s: refine(s["l"], s["r"], s["raw"], lam=0.2, tau=2.0),
+    "coarse level: prior 0.3, truncated at 2": lambda s: refine(s["l"], s["r"], s["raw"], lam=0.3, tau=2.0),
+    "coarse level: prior 0.5, truncated at 2": lambda s: refine(s["l"], s["r"], s["raw"], lam=0.5, tau=2.0),
+    "coarse level at a quarter (census 3x3, median 3)": lambda s: refine(s["l"], s["r"], s["raw"], f=4, cr=1, cn=3),
+    "coarse level, then band 3": lambda s: refine(s["l"], s["r"], s["raw"], radius=3),
+}
+BAND_VARIANTS = {
+    "census 7x7, band 5, P1 0.04, P2 0.8": lambda s: refine(s["l"], s["r"], s["raw"], levels=1),
+    "P1 0.02, P2 0.4": lambda s: refine(s["l"], s["r"], s["raw"], p1=0.02, p2=0.4, levels=1),
+    "P1 0.08, P2 1.6": lambda s: refine(s["l"], s["r"], s["raw"], p1=0.08, p2=1.6, levels=1),
+    "band 4": lambda s: refine(s["l"], s["r"], s["raw"], radius=4, levels=1),
+    "census 5x5": lambda s: refine(s["l"], s["r"], s["raw"], r=2, levels=1),
+    "parabola": lambda s: refine(s["l"], s["r"], s["raw"], parabola=True, levels=1),
+    "no median": lambda s: refine(s["l"], s["r"], s["raw"], n=0, levels=1),
+    "SAD 7x7 instead of census, P1 0.01, P2 0.2": lambda s: refine(s["l"], s["r"], s["raw"], cost="sad", p1=0.01, p2=0.2, levels=1),
 }
 
 
@@ -131,6 +171,8 @@ def main():
     ap.add_argument("--bin", default="target/release/geostereo")
     ap.add_argument("--kinds", default="scenes,hard,floor,dense")
     ap.add_argument("--work", default="/tmp/matching-step")
+    ap.add_argument("--variants", default="two-level", choices=["two-level", "band"],
+                    help="the coarse level's variants, or session 21's variants of the band alone")
     a = ap.parse_args()
     env = dict(os.environ, GEOSTEREO_PROGRESS="off")
     for kind in a.kinds.split(","):
@@ -147,7 +189,7 @@ def main():
             gt = pfm(folder + "disp0.pfm")
             m = nonoccluded(folder, gt)
             preds = {"raw (the branch's disparity)": s["raw"], "engine's step": pfm(folder + "engine/disparity.pfm")}
-            preds.update({k: f(s) for k, f in VARIANTS.items()})
+            preds.update({k: f(s) for k, f in (VARIANTS if a.variants == "two-level" else BAND_VARIANTS).items()})
             for k, p in preds.items():
                 e = np.abs(p - gt)[m]
                 rows.setdefault(k, []).append((e.mean(), 100 * ((e > 3) & (e > 0.05 * gt[m])).mean()))

@@ -30,6 +30,15 @@ fn sgm_path_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Re
     Ok(vec![gc, None])
 }
 
+/// The costs' gradient is the output's; the disparity's comes from its own kernel.
+fn disparity_prior_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    let (costs, disp) = (&ins[0], &ins[1]);
+    let gd = if_grad(disp, || {
+        k.sibling(entries::matching::DISPARITY_PRIOR_BACKWARD, disp.numel()).record(vec![disp.clone(), g.clone()], disp.shape().to_vec())
+    })?;
+    Ok(vec![costs.requires_grad().then(|| g.clone()), gd])
+}
+
 /// The band's disparity (B, 1, H, W) of costs (B, K, H, W) with K odd, at most MAX_BAND.
 fn band_dims(op: &str, costs: &Tensor, disparity: &Tensor) -> Result<[usize; 4]> {
     let [b, k, h, w] = dims4(op, "costs", costs)?;
@@ -120,6 +129,26 @@ impl Tensor {
         Launch::new(op, entries::matching::CENSUS_COSTS_FORWARD, p, b * h * w)
             .with_backward(census_costs_backward)
             .record(vec![words(self)?, words(right)?, disparity.clone()], vec![b, 2 * radius + 1, h, w])
+    }
+
+    /// Whole-range matching costs (self, (B, K, H, W): candidate k is the disparity k) plus a
+    /// truncated L1 prior towards `disparity` (B, 1, H, W):
+    /// C + weight * min(|k - D| / truncation, 1). A soft preference for another estimate's
+    /// disparity that strong matching evidence (a cost lower by more than `weight`) overrides.
+    /// The gradient reaches both inputs.
+    pub fn disparity_prior(&self, disparity: &Tensor, weight: f32, truncation: f32) -> Result<Tensor> {
+        let op = "disparity_prior";
+        let [b, k, h, w] = dims4(op, "costs", self)?;
+        if disparity.shape() != [b, 1, h, w] {
+            return shape_err(op, format!("disparity must be (B, 1, H, W) = {:?}, got {:?}", [b, 1, h, w], disparity.shape()));
+        }
+        if !(weight.is_finite() && truncation.is_finite() && truncation > 0.0) {
+            return arg_err(op, format!("weight must be finite and truncation finite and > 0, got {weight} and {truncation}"));
+        }
+        let p = Params { b: b as u32, d: k as u32, h: h as u32, w: w as u32, f0: weight, f1: truncation, ..Default::default() };
+        Launch::new(op, entries::matching::DISPARITY_PRIOR_FORWARD, p, b * h * w)
+            .with_backward(disparity_prior_backward)
+            .record(vec![self.clone(), disparity.clone()], self.shape().to_vec())
     }
 
     /// SGM's path costs of band costs (self, (B, K, H, W), K odd <= 33, the bands of `disparity`

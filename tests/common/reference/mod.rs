@@ -1044,6 +1044,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         "median_blur" => stereo::median_blur(input()?, a.pair("kernel_size")?),
         "census_costs" => stereo::census_costs(t("left")?, t("right")?, t("disparity")?, a)?,
         "sgm_path" => stereo::sgm_path(t("costs")?, t("disparity")?, a)?,
+        "disparity_prior" => stereo::disparity_prior(t("costs")?, t("disparity")?, a)?,
         "conv_gru" => stereo::conv_gru(t("h")?, t("z")?, t("q")?),
         "context_upsample" => stereo::context_upsample(t("disparity")?, t("mask")?),
         "d2n" => stereo::d2n(t("disparity")?, a)?,
