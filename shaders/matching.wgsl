@@ -153,41 +153,44 @@ fn sgm_choice(prev: ptr<function, array<f32, SGM_MAX_K>>, j: i32, m: f32, im: u3
     return u32(idx);
 }
 
-// One step of the forward recurrence: the path costs `cur` at pixel q of batch bb (band base
-// `base`) from the previous pixel's `prev` (band base `prev_base`; none at a line's start). The
-// previous band is first shifted onto this one (sh[t] = prev[t + base - prev_base - 1], a large
-// value outside it): K + 2 reads at a per-pixel index, then the minima at indices the same for
-// every lane (a CPU gathers a per-lane index lane by lane).
+// One step of the forward recurrence, in place: `path` holds the previous pixel's path costs
+// (band base `prev_base`; none at a line's start) and leaves with those of pixel q of batch bb
+// (band base `base`). The previous band is first shifted onto this one (sh[t] =
+// path[t + base - prev_base - 1], a large value outside it): K + 2 reads at a per-pixel index,
+// then the minima at indices the same for every lane (a CPU gathers a per-lane index lane by
+// lane). In place, so no copy of the band from pixel to pixel (the private arrays hold
+// SGM_MAX_K values whatever K is).
 const SGM_FAR: f32 = 1e30;
 
-fn sgm_advance(cur: ptr<function, array<f32, SGM_MAX_K>>, prev: ptr<function, array<f32, SGM_MAX_K>>, start: bool, base: i32, prev_base: i32, bb: u32, q: u32) {
+fn sgm_advance(path: ptr<function, array<f32, SGM_MAX_K>>, start: bool, base: i32, prev_base: i32, bb: u32, q: u32) {
     let hw = p.h * p.w;
     let k = p.d;
     if (start) {
-        for (var i = 0u; i < k; i++) { (*cur)[i] = b1[(bb * k + i) * hw + q]; }
+        for (var i = 0u; i < k; i++) { (*path)[i] = b1[(bb * k + i) * hw + q]; }
         return;
     }
-    var m = (*prev)[0];
-    for (var i = 1u; i < k; i++) { m = min(m, (*prev)[i]); }
+    var m = (*path)[0];
+    for (var i = 1u; i < k; i++) { m = min(m, (*path)[i]); }
     var sh: array<f32, SGM_MAX_K + 2u>;
     let shift = base - prev_base - 1;
     for (var t = 0u; t < k + 2u; t++) {
         let j = i32(t) + shift;
-        sh[t] = select(SGM_FAR, (*prev)[clamp(j, 0, i32(k) - 1)], j >= 0 && j < i32(k));
+        sh[t] = select(SGM_FAR, (*path)[clamp(j, 0, i32(k) - 1)], j >= 0 && j < i32(k));
     }
     let jump = m + p.f1;
     for (var i = 0u; i < k; i++) {
         let best = min(min(sh[i + 1u], min(sh[i], sh[i + 2u]) + p.f0), jump);
-        (*cur)[i] = b1[(bb * k + i) * hw + q] + best - m;
+        (*path)[i] = b1[(bb * k + i) * hw + q] + best - m;
     }
 }
 
-// Position t of line l: the path costs there into `cur` from `prev`; returns the pixel.
-fn sgm_visit(l: u32, t: u32, cur: ptr<function, array<f32, SGM_MAX_K>>, prev: ptr<function, array<f32, SGM_MAX_K>>, prev_base: ptr<function, i32>) -> u32 {
+// Position t of line l: the path costs there into `path` (from the previous position's);
+// returns the pixel.
+fn sgm_visit(l: u32, t: u32, path: ptr<function, array<f32, SGM_MAX_K>>, prev_base: ptr<function, i32>) -> u32 {
     let hw = p.h * p.w;
     let px = sgm_pixel(l, t);
     let base = band_base(b2[px]);
-    sgm_advance(cur, prev, t == 0u, base, *prev_base, px / hw, px % hw);
+    sgm_advance(path, t == 0u, base, *prev_base, px / hw, px % hw);
     *prev_base = base;
     return px;
 }
@@ -198,13 +201,11 @@ fn sgm_path_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_
     let l = lin_id(gid, nwg, 64u);
     if (l >= sgm_lines()) { return; }
     let hw = p.h * p.w;
-    var prev: array<f32, SGM_MAX_K>;
     var cur: array<f32, SGM_MAX_K>;
     var prev_base = 0;
     for (var t = 0u; t < sgm_len(); t++) {
-        let px = sgm_visit(l, t, &cur, &prev, &prev_base);
+        let px = sgm_visit(l, t, &cur, &prev_base);
         for (var i = 0u; i < p.d; i++) { b3[((px / hw) * p.d + i) * hw + px % hw] = cur[i]; }
-        prev = cur;
     }
 }
 
@@ -215,16 +216,14 @@ fn sgm_path_accumulate(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(n
     let l = lin_id(gid, nwg, 64u);
     if (l >= sgm_lines()) { return; }
     let hw = p.h * p.w;
-    var prev: array<f32, SGM_MAX_K>;
     var cur: array<f32, SGM_MAX_K>;
     var prev_base = 0;
     for (var t = 0u; t < sgm_len(); t++) {
-        let px = sgm_visit(l, t, &cur, &prev, &prev_base);
+        let px = sgm_visit(l, t, &cur, &prev_base);
         for (var i = 0u; i < p.d; i++) {
             let at = ((px / hw) * p.d + i) * hw + px % hw;
             b4[at] = b3[at] + cur[i];
         }
-        prev = cur;
     }
 }
 
@@ -236,11 +235,10 @@ fn sgm_path_vertex(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
     let l = lin_id(gid, nwg, 64u);
     if (l >= sgm_lines()) { return; }
     let hw = p.h * p.w;
-    var prev: array<f32, SGM_MAX_K>;
     var cur: array<f32, SGM_MAX_K>;
     var prev_base = 0;
     for (var t = 0u; t < sgm_len(); t++) {
-        let px = sgm_visit(l, t, &cur, &prev, &prev_base);
+        let px = sgm_visit(l, t, &cur, &prev_base);
         let at = (px / hw) * p.d * hw + px % hw;
         // subpixel_argmin's rule: the first minimum, clamped to the inner candidates.
         var m = b3[at] + cur[0];
@@ -255,7 +253,6 @@ fn sgm_path_vertex(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
         let i = clamp(k, 1u, p.d - 2u);
         let delta = equiangular(sum[i - 1u], sum[i], sum[i + 1u]);
         b4[px] = f32(band_base(b2[px])) + (f32(i) - f32((p.d - 1u) / 2u) + delta);
-        prev = cur;
     }
 }
 
@@ -301,7 +298,7 @@ fn sgm_path_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num
         for (var i = 0u; i < k; i++) {
             b5[(bb * k + i) * hw + q] = tot[i];
         }
-        next_g = tot;
+        for (var i = 0u; i < k; i++) { next_g[i] = tot[i]; }
         next_base = base;
     }
 }
