@@ -2,8 +2,8 @@
 //!
 //! The coarse level searches the whole range: census costs (`COARSE_CENSUS` x `COARSE_CENSUS`)
 //! of the grey views box-filtered by `coarse_factor` (2 for the bundled 64 px range) over every
-//! whole disparity, plus the network's disparity as a truncated prior
-//! (`Tensor::disparity_prior`: `PRIOR_WEIGHT` x min(|k - D| / `PRIOR_TRUNCATION`, 1)), SGM's aggregation along the four
+//! whole disparity, plus the network's disparity as a truncated prior (`Tensor::disparity_prior`:
+//! `PRIOR_WEIGHT` x min(|k - D| / `PRIOR_TRUNCATION`, 1)), SGM's aggregation along the four
 //! scanlines, the vertex, a separable 5-tap median, upsampled back. The prior keeps the network's
 //! answer where the images do not decide (textureless, periodic, occluded); strong matching
 //! evidence overrides it where the network is far off (background seen through a wheel or a
@@ -105,8 +105,8 @@ fn refine_strip(left: &Tensor, right: &Tensor, disp: &Tensor, max_disp: f32) -> 
     let (gl, gr) = (grey(left)?, grey(right)?);
     // Where the network's match falls outside the right view (the left border's occluded
     // columns) the right view cannot decide: the coarse level's answer there would be the best of
-    // mismatches, so the band stays around the network's disparity (a ramp over one pixel
-    // BORDER px inside the view).
+    // mismatches, so the band stays around the network's disparity there (the coarse one from
+    // BORDER px inside the view on, over a one-pixel ramp).
     let w = left.shape()[3];
     let xs: Vec<f32> = (0..w).map(|x| x as f32).collect();
     let inside = Tensor::from_slice(left.device(), &xs, &[1, 1, 1, w])?.sub(disp)?.add_scalar(-BORDER)?.clamp(Some(0.0), Some(1.0))?;
