@@ -729,8 +729,8 @@ fn shifted_pair(h: usize, w: usize, shift: f32) -> (Vec<f32>, Vec<f32>) {
 /// disparity of 10 everywhere, of 14 (3.7 px off, inside the band) and of 30 (19.7 px off: only
 /// the coarse level's search over the whole range reaches it), the step lands within 0.15 px of
 /// 10.3 inside the image: it at least halves the 0.3 px that the nearest whole disparity is off.
-/// (Inside: from column 40, where even the start of 30 matches inside the right view; nearer the
-/// border the band stays around the network's disparity, `subpixel::BORDER`.)
+/// (Inside: from 10 columns past the start's own match at the right view's edge; nearer the border
+/// the band stays around the network's disparity, `subpixel::BORDER`.)
 #[test]
 fn the_subpixel_step_finds_a_fractional_shift() {
     use geostereo::models::stereo::subpixel;
@@ -742,8 +742,10 @@ fn the_subpixel_step_finds_a_fractional_shift() {
     let start = vec![10.0; h * w];
     for from in [10.0f32, 14.0, 30.0] {
         let got = subpixel::refine(&t(&l, 3), &t(&r, 3), &t(&vec![from; h * w], 1), 64.0).unwrap().to_vec().unwrap();
-        let inner: Vec<f32> =
-            (0..h * w).filter(|i| (40..w - 8).contains(&(i % w)) && (4..h - 4).contains(&(i / w))).map(|i| got[i]).collect();
+        let inner: Vec<f32> = (0..h * w)
+            .filter(|i| (from as usize + 10..w - 8).contains(&(i % w)) && (4..h - 4).contains(&(i / w)))
+            .map(|i| got[i])
+            .collect();
         let err = inner.iter().map(|d| (d - shift).abs()).sum::<f32>() / inner.len() as f32;
         assert!(err < 0.15, "the step left a mean error of {err} px from {shift} (it started at {from})");
     }

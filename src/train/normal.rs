@@ -63,17 +63,18 @@ impl NormalStage {
         }
     }
 
+    /// The disparity the normal branch takes: D_final, after the matching step over the stereo
+    /// branch's range where `c.subpixel`.
+    fn stepped(&self, c: &TrainConfig, left: &Tensor, right: &Tensor, d: Tensor) -> Result<Tensor> {
+        if c.subpixel {
+            crate::models::stereo::subpixel::refine(left, right, &d, self.max_disp())
+        } else {
+            Ok(d)
+        }
+    }
+
     fn stereo(&self) -> &StereoBranch {
         self.stereo.as_ref().expect("the normal and joint stages load a stereo branch")
-    }
-}
-
-/// The disparity the normal branch takes: D_final, after the sub-pixel step where `c.subpixel`.
-fn stepped(c: &TrainConfig, left: &Tensor, right: &Tensor, d: Tensor, max_disp: f32) -> Result<Tensor> {
-    if c.subpixel {
-        crate::models::stereo::subpixel::refine(left, right, &d, max_disp)
-    } else {
-        Ok(d)
     }
 }
 
@@ -107,9 +108,9 @@ impl Trainer for NormalStage {
                 let (d, l_disp) = if joint {
                     let out = self.stereo().forward(&sp, &l, &r)?;
                     let ld = out.loss(&gt, c.lambda_init, c.gamma)?;
-                    (stepped(c, &l, &r, out.d_final, self.max_disp())?, Some(ld))
+                    (self.stepped(c, &l, &r, out.d_final)?, Some(ld))
                 } else {
-                    (dev.no_grad(|| stepped(c, &l, &r, self.stereo().forward(&sp.frozen(), &l, &r)?.d_final, self.max_disp()))?, None)
+                    (dev.no_grad(|| self.stepped(c, &l, &r, self.stereo().forward(&sp.frozen(), &l, &r)?.d_final))?, None)
                 };
                 // The normal branch's view of the scene (`normal_downscale`), as predict's.
                 let k = c.normal_downscale;
@@ -167,7 +168,7 @@ impl Trainer for NormalStage {
                 continue;
             }
             let (pred, n_init, d) = dev.no_grad(|| -> Result<(Tensor, Tensor, Tensor)> {
-                let d = stepped(c, &l, &r, self.stereo().forward(&sp, &l, &r)?.d_final, self.max_disp())?;
+                let d = self.stepped(c, &l, &r, self.stereo().forward(&sp, &l, &r)?.d_final)?;
                 let (pred, n_init) = match c.normal_downscale {
                     1 => self.branch.predict(&np, [&l, &r, &d], self.max_disp(), self.sampling(c, k))?,
                     n => {

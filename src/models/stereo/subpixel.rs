@@ -1,7 +1,7 @@
 //! The matching step of classical stereo on a network's disparity, in two levels.
 //!
 //! The coarse level searches the whole range: census costs (`COARSE_CENSUS` x `COARSE_CENSUS`)
-//! of the grey views box-filtered by `coarse_factor` (2 for the bundled 64 px range) over every
+//! of the grey views box-filtered by `coarse_grid`'s factor (2 for the bundled 64 px range) over every
 //! whole disparity, plus the network's disparity as a truncated prior (`Tensor::disparity_prior`:
 //! `PRIOR_WEIGHT` x min(|k - D| / `PRIOR_TRUNCATION`, 1)), SGM's aggregation along the four
 //! scanlines, the vertex, a separable 5-tap median, upsampled back. The prior keeps the network's
@@ -59,14 +59,16 @@ pub fn refine(left: &Tensor, right: &Tensor, disp: &Tensor, max_disp: f32) -> Re
     refine_in_strips(left, right, disp, max_disp, limit / (b * (2 * BAND + 1) * w * 4).max(1))
 }
 
-/// The coarse level's downscale for a range of `max_disp` px: the smallest power of 2 (at least
-/// 2) at which the range fits `COARSE_HALF_RANGE` either side of its middle.
-pub fn coarse_factor(max_disp: f32) -> usize {
+/// The coarse level's grid for a range of `max_disp` px: its downscale f, the smallest power of 2
+/// (at least 2) at which the range fits `COARSE_HALF_RANGE` either side of its middle, and that
+/// half range (coarse pixels; candidates 0 ..= 2 half).
+pub fn coarse_grid(max_disp: f32) -> (usize, usize) {
+    let half = |f: usize| (max_disp / (2 * f) as f32).ceil() as usize;
     let mut f = 2;
-    while (max_disp / (2 * f) as f32).ceil() as usize > COARSE_HALF_RANGE {
+    while half(f) > COARSE_HALF_RANGE {
         f *= 2;
     }
-    f
+    (f, half(f))
 }
 
 /// `refine` over strips of at most `max_rows` rows (STRIP_OVERLAP of them context on each
@@ -74,7 +76,7 @@ pub fn coarse_factor(max_disp: f32) -> usize {
 /// the result is the whole-image step's up to those paths' reach across the strip borders.
 pub fn refine_in_strips(left: &Tensor, right: &Tensor, disp: &Tensor, max_disp: f32, max_rows: usize) -> Result<Tensor> {
     if !(max_disp.is_finite() && max_disp > 0.0) {
-        return Err(crate::error::Error::Argument { op: "subpixel::refine".into(), msg: format!("max_disp must be > 0, got {max_disp}") });
+        return crate::error::arg_err("subpixel::refine", format!("max_disp must be > 0, got {max_disp}"));
     }
     let h = left.shape()[2];
     if h <= max_rows || max_rows <= 2 * STRIP_OVERLAP {
@@ -117,11 +119,10 @@ fn refine_strip(left: &Tensor, right: &Tensor, disp: &Tensor, max_disp: f32) -> 
 }
 
 /// The coarse level on grey views (B, 1, H, W): every whole disparity of the range at
-/// `coarse_factor`, the network's `disp` as the prior; back at (H, W) in input pixels.
+/// `coarse_grid`, the network's `disp` as the prior; back at (H, W) in input pixels.
 fn coarse(gl: &Tensor, gr: &Tensor, disp: &Tensor, max_disp: f32) -> Result<Tensor> {
     let [b, _, h, w] = crate::ops::dims4("subpixel::refine", "left", gl)?;
-    let f = coarse_factor(max_disp);
-    let half = (max_disp / (2 * f) as f32).ceil() as usize;
+    let (f, half) = coarse_grid(max_disp);
     // Replicated borders up to a multiple of f, then f x f boxes (the disparity in coarse pixels).
     let (ph, pw) = (h.next_multiple_of(f), w.next_multiple_of(f));
     let small = |x: &Tensor| {
