@@ -4,6 +4,12 @@
 //     at the borders, 0 along a size-1 axis); n = t_x x t_y / max(|.|, 1e-12), negated where
 //     n_z > 0 so that it faces the camera (OpenCV frame: x right, y down, z forward).
 //     The op d2n (src/ops/stereo/coupling.rs) makes Z from the disparity with ordinary ops.
+//   plane_normals: window moments (B, 4, H, W) of a disparity -> unit normals (B, 3, H, W): at each
+//     pixel the planes fitted in nine windows (centred on it and half a window away in each of the
+//     eight directions, those inside the image) vote with weights exp(-rms / temperature)
+//     of their fit residual, so at a depth edge the windows on one side decide; a plane
+//     d = c + a du + b dv has the normal -(a fx, b fy, d(u, v) + doffs + a (cx - u) + b (cy - v)).
+//     The op plane_normals (src/ops/stereo/coupling.rs) makes the moments with ordinary ops.
 //   warp: out(u, v) = I_r(u - D(u, v), v), linear along the row, zero outside; mask = 1 where
 //     0 <= u - D <= W - 1.
 @group(0) @binding(0) var<uniform> p: StereoP;
@@ -182,4 +188,150 @@ fn warp_backward_disparity(@builtin(global_invocation_id) gid: vec3<u32>, @built
         acc = fma(g, img(bb, ch, v, i0 + 1) - img(bb, ch, v, i0), acc);
     }
     b4[e] = -acc;
+}
+
+// b1 = window moments (B, 4, H, W): c (the mean disparity), a, b (the least-squares slopes along
+// u and v) and the mean squared disparity of the window centred at each pixel, all of the
+// disparity less a constant mu; b2 = [fx, fy, cx, cy, doffs, mu]; p.r = half the window (the candidates' offset), p.f0 = the
+// temperature, p.f1 = (sum of du^2 over the window) / (its pixel count).
+struct PlaneFit {
+    // The plane's unnormalized normal (before the sign), its length and its unit vector.
+    m: vec3<f32>,
+    len: f32,
+    n: vec3<f32>,
+    // The fit's mean squared residual and its root (kept from 0 for the gradient).
+    var_: f32,
+    rms: f32,
+    // The moments it came from.
+    a: f32,
+    b: f32,
+    c: f32,
+    valid: bool,
+}
+
+// Candidate j's window centre relative to the pixel: (du, dv) in {-r, 0, r}^2; 4 is the pixel's own.
+fn plane_shift(j: u32) -> vec2<i32> {
+    let o = i32(p.r);
+    return vec2<i32>((i32(j % 3u) - 1) * o, (i32(j / 3u) - 1) * o);
+}
+
+fn plane_moment(bb: u32, ch: u32, y: u32, x: u32) -> f32 {
+    return b1[((bb * 4u + ch) * p.h + y) * p.w + x];
+}
+
+// The plane of candidate j's window, evaluated at pixel (v, u).
+fn plane_fit(bb: u32, v: u32, u: u32, j: u32) -> PlaneFit {
+    var f: PlaneFit;
+    let s = plane_shift(j);
+    let qx = i32(u) + s.x;
+    let qy = i32(v) + s.y;
+    // The pixel's own window, and the shifted ones that lie inside the image (past its border
+    // the replicated values bend the fit, by little in pixels on a shallow slope).
+    let o = i32(p.r);
+    f.valid = j == 4u || (qx >= o && qy >= o && qx + o < i32(p.w) && qy + o < i32(p.h));
+    if (!f.valid) { return f; }
+    f.c = plane_moment(bb, 0u, u32(qy), u32(qx));
+    f.a = plane_moment(bb, 1u, u32(qy), u32(qx));
+    f.b = plane_moment(bb, 2u, u32(qy), u32(qx));
+    let e2 = plane_moment(bb, 3u, u32(qy), u32(qx));
+    f.var_ = e2 - f.c * f.c - (f.a * f.a + f.b * f.b) * p.f1;
+    f.rms = sqrt(max(f.var_, 0.0) + 1e-6);
+    let ux = b2[2] - f32(qx);
+    let vy = b2[3] - f32(qy);
+    f.m = vec3<f32>(f.a * b2[0], f.b * b2[1], f.c + b2[4] + b2[5] + f.a * ux + f.b * vy);
+    f.len = length(f.m);
+    f.n = f.m / max(f.len, 1e-12);
+    return f;
+}
+
+// The weighted sum of the nine candidates' unit normals at (v, u) (weights exp(-(rms - best) / T)).
+struct PlaneVote {
+    fits: array<PlaneFit, 9>,
+    e: array<f32, 9>,
+    s: vec3<f32>,
+}
+
+fn plane_vote(bb: u32, v: u32, u: u32) -> PlaneVote {
+    var pv: PlaneVote;
+    var best = 3.4e38;
+    for (var j = 0u; j < 9u; j++) {
+        pv.fits[j] = plane_fit(bb, v, u, j);
+        if (pv.fits[j].valid) { best = min(best, pv.fits[j].rms); }
+    }
+    pv.s = vec3<f32>(0.0);
+    for (var j = 0u; j < 9u; j++) {
+        pv.e[j] = select(0.0, exp(-(pv.fits[j].rms - best) / p.f0), pv.fits[j].valid);
+        pv.s += pv.e[j] * pv.fits[j].n;
+    }
+    return pv;
+}
+
+// b1 = moments, b2 = camera, b3 = normals (B, 3, H, W): -s / |s|, facing the camera; a pixel
+// whose candidates all have zero normals (zero disparity: infinitely far) faces it head-on.
+@compute @workgroup_size(64)
+fn plane_normals_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let bb = e / hw;
+    let q = e % hw;
+    let pv = plane_vote(bb, q / p.w, q % p.w);
+    let len = length(pv.s);
+    var n = vec3<f32>(0.0, 0.0, -1.0);
+    if (len > 1e-12) { n = -pv.s / len; }
+    b3[(bb * 3u) * hw + q] = n.x;
+    b3[(bb * 3u + 1u) * hw + q] = n.y;
+    b3[(bb * 3u + 2u) * hw + q] = n.z;
+}
+
+// b1 = moments, b2 = camera, b3 = grad normals; b4 = grad moments. The moments at q enter the
+// candidate j of pixel q - shift(j) only: each of those pixels' vote is recomputed and the
+// gradient of its candidate j gathered.
+@compute @workgroup_size(64)
+fn plane_normals_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let bb = e / hw;
+    let qv = i32((e % hw) / p.w);
+    let qu = i32(e % p.w);
+    var ga = 0.0;
+    var gb = 0.0;
+    var gc = 0.0;
+    var ge2 = 0.0;
+    for (var j = 0u; j < 9u; j++) {
+        let s = plane_shift(j);
+        let pu = qu - s.x;
+        let pv_ = qv - s.y;
+        if (pu < 0 || pv_ < 0 || pu >= i32(p.w) || pv_ >= i32(p.h)) { continue; }
+        let pix = u32(pv_) * p.w + u32(pu);
+        let vote = plane_vote(bb, u32(pv_), u32(pu));
+        let len = length(vote.s);
+        if (len <= 1e-12) { continue; }
+        let o = vote.s / len;
+        let g = vec3<f32>(b3[(bb * 3u) * hw + pix], b3[(bb * 3u + 1u) * hw + pix], b3[(bb * 3u + 2u) * hw + pix]);
+        // out = -s / |s|: d out / d s = -(I - o o^T) / |s|.
+        let gs = -(g - o * dot(o, g)) / len;
+        let f = vote.fits[j];
+        // s = sum e_k n_k with e_k = exp(-rms_k / T) up to a common factor (the output is
+        // invariant to it, so the best candidate's shift carries no gradient).
+        let grms = -vote.e[j] * dot(gs, f.n) / p.f0;
+        let gvar = select(0.0, grms * 0.5 / f.rms, f.var_ > 0.0);
+        var gm = vec3<f32>(0.0);
+        if (f.len > 1e-12) {
+            let gn = vote.e[j] * gs;
+            gm = (gn - f.n * dot(f.n, gn)) / f.len;
+        }
+        let ux = b2[2] - f32(qu);
+        let vy = b2[3] - f32(qv);
+        ga += gm.x * b2[0] + gm.z * ux - 2.0 * f.a * p.f1 * gvar;
+        gb += gm.y * b2[1] + gm.z * vy - 2.0 * f.b * p.f1 * gvar;
+        gc += gm.z - 2.0 * f.c * gvar;
+        ge2 += gvar;
+    }
+    let i = u32(qv) * p.w + u32(qu);
+    b4[(bb * 4u) * hw + i] = gc;
+    b4[(bb * 4u + 1u) * hw + i] = ga;
+    b4[(bb * 4u + 2u) * hw + i] = gb;
+    b4[(bb * 4u + 3u) * hw + i] = ge2;
 }

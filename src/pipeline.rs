@@ -21,7 +21,7 @@
 //! # }
 //! ```
 use crate::error::{Error, Result};
-use crate::geometry::{depth_from_disparity, point_cloud, Intrinsics, PointCloud};
+use crate::geometry::{depth_from_disparity, point_cloud, Intrinsics, PointCloud, PLANE_TEMPERATURE, PLANE_WINDOW};
 use crate::io::pfm::FloatImage;
 pub use crate::models::diffusion::normal::Sampling;
 use crate::models::diffusion::normal::{geometry, l2_normalize, NormalBranch, NormalParams};
@@ -153,6 +153,8 @@ pub struct Plan {
     pub lr_check: Option<f32>,
     /// `Options::subpixel`.
     pub subpixel: bool,
+    /// The camera of the plane-fit normals: `Options::intrinsics` or `Intrinsics::assumed`.
+    pub camera: crate::ops::stereo::coupling::Camera,
 }
 
 impl Plan {
@@ -173,6 +175,7 @@ impl Plan {
             normals: m.normal.is_some() && !o.stereo_only,
             lr_check: o.lr_check,
             subpixel: o.subpixel,
+            camera: o.intrinsics.unwrap_or_else(|| Intrinsics::assumed(h, w)).camera(),
         })
     }
 
@@ -216,6 +219,8 @@ pub struct Inference {
     pub disparity: Vec<f32>,
     /// D2N of the disparity.
     pub n_init: Vec<f32>,
+    /// The calibrated normals of planes fitted to the disparity (`Tensor::plane_normals`).
+    pub plane_normals: Vec<f32>,
     /// The normal branch's normals (None without one, or when the plan skips it).
     pub normals: Option<Vec<f32>>,
     /// The disparity range the plan covered, in input pixels.
@@ -225,7 +230,8 @@ pub struct Inference {
 }
 
 /// The model's graph on a padded pair (1, 3, H, W) (H, W multiples of `size_multiple`), recorded
-/// in inference mode: [D_final clamped at 0, N_init, the normal branch's normals (when planned)].
+/// in inference mode: [D_final clamped at 0, N_init, the plane-fit normals, the normal branch's
+/// normals (when planned)].
 pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) -> Result<Vec<Tensor>> {
     let (k, s) = (plan.normal_downscale, plan.stereo_downscale);
     if !k.is_power_of_two() {
@@ -258,20 +264,21 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
         if plan.subpixel {
             d = dev.scope("sub-pixel step", || crate::models::stereo::subpixel::refine(l, r, &d, max_disp))?;
         }
+        let plane = dev.scope("plane fits", || d.plane_normals(plan.camera, PLANE_WINDOW, PLANE_TEMPERATURE))?;
         let Some((b, np)) = m.normal.as_ref().filter(|_| plan.normals) else {
             let n_init = dev.scope("D2N", || geometry(r, &d, max_disp))?.0;
-            return Ok(vec![d, n_init]);
+            return Ok(vec![d, n_init, plane]);
         };
         dev.scope("normal branch", || {
             if k == 1 {
                 let (normals, n_init) = b.predict(np, [l, r, &d], max_disp, plan.sampling)?;
-                return Ok(vec![d.clone(), n_init, normals]);
+                return Ok(vec![d.clone(), n_init, plane.clone(), normals]);
             }
             let small = downscale_for_normals([l, r, &d], k)?;
             let (normals, _) = b.predict(np, [&small[0], &small[1], &small[2]], max_disp / k as f32, plan.sampling)?;
             let normals = upscale_normals(&normals, [h, w])?;
             let n_init = dev.scope("N_init at full size", || b.geometry(r, &d, max_disp))?.0;
-            Ok(vec![d.clone(), n_init, normals])
+            Ok(vec![d.clone(), n_init, plane.clone(), normals])
         })
     })
 }
@@ -352,6 +359,7 @@ pub fn infer(dev: &Device, m: &Model, left: &FloatImage, right: &FloatImage, o: 
     Ok(Inference {
         disparity: v.next().expect("disparity"),
         n_init: v.next().expect("N_init"),
+        plane_normals: v.next().expect("plane-fit normals"),
         normals: v.next(),
         max_disp: plan.max_disp(m),
         d2n_max_disp: plan.d2n_max_disp(m),
@@ -369,6 +377,9 @@ pub struct Prediction {
     pub from_normal_branch: bool,
     /// (3, H, W) N_init, D2N of the disparity.
     pub normals_init: FloatImage,
+    /// (3, H, W) the calibrated normals of planes fitted to the disparity
+    /// (`Tensor::plane_normals`; the camera of `Options::intrinsics`, else an assumed one).
+    pub normals_plane: FloatImage,
     /// (1, H, W) metres, with intrinsics.
     pub depth: Option<FloatImage>,
     /// With intrinsics: the left image's pixels with finite depth up to `z_far`.
@@ -426,6 +437,7 @@ impl GeoStereo {
         let (h, w) = (left.height, left.width);
         let im = |channels, data| FloatImage { channels, height: h, width: w, data };
         let normals_init = im(3, inf.n_init);
+        let normals_plane = im(3, inf.plane_normals);
         let normals = match inf.normals {
             Some(n) => im(3, n),
             None => normals_init.clone(),
@@ -448,6 +460,7 @@ impl GeoStereo {
             normals,
             from_normal_branch: branch,
             normals_init,
+            normals_plane,
             depth,
             points,
             max_disp,

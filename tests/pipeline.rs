@@ -387,9 +387,14 @@ fn stages_chain_into_a_model_folder_that_predict_uses() {
         let n0 = pfm::read(d.join(out).join("normals_init.pfm")).unwrap();
         assert_eq!((n.channels, n.height, n.width), (3, 37, 53));
         assert_ne!(n.data, n0.data, "normals.pfm should be the normal branch's, not N_init");
+        // The plane fits of the same disparity: unit normals, neither of the other two.
+        let fit = pfm::read(d.join(out).join("normals_plane.pfm")).unwrap();
+        assert!(fit.data != n.data && fit.data != n0.data);
         for i in 0..37 * 53 {
             let len = (0..3).map(|c| n.data[c * 37 * 53 + i].powi(2)).sum::<f32>().sqrt();
             assert!((len - 1.0).abs() < 1e-3, "normal {i} has length {len}");
+            let len = (0..3).map(|c| fit.data[c * 37 * 53 + i].powi(2)).sum::<f32>().sqrt();
+            assert!((len - 1.0).abs() < 1e-3, "plane-fit normal {i}: length {len}");
         }
         n.data
     };

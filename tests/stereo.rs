@@ -291,3 +291,74 @@ fn sgm_disparity_fused_and_composed_agree() {
     let e = c(false).sgm_disparity(&Tensor::zeros(&dev, &[2, 1, h, w + 1]).unwrap(), 0.1, 0.7);
     assert!(e.is_err_and(|e| e.to_string().starts_with("sgm_disparity")));
 }
+
+/// Disparity of the plane n . P = c (P in metres, the OpenCV frame) seen by a rectified camera:
+/// 1 / Z is affine in (u, v) on a plane, so d = fx B / Z - doffs is too.
+fn plane_disparity(cam: &geostereo::ops::stereo::coupling::Camera, baseline: f64, n: [f64; 3], c: f64, u: f64, v: f64) -> f64 {
+    let ray = [(u - cam.cx as f64) / cam.fx as f64, (v - cam.cy as f64) / cam.fy as f64, 1.0];
+    let z = c / (n[0] * ray[0] + n[1] * ray[1] + n[2]);
+    cam.fx as f64 * baseline / z - cam.doffs as f64
+}
+
+/// Calibrated plane fits recover a slanted plane's true normal everywhere, and beside a depth edge
+/// (a box in front of the plane) each side keeps its own surface's normal up to the edge: the
+/// window on the far side of the edge fits worse and loses the vote.
+#[test]
+fn plane_normals_recover_planes_and_keep_edges() {
+    let dev = device();
+    let cam = geostereo::ops::stereo::coupling::Camera { fx: 120.0, fy: 110.0, cx: 60.3, cy: 41.7, doffs: 2.5 };
+    let (h, w, win) = (84, 121, 9);
+    let (back, front) = (normalize([0.35, -0.3, -1.0]), normalize([-0.2, 0.1, -1.0]));
+    let disp: Vec<f32> = (0..h * w)
+        .map(|i| {
+            let (u, v) = ((i % w) as f64, (i / w) as f64);
+            let in_box = u >= 70.0;
+            let (n, c) = if in_box { (front, -0.8) } else { (back, -2.0) };
+            plane_disparity(&cam, 0.1, n, c, u, v) as f32
+        })
+        .collect();
+    let d = Tensor::from_slice(&dev, &disp, &[1, 1, h, w]).unwrap();
+    let out = d.plane_normals(cam, win, 0.2).unwrap().to_vec().unwrap();
+    let (mut worst_back, mut worst_front): (f64, f64) = (0.0, 0.0);
+    // Windows past the image's border see replicated values, which are off the plane.
+    let r = win / 2;
+    for v in r..h - r {
+        for u in r..w - r {
+            // Within a pixel of the edge the nearest window on the right side still straddles it.
+            if (68..=71).contains(&u) {
+                continue;
+            }
+            let e = angle(&out, h * w, v * w + u, if u >= 70 { front } else { back });
+            if u >= 70 {
+                worst_front = worst_front.max(e);
+            } else {
+                worst_back = worst_back.max(e);
+            }
+        }
+    }
+    assert!(worst_back.to_degrees() < 0.5 && worst_front.to_degrees() < 0.5, "worst errors {worst_back} / {worst_front} rad");
+    // D2N knows no camera: the same disparity's D2N is degrees off on the slanted plane.
+    let d2n = d.d2n(MAX_DISP, 1e-3, 3).unwrap().to_vec().unwrap();
+    assert!(angle(&d2n, h * w, 40 * w + 30, back).to_degrees() > 5.0);
+}
+
+#[test]
+fn plane_normals_reject_bad_arguments() {
+    let dev = device();
+    let cam = geostereo::ops::stereo::coupling::Camera { fx: 100.0, fy: 100.0, cx: 5.0, cy: 5.0, doffs: 0.0 };
+    let d = Tensor::from_slice(&dev, &[10.0; 2 * 36], &[1, 2, 6, 6]).unwrap();
+    let e = d.plane_normals(cam, 3, 0.2).unwrap_err().to_string();
+    assert!(e.starts_with("plane_normals") && e.contains("(B, 1, H, W)"), "{e}");
+    let d = Tensor::from_slice(&dev, &[10.0; 36], &[1, 1, 6, 6]).unwrap();
+    for (c, win, t, want) in [
+        (cam, 4, 0.2, "window must be odd"),
+        (cam, 1, 0.2, "window must be odd and at least 3"),
+        (cam, 3, 0.0, "temperature"),
+        (cam, 3, f32::NAN, "temperature"),
+        (geostereo::ops::stereo::coupling::Camera { fx: -1.0, ..cam }, 3, 0.2, "fx, fy > 0"),
+        (geostereo::ops::stereo::coupling::Camera { cx: f32::INFINITY, ..cam }, 3, 0.2, "finite"),
+    ] {
+        let e = d.plane_normals(c, win, t).unwrap_err().to_string();
+        assert!(e.starts_with("plane_normals") && e.contains(want), "{e}");
+    }
+}

@@ -156,6 +156,7 @@ fn prediction<'py>(py: Python<'py>, p: &Prediction) -> PyResult<Bound<'py, PyDic
     d.set_item("disparity", to_numpy(py, &p.disparity)?)?;
     d.set_item("normals", to_numpy(py, &p.normals)?)?;
     d.set_item("normals_init", to_numpy(py, &p.normals_init)?)?;
+    d.set_item("normals_plane", to_numpy(py, &p.normals_plane)?)?;
     d.set_item("from_normal_branch", p.from_normal_branch)?;
     d.set_item("depth", p.depth.as_ref().map(|x| to_numpy(py, x)).transpose()?)?;
     match &p.points {
@@ -205,7 +206,7 @@ impl PyGeoStereo {
     /// z_far=inf) -> dict
     ///
     /// left, right: H x W x 3 arrays (uint8, uint16, or float in [0, 1]; H x W grey and H x W x 4
-    /// RGBA accepted). Returns disparity (H, W), normals and normals_init (H, W, 3), depth (H, W),
+    /// RGBA accepted). Returns disparity (H, W), normals, normals_init and normals_plane (H, W, 3), depth (H, W),
     /// points (N, 3) and colors (N, 3) uint8 (None without intrinsics), from_normal_branch,
     /// max_disp and the stage timings (seconds). lr_check: the left-right consistency check's
     /// largest difference in pixels (the CLI's --lr-check; None: off). subpixel: the matching

@@ -108,7 +108,7 @@ struct PredictCmd {
     /// Camera intrinsics (K.txt or Middlebury's calib.txt): adds depth.pfm and points.ply.
     #[arg(long, value_name = "FILE")]
     intrinsics: Option<PathBuf>,
-    /// The output folder: disparity.pfm/.png, normals.pfm/.png, normals_init.pfm/.png, depth.pfm, points.ply.
+    /// The output folder: disparity.pfm/.png, normals.pfm/.png, normals_init.pfm/.png, normals_plane.pfm/.png (plane fits of the disparity), depth.pfm, points.ply.
     #[arg(long, value_name = "DIR", default_value = "out")]
     out: PathBuf,
     /// Points farther than this are left out of points.ply.

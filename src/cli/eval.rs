@@ -93,6 +93,9 @@ pub struct SceneResult {
     pub n_init_of_gt: Option<NormalMetrics>,
     /// The normal branch's normals against the ground truth (a model with a normal branch).
     pub normals: Option<NormalMetrics>,
+    /// The plane-fit normals of the predicted disparity (`Tensor::plane_normals`, the scene's
+    /// intrinsics) against the ground truth.
+    pub plane: Option<NormalMetrics>,
     /// The normal columns are against pseudo ground truth (`eval::pseudo_normals`: plane fits
     /// of the ground-truth disparity, on its locally planar pixels only).
     pub pseudo_normals: bool,
@@ -202,7 +205,7 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
         let s = s?;
         progress.set(k as u64, &s.name);
         let Some(gt) = &s.disparity else { continue };
-        let inf = infer(dev, &m, &s.left, &s.right, &o)?;
+        let inf = infer(dev, &m, &s.left, &s.right, &Options { intrinsics: s.intrinsics, ..o.clone() })?;
         let d = &inf.disparity;
         let all = metrics::disparity(d, &gt.data, None);
         let noc = s.nonoccluded.as_ref().map(|m| metrics::disparity(d, &gt.data, Some(m)));
@@ -222,7 +225,8 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
         let n_init = gt_n.map(|g| metrics::normals(&inf.n_init, g, mask));
         let n_init_of_gt = gt_n.map(|g| Ok(metrics::normals(&d2n_of_ground_truth(dev, gt, inf.d2n_max_disp)?, g, mask))).transpose()?;
         let normals = gt_n.zip(inf.normals.as_ref()).map(|(g, n)| metrics::normals(n, g, mask));
-        out.push(SceneResult { name: s.name.clone(), all, noc, n_init, n_init_of_gt, normals, pseudo_normals: pseudo.is_some() });
+        let plane = gt_n.map(|g| metrics::normals(&inf.plane_normals, g, mask));
+        out.push(SceneResult { name: s.name.clone(), all, noc, n_init, n_init_of_gt, normals, plane, pseudo_normals: pseudo.is_some() });
     }
     progress.set(scenes.len() as u64, "done");
     progress.finish();
@@ -245,8 +249,22 @@ fn d2n_of_ground_truth(dev: &Device, gt: &FloatImage, max_disp: f32) -> Result<V
 
 pub fn table(rs: &[SceneResult]) -> String {
     let mut s = format!(
-        "{:<20} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8}\n",
-        "scene", "EPE all", "D1 all", "bad2", "EPE noc", "D1 noc", "bad2", "Ninit", "Ninit(gt)", "N mean", "N median", "N <11.25", "N <30"
+        "{:<20} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8} {:>9} {:>9}\n",
+        "scene",
+        "EPE all",
+        "D1 all",
+        "bad2",
+        "EPE noc",
+        "D1 noc",
+        "bad2",
+        "Ninit",
+        "Ninit(gt)",
+        "N mean",
+        "N median",
+        "N <11.25",
+        "N <30",
+        "fit mean",
+        "fit med"
     );
     let f = |m: Option<&DisparityMetrics>| {
         m.map_or(format!("{:>9} {:>8} {:>8}", "-", "-", "-"), |m| format!("{:>9.3} {:>7.2}% {:>7.2}%", m.epe, m.d1, m.bad2))
@@ -256,7 +274,7 @@ pub fn table(rs: &[SceneResult]) -> String {
         let n = r.normals.as_ref();
         let pct = |v: Option<f64>| v.map_or(format!("{:>8}", "-"), |v| format!("{v:>7.1}%"));
         s += &format!(
-            "{:<20} {} {} {} {} {} {} {} {}\n",
+            "{:<20} {} {} {} {} {} {} {} {} {} {}\n",
             r.name,
             f(Some(&r.all)),
             f(r.noc.as_ref()),
@@ -265,7 +283,9 @@ pub fn table(rs: &[SceneResult]) -> String {
             deg(n.map(|m| m.mean)),
             deg(n.map(|m| m.median)),
             pct(n.map(|m| m.within_11_25)),
-            pct(n.map(|m| m.within_30))
+            pct(n.map(|m| m.within_30)),
+            deg(r.plane.map(|m| m.mean)),
+            deg(r.plane.map(|m| m.median))
         );
     }
     if let Some(r) = rs.iter().find(|r| r.pseudo_normals) {
@@ -287,7 +307,7 @@ pub fn table(rs: &[SceneResult]) -> String {
             }
         };
         s += &format!(
-            "mean of {} scenes: EPE all {}, D1 all {} %, EPE noc {}, D1 noc {} %, N_init mean error {} degrees (of the ground-truth disparity {}), normal branch mean error {} degrees\n",
+            "mean of {} scenes: EPE all {}, D1 all {} %, EPE noc {}, D1 noc {} %, N_init mean error {} degrees (of the ground-truth disparity {}), normal branch mean error {} degrees, plane fits' mean error {} degrees\n",
             rs.len(),
             mean(&|r| Some(r.all.epe)),
             mean(&|r| Some(r.all.d1)),
@@ -295,7 +315,8 @@ pub fn table(rs: &[SceneResult]) -> String {
             mean(&|r| r.noc.map(|m| m.d1)),
             mean(&|r| r.n_init.map(|m| m.mean)),
             mean(&|r| r.n_init_of_gt.map(|m| m.mean)),
-            mean(&|r| r.normals.map(|m| m.mean))
+            mean(&|r| r.normals.map(|m| m.mean)),
+            mean(&|r| r.plane.map(|m| m.mean))
         );
     }
     s
@@ -316,13 +337,14 @@ pub fn json(rs: &[SceneResult]) -> String {
                 })
             };
             format!(
-                "{{\"scene\": {}, \"all\": {}, \"noc\": {}, \"n_init\": {}, \"n_init_of_gt\": {}, \"normals\": {}, \"pseudo_normals\": {}}}",
+                "{{\"scene\": {}, \"all\": {}, \"noc\": {}, \"n_init\": {}, \"n_init_of_gt\": {}, \"normals\": {}, \"plane\": {}, \"pseudo_normals\": {}}}",
                 serde_json::Value::from(r.name.clone()),
                 m(&r.all),
                 r.noc.as_ref().map_or("null".into(), m),
                 nm(r.n_init),
                 nm(r.n_init_of_gt),
                 nm(r.normals),
+                nm(r.plane),
                 r.pseudo_normals
             )
         })

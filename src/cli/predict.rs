@@ -82,6 +82,8 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
         pfm::write(out("normals_init.pfm"), &p.normals_init)?;
         image::write_normals_png(out("normals_init.png"), &p.normals_init)?;
     }
+    pfm::write(out("normals_plane.pfm"), &p.normals_plane)?;
+    image::write_normals_png(out("normals_plane.png"), &p.normals_plane)?;
     if a.overview {
         let (d, n) = (image::disparity_rgb(&p.disparity, Some(p.max_disp)), image::normals_rgb(&p.normals));
         let n0 = image::normals_rgb(&p.normals_init);

@@ -749,6 +749,23 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("disparity")?.d2n(x.f("max_disp")?, x.f("eps")?, x.positive("kernel_size")?),
     },
     OpSpec {
+        multi: None,
+        name: "plane_normals",
+        inputs: &["disparity"],
+        optional: &[],
+        attrs: &[req("fx"), req("fy"), req("cx"), req("cy"), a("doffs", "0"), req("window"), a("temperature", "0.1")],
+        run: |x| {
+            let camera = crate::ops::stereo::coupling::Camera {
+                fx: x.f("fx")?,
+                fy: x.f("fy")?,
+                cx: x.f("cx")?,
+                cy: x.f("cy")?,
+                doffs: x.f("doffs")?,
+            };
+            x.t("disparity")?.plane_normals(camera, x.positive("window")?, x.f("temperature")?)
+        },
+    },
+    OpSpec {
         multi: Some(Multi { names: &["mask"], run: warp_call }),
         name: "warp_right_to_left",
         inputs: &["image", "disparity"],

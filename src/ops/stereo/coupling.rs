@@ -1,5 +1,6 @@
-//! The couplings from the stereo branch to the normal branch (shaders/coupling.wgsl), both
-//! differentiable w.r.t. the disparity: D2N (disparity to normals) and the right-to-left warp.
+//! The couplings from the stereo branch to the normal branch (shaders/coupling.wgsl), all
+//! differentiable w.r.t. the disparity: D2N (disparity to normals), the calibrated normals of
+//! planes fitted to the disparity, and the right-to-left warp.
 use super::{if_grad, Launch, Params};
 use crate::error::{arg_err, shape_err, Result};
 use crate::gpu::entries;
@@ -11,6 +12,27 @@ fn d2n_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Ve
     Ok(vec![if_grad(&ins[0], || {
         k.sibling(entries::coupling::D2N_BACKWARD, ins[0].numel()).record(vec![ins[0].clone(), g.clone()], ins[0].shape().to_vec())
     })?])
+}
+
+fn plane_normals_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    let (moments, camera) = (&ins[0], &ins[1]);
+    let gm = if_grad(moments, || {
+        let [b, _, h, w] = dims4("plane_normals", "moments", moments)?;
+        k.sibling(entries::coupling::PLANE_NORMALS_BACKWARD, b * h * w)
+            .record(vec![moments.clone(), camera.clone(), g.clone()], moments.shape().to_vec())
+    })?;
+    Ok(vec![gm, None])
+}
+
+/// The pinhole camera of a rectified pair as `plane_normals` takes it: focal lengths and
+/// principal point in pixels, Middlebury's doffs (the principal points' x difference, pixels).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Camera {
+    pub fx: f32,
+    pub fy: f32,
+    pub cx: f32,
+    pub cy: f32,
+    pub doffs: f32,
 }
 
 fn warp_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
@@ -48,6 +70,68 @@ impl Tensor {
         }
         let p = Params { b: b as u32, h: h as u32, w: w as u32, ..Default::default() };
         Launch::new(op, entries::coupling::D2N_FORWARD, p, b * h * w).with_backward(d2n_backward).record(vec![z], vec![b, 3, h, w])
+    }
+
+    /// Calibrated normals of a disparity (self, (B, 1, H, W), pixels): in a `window` x `window`
+    /// box around each pixel a plane d = c + a du + b dv is fitted by least squares (replicated
+    /// borders); a plane in disparity is a plane in space (d + doffs = fx B / Z), whose normal
+    /// is -(a fx, b fy, d + doffs + a (cx - u) + b (cy - v)) normalized. Nine windows vote at each
+    /// pixel, its own and those of the eight centred half a window away that lie inside the image,
+    /// weighted by exp(-rms / temperature) of their fit residual in pixels: at a depth edge the
+    /// windows on one side of it are planar and decide. Unlike `d2n` the normals are the
+    /// surface's in the OpenCV camera frame (what the eval's pseudo ground truth measures).
+    /// Output (B, 3, H, W), unit, facing the camera; the gradient reaches the disparity.
+    pub fn plane_normals(&self, camera: Camera, window: usize, temperature: f32) -> Result<Tensor> {
+        let op = "plane_normals";
+        let [b, one, h, w] = dims4(op, "disparity", self)?;
+        if one != 1 {
+            return shape_err(op, format!("disparity must be (B, 1, H, W), got {:?}", self.shape()));
+        }
+        if window < 3 || window.is_multiple_of(2) {
+            return arg_err(op, format!("window must be odd and at least 3, got {window}"));
+        }
+        if !(temperature > 0.0 && temperature.is_finite()) {
+            return arg_err(op, format!("temperature must be finite and > 0, got {temperature}"));
+        }
+        let Camera { fx, fy, cx, cy, doffs } = camera;
+        if ![fx, fy, cx, cy, doffs].iter().all(|v| v.is_finite()) || fx <= 0.0 || fy <= 0.0 {
+            return arg_err(op, format!("the camera must be finite with fx, fy > 0, got {camera:?}"));
+        }
+        // The window's moments by two separable convolutions of [D, D^2] with replicated borders:
+        // along u the box mean, the ramp du / sum du^2 and the box of D^2; along v the box of each
+        // and the ramp of the first: [c, a, b, mean D^2].
+        let r = window / 2;
+        let ramp: Vec<f32> = (0..window).map(|i| i as f32 - r as f32).collect();
+        let s2: f32 = ramp.iter().map(|x| x * x).sum();
+        let boxw = 1.0 / window as f32;
+        let dev = self.device();
+        let mut wu = vec![0f32; 3 * 2 * window];
+        let mut wv = vec![0f32; 4 * 3 * window];
+        for i in 0..window {
+            wu[i] = boxw; // box_u D
+            wu[2 * window + i] = ramp[i] / s2; // ramp_u D
+            wu[(2 * 2 + 1) * window + i] = boxw; // box_u D^2
+            wv[i] = boxw; // c = box_v box_u D
+            wv[(3 + 1) * window + i] = boxw; // a = box_v ramp_u D
+            wv[2 * 3 * window + i] = ramp[i] / s2; // b = ramp_v box_u D
+            wv[(3 * 3 + 2) * window + i] = boxw; // box_v box_u D^2
+        }
+        let wu = Tensor::from_slice(dev, &wu, &[3, 2, 1, window])?;
+        let wv = Tensor::from_slice(dev, &wv, &[4, 3, window, 1])?;
+        let pr = r as i64;
+        // The fit is the same for D - mu (mu added back through the camera): centring keeps
+        // f32's cancellation in mean D^2 - c^2 small.
+        let mu = self.detach().mean()?.reshape(&[1])?;
+        let d = self.sub(&mu)?;
+        let x = Tensor::cat(&[d.clone(), d.mul(&d)?], 1)?.pad(&[pr, pr, pr, pr], PadMode::Replicate, 0.0)?;
+        let valid = crate::ops::conv::Padding::Valid;
+        let moments = x.conv2d(&wu, None, [1, 1], valid.clone(), [1, 1], 1)?.conv2d(&wv, None, [1, 1], valid, [1, 1], 1)?;
+        let cam = Tensor::cat(&[Tensor::from_slice(dev, &[fx, fy, cx, cy, doffs], &[5])?, mu], 0)?;
+        let p =
+            Params { b: b as u32, h: h as u32, w: w as u32, r: r as u32, f0: temperature, f1: s2 / window as f32, ..Default::default() };
+        Launch::new(op, entries::coupling::PLANE_NORMALS_FORWARD, p, b * h * w)
+            .with_backward(plane_normals_backward)
+            .record(vec![moments, cam], vec![b, 3, h, w])
     }
 
     /// Warps the right image (self, (B, C, H, W)) into the left view with the left disparity

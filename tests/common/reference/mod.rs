@@ -1048,6 +1048,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         "conv_gru" => stereo::conv_gru(t("h")?, t("z")?, t("q")?),
         "context_upsample" => stereo::context_upsample(t("disparity")?, t("mask")?),
         "d2n" => stereo::d2n(t("disparity")?, a)?,
+        "plane_normals" => stereo::plane_normals(t("disparity")?, a)?,
         "warp_right_to_left" => stereo::warp(t("image")?, t("disparity")?),
         other => return arg_err(other, "no f64 reference for this op"),
     })

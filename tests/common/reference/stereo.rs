@@ -210,6 +210,84 @@ pub(super) fn d2n(disp: &RefTensor, a: &Attrs) -> Result<RefTensor> {
     Ok(RefTensor::new(vec![b, 3, h, w], out))
 }
 
+/// Plane-fit normals, written directly: each window's values (replicated borders) fitted by the
+/// 3 x 3 normal equations, the mean squared residual summed out, the nine candidates' unit
+/// normals weighted by exp(-rms / T) over the pixel's own and those lying inside the image.
+pub(super) fn plane_normals(disp: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+    let [b, _, h, w] = d4(disp);
+    let (fx, fy, cx, cy, doffs) = (a.f("fx")? as f64, a.f("fy")? as f64, a.f("cx")? as f64, a.f("cy")? as f64, a.f("doffs")? as f64);
+    let (win, t) = (a.positive("window")?, a.f("temperature")? as f64);
+    let r = (win / 2) as i64;
+    let at = |bb: usize, y: i64, x: i64| disp.data[(bb * h + y.clamp(0, h as i64 - 1) as usize) * w + x.clamp(0, w as i64 - 1) as usize];
+    // The fit of the window centred at (y, x): (unit normal, rms).
+    let fit = |bb: usize, y: i64, x: i64| {
+        let (mut m, mut rhs) = ([[0f64; 3]; 3], [0f64; 3]);
+        for dy in -r..=r {
+            for dx in -r..=r {
+                let f = [dx as f64, dy as f64, 1.0];
+                let d = at(bb, y + dy, x + dx);
+                for i in 0..3 {
+                    rhs[i] += f[i] * d;
+                    for j in 0..3 {
+                        m[i][j] += f[i] * f[j];
+                    }
+                }
+            }
+        }
+        let [ga, gb, gc] = solve3(m, rhs);
+        let mut res = 0.0;
+        for dy in -r..=r {
+            for dx in -r..=r {
+                res += (at(bb, y + dy, x + dx) - ga * dx as f64 - gb * dy as f64 - gc).powi(2);
+            }
+        }
+        let rms = (res / (win * win) as f64 + 1e-6).sqrt();
+        let n = [ga * fx, gb * fy, gc + doffs + ga * (cx - x as f64) + gb * (cy - y as f64)];
+        let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt().max(1e-12);
+        (n.map(|v| v / len), rms)
+    };
+    let mut out = vec![0.0; b * 3 * h * w];
+    for bb in 0..b {
+        for y in 0..h as i64 {
+            for x in 0..w as i64 {
+                let cands: Vec<_> = (-1..=1)
+                    .flat_map(|sy| (-1..=1).map(move |sx| (y + sy * r, x + sx * r)))
+                    .filter(|&(qy, qx)| (qy, qx) == (y, x) || (qy >= r && qx >= r && qy + r < h as i64 && qx + r < w as i64))
+                    .map(|(qy, qx)| fit(bb, qy, qx))
+                    .collect();
+                let mut s = [0.0; 3];
+                for (n, rms) in &cands {
+                    for k in 0..3 {
+                        s[k] += (-rms / t).exp() * n[k];
+                    }
+                }
+                let len = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt();
+                for k in 0..3 {
+                    out[((bb * 3 + k) * h + y as usize) * w + x as usize] = -s[k] / len;
+                }
+            }
+        }
+    }
+    Ok(RefTensor::new(vec![b, 3, h, w], out))
+}
+
+/// x of m x = rhs (Cramer's rule; m symmetric positive definite here).
+fn solve3(m: [[f64; 3]; 3], rhs: [f64; 3]) -> [f64; 3] {
+    let det = |m: [[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(m);
+    let col = |i: usize| {
+        let mut c = m;
+        for (row, v) in c.iter_mut().zip(rhs) {
+            row[i] = v;
+        }
+        det(c) / d
+    };
+    [col(0), col(1), col(2)]
+}
+
 pub(super) fn warp(img: &RefTensor, disp: &RefTensor) -> RefTensor {
     let [b, c, h, w] = d4(img);
     let mut out = vec![0.0; b * c * h * w];
