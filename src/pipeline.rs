@@ -271,13 +271,15 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
         };
         dev.scope("normal branch", || {
             if k == 1 {
-                let (normals, n_init) = b.predict(np, [l, r, &d], max_disp, plan.sampling)?;
+                let (normals, n_init) = b.predict(np, [l, r, &d], Some(&plane), max_disp, plan.sampling)?;
                 return Ok(vec![d.clone(), n_init, plane.clone(), normals]);
             }
             let small = downscale_for_normals([l, r, &d], k)?;
-            let (normals, _) = b.predict(np, [&small[0], &small[1], &small[2]], max_disp / k as f32, plan.sampling)?;
-            let normals = upscale_normals(&normals, [h, w])?;
-            let n_init = dev.scope("N_init at full size", || b.geometry(r, &d, max_disp))?.0;
+            let small_plane = pool_normals(&plane, k)?;
+            let (normals, small_init) =
+                b.predict(np, [&small[0], &small[1], &small[2]], Some(&small_plane), max_disp / k as f32, plan.sampling)?;
+            let n_init = dev.scope("N_init at full size", || b.geometry(r, &d, max_disp, Some(&plane)))?.0;
+            let normals = branch_normals_at(b, [&normals, &small_init, &n_init], [h, w])?;
             Ok(vec![d.clone(), n_init, plane.clone(), normals])
         })
     })
@@ -289,6 +291,23 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
 pub fn downscale_for_normals([left, right, disparity]: [&Tensor; 3], k: usize) -> Result<[Tensor; 3]> {
     let pool = |x: &Tensor| x.avg_pool2d([k, k], None, [0, 0], false, true, None);
     Ok([pool(left)?, pool(right)?, pool(disparity)?.mul_scalar(1.0 / k as f32)?])
+}
+
+/// Unit normals (B, 3, H, W) at a downscale `k`: a k x k box filter, renormalized (the plane-fit
+/// N_init of a downscaled normal branch, and the ground truth it trains against).
+pub fn pool_normals(normals: &Tensor, k: usize) -> Result<Tensor> {
+    l2_normalize(&normals.avg_pool2d([k, k], None, [0, 0], false, true, None)?, 1e-6)
+}
+
+/// The normals of a branch run at a downscale, at (H, W) from [its normals, its N_init, N_init at
+/// (H, W)]: upsampled (`upscale_normals`), or for a `pixel_residual` branch its change over its
+/// N_init upsampled and added to the full-size N_init, so that N_init's detail stays.
+pub fn branch_normals_at(b: &NormalBranch, [normals, small_init, n_init]: [&Tensor; 3], [h, w]: [usize; 2]) -> Result<Tensor> {
+    if !b.pixel_residual {
+        return upscale_normals(normals, [h, w]);
+    }
+    let change = normals.sub(small_init)?.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?;
+    l2_normalize(&n_init.add(&change)?, 1e-6)
 }
 
 /// The normal branch's normals (B, 3, h, w) at a downscale, back at (H, W): bilinear, unit length.

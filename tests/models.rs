@@ -341,7 +341,7 @@ fn the_normal_loss_reaches_the_stereo_branch_through_d2n_and_the_warp() {
     let d = net.forward(&sp2, &l, &r).unwrap().d_init;
     let (warped, _) = r.warp_right_to_left(&d).unwrap();
     let cond = branch.condition(&np, &l, &d.d2n(32.0, 1e-3, 3).unwrap(), &warped).unwrap();
-    let loss = branch.one_step_loss(&np, [&target, &x0], &cond, &ctx, [1.0, 0.1]).unwrap();
+    let loss = branch.one_step_loss(&np, [&target, &x0, &d.d2n(32.0, 1e-3, 3).unwrap()], &cond, &ctx, [1.0, 0.1]).unwrap();
     loss.backward().unwrap();
     assert_reaches_every_parameter(&dev, &sp2, "the one-step loss");
 }
@@ -383,6 +383,45 @@ fn a_residual_branch_with_a_zero_output_layer_reconstructs_n_init() {
     assert!(max_diff(&plain, &reconstruction) > 0.1, "the plain branch should not reconstruct N_init");
     let zero_latent = dev.no_grad(|| branch.decode_normals(&np, &Tensor::zeros(&dev, &[1, 4, 8, 16])?)?.to_vec()).unwrap();
     assert!(max_diff(&plain, &zero_latent) < 1e-5, "plain: {}", max_diff(&plain, &zero_latent));
+}
+
+/// The pixel residual: with a zero output layer a `pixel_residual` branch gives its plane-fit
+/// N_init itself (not the autoencoder's reconstruction of it), a trained output moves it, and its
+/// one-step loss reaches the stereo branch through the plane fits and the warp.
+#[test]
+fn a_pixel_residual_branch_with_a_zero_output_layer_is_its_plane_fit_n_init() {
+    let dev = device();
+    let (mut branch, mut np) = tiny_normal_branch(&dev, repo("assets/model/normal/vae"));
+    (branch.residual, branch.pixel_residual, branch.n_init) = (true, true, normal::NInit::PlaneFit);
+    let net = StereoBranch::new(&StereoConfig::named("light", "tiny").unwrap());
+    let sp = Params::init(&dev, net.specs(), 5).unwrap();
+    let pair = synthetic::plane_and_box(32, 64, 32.0, 7);
+    let (l, r, gt) = pair_tensors(&dev, &pair);
+    let cam = pair.intrinsics.camera();
+    let plane = gt.plane_normals(cam, 5, 0.2).unwrap();
+    let run = |np: &normal::NormalParams| {
+        dev.no_grad(|| branch.predict(np, [&l, &r, &gt], Some(&plane), 32.0, normal::Sampling::OneStep)?.0.to_vec()).unwrap()
+    };
+    let max_diff = |a: &[f32], b: &[f32]| a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0f32, f32::max);
+    let want = plane.to_vec().unwrap();
+    assert!(max_diff(&run(&np), &want) > 5e-3, "a random output layer should move the branch");
+    for k in ["conv_out.weight", "conv_out.bias"] {
+        np.unet.set(k, Tensor::zeros(&dev, np.unet.get(k).unwrap().shape()).unwrap());
+    }
+    assert!(max_diff(&run(&np), &want) < 1e-5, "zero output layer: {}", max_diff(&run(&np), &want));
+    // Without the plane-fit normals a plane-fit branch is an error, not D2N in disguise.
+    let e = branch.geometry(&r, &gt, 32.0, None).unwrap_err().to_string();
+    assert!(e.contains("plane-fit"), "{e}");
+    // The joint stage's path: the loss on the branch's normals reaches every stereo parameter.
+    let np = normal::NormalParams { unet: Params::init(&dev, &branch.unet.specs, 6).unwrap(), vae: np.vae };
+    let d = net.forward(&sp, &l, &r).unwrap().d_init;
+    let n_init = d.clamp(Some(0.0), None).unwrap().plane_normals(cam, 5, 0.2).unwrap();
+    let (_, warped) = branch.geometry(&r, &d, 32.0, Some(&n_init)).unwrap();
+    let cond = branch.condition(&np, &l, &n_init, &warped).unwrap();
+    let ctx = branch.context(&dev, 1).unwrap();
+    let x0 = branch.vae.encode(&np.vae, &plane).unwrap().detach();
+    branch.one_step_loss(&np, [&plane, &x0, &n_init], &cond, &ctx, [1.0, 0.1]).unwrap().backward().unwrap();
+    assert_reaches_every_parameter(&dev, &sp, "the pixel-residual one-step loss");
 }
 
 /// After a backward: every parameter has a gradient and at least 90 % of them are non-zero.

@@ -9,9 +9,11 @@
 //! normal/vae/diffusion_pytorch_model.safetensors
 //! normal/scheduler/scheduler_config.json    DDIMScheduler (prediction_type "sample")
 //! normal/geostereo.json                     optional: {"residual": true (x0 over the N_init latent),
-//!                                            "d2n_headroom": 1.5 (D2N's d_max over the range)}
+//!                                            "d2n_headroom": 1.5 (D2N's d_max over the range),
+//!                                            "n_init": "d2n" | "plane_fit" (what N_init is),
+//!                                            "pixel_residual": true (normals over N_init in pixels)}
 //! ```
-use super::diffusion::normal::{Autoencoder, NormalBranch, NormalParams};
+use super::diffusion::normal::{Autoencoder, NInit, NormalBranch, NormalParams};
 use super::diffusion::{config, Ddim, TinyVae, TinyVaeConfig, UNet, UNetConfig, Vae, VaeConfig};
 use super::stereo::{StereoBranch, StereoConfig};
 use crate::error::{Error, Result};
@@ -32,6 +34,10 @@ pub struct NormalSpec {
     pub residual: bool,
     /// D2N's d_max over the disparity range (`NormalBranch::d2n_headroom`).
     pub d2n_headroom: f32,
+    /// What N_init is (`NormalBranch::n_init`).
+    pub n_init: NInit,
+    /// `NormalBranch::pixel_residual`.
+    pub pixel_residual: bool,
 }
 
 /// `normal/geostereo.json`: what the diffusers configs cannot say.
@@ -48,19 +54,33 @@ impl NormalSpec {
         let mut b = NormalBranch::new(unet, vae, Ddim::from_json(&format!("{what}: scheduler"), &self.scheduler)?)?;
         b.residual = self.residual;
         b.d2n_headroom = self.d2n_headroom;
+        b.n_init = self.n_init;
+        b.pixel_residual = self.pixel_residual;
         Ok(b)
     }
 
     pub fn read(dir: &Path) -> Result<NormalSpec> {
         let options = dir.join(OPTIONS);
-        let (residual, d2n_headroom) = match options.is_file() {
+        let (residual, d2n_headroom, n_init, pixel_residual) = match options.is_file() {
             true => {
                 let v = config::read_json(&options)?;
                 let what = options.display().to_string();
                 let j = config::Json { what: &what, v: &v };
-                (j.bool("residual", false)?, check_headroom(&what, j.f64("d2n_headroom", 1.0)? as f32)?)
+                let n_init = match j.str("n_init", "d2n")?.as_str() {
+                    "d2n" => NInit::D2n,
+                    "plane_fit" => NInit::PlaneFit,
+                    other => {
+                        return Err(Error::Format { path: what, msg: format!("n_init must be \"d2n\" or \"plane_fit\", got \"{other}\"") })
+                    }
+                };
+                (
+                    j.bool("residual", false)?,
+                    check_headroom(&what, j.f64("d2n_headroom", 1.0)? as f32)?,
+                    n_init,
+                    j.bool("pixel_residual", false)?,
+                )
             }
-            false => (false, 1.0),
+            false => (false, 1.0, NInit::D2n, false),
         };
         Ok(NormalSpec {
             unet: config::read_json(&dir.join("unet/config.json"))?,
@@ -68,6 +88,8 @@ impl NormalSpec {
             scheduler: config::read_json(&dir.join("scheduler/scheduler_config.json"))?,
             residual,
             d2n_headroom,
+            n_init,
+            pixel_residual,
         })
     }
 }
@@ -156,5 +178,8 @@ pub fn save_normal(dir: &Path, spec: &NormalSpec, p: &NormalParams) -> Result<()
     save_part(dir, "unet", &spec.unet, &p.unet)?;
     save_part(dir, "vae", &spec.vae, &p.vae)?;
     write_json(&dir.join("scheduler/scheduler_config.json"), &spec.scheduler)?;
-    write_json(&dir.join(OPTIONS), &serde_json::json!({ "residual": spec.residual, "d2n_headroom": spec.d2n_headroom }))
+    write_json(
+        &dir.join(OPTIONS),
+        &serde_json::json!({ "residual": spec.residual, "d2n_headroom": spec.d2n_headroom, "n_init": spec.n_init.name(), "pixel_residual": spec.pixel_residual }),
+    )
 }

@@ -56,6 +56,10 @@ pub struct NormalJson {
     pub d2n_headroom: f32,
 }
 
+fn d2n() -> crate::models::diffusion::normal::NInit {
+    crate::models::diffusion::normal::NInit::D2n
+}
+
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TrainConfig {
@@ -99,6 +103,19 @@ pub struct TrainConfig {
     /// trained, replacing its config's or init folder's (`NormalBranch::d2n_headroom`).
     #[serde(default)]
     pub d2n_headroom: Option<f32>,
+    /// The normal and joint stages: what the branch being trained takes as N_init ("d2n" or
+    /// "plane_fit"), replacing its init folder's (`NormalBranch::n_init`).
+    #[serde(default)]
+    pub n_init: Option<crate::models::diffusion::normal::NInit>,
+    /// The normal and joint stages: the branch's normals over N_init in pixel space
+    /// (`NormalBranch::pixel_residual`), replacing its init folder's.
+    #[serde(default)]
+    pub pixel_residual: Option<bool>,
+    /// The normal stage continuing an init folder's residual U-Net: its output layer set to
+    /// zero first, so the branch starts as N_init itself (with `pixel_residual`) and keeps what
+    /// the U-Net learned of the scenes as features (a new N_init makes the old output wrong).
+    #[serde(default)]
+    pub reset_output: bool,
     /// The normal and joint stages: the normal branch takes the disparity after the sub-pixel
     /// step (`models::stereo::subpixel`), as predict gives it by default. Off in configs before
     /// it, which trained on the stereo branch's own disparity.
@@ -351,6 +368,8 @@ impl TrainConfig {
             scheduler: n.scheduler.clone(),
             residual: n.residual,
             d2n_headroom: n.d2n_headroom,
+            n_init: d2n(),
+            pixel_residual: false,
         })
     }
 

@@ -15,7 +15,7 @@ use crate::data::synthetic::Pair;
 use crate::data::texture::Rng;
 use crate::error::{Error, Result};
 use crate::eval::metrics;
-use crate::models::diffusion::normal::{gaussian, l2_normalize, NormalBranch, NormalParams, Sampling};
+use crate::models::diffusion::normal::{gaussian, NInit, NormalBranch, NormalParams, Sampling};
 use crate::models::geostereo::{self, NormalSpec};
 use crate::models::stereo::StereoBranch;
 use crate::nn::{loss, Params};
@@ -73,6 +73,20 @@ impl NormalStage {
         }
     }
 
+    /// The plane-fit normals the branch takes at its downscale `k` when its N_init is theirs: of
+    /// the disparity at the pair's size with the pair's camera, pooled by k (as predict does).
+    fn plane(&self, d: &Tensor, s: &Pair, k: usize) -> Result<Option<Tensor>> {
+        if self.branch.n_init != NInit::PlaneFit {
+            return Ok(None);
+        }
+        let n = d.clamp(Some(0.0), None)?.plane_normals(
+            s.intrinsics.camera(),
+            crate::geometry::PLANE_WINDOW,
+            crate::geometry::PLANE_TEMPERATURE,
+        )?;
+        Ok(Some(if k == 1 { n } else { crate::pipeline::pool_normals(&n, k)? }))
+    }
+
     fn stereo(&self) -> &StereoBranch {
         self.stereo.as_ref().expect("the normal and joint stages load a stereo branch")
     }
@@ -114,18 +128,19 @@ impl Trainer for NormalStage {
                 };
                 // The normal branch's view of the scene (`normal_downscale`), as predict's.
                 let k = c.normal_downscale;
+                let plane = if joint { self.plane(&d, s, k)? } else { dev.no_grad(|| self.plane(&d, s, k))? };
                 let (l, r, d, nrm) = if k == 1 {
                     (l, r, d, nrm)
                 } else {
                     let [l, r, d] = crate::pipeline::downscale_for_normals([&l, &r, &d], k)?;
-                    let nrm = l2_normalize(&nrm.avg_pool2d([k, k], None, [0, 0], false, true, None)?, 1e-6)?;
-                    (l, r, d, nrm)
+                    (l, r, d, crate::pipeline::pool_normals(&nrm, k)?)
                 };
                 let max_disp = self.max_disp() / k as f32;
-                let cond = {
-                    let mk = || -> Result<Tensor> {
-                        let (n_init, warped) = self.branch.geometry(&r, &d, max_disp)?;
-                        self.branch.condition(&np, &l, &n_init, &warped)
+                let (n_init, cond) = {
+                    let mk = || -> Result<(Tensor, Tensor)> {
+                        let (n_init, warped) = self.branch.geometry(&r, &d, max_disp, plane.as_ref())?;
+                        let cond = self.branch.condition(&np, &l, &n_init, &warped)?;
+                        Ok((n_init, cond))
                     };
                     if joint {
                         mk()?
@@ -136,7 +151,7 @@ impl Trainer for NormalStage {
                 let x0 = dev.no_grad(|| self.branch.vae.encode(&np.vae, &nrm))?;
                 let ctx = self.branch.context(dev, 1)?;
                 let l_norm = if c.one_step {
-                    self.branch.one_step_loss(&np, [&nrm, &x0], &cond, &ctx, [c.pixel_weight, c.latent_weight])?
+                    self.branch.one_step_loss(&np, [&nrm, &x0, &n_init], &cond, &ctx, [c.pixel_weight, c.latent_weight])?
                 } else {
                     let t = Rng::new(c.seed ^ (i as u64).wrapping_mul(31) ^ 0x7157).below(self.branch.scheduler.num_train_timesteps);
                     let eps = gaussian(dev, x0.shape(), c.seed.wrapping_mul(7919) ^ i as u64)?;
@@ -169,14 +184,21 @@ impl Trainer for NormalStage {
             }
             let (pred, n_init, d) = dev.no_grad(|| -> Result<(Tensor, Tensor, Tensor)> {
                 let d = self.stepped(c, &l, &r, self.stereo().forward(&sp, &l, &r)?.d_final)?;
+                let (plane, full) = (self.plane(&d, &s, c.normal_downscale)?, self.plane(&d, &s, 1)?);
                 let (pred, n_init) = match c.normal_downscale {
-                    1 => self.branch.predict(&np, [&l, &r, &d], self.max_disp(), self.sampling(c, k))?,
+                    1 => self.branch.predict(&np, [&l, &r, &d], plane.as_ref(), self.max_disp(), self.sampling(c, k))?,
                     n => {
                         let small = crate::pipeline::downscale_for_normals([&l, &r, &d], n)?;
-                        let (pred, _) =
-                            self.branch.predict(&np, [&small[0], &small[1], &small[2]], self.max_disp() / n as f32, self.sampling(c, k))?;
+                        let (pred, small_init) = self.branch.predict(
+                            &np,
+                            [&small[0], &small[1], &small[2]],
+                            plane.as_ref(),
+                            self.max_disp() / n as f32,
+                            self.sampling(c, k),
+                        )?;
                         let [_, _, h, w] = crate::ops::dims4("validation", "left", &l)?;
-                        (crate::pipeline::upscale_normals(&pred, [h, w])?, self.branch.geometry(&r, &d, self.max_disp())?.0)
+                        let n_init = self.branch.geometry(&r, &d, self.max_disp(), full.as_ref())?.0;
+                        (crate::pipeline::branch_normals_at(&self.branch, [&pred, &small_init, &n_init], [h, w])?, n_init)
                     }
                 };
                 Ok((pred, n_init, d))
@@ -215,6 +237,15 @@ impl Trainer for NormalStage {
         }
         Ok(())
     }
+}
+
+/// The U-Net's output layer set to zero (trainable).
+fn zero_output(dev: &Device, u: &mut Params) -> Result<()> {
+    for k in ["conv_out.weight", "conv_out.bias"] {
+        let z = Tensor::zeros(dev, u.get(k)?.shape())?.requires_grad_(true);
+        u.set(k, z);
+    }
+    Ok(())
 }
 
 pub fn train(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs) -> Result<()> {
@@ -260,10 +291,7 @@ pub fn train(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs) -> Resul
             let mut u = Params::init(dev, &b.unet.specs, c.seed)?;
             if b.residual {
                 // A zero output layer: the untrained residual branch is E(N_init) decoded.
-                for k in ["conv_out.weight", "conv_out.bias"] {
-                    let z = Tensor::zeros(dev, u.get(k)?.shape())?.requires_grad_(true);
-                    u.set(k, z);
-                }
+                zero_output(dev, &mut u)?;
             }
             (spec, b, u, v)
         }
@@ -272,12 +300,21 @@ pub fn train(dev: &Device, comm: &Comm, c: &TrainConfig, a: &TrainArgs) -> Resul
             let dir = init_normal
                 .clone()
                 .ok_or_else(|| Error::Format { path: what.clone(), msg: "the joint stage needs an init folder".into() })?;
-            let (spec, b, p) = geostereo::load_normal(dev, &dir)?;
+            let (spec, b, mut p) = geostereo::load_normal(dev, &dir)?;
+            if c.reset_output {
+                zero_output(dev, &mut p.unet)?;
+            }
             (spec, b, p.unet, p.vae)
         }
     };
     if let Some(h) = c.d2n_headroom {
         (spec.d2n_headroom, branch.d2n_headroom) = (h, h);
+    }
+    if let Some(n) = c.n_init {
+        (spec.n_init, branch.n_init) = (n, n);
+    }
+    if let Some(r) = c.pixel_residual {
+        (spec.pixel_residual, branch.pixel_residual) = (r, r);
     }
     let mut groups = Vec::new();
     let mut frozen = [Params::default(), Params::default(), Params::default()];

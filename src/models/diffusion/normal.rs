@@ -4,7 +4,7 @@
 //! 4 x latent channels). Normals go through the VAE as 3-channel images in [-1, 1]; the decoded
 //! map is L2-normalized.
 use super::{Ddim, TinyVae, UNet, Vae};
-use crate::error::{shape_err, Result};
+use crate::error::{arg_err, shape_err, Result};
 use crate::nn::{loss, Params};
 use crate::tensor::Tensor;
 
@@ -74,6 +74,25 @@ pub fn gaussian(dev: &crate::Device, shape: &[usize], seed: u64) -> Result<Tenso
     Tensor::from_slice(dev, &(0..n).map(|_| r.normal()).collect::<Vec<_>>(), shape)
 }
 
+/// What the branch takes as N_init.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NInit {
+    /// D2N of the disparity (the paper's; knows no camera).
+    D2n,
+    /// The calibrated normals of planes fitted to the disparity (`Tensor::plane_normals`).
+    PlaneFit,
+}
+
+impl NInit {
+    pub fn name(&self) -> &'static str {
+        match self {
+            NInit::D2n => "d2n",
+            NInit::PlaneFit => "plane_fit",
+        }
+    }
+}
+
 /// How the branch turns its conditioning into a normal latent at inference.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Sampling {
@@ -98,6 +117,14 @@ pub struct NormalBranch {
     /// flip: on a ground plane whose near rows reach the range's end, headroom keeps them right.
     /// Stored beside `residual`.
     pub d2n_headroom: f32,
+    /// What N_init is (stored beside `residual` as `"n_init"`; D2N when absent).
+    pub n_init: NInit,
+    /// The normals are N_init plus the decoded latent's change over N_init's own decoding,
+    /// normalized: decode(x0) - decode(E(N_init)) added in pixel space, so a `residual` U-Net
+    /// that outputs zero gives N_init itself, not its reconstruction (the autoencoder's error
+    /// no longer bounds the branch), and predict adds the change, upsampled, to N_init at the
+    /// input's size. Stored beside `residual`.
+    pub pixel_residual: bool,
 }
 
 /// Parameters of the branch: the U-Net's and the autoencoder's, each under their own names.
@@ -118,13 +145,19 @@ impl NormalBranch {
                 ),
             );
         }
-        Ok(NormalBranch { unet, vae, scheduler, residual: false, d2n_headroom: 1.0 })
+        Ok(NormalBranch { unet, vae, scheduler, residual: false, d2n_headroom: 1.0, n_init: NInit::D2n, pixel_residual: false })
     }
 
     /// N_init and the warped right image the branch is conditioned on, for disparities up to
-    /// `max_disp` (D2N with the branch's headroom).
-    pub fn geometry(&self, right: &Tensor, disparity: &Tensor, max_disp: f32) -> Result<(Tensor, Tensor)> {
-        geometry(right, disparity, max_disp * self.d2n_headroom)
+    /// `max_disp`: D2N with the branch's headroom, or `plane`, the plane-fit normals of the
+    /// disparity at this size (the caller's: predict computes them at the input's size and pools
+    /// them for a downscaled branch), as `n_init` says.
+    pub fn geometry(&self, right: &Tensor, disparity: &Tensor, max_disp: f32, plane: Option<&Tensor>) -> Result<(Tensor, Tensor)> {
+        match (self.n_init, plane) {
+            (NInit::D2n, _) => geometry(right, disparity, max_disp * self.d2n_headroom),
+            (NInit::PlaneFit, Some(n)) => Ok((n.clone(), right.warp_right_to_left(&disparity.clamp(Some(0.0), None)?)?.0)),
+            (NInit::PlaneFit, None) => arg_err("normal branch", "a plane-fit N_init needs the plane-fit normals"),
+        }
     }
 
     /// The multiple of the image size the branch needs: the autoencoder's downscale times the
@@ -189,7 +222,7 @@ impl NormalBranch {
     pub fn one_step_loss(
         &self,
         p: &NormalParams,
-        [normals, x0]: [&Tensor; 2],
+        [normals, x0, n_init]: [&Tensor; 3],
         cond: &Tensor,
         context: &Tensor,
         [pixel_weight, latent_weight]: [f32; 2],
@@ -199,24 +232,26 @@ impl NormalBranch {
         if pixel_weight == 0.0 {
             return latent();
         }
-        let pixel = loss::angular_loss(&self.vae.decode(&p.vae, &z)?, normals)?.mul_scalar(pixel_weight)?;
+        let pixel = loss::angular_loss(&self.decode_over(p, &z, n_init, cond)?, normals)?.mul_scalar(pixel_weight)?;
         if latent_weight == 0.0 {
             return Ok(pixel);
         }
         pixel.add(&latent()?)
     }
 
-    /// The branch at inference: N_init and the warp from `disparity`, the conditioning latents,
-    /// then the normal latent as `sampling` says, decoded. Returns (normals, N_init).
+    /// The branch at inference: N_init and the warp from `disparity` (`geometry`, `plane` the
+    /// plane-fit normals at this size), the conditioning latents, then the normal latent as
+    /// `sampling` says, decoded. Returns (normals, N_init).
     pub fn predict(
         &self,
         p: &NormalParams,
         [left, right, disparity]: [&Tensor; 3],
+        plane: Option<&Tensor>,
         max_disp: f32,
         sampling: Sampling,
     ) -> Result<(Tensor, Tensor)> {
         let dev = left.device();
-        let (n_init, warped) = dev.scope("D2N and warp", || self.geometry(right, disparity, max_disp))?;
+        let (n_init, warped) = dev.scope("D2N and warp", || self.geometry(right, disparity, max_disp, plane))?;
         let cond = dev.scope("encoder", || self.condition(p, left, &n_init, &warped))?;
         let [b, c, h, w] = crate::ops::dims4("normal branch", "conditioning latents", &cond)?;
         let ctx = self.context(cond.device(), b)?;
@@ -224,7 +259,8 @@ impl NormalBranch {
             Sampling::OneStep => self.one_step_latent(p, &cond, &ctx),
             Sampling::Ddim { steps, seed } => self.sample(p, &gaussian(dev, &[b, c / 3, h, w], seed)?, &cond, &ctx, steps),
         })?;
-        Ok((dev.scope("decoder", || self.decode_normals(p, &z))?, n_init))
+        let normals = dev.scope("decoder", || l2_normalize(&self.decode_over(p, &z, &n_init, &cond)?, 1e-6))?;
+        Ok((normals, n_init))
     }
 
     /// DDIM sampling from `x_t` over `steps` steps: the clean normal latent.
@@ -235,6 +271,19 @@ impl NormalBranch {
             x = self.scheduler.step(&out, t, &x, steps)?.0;
         }
         Ok(x)
+    }
+
+    /// The decoded normal latent `z` (not normalized): decode(z), or with `pixel_residual`
+    /// N_init + decode(z) - decode(E(N_init)) (E(N_init) the middle third of `cond`, its decoding
+    /// a constant of the branch's output).
+    fn decode_over(&self, p: &NormalParams, z: &Tensor, n_init: &Tensor, cond: &Tensor) -> Result<Tensor> {
+        let out = self.vae.decode(&p.vae, z)?;
+        if !self.pixel_residual {
+            return Ok(out);
+        }
+        let c = self.vae.latent_channels() as i64;
+        let base = cond.device().no_grad(|| self.vae.decode(&p.vae, &cond.slice(1, c, 2 * c, 1)?))?;
+        n_init.add(&out.sub(&base)?)
     }
 
     /// Unit normals (B, 3, H, W) from a normal latent: decoded and L2-normalized (not clamped
