@@ -4,12 +4,14 @@
 //     at the borders, 0 along a size-1 axis); n = t_x x t_y / max(|.|, 1e-12), negated where
 //     n_z > 0 so that it faces the camera (OpenCV frame: x right, y down, z forward).
 //     The op d2n (src/ops/stereo/coupling.rs) makes Z from the disparity with ordinary ops.
-//   plane_normals: window moments (B, 4, H, W) of a disparity -> unit normals (B, 3, H, W): at each
-//     pixel the planes fitted in nine windows (centred on it and half a window away in each of the
-//     eight directions, those inside the image) vote with weights exp(-rms / temperature)
-//     of their fit residual, so at a depth edge the windows on one side decide; a plane
-//     d = c + a du + b dv has the normal -(a fx, b fy, d(u, v) + doffs + a (cx - u) + b (cy - v)).
-//     The op plane_normals (src/ops/stereo/coupling.rs) makes the moments with ordinary ops.
+//   plane_fit: window moments (B, 4, H, W) of a disparity -> each window's plane, (B, 4, H, W):
+//     its unit normal m / |m| with m = (a fx, b fy, d + doffs + a (cx - u) + b (cy - v)) for the
+//     plane d = c + a du + b dv (one normal wherever it is evaluated: take the centre), and the
+//     RMS residual of the fit.
+//   plane_vote: those planes -> unit normals (B, 3, H, W): at each pixel nine windows (its own and
+//     those centred half a window away that lie inside the image) vote with weights
+//     exp(-rms / temperature), so at a depth edge the windows on one side decide; -sum / |sum|
+//     faces the camera. The op plane_normals (src/ops/stereo/coupling.rs) makes the moments.
 //   warp: out(u, v) = I_r(u - D(u, v), v), linear along the row, zero outside; mask = 1 where
 //     0 <= u - D <= W - 1.
 @group(0) @binding(0) var<uniform> p: StereoP;
@@ -190,148 +192,176 @@ fn warp_backward_disparity(@builtin(global_invocation_id) gid: vec3<u32>, @built
     b4[e] = -acc;
 }
 
-// b1 = window moments (B, 4, H, W): c (the mean disparity), a, b (the least-squares slopes along
-// u and v) and the mean squared disparity of the window centred at each pixel, all of the
-// disparity less a constant mu; b2 = [fx, fy, cx, cy, doffs, mu]; p.r = half the window (the candidates' offset), p.f0 = the
-// temperature, p.f1 = (sum of du^2 over the window) / (its pixel count).
+// plane_fit: b1 = window moments (B, 4, H, W): c (the mean disparity less mu), a, b (the
+// least-squares slopes along u and v) and the mean squared disparity less mu of the window
+// centred at each pixel; b2 = [fx, fy, cx, cy, doffs, mu]; p.f1 = (sum of du^2 over the window) /
+// (its pixel count).
 struct PlaneFit {
-    // The plane's unnormalized normal (before the sign), its length and its unit vector.
+    // m, its length, its unit vector; the mean squared residual and its root (kept from 0).
     m: vec3<f32>,
     len: f32,
     n: vec3<f32>,
-    // The fit's mean squared residual and its root (kept from 0 for the gradient).
     var_: f32,
     rms: f32,
-    // The moments it came from.
     a: f32,
     b: f32,
     c: f32,
-    valid: bool,
 }
 
-// Candidate j's window centre relative to the pixel: (du, dv) in {-r, 0, r}^2; 4 is the pixel's own.
-fn plane_shift(j: u32) -> vec2<i32> {
-    let o = i32(p.r);
-    return vec2<i32>((i32(j % 3u) - 1) * o, (i32(j / 3u) - 1) * o);
+fn plane_moment(i: u32, ch: u32) -> f32 {
+    let hw = p.h * p.w;
+    return b1[((i / hw) * 4u + ch) * hw + i % hw];
 }
 
-fn plane_moment(bb: u32, ch: u32, y: u32, x: u32) -> f32 {
-    return b1[((bb * 4u + ch) * p.h + y) * p.w + x];
-}
-
-// The plane of candidate j's window, evaluated at pixel (v, u).
-fn plane_fit(bb: u32, v: u32, u: u32, j: u32) -> PlaneFit {
+// The plane of the window centred at flat pixel e (batch-major).
+fn plane_fit(e: u32) -> PlaneFit {
     var f: PlaneFit;
-    let s = plane_shift(j);
-    let qx = i32(u) + s.x;
-    let qy = i32(v) + s.y;
-    // The pixel's own window, and the shifted ones that lie inside the image (past its border
-    // the replicated values bend the fit, by little in pixels on a shallow slope).
-    let o = i32(p.r);
-    f.valid = j == 4u || (qx >= o && qy >= o && qx + o < i32(p.w) && qy + o < i32(p.h));
-    if (!f.valid) { return f; }
-    f.c = plane_moment(bb, 0u, u32(qy), u32(qx));
-    f.a = plane_moment(bb, 1u, u32(qy), u32(qx));
-    f.b = plane_moment(bb, 2u, u32(qy), u32(qx));
-    let e2 = plane_moment(bb, 3u, u32(qy), u32(qx));
-    f.var_ = e2 - f.c * f.c - (f.a * f.a + f.b * f.b) * p.f1;
+    f.c = plane_moment(e, 0u);
+    f.a = plane_moment(e, 1u);
+    f.b = plane_moment(e, 2u);
+    f.var_ = plane_moment(e, 3u) - f.c * f.c - (f.a * f.a + f.b * f.b) * p.f1;
     f.rms = sqrt(max(f.var_, 0.0) + 1e-6);
-    let ux = b2[2] - f32(qx);
-    let vy = b2[3] - f32(qy);
+    let q = e % (p.h * p.w);
+    let ux = b2[2] - f32(q % p.w);
+    let vy = b2[3] - f32(q / p.w);
     f.m = vec3<f32>(f.a * b2[0], f.b * b2[1], f.c + b2[4] + b2[5] + f.a * ux + f.b * vy);
     f.len = length(f.m);
     f.n = f.m / max(f.len, 1e-12);
     return f;
 }
 
-// The weighted sum of the nine candidates' unit normals at (v, u) (weights exp(-(rms - best) / T)).
-struct PlaneVote {
-    fits: array<PlaneFit, 9>,
-    e: array<f32, 9>,
-    s: vec3<f32>,
+// b3 = planes (B, 4, H, W): the unit normal (before the sign) and the RMS residual.
+@compute @workgroup_size(64)
+fn plane_fit_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let f = plane_fit(e);
+    let o = (e / hw) * 4u * hw + e % hw;
+    b3[o] = f.n.x;
+    b3[o + hw] = f.n.y;
+    b3[o + 2u * hw] = f.n.z;
+    b3[o + 3u * hw] = f.rms;
 }
 
-fn plane_vote(bb: u32, v: u32, u: u32) -> PlaneVote {
-    var pv: PlaneVote;
+// b3 = grad planes; b4 = grad moments (per window: the fit is local).
+@compute @workgroup_size(64)
+fn plane_fit_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let f = plane_fit(e);
+    let o = (e / hw) * 4u * hw + e % hw;
+    let gn = vec3<f32>(b3[o], b3[o + hw], b3[o + 2u * hw]);
+    let gvar = select(0.0, b3[o + 3u * hw] * 0.5 / f.rms, f.var_ > 0.0);
+    var gm = vec3<f32>(0.0);
+    if (f.len > 1e-12) { gm = (gn - f.n * dot(f.n, gn)) / f.len; }
+    let q = e % hw;
+    let ux = b2[2] - f32(q % p.w);
+    let vy = b2[3] - f32(q / p.w);
+    b4[o] = gm.z - 2.0 * f.c * gvar;
+    b4[o + hw] = gm.x * b2[0] + gm.z * ux - 2.0 * f.a * p.f1 * gvar;
+    b4[o + 2u * hw] = gm.y * b2[1] + gm.z * vy - 2.0 * f.b * p.f1 * gvar;
+    b4[o + 3u * hw] = gvar;
+}
+
+// plane_vote: b1 = planes (B, 4, H, W); p.r = half the window (the candidates' offset), p.f0 = the
+// temperature. Candidate j of pixel (v, u): the window centred at (v, u) + ((j / 3 - 1) r,
+// (j % 3 - 1) r); 4 is the pixel's own, the others count where the whole window is inside the
+// image (past its border replicated values bend the fit, by little residual on a shallow slope).
+fn vote_centre(v: u32, u: u32, j: u32) -> vec2<i32> {
+    let o = i32(p.r);
+    return vec2<i32>(i32(u) + (i32(j % 3u) - 1) * o, i32(v) + (i32(j / 3u) - 1) * o);
+}
+
+fn vote_valid(q: vec2<i32>, j: u32) -> bool {
+    let o = i32(p.r);
+    return j == 4u || (q.x >= o && q.y >= o && q.x + o < i32(p.w) && q.y + o < i32(p.h));
+}
+
+// A candidate's unit normal (xyz) and residual (w) from the plane map.
+fn vote_plane(bb: u32, q: vec2<i32>) -> vec4<f32> {
+    let hw = p.h * p.w;
+    let o = bb * 4u * hw + u32(q.y) * p.w + u32(q.x);
+    return vec4<f32>(b1[o], b1[o + hw], b1[o + 2u * hw], b1[o + 3u * hw]);
+}
+
+// sum_j exp(-(rms_j - best) / T) n_j at pixel (v, u).
+fn vote_sum(bb: u32, v: u32, u: u32) -> vec3<f32> {
     var best = 3.4e38;
     for (var j = 0u; j < 9u; j++) {
-        pv.fits[j] = plane_fit(bb, v, u, j);
-        if (pv.fits[j].valid) { best = min(best, pv.fits[j].rms); }
+        let q = vote_centre(v, u, j);
+        if (vote_valid(q, j)) { best = min(best, vote_plane(bb, q).w); }
     }
-    pv.s = vec3<f32>(0.0);
+    var s = vec3<f32>(0.0);
     for (var j = 0u; j < 9u; j++) {
-        pv.e[j] = select(0.0, exp(-(pv.fits[j].rms - best) / p.f0), pv.fits[j].valid);
-        pv.s += pv.e[j] * pv.fits[j].n;
+        let q = vote_centre(v, u, j);
+        if (vote_valid(q, j)) {
+            let c = vote_plane(bb, q);
+            s += exp(-(c.w - best) / p.f0) * c.xyz;
+        }
     }
-    return pv;
+    return s;
 }
 
-// b1 = moments, b2 = camera, b3 = normals (B, 3, H, W): -s / |s|, facing the camera; a pixel
-// whose candidates all have zero normals (zero disparity: infinitely far) faces it head-on.
+// b2 = normals (B, 3, H, W): -s / |s|; a pixel whose candidates all have zero normals (zero
+// disparity: infinitely far) faces the camera head-on.
 @compute @workgroup_size(64)
-fn plane_normals_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+fn plane_vote_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
     if (e >= p.b * hw) { return; }
     let bb = e / hw;
     let q = e % hw;
-    let pv = plane_vote(bb, q / p.w, q % p.w);
-    let len = length(pv.s);
+    let s = vote_sum(bb, q / p.w, q % p.w);
+    let len = length(s);
     var n = vec3<f32>(0.0, 0.0, -1.0);
-    if (len > 1e-12) { n = -pv.s / len; }
-    b3[(bb * 3u) * hw + q] = n.x;
-    b3[(bb * 3u + 1u) * hw + q] = n.y;
-    b3[(bb * 3u + 2u) * hw + q] = n.z;
+    if (len > 1e-12) { n = -s / len; }
+    b2[(bb * 3u) * hw + q] = n.x;
+    b2[(bb * 3u + 1u) * hw + q] = n.y;
+    b2[(bb * 3u + 2u) * hw + q] = n.z;
 }
 
-// b1 = moments, b2 = camera, b3 = grad normals; b4 = grad moments. The moments at q enter the
-// candidate j of pixel q - shift(j) only: each of those pixels' vote is recomputed and the
-// gradient of its candidate j gathered.
+// b1 = planes, b2 = grad normals; b3 = grad planes. The plane at q is candidate j of pixel
+// q - shift(j) only: each of those pixels' vote is recomputed and candidate j's gradient gathered.
 @compute @workgroup_size(64)
-fn plane_normals_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+fn plane_vote_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
     if (e >= p.b * hw) { return; }
     let bb = e / hw;
-    let qv = i32((e % hw) / p.w);
     let qu = i32(e % p.w);
-    var ga = 0.0;
-    var gb = 0.0;
-    var gc = 0.0;
-    var ge2 = 0.0;
+    let qv = i32((e % hw) / p.w);
+    let o = i32(p.r);
+    let mine = vote_plane(bb, vec2<i32>(qu, qv));
+    var gn = vec3<f32>(0.0);
+    var grms = 0.0;
     for (var j = 0u; j < 9u; j++) {
-        let s = plane_shift(j);
-        let pu = qu - s.x;
-        let pv_ = qv - s.y;
-        if (pu < 0 || pv_ < 0 || pu >= i32(p.w) || pv_ >= i32(p.h)) { continue; }
-        let pix = u32(pv_) * p.w + u32(pu);
-        let vote = plane_vote(bb, u32(pv_), u32(pu));
-        let len = length(vote.s);
+        let pu = qu - (i32(j % 3u) - 1) * o;
+        let pv = qv - (i32(j / 3u) - 1) * o;
+        if (pu < 0 || pv < 0 || pu >= i32(p.w) || pv >= i32(p.h)) { continue; }
+        if (!vote_valid(vec2<i32>(qu, qv), j)) { continue; }
+        let s = vote_sum(bb, u32(pv), u32(pu));
+        let len = length(s);
         if (len <= 1e-12) { continue; }
-        let o = vote.s / len;
-        let g = vec3<f32>(b3[(bb * 3u) * hw + pix], b3[(bb * 3u + 1u) * hw + pix], b3[(bb * 3u + 2u) * hw + pix]);
-        // out = -s / |s|: d out / d s = -(I - o o^T) / |s|.
-        let gs = -(g - o * dot(o, g)) / len;
-        let f = vote.fits[j];
-        // s = sum e_k n_k with e_k = exp(-rms_k / T) up to a common factor (the output is
-        // invariant to it, so the best candidate's shift carries no gradient).
-        let grms = -vote.e[j] * dot(gs, f.n) / p.f0;
-        let gvar = select(0.0, grms * 0.5 / f.rms, f.var_ > 0.0);
-        var gm = vec3<f32>(0.0);
-        if (f.len > 1e-12) {
-            let gn = vote.e[j] * gs;
-            gm = (gn - f.n * dot(f.n, gn)) / f.len;
+        let out = s / len;
+        let pix = u32(pv) * p.w + u32(pu);
+        let g = vec3<f32>(b2[(bb * 3u) * hw + pix], b2[(bb * 3u + 1u) * hw + pix], b2[(bb * 3u + 2u) * hw + pix]);
+        // out = -s / |s|: d out / d s = -(I - o o^T) / |s|. The weights up to a common factor
+        // (the output is invariant to it, so the best candidate's shift carries no gradient).
+        let gs = -(g - out * dot(out, g)) / len;
+        var best = 3.4e38;
+        for (var k = 0u; k < 9u; k++) {
+            let c = vote_centre(u32(pv), u32(pu), k);
+            if (vote_valid(c, k)) { best = min(best, vote_plane(bb, c).w); }
         }
-        let ux = b2[2] - f32(qu);
-        let vy = b2[3] - f32(qv);
-        ga += gm.x * b2[0] + gm.z * ux - 2.0 * f.a * p.f1 * gvar;
-        gb += gm.y * b2[1] + gm.z * vy - 2.0 * f.b * p.f1 * gvar;
-        gc += gm.z - 2.0 * f.c * gvar;
-        ge2 += gvar;
+        let w = exp(-(mine.w - best) / p.f0);
+        gn += w * gs;
+        grms += -w * dot(gs, mine.xyz) / p.f0;
     }
-    let i = u32(qv) * p.w + u32(qu);
-    b4[(bb * 4u) * hw + i] = gc;
-    b4[(bb * 4u + 1u) * hw + i] = ga;
-    b4[(bb * 4u + 2u) * hw + i] = gb;
-    b4[(bb * 4u + 3u) * hw + i] = ge2;
+    let i = bb * 4u * hw + u32(qv) * p.w + u32(qu);
+    b3[i] = gn.x;
+    b3[i + hw] = gn.y;
+    b3[i + 2u * hw] = gn.z;
+    b3[i + 3u * hw] = grms;
 }

@@ -621,3 +621,26 @@ fn the_refinement_stage_extends_trained_weights_as_the_identity_and_trains_end_t
     assert!(e.contains("refine needs width > 0"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `normal/geostereo.json` says what N_init is; the bundled folder's plane-fit branch reads back as
+/// one, and a value that is neither kind is a clear error naming the file.
+#[test]
+fn the_branch_options_read_n_init_and_refuse_unknown_kinds() {
+    use geostereo::models::geostereo::NormalSpec;
+    let spec = NormalSpec::read(&repo("assets/model/normal")).unwrap();
+    assert_eq!((spec.n_init, spec.pixel_residual), (normal::NInit::PlaneFit, true));
+    let d = std::env::temp_dir().join(format!("geostereo-models-{}-options", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    for part in ["unet", "vae", "scheduler"] {
+        std::fs::create_dir_all(d.join(part)).unwrap();
+    }
+    for f in ["unet/config.json", "vae/config.json", "scheduler/scheduler_config.json"] {
+        std::fs::copy(repo("assets/model/normal").join(f), d.join(f)).unwrap();
+    }
+    std::fs::write(d.join("geostereo.json"), r#"{"residual": true, "n_init": "depth"}"#).unwrap();
+    let e = NormalSpec::read(&d).unwrap_err().to_string();
+    assert!(e.contains("geostereo.json") && e.contains("n_init must be") && e.contains("depth"), "{e}");
+    std::fs::write(d.join("geostereo.json"), r#"{"residual": true}"#).unwrap();
+    assert_eq!(NormalSpec::read(&d).unwrap().n_init, normal::NInit::D2n, "absent: the paper's D2N");
+    std::fs::remove_dir_all(&d).unwrap();
+}

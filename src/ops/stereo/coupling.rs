@@ -14,14 +14,20 @@ fn d2n_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Ve
     })?])
 }
 
-fn plane_normals_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+fn plane_fit_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
     let (moments, camera) = (&ins[0], &ins[1]);
     let gm = if_grad(moments, || {
-        let [b, _, h, w] = dims4("plane_normals", "moments", moments)?;
-        k.sibling(entries::coupling::PLANE_NORMALS_BACKWARD, b * h * w)
+        k.sibling(entries::coupling::PLANE_FIT_BACKWARD, k.n)
             .record(vec![moments.clone(), camera.clone(), g.clone()], moments.shape().to_vec())
     })?;
     Ok(vec![gm, None])
+}
+
+fn plane_vote_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    let planes = &ins[0];
+    Ok(vec![if_grad(planes, || {
+        k.sibling(entries::coupling::PLANE_VOTE_BACKWARD, k.n).record(vec![planes.clone(), g.clone()], planes.shape().to_vec())
+    })?])
 }
 
 /// The pinhole camera of a rectified pair as `plane_normals` takes it: focal lengths and
@@ -128,9 +134,14 @@ impl Tensor {
         let cam = Tensor::cat(&[Tensor::from_slice(dev, &[fx, fy, cx, cy, doffs], &[5])?, mu], 0)?;
         let p =
             Params { b: b as u32, h: h as u32, w: w as u32, r: r as u32, f0: temperature, f1: s2 / window as f32, ..Default::default() };
-        Launch::new(op, entries::coupling::PLANE_NORMALS_FORWARD, p, b * h * w)
-            .with_backward(plane_normals_backward)
-            .record(vec![moments, cam], vec![b, 3, h, w])
+        // Each window's plane once (its normal is the same wherever it is evaluated), then the
+        // vote over nine of them at each pixel.
+        let planes = Launch::new(op, entries::coupling::PLANE_FIT_FORWARD, p, b * h * w)
+            .with_backward(plane_fit_backward)
+            .record(vec![moments, cam], vec![b, 4, h, w])?;
+        Launch::new(op, entries::coupling::PLANE_VOTE_FORWARD, p, b * h * w)
+            .with_backward(plane_vote_backward)
+            .record(vec![planes], vec![b, 3, h, w])
     }
 
     /// Warps the right image (self, (B, C, H, W)) into the left view with the left disparity
