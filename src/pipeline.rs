@@ -24,7 +24,7 @@ use crate::error::{Error, Result};
 use crate::geometry::{depth_from_disparity, point_cloud, Intrinsics, PointCloud, PLANE_TEMPERATURE, PLANE_WINDOW};
 use crate::io::pfm::FloatImage;
 pub use crate::models::diffusion::normal::Sampling;
-use crate::models::diffusion::normal::{geometry, l2_normalize, NormalBranch, NormalParams};
+use crate::models::diffusion::normal::{l2_normalize, n_init, NormalBranch, NormalParams};
 use crate::models::geostereo::{load_normal, load_stereo};
 use crate::models::stereo::StereoBranch;
 use crate::nn::Params;
@@ -266,7 +266,7 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
         }
         let plane = dev.scope("plane fits", || d.plane_normals(plan.camera, PLANE_WINDOW, PLANE_TEMPERATURE))?;
         let Some((b, np)) = m.normal.as_ref().filter(|_| plan.normals) else {
-            let n_init = dev.scope("D2N", || geometry(r, &d, max_disp))?.0;
+            let n_init = dev.scope("D2N", || n_init(&d, max_disp))?;
             return Ok(vec![d, n_init, plane]);
         };
         dev.scope("normal branch", || {
@@ -278,7 +278,7 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
             let small_plane = pool_normals(&plane, k)?;
             let (normals, small_init) =
                 b.predict(np, [&small[0], &small[1], &small[2]], Some(&small_plane), max_disp / k as f32, plan.sampling)?;
-            let n_init = dev.scope("N_init at full size", || b.geometry(r, &d, max_disp, Some(&plane)))?.0;
+            let n_init = dev.scope("N_init at full size", || b.init_normals(&d, max_disp, Some(&plane)))?;
             let normals = branch_normals_at(b, [&normals, &small_init, &n_init], [h, w])?;
             Ok(vec![d.clone(), n_init, plane.clone(), normals])
         })

@@ -66,12 +66,9 @@ impl NormalSpec {
                 let v = config::read_json(&options)?;
                 let what = options.display().to_string();
                 let j = config::Json { what: &what, v: &v };
-                let n_init = match j.str("n_init", "d2n")?.as_str() {
-                    "d2n" => NInit::D2n,
-                    "plane_fit" => NInit::PlaneFit,
-                    other => {
-                        return Err(Error::Format { path: what, msg: format!("n_init must be \"d2n\" or \"plane_fit\", got \"{other}\"") })
-                    }
+                let name = j.str("n_init", NInit::D2n.name())?;
+                let Some(n_init) = NInit::named(&name) else {
+                    return Err(Error::Format { path: what, msg: format!("n_init must be \"d2n\" or \"plane_fit\", got \"{name}\"") });
                 };
                 (
                     j.bool("residual", false)?,

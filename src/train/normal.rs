@@ -184,7 +184,11 @@ impl Trainer for NormalStage {
             }
             let (pred, n_init, d) = dev.no_grad(|| -> Result<(Tensor, Tensor, Tensor)> {
                 let d = self.stepped(c, &l, &r, self.stereo().forward(&sp, &l, &r)?.d_final)?;
-                let (plane, full) = (self.plane(&d, &s, c.normal_downscale)?, self.plane(&d, &s, 1)?);
+                let full = self.plane(&d, &s, 1)?;
+                let plane = match c.normal_downscale {
+                    1 => full.clone(),
+                    n => full.as_ref().map(|f| crate::pipeline::pool_normals(f, n)).transpose()?,
+                };
                 let (pred, n_init) = match c.normal_downscale {
                     1 => self.branch.predict(&np, [&l, &r, &d], plane.as_ref(), self.max_disp(), self.sampling(c, k))?,
                     n => {
@@ -197,7 +201,7 @@ impl Trainer for NormalStage {
                             self.sampling(c, k),
                         )?;
                         let [_, _, h, w] = crate::ops::dims4("validation", "left", &l)?;
-                        let n_init = self.branch.geometry(&r, &d, self.max_disp(), full.as_ref())?.0;
+                        let n_init = self.branch.init_normals(&d, self.max_disp(), full.as_ref())?;
                         (crate::pipeline::branch_normals_at(&self.branch, [&pred, &small_init, &n_init], [h, w])?, n_init)
                     }
                 };

@@ -50,21 +50,9 @@ pub fn l2_normalize(x: &Tensor, eps: f32) -> Result<Tensor> {
     x.normalize(2.0, 1, eps)
 }
 
-/// The geometric inputs of the normal branch from a disparity (B, 1, H, W) (clamped at 0): N_init,
-/// D2N of the disparity, and the right image warped into the left view. Differentiable in the
-/// disparity, which is how the normal loss reaches the stereo branch in the joint stage.
-pub fn geometry(right: &Tensor, disparity: &Tensor, max_disp: f32) -> Result<(Tensor, Tensor)> {
-    let d = disparity.clamp(Some(0.0), None)?;
-    Ok((d2n_of(&d, max_disp)?, right.warp_right_to_left(&d)?.0))
-}
-
 /// N_init: D2N of a disparity (B, 1, H, W) (clamped at 0) with the model's eps and 3x3 box.
 pub fn n_init(disparity: &Tensor, max_disp: f32) -> Result<Tensor> {
-    d2n_of(&disparity.clamp(Some(0.0), None)?, max_disp)
-}
-
-fn d2n_of(clamped: &Tensor, max_disp: f32) -> Result<Tensor> {
-    clamped.d2n(max_disp, 1e-3, 3)
+    disparity.clamp(Some(0.0), None)?.d2n(max_disp, 1e-3, 3)
 }
 
 /// Standard normal noise of `shape` from a seeded generator (reproducible sampling and training).
@@ -85,6 +73,11 @@ pub enum NInit {
 }
 
 impl NInit {
+    /// The kind called `name` in configs (`name()`'s inverse).
+    pub fn named(name: &str) -> Option<NInit> {
+        [NInit::D2n, NInit::PlaneFit].into_iter().find(|k| k.name() == name)
+    }
+
     pub fn name(&self) -> &'static str {
         match self {
             NInit::D2n => "d2n",
@@ -148,14 +141,21 @@ impl NormalBranch {
         Ok(NormalBranch { unet, vae, scheduler, residual: false, d2n_headroom: 1.0, n_init: NInit::D2n, pixel_residual: false })
     }
 
-    /// N_init and the warped right image the branch is conditioned on, for disparities up to
+    /// N_init and the warped right image the branch is conditioned on (both differentiable in the
+    /// disparity, which is how the normal loss reaches the stereo branch in the joint stage), for disparities up to
     /// `max_disp`: D2N with the branch's headroom, or `plane`, the plane-fit normals of the
     /// disparity at this size (the caller's: predict computes them at the input's size and pools
     /// them for a downscaled branch), as `n_init` says.
     pub fn geometry(&self, right: &Tensor, disparity: &Tensor, max_disp: f32, plane: Option<&Tensor>) -> Result<(Tensor, Tensor)> {
+        let warped = right.warp_right_to_left(&disparity.clamp(Some(0.0), None)?)?.0;
+        Ok((self.init_normals(disparity, max_disp, plane)?, warped))
+    }
+
+    /// N_init alone (`geometry` without the warp).
+    pub fn init_normals(&self, disparity: &Tensor, max_disp: f32, plane: Option<&Tensor>) -> Result<Tensor> {
         match (self.n_init, plane) {
-            (NInit::D2n, _) => geometry(right, disparity, max_disp * self.d2n_headroom),
-            (NInit::PlaneFit, Some(n)) => Ok((n.clone(), right.warp_right_to_left(&disparity.clamp(Some(0.0), None)?)?.0)),
+            (NInit::D2n, _) => n_init(disparity, max_disp * self.d2n_headroom),
+            (NInit::PlaneFit, Some(n)) => Ok(n.clone()),
             (NInit::PlaneFit, None) => arg_err("normal branch", "a plane-fit N_init needs the plane-fit normals"),
         }
     }
