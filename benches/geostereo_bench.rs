@@ -448,6 +448,26 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         inputs: vec![scaled(rand(dev, &[1, 1, fh, fw], 75, false), 40.0, 60.0)],
         run: Box::new(|x| Ok(vec![x[0].d2n(192.0, 1e-3, 3)?])),
     });
+    let camera =
+        geostereo::ops::stereo::coupling::Camera { fx: fw as f32, fy: fw as f32, cx: fw as f32 / 2.0, cy: fh as f32 / 2.0, doffs: 0.0 };
+    let window = geostereo::geometry::PLANE_WINDOW;
+    v.push(Case {
+        name: "plane_normals",
+        shape: format!("(1,1,{fh},{fw}) w={window}"),
+        // The moments' two passes (4 channels, `window` taps each) dominate.
+        flops: (2 * 2 * 4 * window * fh * fw) as f64,
+        bytes: 4.0 * (16 * fh * fw) as f64,
+        inputs: vec![scaled(rand(dev, &[1, 1, fh, fw], 78, false), 40.0, 30.0)],
+        run: Box::new(move |x| Ok(vec![x[0].plane_normals(camera, window, geostereo::geometry::PLANE_TEMPERATURE)?])),
+    });
+    v.push(Case {
+        name: "plane_normals_bwd",
+        shape: format!("(1,1,{fh},{fw}) w={window}"),
+        flops: (3 * 2 * 2 * 4 * window * fh * fw) as f64,
+        bytes: 4.0 * (40 * fh * fw) as f64,
+        inputs: vec![scaled(rand(dev, &[1, 1, fh, fw], 79, false), 40.0, 30.0).requires_grad_(true), rand(dev, &[1, 3, fh, fw], 80, false)],
+        run: Box::new(move |x| grads(x[0].plane_normals(camera, window, geostereo::geometry::PLANE_TEMPERATURE)?, &x[1], &x[..1])),
+    });
     v.push(Case {
         name: "warp_right_to_left",
         shape: format!("(1,3,{fh},{fw})"),

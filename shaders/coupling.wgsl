@@ -286,13 +286,18 @@ fn vote_plane(bb: u32, q: vec2<i32>) -> vec4<f32> {
     return vec4<f32>(b1[o], b1[o + hw], b1[o + 2u * hw], b1[o + 3u * hw]);
 }
 
-// sum_j exp(-(rms_j - best) / T) n_j at pixel (v, u).
-fn vote_sum(bb: u32, v: u32, u: u32) -> vec3<f32> {
+// The smallest residual among pixel (v, u)'s candidates.
+fn vote_best(bb: u32, v: u32, u: u32) -> f32 {
     var best = 3.4e38;
     for (var j = 0u; j < 9u; j++) {
         let q = vote_centre(v, u, j);
         if (vote_valid(q, j)) { best = min(best, vote_plane(bb, q).w); }
     }
+    return best;
+}
+
+// sum_j exp(-(rms_j - best) / T) n_j at pixel (v, u), best = vote_best.
+fn vote_sum(bb: u32, v: u32, u: u32, best: f32) -> vec3<f32> {
     var s = vec3<f32>(0.0);
     for (var j = 0u; j < 9u; j++) {
         let q = vote_centre(v, u, j);
@@ -313,7 +318,7 @@ fn plane_vote_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(nu
     if (e >= p.b * hw) { return; }
     let bb = e / hw;
     let q = e % hw;
-    let s = vote_sum(bb, q / p.w, q % p.w);
+    let s = vote_sum(bb, q / p.w, q % p.w, vote_best(bb, q / p.w, q % p.w));
     let len = length(s);
     var n = vec3<f32>(0.0, 0.0, -1.0);
     if (len > 1e-12) { n = -s / len; }
@@ -322,8 +327,38 @@ fn plane_vote_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(nu
     b2[(bb * 3u + 2u) * hw + q] = n.z;
 }
 
-// b1 = planes, b2 = grad normals; b3 = grad planes. The plane at q is candidate j of pixel
-// q - shift(j) only: each of those pixels' vote is recomputed and candidate j's gradient gathered.
+// b1 = planes, b2 = grad normals; b3 = (B, 4, H, W): at each pixel the gradient of its vote's
+// weighted sum s (xyz) and its best residual (w), the two things each of its nine candidates
+// needs (the first pass of the backward: once per pixel instead of once per candidate).
+@compute @workgroup_size(64)
+fn plane_vote_backward_pixel(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let bb = e / hw;
+    let q = e % hw;
+    let v = q / p.w;
+    let u = q % p.w;
+    let best = vote_best(bb, v, u);
+    let s = vote_sum(bb, v, u, best);
+    let len = length(s);
+    var gs = vec3<f32>(0.0);
+    if (len > 1e-12) {
+        let out = s / len;
+        let g = vec3<f32>(b2[(bb * 3u) * hw + q], b2[(bb * 3u + 1u) * hw + q], b2[(bb * 3u + 2u) * hw + q]);
+        // out = -s / |s|: d out / d s = -(I - o o^T) / |s|. The weights up to a common factor
+        // (the output is invariant to it, so the best candidate's shift carries no gradient).
+        gs = -(g - out * dot(out, g)) / len;
+    }
+    let o = bb * 4u * hw + q;
+    b3[o] = gs.x;
+    b3[o + hw] = gs.y;
+    b3[o + 2u * hw] = gs.z;
+    b3[o + 3u * hw] = best;
+}
+
+// b1 = planes, b2 = plane_vote_backward_pixel's map; b3 = grad planes. The plane at q is
+// candidate j of pixel q - shift(j) only: its gradient gathered from those pixels' terms.
 @compute @workgroup_size(64)
 fn plane_vote_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
@@ -341,21 +376,9 @@ fn plane_vote_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(n
         let pv = qv - (i32(j / 3u) - 1) * o;
         if (pu < 0 || pv < 0 || pu >= i32(p.w) || pv >= i32(p.h)) { continue; }
         if (!vote_valid(vec2<i32>(qu, qv), j)) { continue; }
-        let s = vote_sum(bb, u32(pv), u32(pu));
-        let len = length(s);
-        if (len <= 1e-12) { continue; }
-        let out = s / len;
-        let pix = u32(pv) * p.w + u32(pu);
-        let g = vec3<f32>(b2[(bb * 3u) * hw + pix], b2[(bb * 3u + 1u) * hw + pix], b2[(bb * 3u + 2u) * hw + pix]);
-        // out = -s / |s|: d out / d s = -(I - o o^T) / |s|. The weights up to a common factor
-        // (the output is invariant to it, so the best candidate's shift carries no gradient).
-        let gs = -(g - out * dot(out, g)) / len;
-        var best = 3.4e38;
-        for (var k = 0u; k < 9u; k++) {
-            let c = vote_centre(u32(pv), u32(pu), k);
-            if (vote_valid(c, k)) { best = min(best, vote_plane(bb, c).w); }
-        }
-        let w = exp(-(mine.w - best) / p.f0);
+        let at = bb * 4u * hw + u32(pv) * p.w + u32(pu);
+        let gs = vec3<f32>(b2[at], b2[at + hw], b2[at + 2u * hw]);
+        let w = exp(-(mine.w - b2[at + 3u * hw]) / p.f0);
         gn += w * gs;
         grms += -w * dot(gs, mine.xyz) / p.f0;
     }

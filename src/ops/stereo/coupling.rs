@@ -26,7 +26,11 @@ fn plane_fit_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Res
 fn plane_vote_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
     let planes = &ins[0];
     Ok(vec![if_grad(planes, || {
-        k.sibling(entries::coupling::PLANE_VOTE_BACKWARD, k.n).record(vec![planes.clone(), g.clone()], planes.shape().to_vec())
+        // Each pixel's vote gradient once, then each plane gathers it from the nine pixels it votes for.
+        let terms = k
+            .sibling(entries::coupling::PLANE_VOTE_BACKWARD_PIXEL, k.n)
+            .record(vec![planes.clone(), g.clone()], planes.shape().to_vec())?;
+        k.sibling(entries::coupling::PLANE_VOTE_BACKWARD, k.n).record(vec![planes.clone(), terms], planes.shape().to_vec())
     })?])
 }
 
@@ -103,34 +107,28 @@ impl Tensor {
         if ![fx, fy, cx, cy, doffs].iter().all(|v| v.is_finite()) || fx <= 0.0 || fy <= 0.0 {
             return arg_err(op, format!("the camera must be finite with fx, fy > 0, got {camera:?}"));
         }
-        // The window's moments by two separable convolutions with replicated borders: along u
-        // of [D, D, D^2] (depthwise) the box mean, the ramp du / sum du^2 and the box; along v the
-        // box of each and the ramp of the first: [c, a, b, mean D^2]. (The depthwise kernels run
-        // a row strip fastest, a dense conv a column strip of three channels.)
+        // The window's moments by two separable depthwise convolutions with replicated borders:
+        // along u of [D, D, D, D^2] the box mean, the ramp du / sum du^2, the box and the box;
+        // along v (on the transposed map: the depthwise kernels run a row fastest, several times
+        // a column pass) the box, the box, the ramp and the box: [c, a, b, mean D^2].
         let r = window / 2;
         let ramp: Vec<f32> = (0..window).map(|i| i as f32 - r as f32).collect();
         let s2: f32 = ramp.iter().map(|x| x * x).sum();
         let boxw = vec![1.0 / window as f32; window];
         let ramp: Vec<f32> = ramp.iter().map(|x| x / s2).collect();
-        let zero = vec![0.0; window];
         let dev = self.device();
-        let taps = |rows: &[&[f32]], shape: [usize; 4]| Tensor::from_slice(dev, &rows.concat(), &shape);
-        let wu = taps(&[&boxw, &ramp, &boxw], [3, 1, 1, window])?;
-        #[rustfmt::skip]
-        let wv = taps(&[
-            &boxw, &zero, &zero, // c = box_v box_u D
-            &zero, &boxw, &zero, // a = box_v ramp_u D
-            &ramp, &zero, &zero, // b = ramp_v box_u D
-            &zero, &zero, &boxw, // box_v box_u D^2
-        ], [4, 3, window, 1])?;
+        let taps = |rows: &[&[f32]]| Tensor::from_slice(dev, &rows.concat(), &[4, 1, 1, window]);
+        let (wu, wv) = (taps(&[&boxw, &ramp, &boxw, &boxw])?, taps(&[&boxw, &boxw, &ramp, &boxw])?);
         let pr = r as i64;
         // The fit is the same for D - mu (mu added back through the camera): centring keeps
-        // f32's cancellation in mean D^2 - c^2 small.
+        // f32's cancellation in mean D^2 - c^2 small. Padding commutes with squaring: one channel.
         let mu = self.detach().mean()?.reshape(&[1])?;
-        let d = self.sub(&mu)?;
-        let x = Tensor::cat(&[d.clone(), d.clone(), d.mul(&d)?], 1)?.pad(&[pr, pr, pr, pr], PadMode::Replicate, 0.0)?;
+        let d = self.sub(&mu)?.pad(&[pr, pr, pr, pr], PadMode::Replicate, 0.0)?;
+        let x = Tensor::cat(&[d.clone(), d.clone(), d.clone(), d.mul(&d)?], 1)?;
         let valid = crate::ops::conv::Padding::Valid;
-        let moments = x.conv2d(&wu, None, [1, 1], valid.clone(), [1, 1], 3)?.conv2d(&wv, None, [1, 1], valid, [1, 1], 1)?;
+        let transpose = |t: Tensor| t.permute(&[0, 1, 3, 2]);
+        let moments =
+            transpose(transpose(x.conv2d(&wu, None, [1, 1], valid.clone(), [1, 1], 4)?)?.conv2d(&wv, None, [1, 1], valid, [1, 1], 4)?)?;
         let cam = Tensor::cat(&[Tensor::from_slice(dev, &[fx, fy, cx, cy, doffs], &[5])?, mu], 0)?;
         let p =
             Params { b: b as u32, h: h as u32, w: w as u32, r: r as u32, f0: temperature, f1: s2 / window as f32, ..Default::default() };
