@@ -276,10 +276,9 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
             }
             let small = downscale_for_normals([l, r, &d], k)?;
             let small_plane = pool_normals(&plane, k)?;
-            let (normals, small_init) =
-                b.predict(np, [&small[0], &small[1], &small[2]], Some(&small_plane), max_disp / k as f32, plan.sampling)?;
+            let (normals, _) = b.predict(np, [&small[0], &small[1], &small[2]], Some(&small_plane), max_disp / k as f32, plan.sampling)?;
             let n_init = dev.scope("N_init at full size", || b.init_normals(&d, max_disp, Some(&plane)))?;
-            let normals = branch_normals_at(b, [&normals, &small_init, &n_init], [h, w])?;
+            let normals = upscale_normals(&normals, [h, w])?;
             Ok(vec![d.clone(), n_init, plane.clone(), normals])
         })
     })
@@ -299,18 +298,10 @@ pub fn pool_normals(normals: &Tensor, k: usize) -> Result<Tensor> {
     l2_normalize(&normals.avg_pool2d([k, k], None, [0, 0], false, true, None)?, 1e-6)
 }
 
-/// The normals of a branch run at a downscale, at (H, W) from [its normals, its N_init, N_init at
-/// (H, W)]: upsampled (`upscale_normals`), or for a `pixel_residual` branch its change over its
-/// N_init upsampled and added to the full-size N_init, so that N_init's detail stays.
-pub fn branch_normals_at(b: &NormalBranch, [normals, small_init, n_init]: [&Tensor; 3], [h, w]: [usize; 2]) -> Result<Tensor> {
-    if !b.pixel_residual {
-        return upscale_normals(normals, [h, w]);
-    }
-    let change = normals.sub(small_init)?.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?;
-    l2_normalize(&n_init.add(&change)?, 1e-6)
-}
-
 /// The normal branch's normals (B, 3, h, w) at a downscale, back at (H, W): bilinear, unit length.
+/// Also for a `pixel_residual` branch: adding its upsampled change to the full-size N_init instead
+/// re-adds the full-size plane fits' noise that the pooled ones average out (0.1-1.0 degrees worse
+/// on every held-out generated set at 256x384 and 512x768; assets/training/README.md).
 pub fn upscale_normals(normals: &Tensor, [h, w]: [usize; 2]) -> Result<Tensor> {
     l2_normalize(&normals.interpolate(Some(&[h, w]), None, "bilinear", Some(false))?, 1e-6)
 }

@@ -193,7 +193,7 @@ impl Trainer for NormalStage {
                     1 => self.branch.predict(&np, [&l, &r, &d], plane.as_ref(), self.max_disp(), self.sampling(c, k))?,
                     n => {
                         let small = crate::pipeline::downscale_for_normals([&l, &r, &d], n)?;
-                        let (pred, small_init) = self.branch.predict(
+                        let (pred, _) = self.branch.predict(
                             &np,
                             [&small[0], &small[1], &small[2]],
                             plane.as_ref(),
@@ -202,7 +202,7 @@ impl Trainer for NormalStage {
                         )?;
                         let [_, _, h, w] = crate::ops::dims4("validation", "left", &l)?;
                         let n_init = self.branch.init_normals(&d, self.max_disp(), full.as_ref())?;
-                        (crate::pipeline::branch_normals_at(&self.branch, [&pred, &small_init, &n_init], [h, w])?, n_init)
+                        (crate::pipeline::upscale_normals(&pred, [h, w])?, n_init)
                     }
                 };
                 Ok((pred, n_init, d))
