@@ -270,18 +270,34 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
             return Ok(vec![d, n_init, plane]);
         };
         dev.scope("normal branch", || {
-            if k == 1 {
-                let (normals, n_init) = b.predict(np, [l, r, &d], Some(&plane), max_disp, plan.sampling)?;
-                return Ok(vec![d.clone(), n_init, plane.clone(), normals]);
-            }
-            let small = downscale_for_normals([l, r, &d], k)?;
-            let small_plane = pool_normals(&plane, k)?;
-            let (normals, _) = b.predict(np, [&small[0], &small[1], &small[2]], Some(&small_plane), max_disp / k as f32, plan.sampling)?;
-            let n_init = dev.scope("N_init at full size", || b.init_normals(&d, max_disp, Some(&plane)))?;
-            let normals = upscale_normals(&normals, [h, w])?;
+            let (normals, n_init) = branch_at(b, np, [l, r, &d], Some(&plane), max_disp, k, plan.sampling)?;
             Ok(vec![d.clone(), n_init, plane.clone(), normals])
         })
     })
+}
+
+/// The normal branch on [left, right, disparity] at a downscale `k` (a power of 2; 1: at the
+/// pair's size), `plane` the plane-fit normals at the pair's size (pooled for the branch): (its
+/// normals upsampled back, N_init at the pair's size). What predict and the normal stage's
+/// validation run.
+pub fn branch_at(
+    b: &NormalBranch,
+    np: &NormalParams,
+    [l, r, d]: [&Tensor; 3],
+    plane: Option<&Tensor>,
+    max_disp: f32,
+    k: usize,
+    sampling: Sampling,
+) -> Result<(Tensor, Tensor)> {
+    if k == 1 {
+        return b.predict(np, [l, r, d], plane, max_disp, sampling);
+    }
+    let small = downscale_for_normals([l, r, d], k)?;
+    let small_plane = plane.map(|n| pool_normals(n, k)).transpose()?;
+    let (normals, _) = b.predict(np, [&small[0], &small[1], &small[2]], small_plane.as_ref(), max_disp / k as f32, sampling)?;
+    let n_init = l.device().scope("N_init at full size", || b.init_normals(d, max_disp, plane))?;
+    let [_, _, h, w] = crate::ops::dims4("normal branch", "left image", l)?;
+    Ok((upscale_normals(&normals, [h, w])?, n_init))
 }
 
 /// The normal branch's inputs at a downscale `k` (a power of 2): the pair by a k x k box filter,

@@ -68,7 +68,10 @@ impl NormalSpec {
                 let j = config::Json { what: &what, v: &v };
                 let name = j.str("n_init", NInit::D2n.name())?;
                 let Some(n_init) = NInit::named(&name) else {
-                    return Err(Error::Format { path: what, msg: format!("n_init must be \"d2n\" or \"plane_fit\", got \"{name}\"") });
+                    return Err(Error::Format {
+                        path: what,
+                        msg: format!("n_init must be one of {:?}, got \"{name}\"", NInit::ALL.map(|k| k.name())),
+                    });
                 };
                 (
                     j.bool("residual", false)?,

@@ -184,27 +184,16 @@ impl Trainer for NormalStage {
             }
             let (pred, n_init, d) = dev.no_grad(|| -> Result<(Tensor, Tensor, Tensor)> {
                 let d = self.stepped(c, &l, &r, self.stereo().forward(&sp, &l, &r)?.d_final)?;
-                let full = self.plane(&d, &s, 1)?;
-                let plane = match c.normal_downscale {
-                    1 => full.clone(),
-                    n => full.as_ref().map(|f| crate::pipeline::pool_normals(f, n)).transpose()?,
-                };
-                let (pred, n_init) = match c.normal_downscale {
-                    1 => self.branch.predict(&np, [&l, &r, &d], plane.as_ref(), self.max_disp(), self.sampling(c, k))?,
-                    n => {
-                        let small = crate::pipeline::downscale_for_normals([&l, &r, &d], n)?;
-                        let (pred, _) = self.branch.predict(
-                            &np,
-                            [&small[0], &small[1], &small[2]],
-                            plane.as_ref(),
-                            self.max_disp() / n as f32,
-                            self.sampling(c, k),
-                        )?;
-                        let [_, _, h, w] = crate::ops::dims4("validation", "left", &l)?;
-                        let n_init = self.branch.init_normals(&d, self.max_disp(), full.as_ref())?;
-                        (crate::pipeline::upscale_normals(&pred, [h, w])?, n_init)
-                    }
-                };
+                let plane = self.plane(&d, &s, 1)?;
+                let (pred, n_init) = crate::pipeline::branch_at(
+                    &self.branch,
+                    &np,
+                    [&l, &r, &d],
+                    plane.as_ref(),
+                    self.max_disp(),
+                    c.normal_downscale,
+                    self.sampling(c, k),
+                )?;
                 Ok((pred, n_init, d))
             })?;
             let v = dev.read(&[&pred, &n_init, &d])?;

@@ -73,9 +73,11 @@ pub enum NInit {
 }
 
 impl NInit {
+    pub const ALL: [NInit; 2] = [NInit::D2n, NInit::PlaneFit];
+
     /// The kind called `name` in configs (`name()`'s inverse).
     pub fn named(name: &str) -> Option<NInit> {
-        [NInit::D2n, NInit::PlaneFit].into_iter().find(|k| k.name() == name)
+        NInit::ALL.into_iter().find(|k| k.name() == name)
     }
 
     pub fn name(&self) -> &'static str {
