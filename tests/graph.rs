@@ -375,7 +375,8 @@ fn contiguous_slices_are_views_with_the_same_values_and_gradients() {
     let a = x.slice(1, 2, 6, 1).unwrap(); // rows 2..6: 512 bytes in
     let b = a.slice(1, 1, 3, 1).unwrap(); // rows 3..5 of x
     let (va, vb) = (a.to_vec().unwrap(), b.to_vec().unwrap());
-    assert_eq!(dev.mem_stats().buffers_created, buffers + 2, "the views allocated buffers (only the two staging reads may)");
+    // One staging buffer: the second (512-byte) read reuses the first's (1 KiB) once it is free.
+    assert_eq!(dev.mem_stats().buffers_created, buffers + 1, "the views allocated buffers (only the staging reads may)");
     assert_eq!(va, host[2 * 64..6 * 64]);
     assert_eq!(vb, host[3 * 64..5 * 64]);
     // Unaligned starts (3 floats per row) still copy, with the same result.
@@ -409,6 +410,46 @@ fn a_long_chain_reuses_buffers_within_one_submission() {
     assert!(s.is_finite());
     let held = dev.mem_stats().peak_in_use_bytes - before;
     assert!(held <= 4 * 4 * n as u64, "the chain held {} MiB at its peak (4 MiB per intermediate)", held >> 20);
+}
+
+/// A request takes a free buffer of a larger bucket (up to twice its own) before the pool makes
+/// one: a model's phases, each with its own tensor sizes, share memory. A chain on a 1 MiB tensor,
+/// then the same chain on a 0.75 MiB one (another bucket), creates no buffer the second time.
+#[test]
+fn a_smaller_request_reuses_a_larger_free_buffer() {
+    let dev = device();
+    let run = |n: usize| {
+        let x = Tensor::from_slice(&dev, &vec![0.5f32; n], &[n]).unwrap();
+        let mut y = x.clone();
+        for i in 0..6 {
+            y = if i % 2 == 0 { y.mul_scalar(1.01).unwrap() } else { y.add_scalar(0.01).unwrap() };
+        }
+        y.to_vec().unwrap()
+    };
+    dev.trim_pool();
+    let big = run(1 << 18);
+    let created = dev.mem_stats().buffers_created;
+    let small = run(3 << 16);
+    assert_eq!(dev.mem_stats().buffers_created, created, "the 0.75 MiB chain made buffers although 1 MiB ones were free");
+    assert_eq!(small.len(), 3 << 16);
+    assert_eq!(small[..], big[..3 << 16], "a reused larger buffer changed the values");
+}
+
+/// Scratch textures (the packed operands of conv2d's texture kernel) are pooled like buffers: a
+/// second identical conv allocates nothing, where it used to make three textures per conv.
+#[test]
+fn a_repeated_conv_allocates_no_scratch_textures() {
+    let dev = device();
+    dev.set_texture_kernels(true);
+    let mut seed = 11;
+    let x = randn(&dev, &[1, 8, 24, 32], 1.0, &mut seed);
+    let w = randn(&dev, &[16, 8, 3, 3], 0.2, &mut seed);
+    let conv = || x.conv2d(&w, None, [1, 1], geostereo::ops::conv::Padding::Explicit([1, 1]), [1, 1], 1).unwrap().to_vec().unwrap();
+    let first = conv();
+    let allocated = dev.mem_stats().allocated_bytes;
+    let second = conv();
+    assert_eq!(dev.mem_stats().allocated_bytes, allocated, "the second conv allocated device memory");
+    assert_eq!(first, second);
 }
 
 /// The subgroup-tiled kernels are written for exactly 8 lanes: on any other adapter (lavapipe

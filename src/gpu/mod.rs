@@ -12,5 +12,5 @@ pub use device::{AdapterReport, Device};
 pub(crate) use pipeline::PipelineKey;
 pub use pipeline::{TexBindings, STORAGE_TEXTURE_BINDING, TEXTURE_BINDING};
 pub use pool::MemStats;
-pub(crate) use pool::{BufKind, PooledBuffer};
+pub(crate) use pool::{BufKind, PooledBuffer, PooledTexture};
 pub use profiler::{scope_table, KernelTiming, Profile, SCOPE_SEPARATOR};

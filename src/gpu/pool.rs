@@ -1,14 +1,17 @@
 //! Size-bucketed buffer pool: buffers are never destroyed when a tensor dies, they go back to a free
 //! list keyed by (bucket size, kind), so a steady-state forward or training step creates no buffers.
+//! Scratch textures (the packed inputs of the texture kernels) are pooled the same way, keyed by
+//! their extent: a fresh one costs the driver an allocation and the first touch of its pages (on
+//! lavapipe, host memory), for every conv of every forward.
 //!
 //! Reuse inside one unsubmitted command encoder is safe: WebGPU orders dispatches in submission order,
 //! and uploads (`queue.write_buffer`) only happen outside the executor, never into a buffer that the
 //! pending encoder still reads.
 use super::DeviceInner;
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::rc::Rc;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub(crate) enum BufKind {
     /// Tensor storage: STORAGE | COPY_SRC | COPY_DST.
     Storage,
@@ -46,8 +49,19 @@ pub struct MemStats {
 
 #[derive(Default)]
 pub(crate) struct Pool {
-    free: HashMap<(u64, BufKind), Vec<wgpu::Buffer>>,
+    /// Free buffers by (kind, size): a request takes the smallest free one of its bucket up to
+    /// `REUSE_RATIO` times larger before it makes one, so that the phases of a model (stereo branch,
+    /// matching step, normal branch), each with its own tensor sizes, share the memory.
+    free: BTreeMap<(BufKind, u64), Vec<wgpu::Buffer>>,
+    free_textures: HashMap<TextureExtent, Vec<wgpu::Texture>>,
     pub(crate) stats: MemStats,
+}
+
+/// A scratch texture's width, height and array layers (rgba32float texels).
+pub(crate) type TextureExtent = (u32, u32, u32);
+
+fn texture_bytes((w, h, l): TextureExtent) -> u64 {
+    w as u64 * h as u64 * l as u64 * 16
 }
 
 /// Rounds a request up to a bucket: a multiple of 256 below 4 KiB, else the next of
@@ -77,21 +91,33 @@ pub(crate) fn bucket_within(bytes: u64, kind: BufKind, max_buffer: u64) -> u64 {
     bucket(want).min(cap).max(bytes.div_ceil(4) * 4)
 }
 
+/// How much larger than its bucket a reused free buffer may be.
+const REUSE_RATIO: u64 = 2;
+
 impl Pool {
+    /// The smallest free buffer of `kind` within [size, REUSE_RATIO * size], and its size.
+    fn reuse(&mut self, size: u64, kind: BufKind) -> Option<(wgpu::Buffer, u64)> {
+        let e = self.free.range_mut((kind, size)..=(kind, size.saturating_mul(REUSE_RATIO))).find(|(_, v)| !v.is_empty())?;
+        let size = e.0 .1;
+        let b = e.1.pop()?;
+        Some((b, size))
+    }
+
     pub(crate) fn take(&mut self, device: &wgpu::Device, bytes: u64, kind: BufKind) -> (wgpu::Buffer, u64) {
         let size = bucket_within(bytes, kind, device.limits().max_buffer_size);
-        let buf = match self.free.get_mut(&(size, kind)).and_then(|v| v.pop()) {
-            Some(b) => b,
+        let (buf, size) = match self.reuse(size, kind) {
+            Some(found) => found,
             None => {
                 self.stats.buffers_created += 1;
                 self.stats.allocated_bytes += size;
                 self.stats.peak_allocated_bytes = self.stats.peak_allocated_bytes.max(self.stats.allocated_bytes);
-                device.create_buffer(&wgpu::BufferDescriptor {
+                let b = device.create_buffer(&wgpu::BufferDescriptor {
                     label: Some("geostereo-pool"),
                     size,
                     usage: kind.usage(),
                     mapped_at_creation: false,
-                })
+                });
+                (b, size)
             }
         };
         self.stats.in_use_bytes += size;
@@ -101,16 +127,73 @@ impl Pool {
 
     pub(crate) fn give(&mut self, buf: wgpu::Buffer, size: u64, kind: BufKind) {
         self.stats.in_use_bytes -= size;
-        self.free.entry((size, kind)).or_default().push(buf);
+        self.free.entry((kind, size)).or_default().push(buf);
+    }
+
+    /// A scratch rgba32float 2-D array texture (sampled, storage and copy target) of `extent`.
+    pub(crate) fn take_texture(&mut self, device: &wgpu::Device, extent: TextureExtent) -> wgpu::Texture {
+        let bytes = texture_bytes(extent);
+        let t = match self.free_textures.get_mut(&extent).and_then(|v| v.pop()) {
+            Some(t) => t,
+            None => {
+                self.stats.allocated_bytes += bytes;
+                self.stats.peak_allocated_bytes = self.stats.peak_allocated_bytes.max(self.stats.allocated_bytes);
+                let (width, height, depth_or_array_layers) = extent;
+                device.create_texture(&wgpu::TextureDescriptor {
+                    label: Some("geostereo-scratch"),
+                    size: wgpu::Extent3d { width, height, depth_or_array_layers },
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: wgpu::TextureFormat::Rgba32Float,
+                    usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::STORAGE_BINDING | wgpu::TextureUsages::COPY_DST,
+                    view_formats: &[],
+                })
+            }
+        };
+        self.stats.in_use_bytes += bytes;
+        self.stats.peak_in_use_bytes = self.stats.peak_in_use_bytes.max(self.stats.in_use_bytes);
+        t
+    }
+
+    pub(crate) fn give_texture(&mut self, t: wgpu::Texture, extent: TextureExtent) {
+        self.stats.in_use_bytes -= texture_bytes(extent);
+        self.free_textures.entry(extent).or_default().push(t);
     }
 
     pub(crate) fn trim(&mut self) {
-        for (_, v) in self.free.drain() {
+        for (_, v) in std::mem::take(&mut self.free) {
             for b in v {
                 self.stats.allocated_bytes -= b.size();
                 b.destroy();
             }
         }
+        for (extent, v) in self.free_textures.drain() {
+            for t in v {
+                self.stats.allocated_bytes -= texture_bytes(extent);
+                t.destroy();
+            }
+        }
+    }
+}
+
+/// A scratch texture on loan from the pool; it goes back when dropped.
+pub(crate) struct PooledTexture {
+    pub(crate) texture: wgpu::Texture,
+    extent: TextureExtent,
+    dev: Rc<DeviceInner>,
+}
+
+impl PooledTexture {
+    pub(crate) fn new(dev: &Rc<DeviceInner>, extent: TextureExtent) -> PooledTexture {
+        let texture = dev.pool.borrow_mut().take_texture(&dev.device, extent);
+        PooledTexture { texture, extent, dev: dev.clone() }
+    }
+}
+
+impl Drop for PooledTexture {
+    fn drop(&mut self) {
+        self.dev.pool.borrow_mut().give_texture(self.texture.clone(), self.extent);
     }
 }
 

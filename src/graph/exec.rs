@@ -1,6 +1,7 @@
 //! Realizes pending tensors: topological order, pooled outputs, one encoder, one submission.
 //! A node's inputs are released as soon as the node is encoded, so an intermediate whose last
-//! handle was its consumer's input goes back to the pool for the rest of the batch.
+//! handle was its consumer's input goes back to the pool for the rest of the batch (so do the
+//! node's scratch buffers and textures).
 use super::kernel::{BufView, Dispatch, EncodeCtx, TextureCopy};
 use crate::error::{Error, Result};
 use crate::gpu::{BufKind, Device, PipelineKey, PooledBuffer};
@@ -70,7 +71,11 @@ pub(crate) fn execute(dev: &Device, roots: &[&Tensor], reads: &[&Tensor]) -> Res
             let out = Rc::new(PooledBuffer::new(inner, t.nbytes(), BufKind::Storage));
             let ov = BufView { buffer: out.buffer.clone(), offset: 0, size: t.nbytes().max(4) };
             let first = ctx.dispatches.len();
+            let (temps, textures) = (ctx.temps.len(), ctx.textures.len());
             node.kernel.encode(&mut ctx, &ins, &ov)?;
+            // The node's scratch buffers and textures go back to the pool, like its inputs.
+            ctx.temps.truncate(temps);
+            ctx.textures.truncate(textures);
             for d in &mut ctx.dispatches[first..] {
                 d.scope.clone_from(&node.scope);
             }

@@ -1,7 +1,7 @@
 //! What an op implements to take part in the graph: `encode` (its forward dispatches) and
 //! `backward` (the ops, usually its own backward kernels, that map the output gradient to inputs).
 use crate::error::{arg_err, Error, Result};
-use crate::gpu::{BufKind, DeviceInner, Entry, PipelineKey, PooledBuffer, TexBindings};
+use crate::gpu::{BufKind, DeviceInner, Entry, PipelineKey, PooledBuffer, PooledTexture, TexBindings};
 use crate::tensor::Tensor;
 use std::rc::Rc;
 
@@ -69,8 +69,10 @@ pub struct EncodeCtx {
     pub(crate) dev: Rc<DeviceInner>,
     pub(crate) dispatches: Vec<Dispatch>,
     pub(crate) temps: Vec<PooledBuffer>,
-    /// Scratch textures (see `temp_texture`), dropped with the temps after submission.
-    pub(crate) textures: Vec<wgpu::Texture>,
+    /// Scratch textures (see `temp_texture`): back to the pool with the temps once the node that
+    /// made them is encoded (later dispatches of the same encoder may reuse them: WebGPU orders
+    /// dispatches and copies as recorded).
+    pub(crate) textures: Vec<PooledTexture>,
     /// Copies into scratch textures, in order, each before the dispatch it names.
     pub(crate) copies: Vec<TextureCopy>,
 }
@@ -171,8 +173,8 @@ impl EncodeCtx {
         width >= 1 && height >= 1 && layers >= 1 && width <= d2 && height <= d2 && layers <= l.max_texture_array_layers as usize
     }
 
-    /// A scratch rgba32float 2-D array texture (sampled and storage) that lives until this
-    /// execution is submitted: what a packing kernel writes and the next kernel reads. Check
+    /// A scratch rgba32float 2-D array texture (sampled and storage) for the dispatches of the
+    /// node being encoded: what a packing kernel writes and the next kernel reads. Check
     /// `texture_fits` first.
     pub fn temp_texture(&mut self, width: usize, height: usize, layers: usize) -> wgpu::TextureView {
         array_view(&self.scratch_texture(width, height, layers))
@@ -202,21 +204,14 @@ impl EncodeCtx {
     }
 
     fn scratch_texture(&mut self, width: usize, height: usize, layers: usize) -> wgpu::Texture {
-        let t = self.dev.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("geostereo-scratch"),
-            size: wgpu::Extent3d { width: width as u32, height: height as u32, depth_or_array_layers: layers as u32 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: wgpu::TextureFormat::Rgba32Float,
-            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::STORAGE_BINDING | wgpu::TextureUsages::COPY_DST,
-            view_formats: &[],
-        });
-        self.textures.push(t.clone());
-        t
+        let t = PooledTexture::new(&self.dev, (width as u32, height as u32, layers as u32));
+        let texture = t.texture.clone();
+        self.textures.push(t);
+        texture
     }
 
-    /// A scratch buffer that lives until this execution is submitted.
+    /// A scratch buffer for the dispatches of the node being encoded (it returns to the pool when
+    /// the node is encoded, as its inputs do).
     pub fn temp(&mut self, bytes: u64) -> BufView {
         let b = PooledBuffer::new(&self.dev, bytes, BufKind::Storage);
         let v = BufView { buffer: b.buffer.clone(), offset: 0, size: bytes.max(4) };
