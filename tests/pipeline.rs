@@ -874,3 +874,48 @@ fn predict_applies_the_subpixel_step_after_the_stereo_branch() {
     }
     assert!(Options::default().subpixel, "on by default");
 }
+
+/// `fuse_with_plane_fits` against the formula in f64 on the host: w = exp(-(1 - cos) / s),
+/// normalize(w plane + (1 - w) normals); where the two agree it gives the plane fits, where they
+/// are orthogonal the branch's normals, in between a direction between them.
+#[test]
+fn the_upsampled_normals_take_the_plane_fits_where_they_agree() {
+    let dev = device();
+    let (h, w) = (3, 5);
+    let unit = |v: [f64; 3]| {
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|x| x / n)
+    };
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    let mut rnd = uniform(17);
+    for i in 0..h * w {
+        let na = unit([rnd() as f64 - 0.5, rnd() as f64 - 0.5, -1.0]);
+        // Pixel 0: the same normal; pixel 1: orthogonal; the others: up to ~35 degrees apart.
+        let nb = match i {
+            0 => na,
+            1 => unit([na[1], -na[0], 0.0]),
+            _ => unit([na[0] + 0.6 * (rnd() as f64 - 0.5), na[1] + 0.6 * (rnd() as f64 - 0.5), na[2]]),
+        };
+        a.push(na);
+        b.push(nb);
+    }
+    let planar = |v: &[[f64; 3]]| (0..3).flat_map(|c| v.iter().map(move |n| n[c] as f32)).collect::<Vec<f32>>();
+    let branch = geostereo::Tensor::from_slice(&dev, &planar(&a), &[1, 3, h, w]).unwrap();
+    let plane = geostereo::Tensor::from_slice(&dev, &planar(&b), &[1, 3, h, w]).unwrap();
+    let s = geostereo::pipeline::PLANE_FUSION_SCALE;
+    let got = geostereo::pipeline::fuse_with_plane_fits(&branch, &plane, s).unwrap().to_vec().unwrap();
+    for i in 0..h * w {
+        let cos: f64 = (0..3).map(|c| a[i][c] * b[i][c]).sum();
+        let wt = (-(1.0 - cos) / s as f64).exp();
+        let want = unit([0, 1, 2].map(|c| wt * b[i][c] + (1.0 - wt) * a[i][c]));
+        for c in 0..3 {
+            let g = got[c * h * w + i] as f64;
+            assert!((g - want[c]).abs() < 1e-5, "pixel {i} channel {c}: {g} against {}", want[c]);
+        }
+        match i {
+            0 => assert!((0..3).all(|c| (got[c * h * w] as f64 - b[0][c]).abs() < 1e-6), "agreeing normals changed"),
+            1 => assert!((0..3).all(|c| (got[c * h * w + 1] as f64 - a[1][c]).abs() < 1e-6), "orthogonal plane fits leaked in"),
+            _ => {}
+        }
+    }
+}
