@@ -14,6 +14,9 @@
 //     faces the camera. The op plane_normals (src/ops/stereo/coupling.rs) makes the moments.
 //   warp: out(u, v) = I_r(u - D(u, v), v), linear along the row, zero outside; mask = 1 where
 //     0 <= u - D <= W - 1.
+//   fuse_plane_fits: normals N and plane fits P (B, 3, H, W) -> normalize(w P + (1 - w) N) with
+//     w = exp((N.P - 1) / s) per pixel (F.normalize's max(|.|, eps)): the plane fits where the
+//     two agree, N where they part.
 @group(0) @binding(0) var<uniform> p: StereoP;
 @group(0) @binding(1) var<storage, read_write> b1: array<f32>;
 @group(0) @binding(2) var<storage, read_write> b2: array<f32>;
@@ -387,4 +390,62 @@ fn plane_vote_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(n
     b3[i + hw] = gn.y;
     b3[i + 2u * hw] = gn.z;
     b3[i + 3u * hw] = grms;
+}
+
+// fuse_plane_fits at pixel e of (B, 3, H, W): N from b1, P from b2, s = p.f0, eps = p.f1.
+struct Fusion { n: vec3<f32>, pl: vec3<f32>, w: f32, m: vec3<f32>, len: f32 }
+
+fn fusion(e: u32) -> Fusion {
+    let i = fusion_at(e);
+    let hw = p.h * p.w;
+    let n = vec3<f32>(b1[i], b1[i + hw], b1[i + 2u * hw]);
+    let pl = vec3<f32>(b2[i], b2[i + hw], b2[i + 2u * hw]);
+    let w = exp((dot(n, pl) - 1.0) / p.f0);
+    let m = n + w * (pl - n);
+    return Fusion(n, pl, w, m, max(length(m), p.f1));
+}
+
+// The flat index of channel 0 of pixel e in (B, 3, H, W).
+fn fusion_at(e: u32) -> u32 {
+    let hw = p.h * p.w;
+    return (e / hw) * 3u * hw + e % hw;
+}
+
+// b1 = N, b2 = P, b3 = out (B, 3, H, W); one invocation per pixel.
+@compute @workgroup_size(64)
+fn fuse_plane_fits_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * p.h * p.w) { return; }
+    let f = fusion(e);
+    let i = fusion_at(e);
+    let hw = p.h * p.w;
+    let v = f.m / f.len;
+    b3[i] = v.x; b3[i + hw] = v.y; b3[i + 2u * hw] = v.z;
+}
+
+// The gradient of m = N + w (P - N) from the output's (b3): (g - u (u.g)) / |m| with u = m / |m|,
+// or g / eps where |m| <= eps (the clamp's branch, as PyTorch's max).
+fn fusion_grad_m(e: u32, f: Fusion) -> vec3<f32> {
+    let i = fusion_at(e);
+    let hw = p.h * p.w;
+    let g = vec3<f32>(b3[i], b3[i + hw], b3[i + 2u * hw]);
+    if (length(f.m) <= p.f1) { return g / p.f1; }
+    let u = f.m / f.len;
+    return (g - u * dot(u, g)) / f.len;
+}
+
+// b1 = N, b2 = P, b3 = grad out; b4 = grad N (p.flag 0) = (1 - w) gm + (gm.(P - N)) (w / s) P,
+// or grad P (p.flag 1) = w gm + (gm.(P - N)) (w / s) N.
+@compute @workgroup_size(64)
+fn fuse_plane_fits_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * p.h * p.w) { return; }
+    let f = fusion(e);
+    let gm = fusion_grad_m(e, f);
+    let to_plane = p.flag == 1u;
+    let own = select(1.0 - f.w, f.w, to_plane);
+    let v = own * gm + dot(gm, f.pl - f.n) * (f.w / p.f0) * select(f.pl, f.n, to_plane);
+    let i = fusion_at(e);
+    let hw = p.h * p.w;
+    b4[i] = v.x; b4[i + hw] = v.y; b4[i + 2u * hw] = v.z;
 }

@@ -278,7 +278,7 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
 
 /// The normal branch on [left, right, disparity] at a downscale `k` (a power of 2; 1: at the
 /// pair's size), `plane` the plane-fit normals at the pair's size (pooled for the branch): (its
-/// normals upsampled back and fused with `plane` where the two agree (`fuse_with_plane_fits`),
+/// normals upsampled back and fused with `plane` where the two agree (`Tensor::fuse_plane_fits`),
 /// N_init at the pair's size). What predict and the normal stage's validation run.
 pub fn branch_at(
     b: &NormalBranch,
@@ -299,7 +299,10 @@ pub fn branch_at(
     let [_, _, h, w] = crate::ops::dims4("normal branch", "left image", l)?;
     let up = upscale_normals(&normals, [h, w])?;
     let up = match (plane, fusion_scale()) {
-        (Some(plane), Some(s)) => fuse_with_plane_fits(&up, plane, s)?,
+        // Upsampling blurs the branch's normals across edges and fine structure, where the
+        // full-size plane fits are sharp; where the branch turned far from the plane fits (a
+        // depth edge, glass, a mirror: what it was trained to correct) it keeps its own.
+        (Some(plane), Some(s)) => up.fuse_plane_fits(plane, s, 1e-6)?,
         _ => up,
     };
     Ok((up, n_init))
@@ -311,7 +314,7 @@ pub fn branch_at(
 /// degrees; assets/training/README.md, "The branch's normals and the full-size plane fits").
 pub const PLANE_FUSION_SCALE: f32 = 0.0152;
 
-/// The scale of `fuse_with_plane_fits` (GEOSTEREO_PLANE_FUSION=0 turns the fusion off, another
+/// The scale of `Tensor::fuse_plane_fits` (GEOSTEREO_PLANE_FUSION=0 turns the fusion off, another
 /// number replaces PLANE_FUSION_SCALE: for measuring it).
 fn fusion_scale() -> Option<f32> {
     match std::env::var("GEOSTEREO_PLANE_FUSION").ok().and_then(|v| v.parse::<f32>().ok()) {
@@ -319,17 +322,6 @@ fn fusion_scale() -> Option<f32> {
         Some(s) => Some(s),
         None => Some(PLANE_FUSION_SCALE),
     }
-}
-
-/// A downscaled branch's upsampled normals (B, 3, H, W) with the detail of the full-size plane
-/// fits `plane` where the two agree: normalize(w plane + (1 - w) normals), w = exp(-(1 - cos) / s).
-/// Upsampling blurs the branch's normals across edges and fine structure, where the full-size
-/// plane fits are sharp; where the branch turned far from the plane fits (a depth edge, glass,
-/// a mirror: what it was trained to correct) it keeps its own normals.
-pub fn fuse_with_plane_fits(normals: &Tensor, plane: &Tensor, s: f32) -> Result<Tensor> {
-    let cos = normals.mul(plane)?.sum_dims(&[1], true)?;
-    let w = cos.add_scalar(-1.0)?.mul_scalar(1.0 / s)?.exp()?;
-    l2_normalize(&plane.sub(normals)?.mul(&w)?.add(normals)?, 1e-6)
 }
 
 /// The normal branch's inputs at a downscale `k` (a power of 2): the pair by a k x k box filter,

@@ -875,7 +875,8 @@ fn predict_applies_the_subpixel_step_after_the_stereo_branch() {
     assert!(Options::default().subpixel, "on by default");
 }
 
-/// `fuse_with_plane_fits` against the formula in f64 on the host: w = exp(-(1 - cos) / s),
+/// predict's fusion (`Tensor::fuse_plane_fits` at `PLANE_FUSION_SCALE`) against the formula in
+/// f64 on the host: w = exp(-(1 - cos) / s),
 /// normalize(w plane + (1 - w) normals); where the two agree it gives the plane fits, where they
 /// are orthogonal the branch's normals, in between a direction between them.
 #[test]
@@ -903,7 +904,7 @@ fn the_upsampled_normals_take_the_plane_fits_where_they_agree() {
     let branch = geostereo::Tensor::from_slice(&dev, &planar(&a), &[1, 3, h, w]).unwrap();
     let plane = geostereo::Tensor::from_slice(&dev, &planar(&b), &[1, 3, h, w]).unwrap();
     let s = geostereo::pipeline::PLANE_FUSION_SCALE;
-    let got = geostereo::pipeline::fuse_with_plane_fits(&branch, &plane, s).unwrap().to_vec().unwrap();
+    let got = branch.fuse_plane_fits(&plane, s, 1e-6).unwrap().to_vec().unwrap();
     for i in 0..h * w {
         let cos: f64 = (0..3).map(|c| a[i][c] * b[i][c]).sum();
         let wt = (-(1.0 - cos) / s as f64).exp();

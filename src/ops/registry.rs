@@ -773,6 +773,14 @@ pub static OPS: &[OpSpec] = &[
         attrs: &[],
         run: |x| Ok(warp_call(x)?.0),
     },
+    OpSpec {
+        multi: None,
+        name: "fuse_plane_fits",
+        inputs: &["normals", "plane"],
+        optional: &[],
+        attrs: &[req("scale"), a("eps", "1e-6")],
+        run: |x| x.t("normals")?.fuse_plane_fits(x.t("plane")?, x.f("scale")?, x.f("eps")?),
+    },
 ];
 
 pub fn find(name: &str) -> Option<&'static OpSpec> {

@@ -1,6 +1,7 @@
 //! The couplings from the stereo branch to the normal branch (shaders/coupling.wgsl), all
 //! differentiable w.r.t. the disparity: D2N (disparity to normals), the calibrated normals of
-//! planes fitted to the disparity, and the right-to-left warp.
+//! planes fitted to the disparity, and the right-to-left warp; and the fusion of normals with
+//! those plane fits.
 use super::{if_grad, Launch, Params};
 use crate::error::{arg_err, shape_err, Result};
 use crate::gpu::entries;
@@ -43,6 +44,19 @@ pub struct Camera {
     pub cx: f32,
     pub cy: f32,
     pub doffs: f32,
+}
+
+fn fuse_plane_fits_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    let all = vec![ins[0].clone(), ins[1].clone(), g.clone()];
+    // One entry; p.flag picks the input (0 the normals, 1 the plane fits).
+    let grad = |t: &Tensor, flag| {
+        if_grad(t, || {
+            let mut s = k.sibling(entries::coupling::FUSE_PLANE_FITS_BACKWARD, k.n);
+            s.p.flag = flag;
+            s.record(all.clone(), t.shape().to_vec())
+        })
+    };
+    Ok(vec![grad(&ins[0], 0)?, grad(&ins[1], 1)?])
 }
 
 fn warp_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
@@ -140,6 +154,29 @@ impl Tensor {
         Launch::new(op, entries::coupling::PLANE_VOTE_FORWARD, p, b * h * w)
             .with_backward(plane_vote_backward)
             .record(vec![planes], vec![b, 3, h, w])
+    }
+
+    /// Normals (self, (B, 3, H, W)) fused with plane fits (B, 3, H, W) where the two agree, per
+    /// pixel: `F.normalize(w * plane + (1 - w) * self, dim=1, eps=eps)` with
+    /// w = exp((self . plane - 1) / scale) (about exp(-(angle / t)^2) for unit vectors, scale =
+    /// t^2 / 2 in radians). One kernel (the composed ops took ~15x as long at 512x768); gradients
+    /// to both inputs.
+    pub fn fuse_plane_fits(&self, plane: &Tensor, scale: f32, eps: f32) -> Result<Tensor> {
+        let op = "fuse_plane_fits";
+        let [b, c, h, w] = dims4(op, "normals", self)?;
+        if c != 3 {
+            return shape_err(op, format!("normals must be (B, 3, H, W), got {:?}", self.shape()));
+        }
+        if plane.shape() != self.shape() {
+            return shape_err(op, format!("plane must be the normals' shape {:?}, got {:?}", self.shape(), plane.shape()));
+        }
+        if !(scale > 0.0 && scale.is_finite() && eps > 0.0 && eps.is_finite()) {
+            return arg_err(op, format!("scale and eps must be finite and > 0, got {scale} and {eps}"));
+        }
+        let p = Params { b: b as u32, h: h as u32, w: w as u32, f0: scale, f1: eps, ..Default::default() };
+        Launch::new(op, entries::coupling::FUSE_PLANE_FITS_FORWARD, p, b * h * w)
+            .with_backward(fuse_plane_fits_backward)
+            .record(vec![self.clone(), plane.clone()], self.shape().to_vec())
     }
 
     /// Warps the right image (self, (B, C, H, W)) into the left view with the left disparity

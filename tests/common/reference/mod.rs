@@ -1050,6 +1050,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         "d2n" => stereo::d2n(t("disparity")?, a)?,
         "plane_normals" => stereo::plane_normals(t("disparity")?, a)?,
         "warp_right_to_left" => stereo::warp(t("image")?, t("disparity")?),
+        "fuse_plane_fits" => stereo::fuse_plane_fits(t("normals")?, t("plane")?, a)?,
         other => return arg_err(other, "no f64 reference for this op"),
     })
 }

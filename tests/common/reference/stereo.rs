@@ -482,3 +482,25 @@ pub(super) fn sgm_path(c: &RefTensor, disp: &RefTensor, a: &Attrs) -> Result<Ref
     }
     Ok(RefTensor::new(vec![b, k, h, w], out))
 }
+
+/// The fusion of normals with plane fits from its formula: w = exp((n . p - 1) / scale), the
+/// mix n + w (p - n) divided by max(|mix|, eps).
+pub(super) fn fuse_plane_fits(n: &RefTensor, pl: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+    let [b, _, h, w] = d4(n);
+    let (scale, eps) = (a.f("scale")? as f64, a.f("eps")? as f64);
+    let hw = h * w;
+    let mut out = vec![0.0; n.data.len()];
+    for bb in 0..b {
+        for q in 0..hw {
+            let at = |c: usize| bb * 3 * hw + c * hw + q;
+            let dot: f64 = (0..3).map(|c| n.data[at(c)] * pl.data[at(c)]).sum();
+            let wt = ((dot - 1.0) / scale).exp();
+            let m: Vec<f64> = (0..3).map(|c| n.data[at(c)] + wt * (pl.data[at(c)] - n.data[at(c)])).collect();
+            let len = m.iter().map(|v| v * v).sum::<f64>().sqrt().max(eps);
+            for c in 0..3 {
+                out[at(c)] = m[c] / len;
+            }
+        }
+    }
+    Ok(RefTensor::new(n.shape.clone(), out))
+}
