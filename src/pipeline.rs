@@ -298,7 +298,7 @@ pub fn branch_at(
     let n_init = l.device().scope("N_init at full size", || b.init_normals(d, max_disp, plane))?;
     let [_, _, h, w] = crate::ops::dims4("normal branch", "left image", l)?;
     let up = upscale_normals(&normals, [h, w])?;
-    let up = match (plane, fusion_scale()) {
+    let up = match (plane, fusion_scale()?) {
         // Upsampling blurs the branch's normals across edges and fine structure, where the
         // full-size plane fits are sharp; where the branch turned far from the plane fits (a
         // depth edge, glass, a mirror: what it was trained to correct) it keeps its own.
@@ -310,17 +310,21 @@ pub fn branch_at(
 
 /// How far apart (1 - cos) the upsampled branch's normals and the full-size plane fits may be
 /// before the plane fits lose their say: the weight of the plane fits is exp(-(1 - cos) / s),
-/// about exp(-(angle / 10 degrees)^2). Chosen on the held-out generated sets (5, 10 and 15
-/// degrees; assets/training/README.md, "The branch's normals and the full-size plane fits").
+/// about exp(-(angle / 10 degrees)^2). Chosen on the held-out generated sets (t = 5-20 degrees
+/// in a prototype, 10 and 15 in the engine; assets/training/README.md, "The branch's normals and
+/// the full-size plane fits").
 pub const PLANE_FUSION_SCALE: f32 = 0.0152;
 
 /// The scale of `Tensor::fuse_plane_fits` (GEOSTEREO_PLANE_FUSION=0 turns the fusion off, another
 /// number replaces PLANE_FUSION_SCALE: for measuring it).
-fn fusion_scale() -> Option<f32> {
-    match std::env::var("GEOSTEREO_PLANE_FUSION").ok().and_then(|v| v.parse::<f32>().ok()) {
-        Some(s) if s <= 0.0 => None,
-        Some(s) => Some(s),
-        None => Some(PLANE_FUSION_SCALE),
+fn fusion_scale() -> Result<Option<f32>> {
+    let Ok(v) = std::env::var("GEOSTEREO_PLANE_FUSION") else {
+        return Ok(Some(PLANE_FUSION_SCALE));
+    };
+    match v.trim().parse::<f32>() {
+        Ok(0.0) => Ok(None),
+        Ok(s) if s > 0.0 && s.is_finite() => Ok(Some(s)),
+        _ => crate::error::arg_err("GEOSTEREO_PLANE_FUSION", format!("must be 0 (off) or a finite scale > 0, got {v:?}")),
     }
 }
 

@@ -159,7 +159,7 @@ impl Tensor {
     /// Normals (self, (B, 3, H, W)) fused with plane fits (B, 3, H, W) where the two agree, per
     /// pixel: `F.normalize(w * plane + (1 - w) * self, dim=1, eps=eps)` with
     /// w = exp((self . plane - 1) / scale) (about exp(-(angle / t)^2) for unit vectors, scale =
-    /// t^2 / 2 in radians). One kernel (the composed ops took ~15x as long at 512x768); gradients
+    /// t^2 / 2 in radians). One kernel (the composed ops took ~8x as long at 512x768); gradients
     /// to both inputs.
     pub fn fuse_plane_fits(&self, plane: &Tensor, scale: f32, eps: f32) -> Result<Tensor> {
         let op = "fuse_plane_fits";
