@@ -429,7 +429,7 @@ fn fusion_grad_m(e: u32, f: Fusion) -> vec3<f32> {
     let i = fusion_at(e);
     let hw = p.h * p.w;
     let g = vec3<f32>(b3[i], b3[i + hw], b3[i + 2u * hw]);
-    if (length(f.m) <= p.f1) { return g / p.f1; }
+    if (f.len <= p.f1) { return g / p.f1; }
     let u = f.m / f.len;
     return (g - u * dot(u, g)) / f.len;
 }

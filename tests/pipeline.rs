@@ -875,48 +875,53 @@ fn predict_applies_the_subpixel_step_after_the_stereo_branch() {
     assert!(Options::default().subpixel, "on by default");
 }
 
-/// predict's fusion (`Tensor::fuse_plane_fits` at `PLANE_FUSION_SCALE`) against the formula in
-/// f64 on the host: w = exp(-(1 - cos) / s),
-/// normalize(w plane + (1 - w) normals); where the two agree it gives the plane fits, where they
-/// are orthogonal the branch's normals, in between a direction between them.
+/// predict's fusion at `PLANE_FUSION_SCALE` (the op's formula is checked against PyTorch and the f64
+/// reference in tests/kernels.rs): where the branch's normals and the plane fits agree it gives
+/// the plane fits, where they are orthogonal the branch's normals, and in between a direction
+/// between the two, nearer the plane fits the closer they agree.
 #[test]
 fn the_upsampled_normals_take_the_plane_fits_where_they_agree() {
     let dev = device();
-    let (h, w) = (3, 5);
-    let unit = |v: [f64; 3]| {
-        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let unit = |v: [f32; 3]| {
+        let n = v.iter().map(|x| x * x).sum::<f32>().sqrt();
         v.map(|x| x / n)
     };
-    let (mut a, mut b) = (Vec::new(), Vec::new());
-    let mut rnd = uniform(17);
-    for i in 0..h * w {
-        let na = unit([rnd() as f64 - 0.5, rnd() as f64 - 0.5, -1.0]);
-        // Pixel 0: the same normal; pixel 1: orthogonal; the others: up to ~35 degrees apart.
-        let nb = match i {
-            0 => na,
-            1 => unit([na[1], -na[0], 0.0]),
-            _ => unit([na[0] + 0.6 * (rnd() as f64 - 0.5), na[1] + 0.6 * (rnd() as f64 - 0.5), na[2]]),
-        };
-        a.push(na);
-        b.push(nb);
+    // In f64 and through atan2 (acos loses precision at small angles).
+    let angle = |a: &[f32; 3], b: &[f32; 3]| {
+        let (a, b) = (a.map(|x| x as f64), b.map(|x| x as f64));
+        let dot: f64 = (0..3).map(|c| a[c] * b[c]).sum();
+        let cross = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+        (cross.iter().map(|v| v * v).sum::<f64>().sqrt().atan2(dot).to_degrees()) as f32
+    };
+    let n = unit([0.1, -0.2, -1.0]);
+    // Plane fits turned 0, 5, 10, 20 and 90 degrees about x from the branch's normal.
+    let tilts = [0.0f32, 5.0, 10.0, 20.0, 90.0];
+    let planes: Vec<[f32; 3]> = tilts
+        .iter()
+        .map(|t| {
+            let (s, c) = t.to_radians().sin_cos();
+            [n[0], c * n[1] - s * n[2], s * n[1] + c * n[2]]
+        })
+        .collect();
+    let planar = |v: &[[f32; 3]]| (0..3).flat_map(|c| v.iter().map(move |x| x[c])).collect::<Vec<f32>>();
+    let m = tilts.len();
+    let branch = geostereo::Tensor::from_slice(&dev, &planar(&vec![n; m]), &[1, 3, 1, m]).unwrap();
+    let plane = geostereo::Tensor::from_slice(&dev, &planar(&planes), &[1, 3, 1, m]).unwrap();
+    let got = branch.fuse_plane_fits(&plane, geostereo::pipeline::PLANE_FUSION_SCALE, 1e-6).unwrap().to_vec().unwrap();
+    let px = |i: usize| [got[i], got[m + i], got[2 * m + i]];
+    assert!(angle(&px(0), &planes[0]) < 1e-3, "agreeing normals changed");
+    assert!(angle(&px(4), &n) < 1e-3, "orthogonal plane fits leaked in: {:?}", px(4));
+    let mut share = f32::INFINITY;
+    for (i, pl) in planes.iter().enumerate().take(4).skip(1) {
+        let (to_plane, to_branch, apart) = (angle(&px(i), pl), angle(&px(i), &n), angle(pl, &n));
+        assert!((to_plane + to_branch - apart).abs() < 1e-3, "pixel {i} is not between the two");
+        // The plane fits' share of the way shrinks as the two part.
+        let s = to_branch / apart;
+        assert!(s < share, "pixel {i}: the plane fits' share {s} did not fall from {share}");
+        share = s;
     }
-    let planar = |v: &[[f64; 3]]| (0..3).flat_map(|c| v.iter().map(move |n| n[c] as f32)).collect::<Vec<f32>>();
-    let branch = geostereo::Tensor::from_slice(&dev, &planar(&a), &[1, 3, h, w]).unwrap();
-    let plane = geostereo::Tensor::from_slice(&dev, &planar(&b), &[1, 3, h, w]).unwrap();
-    let s = geostereo::pipeline::PLANE_FUSION_SCALE;
-    let got = branch.fuse_plane_fits(&plane, s, 1e-6).unwrap().to_vec().unwrap();
-    for i in 0..h * w {
-        let cos: f64 = (0..3).map(|c| a[i][c] * b[i][c]).sum();
-        let wt = (-(1.0 - cos) / s as f64).exp();
-        let want = unit([0, 1, 2].map(|c| wt * b[i][c] + (1.0 - wt) * a[i][c]));
-        for c in 0..3 {
-            let g = got[c * h * w + i] as f64;
-            assert!((g - want[c]).abs() < 1e-5, "pixel {i} channel {c}: {g} against {}", want[c]);
-        }
-        match i {
-            0 => assert!((0..3).all(|c| (got[c * h * w] as f64 - b[0][c]).abs() < 1e-6), "agreeing normals changed"),
-            1 => assert!((0..3).all(|c| (got[c * h * w + 1] as f64 - a[1][c]).abs() < 1e-6), "orthogonal plane fits leaked in"),
-            _ => {}
-        }
-    }
+    // ~10 degrees is where the say passes (w = exp(-(angle / 10)^2)): mostly the plane fits at 5,
+    // mostly the branch at 20.
+    assert!(angle(&px(1), &planes[1]) < 0.3 * angle(&planes[1], &n), "5 degrees apart: the plane fits should win");
+    assert!(angle(&px(3), &n) < 0.1 * angle(&planes[3], &n), "20 degrees apart: the branch should win");
 }

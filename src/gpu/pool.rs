@@ -1,5 +1,6 @@
 //! Size-bucketed buffer pool: buffers are never destroyed when a tensor dies, they go back to a free
-//! list keyed by (bucket size, kind), so a steady-state forward or training step creates no buffers.
+//! list keyed by (kind, bucket size), so a steady-state forward or training step creates no buffers;
+//! a request takes a free buffer of its bucket or one up to `REUSE_RATIO` times larger first.
 //! Scratch textures (the packed inputs of the texture kernels) are pooled the same way, keyed by
 //! their extent: a fresh one costs the driver an allocation and the first touch of its pages (on
 //! lavapipe, host memory), for every conv of every forward.
