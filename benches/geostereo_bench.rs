@@ -412,6 +412,31 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         inputs: vec![scaled(rand(dev, &[1, 1, fh, fw], 95, false), 40.0, 20.0), scaled(rand(dev, &[1, 1, fh, fw], 96, false), 2.0, 20.0)],
         run: Box::new(|x| Ok(vec![x[0].lr_consistency_fill(&x[1], 1.0)?])),
     });
+    // SGM's four paths (the vertex in the last) as predict's matching step runs them: the fine
+    // level's 11-candidate band around a scene's disparity (a slanted plane and a box in front:
+    // bases that mostly change by at most 1 from pixel to pixel, with jumps at the box's edges),
+    // and the coarse level's 33 candidates at a quarter of the pixels (one band for all). About 8
+    // operations per candidate and path; each pass reads the costs and the running sum and writes
+    // the sum.
+    for (k, h, w) in [(11, fh, fw), (33, fh / 2, fw / 2)] {
+        let scene: Vec<f32> = (0..h * w)
+            .map(|i| {
+                let (y, x) = ((i / w) as f32, (i % w) as f32);
+                let inside = (y - h as f32 / 2.0).abs() < h as f32 / 5.0 && (x - w as f32 / 2.0).abs() < w as f32 / 5.0;
+                20.0 + 12.0 * x / w as f32 + 6.0 * y / h as f32 + if inside { 15.0 } else { 0.0 }
+            })
+            .collect();
+        let disp =
+            if k == 11 { Tensor::from_slice(dev, &scene, &[1, 1, h, w]).unwrap() } else { Tensor::full(dev, &[1, 1, h, w], 16.0).unwrap() };
+        v.push(Case {
+            name: if k == 11 { "sgm_disparity_band11" } else { "sgm_disparity_band33" },
+            shape: format!("(1,{k},{h},{w}) paths=4"),
+            flops: (4 * 8 * k * h * w) as f64,
+            bytes: (4 * (4 * k + 3 * 2 * k) * h * w) as f64,
+            inputs: vec![rand(dev, &[1, k, h, w], 100 + k as u64, false), disp],
+            run: Box::new(|x| Ok(vec![x[0].sgm_disparity(&x[1], 0.04, 0.8)?])),
+        });
+    }
     // predict's matching step on a full-size pair. Fine level: the census of both grey views (48
     // comparisons a pixel each), the band's 11 Hamming distances, SGM's four paths (about 8
     // operations per candidate and path; each pass reads the costs and the running sum and writes

@@ -262,3 +262,48 @@ fn progress_is_plain_lines_off_a_terminal() {
     let err = String::from_utf8(o.stderr).unwrap();
     assert!(o.status.success() && err.contains("eval 3/3 done\n") && !err.contains('\r'), "{err}");
 }
+
+/// predict's outputs are all or nothing: with one output's name taken by a folder it fails before
+/// writing any (one line naming it, exit 2, no other file, no temporary file left); with the
+/// folder gone the same run writes them all.
+#[test]
+fn predict_writes_all_outputs_or_none() {
+    let d = tmp("staged");
+    let data = d.join("data");
+    let s = bin().args(["synth", "--out", data.to_str().unwrap(), "--count", "1", "--height", "64", "--width", "96"]).output().unwrap();
+    assert!(s.status.success(), "{}", String::from_utf8_lossy(&s.stderr));
+    let scene = data.join("scene-0000");
+    let out = d.join("out");
+    let _ = std::fs::remove_dir_all(&out);
+    std::fs::create_dir_all(out.join("normals.png")).unwrap();
+    let run = || {
+        let (l, r, k) = (scene.join("im0.png"), scene.join("im1.png"), scene.join("calib.txt"));
+        let args = ["predict", "--stereo-only", "--left", l.to_str().unwrap(), "--right", r.to_str().unwrap()];
+        bin().args(args).args(["--intrinsics", k.to_str().unwrap(), "--out", out.to_str().unwrap()]).output().unwrap()
+    };
+    let listing = || {
+        let mut v: Vec<String> = std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+        v.sort();
+        v
+    };
+    let r = run();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert!(err.contains("normals.png") && err.trim().lines().count() == 1, "{err:?}");
+    assert_eq!(listing(), ["normals.png"], "a failed predict left files");
+    std::fs::remove_dir(out.join("normals.png")).unwrap();
+    let r = run();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let names = [
+        "depth.pfm",
+        "disparity.pfm",
+        "disparity.png",
+        "normals.pfm",
+        "normals.png",
+        "normals_plane.pfm",
+        "normals_plane.png",
+        "points.ply",
+    ];
+    assert_eq!(listing(), names);
+    std::fs::remove_dir_all(&d).unwrap();
+}

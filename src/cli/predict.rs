@@ -1,6 +1,8 @@
 //! `geostereo predict`: reads a rectified pair (and intrinsics), runs `pipeline::GeoStereo`, and
 //! writes disparity, normals (and N_init beside the normal branch's), depth and a point cloud.
-//! Every output is written only after the whole prediction succeeded.
+//! Every output is written only after the whole prediction succeeded, and the set of them is
+//! all or nothing: each goes to a temporary name first, and only once all are written do they
+//! take their names (`Staged`).
 use crate::error::{Error, Result};
 use crate::geometry::Intrinsics;
 use crate::io::image;
@@ -68,35 +70,90 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
 
     let t = Instant::now();
     std::fs::create_dir_all(&a.out).map_err(|e| Error::Io { path: a.out.display().to_string(), msg: e.to_string() })?;
-    let mut files = Vec::new();
-    let mut out = |name: &str| {
-        let p = a.out.join(name);
-        files.push(p.clone());
-        p
-    };
-    pfm::write(out("disparity.pfm"), &p.disparity)?;
-    image::write_disparity_png(out("disparity.png"), &p.disparity, Some(p.max_disp))?;
-    pfm::write(out("normals.pfm"), &p.normals)?;
-    image::write_normals_png(out("normals.png"), &p.normals)?;
+    let mut names = vec!["disparity.pfm", "disparity.png", "normals.pfm", "normals.png"];
     if p.from_normal_branch {
-        pfm::write(out("normals_init.pfm"), &p.normals_init)?;
-        image::write_normals_png(out("normals_init.png"), &p.normals_init)?;
+        names.extend(["normals_init.pfm", "normals_init.png"]);
     }
-    pfm::write(out("normals_plane.pfm"), &p.normals_plane)?;
-    image::write_normals_png(out("normals_plane.png"), &p.normals_plane)?;
+    names.extend(["normals_plane.pfm", "normals_plane.png"]);
+    if a.overview {
+        names.push("overview.png");
+    }
+    if p.depth.is_some() && p.points.is_some() {
+        names.extend(["depth.pfm", "points.ply"]);
+    }
+    let out = Staged::new(&a.out, &names)?;
+    pfm::write(out.path("disparity.pfm"), &p.disparity)?;
+    image::write_disparity_png(out.path("disparity.png"), &p.disparity, Some(p.max_disp))?;
+    pfm::write(out.path("normals.pfm"), &p.normals)?;
+    image::write_normals_png(out.path("normals.png"), &p.normals)?;
+    if p.from_normal_branch {
+        pfm::write(out.path("normals_init.pfm"), &p.normals_init)?;
+        image::write_normals_png(out.path("normals_init.png"), &p.normals_init)?;
+    }
+    pfm::write(out.path("normals_plane.pfm"), &p.normals_plane)?;
+    image::write_normals_png(out.path("normals_plane.png"), &p.normals_plane)?;
     if a.overview {
         let (d, n) = (image::disparity_rgb(&p.disparity, Some(p.max_disp)), image::normals_rgb(&p.normals));
         let n0 = image::normals_rgb(&p.normals_init);
         let parts: Vec<&pfm::FloatImage> = if p.from_normal_branch { vec![&left, &d, &n, &n0] } else { vec![&left, &d, &n] };
-        image::write_rgb(out("overview.png"), &image::hconcat(&parts)?)?;
+        image::write_rgb(out.path("overview.png"), &image::hconcat(&parts)?)?;
     }
     if let (Some(depth), Some(points)) = (&p.depth, &p.points) {
-        pfm::write(out("depth.pfm"), depth)?;
-        points.write_ply(out("points.ply"), a.ascii_ply)?;
+        pfm::write(out.path("depth.pfm"), depth)?;
+        points.write_ply(out.path("points.ply"), a.ascii_ply)?;
     }
+    let files = out.commit()?;
     stages.push(("write outputs", t.elapsed().as_secs_f64()));
     if let Some(s) = spin {
         s.finish_and_clear();
     }
     Ok(Report { stages, files })
+}
+
+/// predict's outputs in the folder `dir`, written under temporary names (`.NAME.partPID`) and
+/// renamed to their own names only once every one is written: a failure on the way (a full disk,
+/// an output name taken by a folder, checked before anything is written) leaves none of them, and
+/// no temporary file (`Drop`).
+struct Staged {
+    dir: PathBuf,
+    /// (temporary path, final path) of each output, in order.
+    files: Vec<(PathBuf, PathBuf)>,
+}
+
+impl Staged {
+    fn new(dir: &std::path::Path, names: &[&str]) -> Result<Staged> {
+        let mut files = Vec::with_capacity(names.len());
+        for name in names {
+            let target = dir.join(name);
+            if target.is_dir() {
+                return Err(Error::Io { path: target.display().to_string(), msg: "an output's name is taken by a folder".into() });
+            }
+            files.push((dir.join(format!(".{name}.part{}", std::process::id())), target));
+        }
+        Ok(Staged { dir: dir.to_path_buf(), files })
+    }
+
+    /// The temporary path to write output `name` to.
+    fn path(&self, name: &str) -> PathBuf {
+        let staged = self.files.iter().find(|(_, f)| f.file_name().is_some_and(|n| n == name));
+        debug_assert!(staged.is_some(), "{name} is not a staged output");
+        // (Not staged, in a release build: written where it would go.)
+        staged.map_or_else(|| self.dir.join(name), |(tmp, _)| tmp.clone())
+    }
+
+    /// Every output under its own name; returns those names.
+    fn commit(mut self) -> Result<Vec<PathBuf>> {
+        for (tmp, target) in &self.files {
+            std::fs::rename(tmp, target).map_err(|e| Error::Io { path: target.display().to_string(), msg: e.to_string() })?;
+        }
+        Ok(std::mem::take(&mut self.files).into_iter().map(|(_, f)| f).collect())
+    }
+}
+
+impl Drop for Staged {
+    fn drop(&mut self) {
+        for (tmp, _) in &self.files {
+            let _ = std::fs::remove_file(tmp);
+        }
+    }
 }
