@@ -547,6 +547,17 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         inputs: vec![rand(dev, &[r, cc], 18, false)],
         run: Box::new(|x| Ok(vec![x[0].sum_dims(&[-1], false)?])),
     });
+    // Channel means: the grey views of a pair (3 channels) and the window means of ZNCC (64).
+    for (c, h, w) in [(3, fh, fw), (64, fh / 4, fw / 4)] {
+        v.push(Case {
+            name: if c == 3 { "mean_channels_3" } else { "mean_channels_64" },
+            shape: format!("(1,{c},{h},{w}) dim=1"),
+            flops: 0.0,
+            bytes: 4.0 * ((c + 1) * h * w) as f64,
+            inputs: vec![rand(dev, &[1, c, h, w], 20 + c as u64, false)],
+            run: Box::new(|x| Ok(vec![x[0].mean_dims(&[1], true)?])),
+        });
+    }
     v.push(Case {
         name: "sum_all",
         shape: format!("({r},{cc})"),

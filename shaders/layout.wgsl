@@ -82,12 +82,22 @@ fn gather_nd(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_i
 // A batched 2-D transpose-like gather: output (d0, d1, d2) where the source is contiguous along d1
 // (s1[1] == 1) but strided along d2. Each invocation moves a 4 x 4 block so that both the reads
 // (along d1, across lanes) and the writes (4 consecutive floats) stay in cache lines.
+// The output's (d0, d1, d2), and whether invocation gid's block (d0 index gid.z, d1 and d2 from
+// 4 gid.x and 4 gid.y) is inside it.
+fn t_dims() -> vec3<u32> {
+    return vec3<u32>(at8(p.s0, 0u), at8(p.s0, 1u), at8(p.s0, 2u));
+}
+
+fn t_inside(gid: vec3<u32>, d: vec3<u32>) -> bool {
+    return gid.x * 4u < d.y && gid.y * 4u < d.z && gid.z < d.x;
+}
+
 @compute @workgroup_size(64)
 fn gather_t(@builtin(global_invocation_id) gid: vec3<u32>) {
-    let d = vec3<u32>(at8(p.s0, 0u), at8(p.s0, 1u), at8(p.s0, 2u));
+    let d = t_dims();
+    if (!t_inside(gid, d)) { return; }
     let i1 = gid.x * 4u;
     let i2 = gid.y * 4u;
-    if (i1 >= d.y || i2 >= d.z || gid.z >= d.x) { return; }
     let t0 = at8(p.s1, 0u);
     let t2 = at8(p.s1, 2u);
     for (var a = 0u; a < 4u; a++) {
@@ -98,6 +108,33 @@ fn gather_t(@builtin(global_invocation_id) gid: vec3<u32>) {
             b2[o + i2 + b] = b1[p.base + gid.z * t0 + (i1 + a) + (i2 + b) * t2];
         }
     }
+}
+
+// gather_t where d1, d2, the stride t2 (along d2), base and offset are all multiples of 4 and
+// both views start on 16 bytes: the block is 4 vec4 reads (4 rows of d2's 4 positions, along d1)
+// and 4 vec4 writes, transposed in registers: a quarter of the scalar kernel's per-lane address
+// work and accesses.
+@group(0) @binding(1) var<storage, read_write> v1: array<vec4<f32>>;
+@group(0) @binding(2) var<storage, read_write> v2: array<vec4<f32>>;
+
+@compute @workgroup_size(64)
+fn gather_t4(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let d = t_dims();
+    if (!t_inside(gid, d)) { return; }
+    let i1 = gid.x * 4u;
+    let i2 = gid.y * 4u;
+    let t2 = at8(p.s1, 2u);
+    let src = (p.base + gid.z * at8(p.s1, 0u) + i1 + i2 * t2) / 4u;
+    let r0 = v1[src];
+    let r1 = v1[src + t2 / 4u];
+    let r2 = v1[src + 2u * (t2 / 4u)];
+    let r3 = v1[src + 3u * (t2 / 4u)];
+    let o = (u32(p.offset) + (gid.z * d.y + i1) * d.z + i2) / 4u;
+    let row = d.z / 4u;
+    v2[o] = vec4<f32>(r0.x, r1.x, r2.x, r3.x);
+    v2[o + row] = vec4<f32>(r0.y, r1.y, r2.y, r3.y);
+    v2[o + 2u * row] = vec4<f32>(r0.z, r1.z, r2.z, r3.z);
+    v2[o + 3u * row] = vec4<f32>(r0.w, r1.w, r2.w, r3.w);
 }
 
 // Backward of slice: b1 = grad of the slice, b2 = grad of the input (shape s0). Element j of the

@@ -363,6 +363,40 @@ fn permutes_of_many_dims_match_the_host() {
     }
 }
 
+/// Transposes of the last two dims (the SGM's and pixel-shuffle's): whole 4 x 4 blocks take the
+/// vec4 kernel, odd sizes the scalar one; both must match a host transpose, and so must a
+/// transpose of a view 4 bytes into its buffer (whichever kernel it takes).
+#[test]
+fn transposes_take_the_vec4_blocks_where_they_fit_and_match_the_host() {
+    let dev = device();
+    let mut seed = 23;
+    for (shape, offset, wide) in [
+        (vec![2usize, 3, 8, 12], 0, Some(true)),
+        (vec![1, 1, 4, 4], 0, Some(true)),
+        (vec![1, 2, 12, 4], 0, Some(true)),
+        (vec![2, 3, 8, 10], 0, Some(false)),
+        (vec![1, 5, 7, 9], 0, Some(false)),
+        (vec![1, 2, 8, 12], 1, None),
+    ] {
+        let numel: usize = shape.iter().product();
+        let flat = randn(&dev, &[numel + offset], 1.0, &mut seed);
+        let x = flat.slice(0, offset as i64, (numel + offset) as i64, 1).unwrap().reshape(&shape).unwrap();
+        let host = x.to_vec().unwrap();
+        let mut got = Vec::new();
+        let ran = common::entries_run(&dev, || got = x.transpose(2, 3).unwrap().to_vec().unwrap());
+        let (h, w) = (shape[2], shape[3]);
+        for (i, g) in got.iter().enumerate() {
+            let (plane, yx) = (i / (h * w), i % (h * w));
+            let (xo, yo) = (yx / h, yx % h);
+            assert_eq!(*g, host[plane * h * w + yo * w + xo], "transpose of {shape:?} (offset {offset}): element {i}");
+        }
+        if let Some(wide) = wide {
+            assert_eq!(ran.iter().any(|e| e == "permute:gather_t4"), wide, "{shape:?}: {ran:?}");
+            assert!(ran.iter().any(|e| e.starts_with("permute:gather_t")), "{shape:?}: {ran:?}");
+        }
+    }
+}
+
 /// A slice that is a contiguous block of its input is a view into the same buffer: its values,
 /// a view of a view, ops on it and its gradient must be those of the copying slice.
 #[test]

@@ -260,36 +260,39 @@ fn sgm_aggregate_sums_the_four_paths() {
     assert!(agg_grad.iter().any(|v| v.abs() > 0.1), "the gradient is zero everywhere");
 }
 
-/// `sgm_disparity` without a tracked gradient takes the vertex inside the last direction's pass;
-/// with one it composes round, sgm_aggregate and subpixel_argmin: both give the same disparity.
+/// `sgm_disparity` without a tracked gradient takes the vertex inside the last direction's pass
+/// (the vertical paths along the rows of the transposed costs); with one it composes round,
+/// sgm_aggregate and subpixel_argmin: both give the same disparity, on odd sizes and on whole
+/// 4 x 4 blocks (the transposes' two kernels).
 #[test]
 fn sgm_disparity_fused_and_composed_agree() {
     let dev = device();
-    let (k, h, w) = (7, 9, 13);
-    let mut rnd = uniform(5);
-    let costs: Vec<f32> = (0..2 * k * h * w).map(|_| rnd()).collect();
-    let disp: Vec<f32> = (0..2 * h * w).map(|_| rnd() * 9.0 - 1.0).collect();
-    let d = Tensor::from_slice(&dev, &disp, &[2, 1, h, w]).unwrap();
-    let c = |grad| Tensor::from_slice(&dev, &costs, &[2, k, h, w]).unwrap().requires_grad_(grad);
-    let run = |grad| {
-        let mut out = Vec::new();
-        let ran = entries_run(&dev, || out = c(grad).sgm_disparity(&d, 0.1, 0.7).unwrap().to_vec().unwrap());
-        (out, ran.iter().any(|e| e == "sgm_path:sgm_path_vertex"), ran.iter().any(|e| e.starts_with("subpixel_argmin:")))
-    };
-    let (fused, vertex_pass, separate) = run(false);
-    assert!(vertex_pass && !separate, "untracked: the vertex in the last pass");
-    let (composed, vertex_pass, separate) = run(true);
-    assert!(!vertex_pass && separate, "tracked: sgm_aggregate, then subpixel_argmin");
-    for (i, (a, b)) in fused.iter().zip(&composed).enumerate() {
-        assert!((a - b).abs() <= 1e-5, "pixel {i}: fused {a}, composed {b}");
+    for (k, h, w) in [(7, 9, 13), (5, 8, 12)] {
+        let mut rnd = uniform(5);
+        let costs: Vec<f32> = (0..2 * k * h * w).map(|_| rnd()).collect();
+        let disp: Vec<f32> = (0..2 * h * w).map(|_| rnd() * 9.0 - 1.0).collect();
+        let d = Tensor::from_slice(&dev, &disp, &[2, 1, h, w]).unwrap();
+        let c = |grad| Tensor::from_slice(&dev, &costs, &[2, k, h, w]).unwrap().requires_grad_(grad);
+        let run = |grad| {
+            let mut out = Vec::new();
+            let ran = entries_run(&dev, || out = c(grad).sgm_disparity(&d, 0.1, 0.7).unwrap().to_vec().unwrap());
+            (out, ran.iter().any(|e| e == "sgm_path:sgm_path_vertex"), ran.iter().any(|e| e.starts_with("subpixel_argmin:")))
+        };
+        let (fused, vertex_pass, separate) = run(false);
+        assert!(vertex_pass && !separate, "untracked: the vertex in the last pass");
+        let (composed, vertex_pass, separate) = run(true);
+        assert!(!vertex_pass && separate, "tracked: sgm_aggregate, then subpixel_argmin");
+        for (i, (a, b)) in fused.iter().zip(&composed).enumerate() {
+            assert!((a - b).abs() <= 1e-5, "{h}x{w}, pixel {i}: fused {a}, composed {b}");
+        }
+        // Every disparity is its band's base plus a vertex within the inner candidates.
+        for (i, v) in fused.iter().enumerate() {
+            let base = disp[i].max(0.0).round_ties_even();
+            assert!((v - base).abs() <= ((k - 3) / 2) as f32 + 0.5 + 1e-5, "{h}x{w}, pixel {i}: {v} from base {base}");
+        }
+        let e = c(false).sgm_disparity(&Tensor::zeros(&dev, &[2, 1, h, w + 1]).unwrap(), 0.1, 0.7);
+        assert!(e.is_err_and(|e| e.to_string().starts_with("sgm_disparity")));
     }
-    // Every disparity is its band's base plus a vertex within the inner candidates.
-    for (i, v) in fused.iter().enumerate() {
-        let base = disp[i].max(0.0).round_ties_even();
-        assert!((v - base).abs() <= ((k - 3) / 2) as f32 + 0.5 + 1e-5, "pixel {i}: {v} from base {base}");
-    }
-    let e = c(false).sgm_disparity(&Tensor::zeros(&dev, &[2, 1, h, w + 1]).unwrap(), 0.1, 0.7);
-    assert!(e.is_err_and(|e| e.to_string().starts_with("sgm_disparity")));
 }
 
 /// Disparity of the plane n . P = c (P in metres, the OpenCV frame) seen by a rectified camera:

@@ -255,7 +255,7 @@ impl Light {
         let k = self.config.zncc_window;
         let windows = |img: &Tensor| -> Result<Tensor> {
             let [b, _, h, w] = crate::ops::dims4("light", "image", img)?;
-            let grey = img.mean_dims(&[1], true)?;
+            let grey = super::grey(img)?;
             let x = grey.unfold([k, k], [1, 1], [(k - 4) / 2, (k - 4) / 2], [4, 4])?.reshape(&[b, k * k, h / 4, w / 4])?;
             x.sub(&x.mean_dims(&[1], true)?)
         };

@@ -183,6 +183,14 @@ impl StereoBranch {
     }
 }
 
+/// The grey view (B, 1, H, W) of images (B, 3, H, W), the mean of their channels, as the sum of
+/// the three channel slices: the same arithmetic as the channel mean, ((r + g) + b) / 3, and on
+/// lavapipe several times faster than the reduction (one invocation per pixel for three values).
+pub(crate) fn grey(x: &Tensor) -> Result<Tensor> {
+    let c = |i: i64| x.slice(1, i, i + 1, 1);
+    c(0)?.add(&c(1)?)?.add(&c(2)?)?.mul_scalar(1.0 / 3.0)
+}
+
 /// The pair must be (B, 3, H, W), the same shape, with H and W multiples of the branch's stride.
 fn check_pair(left: &Tensor, right: &Tensor, multiple: usize) -> Result<()> {
     let op = "stereo";

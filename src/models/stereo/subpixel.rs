@@ -98,13 +98,7 @@ pub fn refine_in_strips(left: &Tensor, right: &Tensor, disp: &Tensor, max_disp: 
 }
 
 fn refine_strip(left: &Tensor, right: &Tensor, disp: &Tensor, max_disp: f32) -> Result<Tensor> {
-    // Grey as the sum of the channel slices: on lavapipe several times faster than a channel
-    // reduction or a 1x1 conv.
-    let grey = |x: &Tensor| -> Result<Tensor> {
-        let c = |i: i64| x.slice(1, i, i + 1, 1);
-        c(0)?.add(&c(1)?)?.add(&c(2)?)?.mul_scalar(1.0 / 3.0)
-    };
-    let (gl, gr) = (grey(left)?, grey(right)?);
+    let (gl, gr) = (super::grey(left)?, super::grey(right)?);
     // Where the network's match falls outside the right view (the left border's occluded
     // columns) the right view cannot decide: the coarse level's answer there would be the best of
     // mismatches, so the band stays around the network's disparity there (the coarse one from

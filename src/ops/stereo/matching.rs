@@ -78,13 +78,18 @@ fn sgm_accumulate_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -
     Ok(vec![gc, None, sum.requires_grad().then(|| g.clone())])
 }
 
+/// `sum` plus the path costs along `direction` in one pass.
+fn accumulate(costs: &Tensor, disparity: &Tensor, sum: Tensor, direction: u32, p1: f32, p2: f32) -> Result<Tensor> {
+    let launch = Launch { entry: entries::matching::SGM_PATH_ACCUMULATE, ..path_launch(costs, disparity, direction, p1, p2)? };
+    launch.with_backward(sgm_accumulate_backward).record(vec![costs.clone(), disparity.clone(), sum], costs.shape().to_vec())
+}
+
 /// The sum of the path costs of directions 0 .. n: the first pass writes its path, each later one
 /// adds its own to the sum (no separate additions).
 fn sum_paths(costs: &Tensor, disparity: &Tensor, n: u32, p1: f32, p2: f32) -> Result<Tensor> {
     let mut sum = costs.sgm_path(disparity, 0, p1, p2)?;
     for direction in 1..n {
-        let launch = Launch { entry: entries::matching::SGM_PATH_ACCUMULATE, ..path_launch(costs, disparity, direction, p1, p2)? };
-        sum = launch.with_backward(sgm_accumulate_backward).record(vec![costs.clone(), disparity.clone(), sum], costs.shape().to_vec())?;
+        sum = accumulate(costs, disparity, sum, direction, p1, p2)?;
     }
     Ok(sum)
 }
@@ -175,9 +180,18 @@ impl Tensor {
         if self.device().grad_enabled() && self.requires_grad() {
             return disparity.clamp(Some(0.0), None)?.round()?.add(&self.sgm_aggregate(disparity, p1, p2)?.subpixel_argmin()?);
         }
-        let sum = sum_paths(self, disparity, 3, p1, p2)?;
-        let launch = Launch { entry: entries::matching::SGM_PATH_VERTEX, ..path_launch(self, disparity, 3, p1, p2)? };
-        launch.record(vec![self.clone(), disparity.clone(), sum], disparity.shape().to_vec())
+        // The vertical paths step from row to row, so a line's every step touches K new cache
+        // lines of each tensor (on lavapipe three times the horizontal paths' time). On the
+        // transposed costs they run along rows: the same recurrence along the same lines in the
+        // same order, so the same sums and the same disparity, for four transposes.
+        let t = |x: &Tensor| x.transpose(2, 3);
+        let sum = t(&sum_paths(self, disparity, 2, p1, p2)?)?;
+        let (costs, disp) = (t(self)?, t(disparity)?);
+        // Top to bottom (2) is left to right (0) there, bottom to top (3) right to left (1).
+        let sum = accumulate(&costs, &disp, sum, 0, p1, p2)?;
+        let launch = Launch { entry: entries::matching::SGM_PATH_VERTEX, ..path_launch(&costs, &disp, 1, p1, p2)? };
+        let shape = disp.shape().to_vec();
+        t(&launch.record(vec![costs, disp, sum], shape)?)
     }
 
     /// Semi-global aggregation of band costs (self, (B, K, H, W)) over the four scanline
