@@ -558,6 +558,15 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
             run: Box::new(|x| Ok(vec![x[0].mean_dims(&[1], true)?])),
         });
     }
+    // The ZNCC's windows: 8 x 8 of the grey view on the 1/4 grid.
+    v.push(Case {
+        name: "unfold",
+        shape: format!("(1,1,{fh},{fw}) k=8 s=4 p=2"),
+        flops: 0.0,
+        bytes: 4.0 * (65 * fh * fw / 16) as f64,
+        inputs: vec![rand(dev, &[1, 1, fh, fw], 30, false)],
+        run: Box::new(|x| Ok(vec![x[0].unfold([8, 8], [1, 1], [2, 2], [4, 4])?])),
+    });
     v.push(Case {
         name: "sum_all",
         shape: format!("({r},{cc})"),

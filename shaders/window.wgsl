@@ -189,6 +189,23 @@ fn unfold_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_wo
     b2[e] = select(0.0, b1[(nc * p.h + u32(max(y, 0))) * p.w + u32(max(x, 0))], ok);
 }
 
+// The same on a 3-D grid (x: the output column, y: its row, z: the (n c) kh kw row of the
+// output), where it fits the grid's limits: the tap and channel come from the uniform workgroup
+// id, so no invocation divides (a CPU device divides lane by lane, dozens of cycles each).
+@compute @workgroup_size(64)
+fn unfold_forward3(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let ox = gid.x;
+    if (ox >= p.ow) { return; }
+    let row = wid.z;
+    let kx = row % p.kw;
+    let ky = (row / p.kw) % p.kh;
+    let nc = row / (p.kw * p.kh);
+    let y = i32(wid.y * p.sh + ky * p.dh) - i32(p.ph);
+    let x = i32(ox * p.sw + kx * p.dw) - i32(p.pw);
+    let ok = y >= 0 && y < i32(p.h) && x >= 0 && x < i32(p.w);
+    b2[(row * p.oh + wid.y) * p.ow + ox] = select(0.0, b1[(nc * p.h + u32(max(y, 0))) * p.w + u32(max(x, 0))], ok);
+}
+
 // b1 = grad of output (N, C kh kw, L), b2 = grad of input (fold)
 @compute @workgroup_size(64)
 fn unfold_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {

@@ -397,6 +397,32 @@ fn transposes_take_the_vec4_blocks_where_they_fit_and_match_the_host() {
     }
 }
 
+/// unfold takes a 3-D grid (the tap and channel from the workgroup id) up to the grid's 65535
+/// rows of (C kh kw), and its per-element kernel beyond: both match a host unfold (the fixtures
+/// check the first against PyTorch).
+#[test]
+fn unfold_matches_the_host_on_both_grids() {
+    let dev = device();
+    let mut seed = 31;
+    for (c, h, w, k, pad, wide) in [(3usize, 7usize, 9usize, 3usize, 1usize, true), (7282, 3, 3, 3, 0, false)] {
+        let x = randn(&dev, &[1, c, h, w], 1.0, &mut seed);
+        let host = x.to_vec().unwrap();
+        let mut got = Vec::new();
+        let ran = common::entries_run(&dev, || got = x.unfold([k, k], [1, 1], [pad, pad], [1, 1]).unwrap().to_vec().unwrap());
+        assert_eq!(ran.iter().any(|e| e == "unfold:unfold_forward3"), wide, "C = {c}: {ran:?}");
+        let (oh, ow) = (h + 2 * pad + 1 - k, w + 2 * pad + 1 - k);
+        assert_eq!(got.len(), c * k * k * oh * ow);
+        for (i, g) in got.iter().enumerate() {
+            let (row, l) = (i / (oh * ow), i % (oh * ow));
+            let (ci, ky, kx) = (row / (k * k), row / k % k, row % k);
+            let (y, xx) = ((l / ow + ky) as i64 - pad as i64, (l % ow + kx) as i64 - pad as i64);
+            let inside = (0..h as i64).contains(&y) && (0..w as i64).contains(&xx);
+            let want = if inside { host[(ci * h + y as usize) * w + xx as usize] } else { 0.0 };
+            assert_eq!(*g, want, "C = {c}: element {i}");
+        }
+    }
+}
+
 /// A slice that is a contiguous block of its input is a view into the same buffer: its values,
 /// a view of a view, ops on it and its gradient must be those of the copying slice.
 #[test]

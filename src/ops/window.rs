@@ -70,6 +70,11 @@ impl Kernel for Window {
     fn encode(&self, ctx: &mut EncodeCtx, ins: &[BufView], out: &BufView) -> Result<()> {
         let n: usize = self.out.iter().product();
         let d = ctx.temp(16);
+        let rows = self.p.nc * self.p.kh * self.p.kw;
+        if self.kind == Kind::Unfold && rows <= 65535 && self.p.oh <= 65535 {
+            let groups = [self.p.ow.div_ceil(64), self.p.oh, rows];
+            return ctx.dispatch(self.name(), entries::window::UNFOLD_FORWARD3, &[], &[&ins[0], out, &d], &self.p, groups);
+        }
         ctx.dispatch(self.name(), self.kind.entries().0, &[], &[&ins[0], out, &d], &self.p, grid(n as u64, 64))
     }
     fn backward(&self, inputs: &[Tensor], _: &Tensor, grad: &Tensor) -> Result<Vec<Option<Tensor>>> {
