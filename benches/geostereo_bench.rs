@@ -547,7 +547,8 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         inputs: vec![rand(dev, &[r, cc], 18, false)],
         run: Box::new(|x| Ok(vec![x[0].sum_dims(&[-1], false)?])),
     });
-    // Channel means: the grey views of a pair (3 channels) and the window means of ZNCC (64).
+    // Channel means over few channels and many pixels (3: what the grey views took before
+    // `models::stereo::grey`, one invocation per pixel) and over many (64: the ZNCC's window means).
     for (c, h, w) in [(3, fh, fw), (64, fh / 4, fw / 4)] {
         v.push(Case {
             name: if c == 3 { "mean_channels_3" } else { "mean_channels_64" },

@@ -79,11 +79,8 @@ fn gather_nd(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_i
     b2[(wid.z * dyy + wid.y) * extent + ix] = b1[off];
 }
 
-// A batched 2-D transpose-like gather: output (d0, d1, d2) where the source is contiguous along d1
-// (s1[1] == 1) but strided along d2. Each invocation moves a 4 x 4 block so that both the reads
-// (along d1, across lanes) and the writes (4 consecutive floats) stay in cache lines.
-// The output's (d0, d1, d2), and whether invocation gid's block (d0 index gid.z, d1 and d2 from
-// 4 gid.x and 4 gid.y) is inside it.
+// The output's (d0, d1, d2) of gather_t and gather_t4, and whether invocation gid's block (d0
+// index gid.z, d1 and d2 from 4 gid.x and 4 gid.y) is inside it.
 fn t_dims() -> vec3<u32> {
     return vec3<u32>(at8(p.s0, 0u), at8(p.s0, 1u), at8(p.s0, 2u));
 }
@@ -92,6 +89,9 @@ fn t_inside(gid: vec3<u32>, d: vec3<u32>) -> bool {
     return gid.x * 4u < d.y && gid.y * 4u < d.z && gid.z < d.x;
 }
 
+// A batched 2-D transpose-like gather: output (d0, d1, d2) where the source is contiguous along d1
+// (s1[1] == 1) but strided along d2. Each invocation moves a 4 x 4 block so that both the reads
+// (along d1, across lanes) and the writes (4 consecutive floats) stay in cache lines.
 @compute @workgroup_size(64)
 fn gather_t(@builtin(global_invocation_id) gid: vec3<u32>) {
     let d = t_dims();
@@ -110,8 +110,8 @@ fn gather_t(@builtin(global_invocation_id) gid: vec3<u32>) {
     }
 }
 
-// gather_t where d1, d2, the stride t2 (along d2), base and offset are all multiples of 4 and
-// both views start on 16 bytes: the block is 4 vec4 reads (4 rows of d2's 4 positions, along d1)
+// gather_t where d1, d2, the strides t0 (unless d0 is 1) and t2, base and offset are all multiples
+// of 4 and both views start on 16 bytes: the block is 4 vec4 reads (4 rows of d2's 4 positions, along d1)
 // and 4 vec4 writes, transposed in registers: a quarter of the scalar kernel's per-lane address
 // work and accesses.
 @group(0) @binding(1) var<storage, read_write> v1: array<vec4<f32>>;

@@ -173,37 +173,34 @@ fn adaptive_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num
 
 // ---- unfold: output (N, C kh kw, OH OW), zero where the tap is in the padding
 
+// Output row `row` ((n c) kh kw) at output position (oy, ox): the tap's input value, 0 in the
+// padding.
+fn unfold_at(row: u32, oy: u32, ox: u32) -> f32 {
+    let kx = row % p.kw;
+    let ky = (row / p.kw) % p.kh;
+    let nc = row / (p.kw * p.kh);
+    let y = i32(oy * p.sh + ky * p.dh) - i32(p.ph);
+    let x = i32(ox * p.sw + kx * p.dw) - i32(p.pw);
+    let ok = y >= 0 && y < i32(p.h) && x >= 0 && x < i32(p.w);
+    return select(0.0, b1[(nc * p.h + u32(max(y, 0))) * p.w + u32(max(x, 0))], ok);
+}
+
 @compute @workgroup_size(64)
 fn unfold_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
     let l = p.oh * p.ow;
     if (e >= p.nc * p.kh * p.kw * l) { return; }
     let li = e % l;
-    let row = e / l;                 // (n c) kh kw
-    let kx = row % p.kw;
-    let ky = (row / p.kw) % p.kh;
-    let nc = row / (p.kw * p.kh);
-    let y = i32((li / p.ow) * p.sh + ky * p.dh) - i32(p.ph);
-    let x = i32((li % p.ow) * p.sw + kx * p.dw) - i32(p.pw);
-    let ok = y >= 0 && y < i32(p.h) && x >= 0 && x < i32(p.w);
-    b2[e] = select(0.0, b1[(nc * p.h + u32(max(y, 0))) * p.w + u32(max(x, 0))], ok);
+    b2[e] = unfold_at(e / l, li / p.ow, li % p.ow);
 }
 
-// The same on a 3-D grid (x: the output column, y: its row, z: the (n c) kh kw row of the
-// output), where it fits the grid's limits: the tap and channel come from the uniform workgroup
-// id, so no invocation divides (a CPU device divides lane by lane, dozens of cycles each).
+// The same on a 3-D grid (x: the output column, y: its row, z: the (n c) kh kw row), where it
+// fits the grid's limits: the row's tap and channel are the same for the whole workgroup, and no
+// invocation splits a flat index into row and position (the ZNCC's windows 41-44 -> 34-35 ms).
 @compute @workgroup_size(64)
 fn unfold_forward3(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
-    let ox = gid.x;
-    if (ox >= p.ow) { return; }
-    let row = wid.z;
-    let kx = row % p.kw;
-    let ky = (row / p.kw) % p.kh;
-    let nc = row / (p.kw * p.kh);
-    let y = i32(wid.y * p.sh + ky * p.dh) - i32(p.ph);
-    let x = i32(ox * p.sw + kx * p.dw) - i32(p.pw);
-    let ok = y >= 0 && y < i32(p.h) && x >= 0 && x < i32(p.w);
-    b2[(row * p.oh + wid.y) * p.ow + ox] = select(0.0, b1[(nc * p.h + u32(max(y, 0))) * p.w + u32(max(x, 0))], ok);
+    if (gid.x >= p.ow) { return; }
+    b2[(wid.z * p.oh + wid.y) * p.ow + gid.x] = unfold_at(wid.z, wid.y, gid.x);
 }
 
 // b1 = grad of output (N, C kh kw, L), b2 = grad of input (fold)

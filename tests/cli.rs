@@ -264,8 +264,8 @@ fn progress_is_plain_lines_off_a_terminal() {
 }
 
 /// predict's outputs are all or nothing: with one output's name taken by a folder it fails before
-/// writing any (one line naming it, exit 2, no other file, no temporary file left); with the
-/// folder gone the same run writes them all.
+/// renaming any into place (one line naming it, exit 2, no other file, no temporary file left);
+/// with the folder gone the same run writes them all.
 #[test]
 fn predict_writes_all_outputs_or_none() {
     let d = tmp("staged");

@@ -70,18 +70,7 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
 
     let t = Instant::now();
     std::fs::create_dir_all(&a.out).map_err(|e| Error::Io { path: a.out.display().to_string(), msg: e.to_string() })?;
-    let mut names = vec!["disparity.pfm", "disparity.png", "normals.pfm", "normals.png"];
-    if p.from_normal_branch {
-        names.extend(["normals_init.pfm", "normals_init.png"]);
-    }
-    names.extend(["normals_plane.pfm", "normals_plane.png"]);
-    if a.overview {
-        names.push("overview.png");
-    }
-    if p.depth.is_some() && p.points.is_some() {
-        names.extend(["depth.pfm", "points.ply"]);
-    }
-    let out = Staged::new(&a.out, &names)?;
+    let mut out = Staged::new(&a.out);
     pfm::write(out.path("disparity.pfm"), &p.disparity)?;
     image::write_disparity_png(out.path("disparity.png"), &p.disparity, Some(p.max_disp))?;
     pfm::write(out.path("normals.pfm"), &p.normals)?;
@@ -111,38 +100,32 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
 }
 
 /// predict's outputs in the folder `dir`, written under temporary names (`.NAME.partPID`) and
-/// renamed to their own names only once every one is written: a failure on the way (a full disk,
-/// an output name taken by a folder, checked before anything is written) leaves none of them, and
-/// no temporary file (`Drop`).
+/// renamed to their own names only once every one is written. A failure while writing (a full
+/// disk, say) or an output name taken by a folder (checked before the first rename) leaves none of
+/// them, and no temporary file (`Drop`).
 struct Staged {
     dir: PathBuf,
-    /// (temporary path, final path) of each output, in order.
+    /// (temporary path, final path) of each output, in the order they were written.
     files: Vec<(PathBuf, PathBuf)>,
 }
 
 impl Staged {
-    fn new(dir: &std::path::Path, names: &[&str]) -> Result<Staged> {
-        let mut files = Vec::with_capacity(names.len());
-        for name in names {
-            let target = dir.join(name);
-            if target.is_dir() {
-                return Err(Error::Io { path: target.display().to_string(), msg: "an output's name is taken by a folder".into() });
-            }
-            files.push((dir.join(format!(".{name}.part{}", std::process::id())), target));
-        }
-        Ok(Staged { dir: dir.to_path_buf(), files })
+    fn new(dir: &std::path::Path) -> Staged {
+        Staged { dir: dir.to_path_buf(), files: Vec::new() }
     }
 
     /// The temporary path to write output `name` to.
-    fn path(&self, name: &str) -> PathBuf {
-        let staged = self.files.iter().find(|(_, f)| f.file_name().is_some_and(|n| n == name));
-        debug_assert!(staged.is_some(), "{name} is not a staged output");
-        // (Not staged, in a release build: written where it would go.)
-        staged.map_or_else(|| self.dir.join(name), |(tmp, _)| tmp.clone())
+    fn path(&mut self, name: &str) -> PathBuf {
+        let tmp = self.dir.join(format!(".{name}.part{}", std::process::id()));
+        self.files.push((tmp.clone(), self.dir.join(name)));
+        tmp
     }
 
     /// Every output under its own name; returns those names.
     fn commit(mut self) -> Result<Vec<PathBuf>> {
+        if let Some((_, taken)) = self.files.iter().find(|(_, target)| target.is_dir()) {
+            return Err(Error::Io { path: taken.display().to_string(), msg: "an output's name is taken by a folder".into() });
+        }
         for (tmp, target) in &self.files {
             std::fs::rename(tmp, target).map_err(|e| Error::Io { path: target.display().to_string(), msg: e.to_string() })?;
         }

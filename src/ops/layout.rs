@@ -87,8 +87,7 @@ fn encode_gather3(
     if t[1] == 1 && t[2] > 1 && s[1] <= 65535 * 256 && s[2] <= 65535 * 4 {
         let groups = [(s[1] as u32).div_ceil(256), (s[2] as u32).div_ceil(4), s[0] as u32];
         // Whole 4 x 4 blocks of vec4s: the wide entry.
-        let fours = [s[1], s[2], t[2], t[0], base, out_off].iter().all(|v| v.is_multiple_of(4))
-            || s[0] == 1 && [s[1], s[2], t[2], base, out_off].iter().all(|v| v.is_multiple_of(4));
+        let fours = (s[0] == 1 || t[0].is_multiple_of(4)) && [s[1], s[2], t[2], base, out_off].iter().all(|v| v.is_multiple_of(4));
         if fours && src.offset.is_multiple_of(16) && dst.offset.is_multiple_of(16) {
             let (vs, vd) = (src.padded16(), dst.padded16());
             return ctx.dispatch(label, entries::layout::GATHER_T4, &[], &[&vs, &vd], &p, groups);
