@@ -330,6 +330,17 @@ fn plane_vote_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(nu
     b2[(bb * 3u + 2u) * hw + q] = n.z;
 }
 
+// b2 = (B, 1, H, W): the smallest residual among each pixel's candidates (`vote_best`), in
+// pixels: how planar the disparity is around it. A gate, so it has no backward.
+@compute @workgroup_size(64)
+fn plane_vote_residual(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let q = e % hw;
+    b2[e] = vote_best(e / hw, q / p.w, q % p.w);
+}
+
 // b1 = planes, b2 = grad normals; b3 = (B, 4, H, W): at each pixel the gradient of its vote's
 // weighted sum s (xyz) and its best residual (w), the two things each of its nine candidates
 // needs (the first pass of the backward: once per pixel instead of once per candidate).

@@ -28,6 +28,7 @@ use crate::models::diffusion::normal::{l2_normalize, n_init, NormalBranch, Norma
 use crate::models::geostereo::{load_normal, load_stereo};
 use crate::models::stereo::StereoBranch;
 use crate::nn::Params;
+use crate::ops::stereo::coupling::PlaneFits;
 use crate::ops::PadMode;
 use crate::tensor::Tensor;
 use crate::Device;
@@ -264,48 +265,64 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
         if plan.subpixel {
             d = dev.scope("sub-pixel step", || crate::models::stereo::subpixel::refine(l, r, &d, max_disp))?;
         }
-        let plane = dev.scope("plane fits", || d.plane_normals(plan.camera, PLANE_WINDOW, PLANE_TEMPERATURE))?;
+        let plane = dev.scope("plane fits", || d.plane_fits(plan.camera, PLANE_WINDOW, PLANE_TEMPERATURE))?;
         let Some((b, np)) = m.normal.as_ref().filter(|_| plan.normals) else {
             let n_init = dev.scope("D2N", || n_init(&d, max_disp))?;
-            return Ok(vec![d, n_init, plane]);
+            return Ok(vec![d, n_init, plane.normals]);
         };
         dev.scope("normal branch", || {
             let (normals, n_init) = branch_at(b, np, [l, r, &d], Some(&plane), max_disp, k, plan.sampling)?;
-            Ok(vec![d.clone(), n_init, plane.clone(), normals])
+            Ok(vec![d.clone(), n_init, plane.normals.clone(), normals])
         })
     })
 }
 
 /// The normal branch on [left, right, disparity] at a downscale `k` (a power of 2; 1: at the
-/// pair's size), `plane` the plane-fit normals at the pair's size (pooled for the branch): (its
-/// normals upsampled back and fused with `plane` where the two agree (`Tensor::fuse_plane_fits`),
-/// N_init at the pair's size). What predict and the normal stage's validation run.
+/// pair's size), `plane` the plane fits at the pair's size (their normals pooled for the branch):
+/// (its normals upsampled back, fused with the plane fits' where the two agree
+/// (`Tensor::fuse_plane_fits`) and where the disparity is planar (`trust_planar`), N_init at the
+/// pair's size). What predict and the normal stage's validation run.
 pub fn branch_at(
     b: &NormalBranch,
     np: &NormalParams,
     [l, r, d]: [&Tensor; 3],
-    plane: Option<&Tensor>,
+    plane: Option<&PlaneFits>,
     max_disp: f32,
     k: usize,
     sampling: Sampling,
 ) -> Result<(Tensor, Tensor)> {
+    let plane_normals = plane.map(|p| &p.normals);
     if k == 1 {
-        return b.predict(np, [l, r, d], plane, max_disp, sampling);
+        return b.predict(np, [l, r, d], plane_normals, max_disp, sampling);
     }
     let small = downscale_for_normals([l, r, d], k)?;
-    let small_plane = plane.map(|n| pool_normals(n, k)).transpose()?;
+    let small_plane = plane_normals.map(|n| pool_normals(n, k)).transpose()?;
     let (normals, _) = b.predict(np, [&small[0], &small[1], &small[2]], small_plane.as_ref(), max_disp / k as f32, sampling)?;
-    let n_init = l.device().scope("N_init at full size", || b.init_normals(d, max_disp, plane))?;
+    let n_init = l.device().scope("N_init at full size", || b.init_normals(d, max_disp, plane_normals))?;
     let [_, _, h, w] = crate::ops::dims4("normal branch", "left image", l)?;
     let up = upscale_normals(&normals, [h, w])?;
     let up = match (plane, fusion_scale()?) {
         // Upsampling blurs the branch's normals across edges and fine structure, where the
         // full-size plane fits are sharp; where the branch turned far from the plane fits (a
         // depth edge, glass, a mirror: what it was trained to correct) it keeps its own.
-        (Some(plane), Some(s)) => up.fuse_plane_fits(plane, s, 1e-6)?,
+        (Some(plane), Some(s)) => trust_planar(&up.fuse_plane_fits(&plane.normals, s, 1e-6)?, plane)?,
         _ => up,
     };
     Ok((up, n_init))
+}
+
+/// Where the disparity is planar, the plane fits are more accurate than anything the branch
+/// learned at its downscale: below `PLANAR_RESIDUAL[0]` px of fit residual (the best of the
+/// windows that vote at a pixel, `Tensor::plane_fits`) they replace the fused normals, above
+/// `PLANAR_RESIDUAL[1]` they leave them, linearly in between. Chosen on the held-out generated
+/// sets at 512x768 (hard thresholds 0.07-0.2 and ramps within 0.05 degrees of each other;
+/// assets/training/README.md, "Trusting the plane fits where the disparity is planar").
+pub const PLANAR_RESIDUAL: [f32; 2] = [0.05, 0.2];
+
+fn trust_planar(fused: &Tensor, plane: &PlaneFits) -> Result<Tensor> {
+    let [lo, hi] = PLANAR_RESIDUAL;
+    let g = plane.residual.mul_scalar(-1.0 / (hi - lo))?.add_scalar(hi / (hi - lo))?.clamp(Some(0.0), Some(1.0))?;
+    l2_normalize(&fused.add(&plane.normals.sub(fused)?.mul(&g)?)?, 1e-6)
 }
 
 /// How far apart (1 - cos) the upsampled branch's normals and the full-size plane fits may be

@@ -345,6 +345,47 @@ fn plane_normals_recover_planes_and_keep_edges() {
     assert!(angle(&d2n, h * w, 40 * w + 30, back).to_degrees() > 5.0);
 }
 
+/// The plane fits' residual (what predict's gate trusts the plane fits by) is the smallest RMS
+/// residual of the windows that vote at each pixel, as the f64 reference fits them directly: near
+/// zero on a plane up to a depth edge, and the noise's RMS where the disparity is noisy. Two
+/// batches, odd sizes, the registry's extra output `residual`.
+#[test]
+fn plane_fits_residual_matches_the_reference() {
+    let dev = device();
+    let cam = geostereo::ops::stereo::coupling::Camera { fx: 90.0, fy: 95.0, cx: 30.0, cy: 18.0, doffs: 1.5 };
+    let (h, w, win) = (37, 61, 7);
+    let mut rng = uniform(17);
+    let noise: Vec<f32> = (0..2 * h * w).map(|_| rng() - 0.5).collect();
+    let disp: Vec<f32> = (0..2 * h * w)
+        .map(|i| {
+            let (u, v, bb) = ((i % w) as f64, ((i / w) % h) as f64, i / (h * w));
+            let plane = if u < 25.0 { 20.0 + 0.1 * u - 0.05 * v } else { 31.0 - 0.08 * u + 0.02 * v * bb as f64 };
+            let noisy = u >= 45.0;
+            (plane + if noisy { noise[i] as f64 } else { 0.0 }) as f32
+        })
+        .collect();
+    let d = Tensor::from_slice(&dev, &disp, &[2, 1, h, w]).unwrap();
+    let fits = d.plane_fits(cam, win, 0.2).unwrap();
+    let got = fits.residual.to_vec().unwrap();
+    assert_eq!(fits.residual.shape(), &[2, 1, h, w]);
+    let want = common::reference::stereo::plane_residual(&RefTensor::new(vec![2, 1, h, w], disp.iter().map(|&v| v as f64).collect()), win);
+    for (i, (g, r)) in got.iter().zip(&want.data).enumerate() {
+        assert!((*g as f64 - r).abs() < 2e-3 + 1e-3 * r, "residual[{i}] = {g}, reference {r}");
+    }
+    // On the left plane, away from the edge, the fit is exact; in the noisy columns it is not.
+    let (plane_px, noisy_px) = (10 * w + 8, h * w + 20 * w + 53);
+    assert!(got[plane_px] < 2e-3 && got[noisy_px] > 0.1, "{} / {}", got[plane_px], got[noisy_px]);
+    // The kernel runner gives the same residual beside the normals.
+    let attrs: BTreeMap<String, String> =
+        [("fx", "90"), ("fy", "95"), ("cx", "30"), ("cy", "18"), ("doffs", "1.5"), ("window", "7"), ("temperature", "0.2")]
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect();
+    let ins = BTreeMap::from([("disparity".to_string(), geostereo::io::safetensors::HostTensor { shape: vec![2, 1, h, w], data: disp })]);
+    let run = registry::run_op(&dev, "plane_normals", &ins, &attrs, None).unwrap();
+    assert_eq!(run["residual"].data, got);
+}
+
 #[test]
 fn plane_normals_reject_bad_arguments() {
     let dev = device();

@@ -39,6 +39,13 @@ fn warp_call(x: &Args) -> Result<OutputAndExtras> {
     Ok((y, vec![Some(mask)]))
 }
 
+fn plane_fits_call(x: &Args) -> Result<OutputAndExtras> {
+    let camera =
+        crate::ops::stereo::coupling::Camera { fx: x.f("fx")?, fy: x.f("fy")?, cx: x.f("cx")?, cy: x.f("cy")?, doffs: x.f("doffs")? };
+    let fits = x.t("disparity")?.plane_fits(camera, x.positive("window")?, x.f("temperature")?)?;
+    Ok((fits.normals, vec![Some(fits.residual)]))
+}
+
 fn batch_norm_call(x: &Args) -> Result<OutputAndExtras> {
     // Running statistics are state, not differentiable inputs: use their values only.
     let rm = x.opt("running_mean").map(|t| t.detach());
@@ -749,21 +756,12 @@ pub static OPS: &[OpSpec] = &[
         run: |x| x.t("disparity")?.d2n(x.f("max_disp")?, x.f("eps")?, x.positive("kernel_size")?),
     },
     OpSpec {
-        multi: None,
+        multi: Some(Multi { names: &["residual"], run: plane_fits_call }),
         name: "plane_normals",
         inputs: &["disparity"],
         optional: &[],
         attrs: &[req("fx"), req("fy"), req("cx"), req("cy"), a("doffs", "0"), req("window"), a("temperature", "0.1")],
-        run: |x| {
-            let camera = crate::ops::stereo::coupling::Camera {
-                fx: x.f("fx")?,
-                fy: x.f("fy")?,
-                cx: x.f("cx")?,
-                cy: x.f("cy")?,
-                doffs: x.f("doffs")?,
-            };
-            x.t("disparity")?.plane_normals(camera, x.positive("window")?, x.f("temperature")?)
-        },
+        run: |x| Ok(plane_fits_call(x)?.0),
     },
     OpSpec {
         multi: Some(Multi { names: &["mask"], run: warp_call }),

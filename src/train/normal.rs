@@ -19,6 +19,7 @@ use crate::models::diffusion::normal::{gaussian, NInit, NormalBranch, NormalPara
 use crate::models::geostereo::{self, NormalSpec};
 use crate::models::stereo::StereoBranch;
 use crate::nn::{loss, Params};
+use crate::ops::stereo::coupling::PlaneFits;
 use crate::tensor::Tensor;
 use crate::Device;
 use std::path::{Path, PathBuf};
@@ -76,15 +77,21 @@ impl NormalStage {
     /// The plane-fit normals the branch takes at its downscale `k` when its N_init is theirs: of
     /// the disparity at the pair's size with the pair's camera, pooled by k (as predict does).
     fn plane(&self, d: &Tensor, s: &Pair, k: usize) -> Result<Option<Tensor>> {
+        let Some(fits) = self.plane_fits(d, s)? else { return Ok(None) };
+        Ok(Some(if k == 1 { fits.normals } else { crate::pipeline::pool_normals(&fits.normals, k)? }))
+    }
+
+    /// The plane fits of the disparity at the pair's size (what predict gives `pipeline::branch_at`).
+    fn plane_fits(&self, d: &Tensor, s: &Pair) -> Result<Option<PlaneFits>> {
         if self.branch.n_init != NInit::PlaneFit {
             return Ok(None);
         }
-        let n = d.clamp(Some(0.0), None)?.plane_normals(
+        let fits = d.clamp(Some(0.0), None)?.plane_fits(
             s.intrinsics.camera(),
             crate::geometry::PLANE_WINDOW,
             crate::geometry::PLANE_TEMPERATURE,
         )?;
-        Ok(Some(if k == 1 { n } else { crate::pipeline::pool_normals(&n, k)? }))
+        Ok(Some(fits))
     }
 
     fn stereo(&self) -> &StereoBranch {
@@ -184,7 +191,7 @@ impl Trainer for NormalStage {
             }
             let (pred, n_init, d) = dev.no_grad(|| -> Result<(Tensor, Tensor, Tensor)> {
                 let d = self.stepped(c, &l, &r, self.stereo().forward(&sp, &l, &r)?.d_final)?;
-                let plane = self.plane(&d, &s, 1)?;
+                let plane = self.plane_fits(&d, &s)?;
                 let (pred, n_init) = crate::pipeline::branch_at(
                     &self.branch,
                     &np,

@@ -69,6 +69,13 @@ fn warp_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<V
     Ok(vec![gi, gd])
 }
 
+/// What `Tensor::plane_fits` gives: the voted normals (B, 3, H, W) and each pixel's smallest fit
+/// residual (B, 1, H, W, pixels of disparity; no gradient).
+pub struct PlaneFits {
+    pub normals: Tensor,
+    pub residual: Tensor,
+}
+
 impl Tensor {
     /// Disparity to normals (paper eq. 4-6): D_bar = clip(D / max_disp, eps, 1), Z = -log D_bar,
     /// Z smoothed by a kernel_size x kernel_size box with replicated borders, P = Z (x, y, 1) on
@@ -106,6 +113,13 @@ impl Tensor {
     /// surface's in the OpenCV camera frame (what the eval's pseudo ground truth measures).
     /// Output (B, 3, H, W), unit, facing the camera; the gradient reaches the disparity.
     pub fn plane_normals(&self, camera: Camera, window: usize, temperature: f32) -> Result<Tensor> {
+        Ok(self.plane_fits(camera, window, temperature)?.normals)
+    }
+
+    /// `plane_normals` and, beside them, each pixel's fit residual: the smallest RMS residual (in
+    /// pixels of disparity) among the windows that vote there, (B, 1, H, W), without a gradient.
+    /// Small where the disparity around the pixel is a plane, so its plane fit can be trusted.
+    pub fn plane_fits(&self, camera: Camera, window: usize, temperature: f32) -> Result<PlaneFits> {
         let op = "plane_normals";
         let [b, one, h, w] = dims4(op, "disparity", self)?;
         if one != 1 {
@@ -151,9 +165,10 @@ impl Tensor {
         let planes = Launch::new(op, entries::coupling::PLANE_FIT_FORWARD, p, b * h * w)
             .with_backward(plane_fit_backward)
             .record(vec![moments, cam], vec![b, 4, h, w])?;
-        Launch::new(op, entries::coupling::PLANE_VOTE_FORWARD, p, b * h * w)
-            .with_backward(plane_vote_backward)
-            .record(vec![planes], vec![b, 3, h, w])
+        let vote = Launch::new(op, entries::coupling::PLANE_VOTE_FORWARD, p, b * h * w);
+        let residual = vote.sibling(entries::coupling::PLANE_VOTE_RESIDUAL, b * h * w).record(vec![planes.detach()], vec![b, 1, h, w])?;
+        let normals = vote.with_backward(plane_vote_backward).record(vec![planes], vec![b, 3, h, w])?;
+        Ok(PlaneFits { normals, residual })
     }
 
     /// Normals (self, (B, 3, H, W)) fused with plane fits (B, 3, H, W) where the two agree, per

@@ -6,7 +6,7 @@ use geostereo::ops::registry::Attrs;
 use geostereo::tensor::numel;
 use std::collections::BTreeMap;
 
-mod stereo;
+pub mod stereo;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct RefTensor {

@@ -210,53 +210,64 @@ pub(super) fn d2n(disp: &RefTensor, a: &Attrs) -> Result<RefTensor> {
     Ok(RefTensor::new(vec![b, 3, h, w], out))
 }
 
+/// The least-squares plane of the window of half size r centred at (y, x) of batch bb (replicated
+/// borders), by the 3 x 3 normal equations: (its calibrated unit normal, its RMS residual).
+fn window_fit(disp: &RefTensor, bb: usize, y: i64, x: i64, r: i64, cam: [f64; 5]) -> ([f64; 3], f64) {
+    let [_, _, h, w] = d4(disp);
+    let [fx, fy, cx, cy, doffs] = cam;
+    let at = |y: i64, x: i64| disp.data[(bb * h + y.clamp(0, h as i64 - 1) as usize) * w + x.clamp(0, w as i64 - 1) as usize];
+    let (mut m, mut rhs) = ([[0f64; 3]; 3], [0f64; 3]);
+    for dy in -r..=r {
+        for dx in -r..=r {
+            let f = [dx as f64, dy as f64, 1.0];
+            let d = at(y + dy, x + dx);
+            for i in 0..3 {
+                rhs[i] += f[i] * d;
+                for j in 0..3 {
+                    m[i][j] += f[i] * f[j];
+                }
+            }
+        }
+    }
+    let [ga, gb, gc] = solve3(m, rhs);
+    let mut res = 0.0;
+    for dy in -r..=r {
+        for dx in -r..=r {
+            res += (at(y + dy, x + dx) - ga * dx as f64 - gb * dy as f64 - gc).powi(2);
+        }
+    }
+    let side = (2 * r + 1) as f64;
+    let rms = (res / (side * side) + 1e-6).sqrt();
+    let n = [ga * fx, gb * fy, gc + doffs + ga * (cx - x as f64) + gb * (cy - y as f64)];
+    let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt().max(1e-12);
+    (n.map(|v| v / len), rms)
+}
+
+/// The fits of the windows that vote at (y, x): its own and those centred r away (rows and
+/// columns) that lie inside the image.
+fn vote_fits(disp: &RefTensor, bb: usize, y: i64, x: i64, r: i64, cam: [f64; 5]) -> Vec<([f64; 3], f64)> {
+    let [_, _, h, w] = d4(disp);
+    (-1..=1)
+        .flat_map(|sy| (-1..=1).map(move |sx| (y + sy * r, x + sx * r)))
+        .filter(|&(qy, qx)| (qy, qx) == (y, x) || (qy >= r && qx >= r && qy + r < h as i64 && qx + r < w as i64))
+        .map(|(qy, qx)| window_fit(disp, bb, qy, qx, r, cam))
+        .collect()
+}
+
 /// Plane-fit normals, written directly: each window's values (replicated borders) fitted by the
 /// 3 x 3 normal equations, the mean squared residual summed out, the nine candidates' unit
 /// normals weighted by exp(-rms / T) over the pixel's own and those lying inside the image.
 pub(super) fn plane_normals(disp: &RefTensor, a: &Attrs) -> Result<RefTensor> {
     let [b, _, h, w] = d4(disp);
-    let (fx, fy, cx, cy, doffs) = (a.f("fx")? as f64, a.f("fy")? as f64, a.f("cx")? as f64, a.f("cy")? as f64, a.f("doffs")? as f64);
+    let cam = [a.f("fx")? as f64, a.f("fy")? as f64, a.f("cx")? as f64, a.f("cy")? as f64, a.f("doffs")? as f64];
     let (win, t) = (a.positive("window")?, a.f("temperature")? as f64);
     let r = (win / 2) as i64;
-    let at = |bb: usize, y: i64, x: i64| disp.data[(bb * h + y.clamp(0, h as i64 - 1) as usize) * w + x.clamp(0, w as i64 - 1) as usize];
-    // The fit of the window centred at (y, x): (unit normal, rms).
-    let fit = |bb: usize, y: i64, x: i64| {
-        let (mut m, mut rhs) = ([[0f64; 3]; 3], [0f64; 3]);
-        for dy in -r..=r {
-            for dx in -r..=r {
-                let f = [dx as f64, dy as f64, 1.0];
-                let d = at(bb, y + dy, x + dx);
-                for i in 0..3 {
-                    rhs[i] += f[i] * d;
-                    for j in 0..3 {
-                        m[i][j] += f[i] * f[j];
-                    }
-                }
-            }
-        }
-        let [ga, gb, gc] = solve3(m, rhs);
-        let mut res = 0.0;
-        for dy in -r..=r {
-            for dx in -r..=r {
-                res += (at(bb, y + dy, x + dx) - ga * dx as f64 - gb * dy as f64 - gc).powi(2);
-            }
-        }
-        let rms = (res / (win * win) as f64 + 1e-6).sqrt();
-        let n = [ga * fx, gb * fy, gc + doffs + ga * (cx - x as f64) + gb * (cy - y as f64)];
-        let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt().max(1e-12);
-        (n.map(|v| v / len), rms)
-    };
     let mut out = vec![0.0; b * 3 * h * w];
     for bb in 0..b {
         for y in 0..h as i64 {
             for x in 0..w as i64 {
-                let cands: Vec<_> = (-1..=1)
-                    .flat_map(|sy| (-1..=1).map(move |sx| (y + sy * r, x + sx * r)))
-                    .filter(|&(qy, qx)| (qy, qx) == (y, x) || (qy >= r && qx >= r && qy + r < h as i64 && qx + r < w as i64))
-                    .map(|(qy, qx)| fit(bb, qy, qx))
-                    .collect();
                 let mut s = [0.0; 3];
-                for (n, rms) in &cands {
+                for (n, rms) in &vote_fits(disp, bb, y, x, r, cam) {
                     for k in 0..3 {
                         s[k] += (-rms / t).exp() * n[k];
                     }
@@ -269,6 +280,23 @@ pub(super) fn plane_normals(disp: &RefTensor, a: &Attrs) -> Result<RefTensor> {
         }
     }
     Ok(RefTensor::new(vec![b, 3, h, w], out))
+}
+
+/// `Tensor::plane_fits`' residual, written directly: the smallest RMS residual among the windows
+/// that vote at each pixel (the residual does not depend on the camera).
+pub fn plane_residual(disp: &RefTensor, window: usize) -> RefTensor {
+    let [b, _, h, w] = d4(disp);
+    let r = (window / 2) as i64;
+    let mut out = vec![0.0; b * h * w];
+    for bb in 0..b {
+        for y in 0..h as i64 {
+            for x in 0..w as i64 {
+                let best = vote_fits(disp, bb, y, x, r, [1.0, 1.0, 0.0, 0.0, 0.0]).iter().map(|f| f.1).fold(f64::INFINITY, f64::min);
+                out[(bb * h + y as usize) * w + x as usize] = best;
+            }
+        }
+    }
+    RefTensor::new(vec![b, 1, h, w], out)
 }
 
 /// x of m x = rhs (Cramer's rule; m symmetric positive definite here).
