@@ -279,9 +279,8 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
 
 /// The normal branch on [left, right, disparity] at a downscale `k` (a power of 2; 1: at the
 /// pair's size), `plane` the plane fits at the pair's size (their normals pooled for the branch):
-/// (its normals upsampled back, fused with the plane fits' where the two agree
-/// (`Tensor::fuse_plane_fits`) and where the disparity is planar (`trust_planar`), N_init at the
-/// pair's size). What predict and the normal stage's validation run.
+/// (its normals upsampled back, the plane fits' where the disparity is planar (`trust_planar`),
+/// N_init at the pair's size). What predict and the normal stage's validation run.
 pub fn branch_at(
     b: &NormalBranch,
     np: &NormalParams,
@@ -301,11 +300,11 @@ pub fn branch_at(
     let n_init = l.device().scope("N_init at full size", || b.init_normals(d, max_disp, plane_normals))?;
     let [_, _, h, w] = crate::ops::dims4("normal branch", "left image", l)?;
     let up = upscale_normals(&normals, [h, w])?;
-    let up = match (plane, fusion_scale()?) {
+    let up = match (plane, plane_fusion()?) {
         // Upsampling blurs the branch's normals across edges and fine structure, where the
-        // full-size plane fits are sharp; where the branch turned far from the plane fits (a
-        // depth edge, glass, a mirror: what it was trained to correct) it keeps its own.
-        (Some(plane), Some(s)) => trust_planar(&up.fuse_plane_fits(&plane.normals, s, 1e-6)?, plane)?,
+        // full-size plane fits are sharp and, where the disparity is planar, right.
+        (Some(plane), PlaneFusion::Gate) => trust_planar(&up, plane)?,
+        (Some(plane), PlaneFusion::FuseThenGate(s)) => trust_planar(&up.fuse_plane_fits(&plane.normals, s, 1e-6)?, plane)?,
         _ => up,
     };
     Ok((up, n_init))
@@ -313,34 +312,45 @@ pub fn branch_at(
 
 /// Where the disparity is planar, the plane fits are more accurate than anything the branch
 /// learned at its downscale: below `PLANAR_RESIDUAL[0]` px of fit residual (the best of the
-/// windows that vote at a pixel, `Tensor::plane_fits`) they replace the fused normals, above
-/// `PLANAR_RESIDUAL[1]` they leave them, linearly in between. Chosen on the held-out generated
-/// sets at 512x768 (hard thresholds 0.07-0.2 and ramps within 0.05 degrees of each other;
-/// assets/training/README.md, "Trusting the plane fits where the disparity is planar").
+/// windows that vote at a pixel, `Tensor::plane_fits`) they replace the branch's upsampled
+/// normals, above `PLANAR_RESIDUAL[1]` they leave them, linearly in between. Chosen on the
+/// held-out generated sets at 512x768 (hard thresholds 0.07-0.2 and ramps within 0.05 degrees of
+/// each other; better alone than after `fuse_plane_fits`; assets/training/README.md, "Trusting
+/// the plane fits where the disparity is planar").
 pub const PLANAR_RESIDUAL: [f32; 2] = [0.05, 0.2];
 
-fn trust_planar(fused: &Tensor, plane: &PlaneFits) -> Result<Tensor> {
+/// `normals` (B, 3, H, W) with the plane fits' normals where the disparity is planar
+/// (`PLANAR_RESIDUAL`), normalized; what predict gives a downscaled branch's upsampled normals.
+pub fn trust_planar(normals: &Tensor, plane: &PlaneFits) -> Result<Tensor> {
     let [lo, hi] = PLANAR_RESIDUAL;
     let g = plane.residual.mul_scalar(-1.0 / (hi - lo))?.add_scalar(hi / (hi - lo))?.clamp(Some(0.0), Some(1.0))?;
-    l2_normalize(&fused.add(&plane.normals.sub(fused)?.mul(&g)?)?, 1e-6)
+    l2_normalize(&normals.add(&plane.normals.sub(normals)?.mul(&g)?)?, 1e-6)
 }
 
-/// How far apart (1 - cos) the upsampled branch's normals and the full-size plane fits may be
-/// before the plane fits lose their say: the weight of the plane fits is exp(-(1 - cos) / s),
-/// about exp(-(angle / 10 degrees)^2). Chosen on the held-out generated sets (t = 5-20 degrees
-/// in a prototype, 10 and 15 in the engine; assets/training/README.md, "The branch's normals and
-/// the full-size plane fits").
+/// `Tensor::fuse_plane_fits`' scale as v9's first bundle ran it before the planar gate
+/// (GEOSTEREO_PLANE_FUSION=0.0152): the plane fits' weight exp(-(1 - cos) / s), about
+/// exp(-(angle / 10 degrees)^2), chosen then on the held-out generated sets (assets/training/README.md,
+/// "The branch's normals and the full-size plane fits").
 pub const PLANE_FUSION_SCALE: f32 = 0.0152;
 
-/// The scale of `Tensor::fuse_plane_fits` (GEOSTEREO_PLANE_FUSION=0 turns the fusion off, another
-/// number replaces PLANE_FUSION_SCALE: for measuring it).
-fn fusion_scale() -> Result<Option<f32>> {
+/// How a downscaled branch's upsampled normals meet the full-size plane fits.
+enum PlaneFusion {
+    /// As they are (GEOSTEREO_PLANE_FUSION=0).
+    Off,
+    /// `trust_planar` (the default).
+    Gate,
+    /// `fuse_plane_fits` at this scale, then `trust_planar` (GEOSTEREO_PLANE_FUSION=scale > 0).
+    FuseThenGate(f32),
+}
+
+/// GEOSTEREO_PLANE_FUSION, for measuring the rules against each other.
+fn plane_fusion() -> Result<PlaneFusion> {
     let Ok(v) = std::env::var("GEOSTEREO_PLANE_FUSION") else {
-        return Ok(Some(PLANE_FUSION_SCALE));
+        return Ok(PlaneFusion::Gate);
     };
     match v.trim().parse::<f32>() {
-        Ok(0.0) => Ok(None),
-        Ok(s) if s > 0.0 && s.is_finite() => Ok(Some(s)),
+        Ok(0.0) => Ok(PlaneFusion::Off),
+        Ok(s) if s > 0.0 && s.is_finite() => Ok(PlaneFusion::FuseThenGate(s)),
         _ => crate::error::arg_err("GEOSTEREO_PLANE_FUSION", format!("must be 0 (off) or a finite scale > 0, got {v:?}")),
     }
 }

@@ -875,8 +875,38 @@ fn predict_applies_the_subpixel_step_after_the_stereo_branch() {
     assert!(Options::default().subpixel, "on by default");
 }
 
-/// predict's fusion at `PLANE_FUSION_SCALE` (the op's formula is checked against PyTorch and the f64
-/// reference in tests/kernels.rs): where the branch's normals and the plane fits agree it gives
+/// predict's planar gate: the plane fits' normals where the fit residual is at most
+/// `PLANAR_RESIDUAL[0]`, the branch's from `PLANAR_RESIDUAL[1]` on, and in between the normalized
+/// mix whose weight falls linearly (half way: the bisector of the two).
+#[test]
+fn the_upsampled_normals_take_the_plane_fits_where_the_disparity_is_planar() {
+    let dev = device();
+    let [lo, hi] = geostereo::pipeline::PLANAR_RESIDUAL;
+    let residuals = [0.0, lo, 0.5 * (lo + hi), hi, 2.0 * hi];
+    let m = residuals.len();
+    let (n, p) = ([0.0f32, 0.6, -0.8], [0.6f32, 0.0, -0.8]);
+    let planar = |v: [f32; 3]| (0..3).flat_map(|c| std::iter::repeat_n(v[c], m)).collect::<Vec<f32>>();
+    let branch = geostereo::Tensor::from_slice(&dev, &planar(n), &[1, 3, 1, m]).unwrap();
+    let fits = geostereo::ops::stereo::coupling::PlaneFits {
+        normals: geostereo::Tensor::from_slice(&dev, &planar(p), &[1, 3, 1, m]).unwrap(),
+        residual: geostereo::Tensor::from_slice(&dev, &residuals, &[1, 1, 1, m]).unwrap(),
+    };
+    let got = geostereo::pipeline::trust_planar(&branch, &fits).unwrap().to_vec().unwrap();
+    let px = |i: usize| [got[i], got[m + i], got[2 * m + i]];
+    let half = {
+        let s = [0.5 * (n[0] + p[0]), 0.5 * (n[1] + p[1]), 0.5 * (n[2] + p[2])];
+        let l = s.iter().map(|x| x * x).sum::<f32>().sqrt();
+        s.map(|x| x / l)
+    };
+    for (i, want) in [p, p, half, n, n].iter().enumerate() {
+        let e = (0..3).map(|c| (px(i)[c] - want[c]).abs()).fold(0.0, f32::max);
+        assert!(e < 1e-6, "residual {}: {:?}, want {want:?}", residuals[i], px(i));
+    }
+}
+
+/// The fusion at `PLANE_FUSION_SCALE` (GEOSTEREO_PLANE_FUSION's rule before the planar gate; the
+/// op's formula is checked against PyTorch and the f64 reference in tests/kernels.rs): where the
+/// branch's normals and the plane fits agree it gives
 /// the plane fits, where they are orthogonal the branch's normals, and in between a direction
 /// between the two, nearer the plane fits the closer they agree.
 #[test]

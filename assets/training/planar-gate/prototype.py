@@ -76,6 +76,13 @@ for r0 in (0.07, 0.1, 0.14, 0.2):
     VARIANTS[f"P where r < {r0}, else t10"] = (lambda r0: lambda n, p, r: np.where((r < r0)[..., None], p, fuse(n, p, s_of(10))))(r0)
 for r0, r1 in ((0.05, 0.15), (0.05, 0.2), (0.1, 0.2), (0.0, 0.2), (0.0, 0.3), (0.07, 0.14)):
     VARIANTS[f"ramp {r0}..{r1}"] = ramp(r0, r1)
+# The gate after the fusion at other t, and the gate on the upsampled branch alone (what predict runs).
+def gated(t, r0=0.05, r1=0.2):
+    return lambda n, p, r: (lambda f, g: norm(g * p + (1 - g) * f))(n if t is None else fuse(n, p, s_of(t)), np.clip((r1 - r) / (r1 - r0), 0, 1)[..., None])
+for t in (5, 10, 20):
+    VARIANTS[f"gate after the fusion, t {t}"] = gated(t)
+for r0, r1 in ((0.05, 0.2), (0.0, 0.2), (0.0, 0.3), (0.05, 0.3), (0.1, 0.3), (0.1, 0.4)):
+    VARIANTS[f"gate alone {r0}..{r1}"] = gated(None, r0, r1)
 # The fusion's own range widened where r is small: t from 10 up to thi degrees as exp(-r / r0).
 for thi in (20, 30, 45):
     for r0 in (0.05, 0.1, 0.2, 0.4):
