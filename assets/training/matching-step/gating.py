@@ -15,7 +15,7 @@ left and right views agree within b px, the engine's level elsewhere (three SGM 
 import sys, os, glob
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np
-from prototype import band_costs, box, census, grey, median, nonoccluded, pfm, sgm, vertex
+from prototype import band_costs, coarse_level, full_size, grey, nonoccluded, pfm, refine, report, score, sgm, vertex
 
 def uniq(s, excl=1):
     """(second best outside +-excl of the best - best) / (mean - best): 0 ambiguous .. 1 distinct."""
@@ -26,54 +26,26 @@ def uniq(s, excl=1):
     far = np.where(np.abs(idx - i[None]) > excl, s, np.inf).min(0)
     return (far - best) / np.maximum(s.mean(0) - best, 1e-9)
 
-def coarse2(il, ir, d, max_disp=64, f=2, lam=0.3, tau=4.0, p1=0.04, p2=0.8, cr=2, cn=5, border=4.0, mode="inside", a=0.0, b=1.0, lr=False):
-    h, w = il.shape
-    half = int(np.ceil(max_disp / (2 * f)))
-    sl, sr, sd = box(il, f), box(ir, f), box(d, f) / f
-    middle = np.full(sl.shape, half)
-    c = band_costs(census(sl, cr), census(sr, cr), middle, half)
-    prior = np.minimum(np.abs(np.arange(2 * half + 1)[:, None, None] - sd[None]) / tau, 1.0)
+def coarse2(il, ir, d, max_disp=64, f=2, lam=0.3, tau=4.0, p1=0.04, p2=0.8, cr=2, cn=5, border=4.0, mode="inside", a=0.0, b=1.0):
+    lv = coarse_level(il, ir, d, max_disp, f, tau, cr)
+    c, prior, middle, half = lv["c"], lv["prior"], lv["middle"], lv["half"]
+    ramp = lambda u: np.clip((b - u) / max(b - a, 1e-9), 0, 1)
     if mode == "inside":
-        s = sgm(c + lam * prior, middle, p1, p2)
+        out = middle + vertex(sgm(c + lam * prior, middle, p1, p2))
     elif mode == "after":
         s0 = sgm(c, middle, p1, p2)
-        u = uniq(s0)
-        g = np.clip((b - u) / max(b - a, 1e-9), 0, 1) if a < b else 1.0
-        s = s0 + 4 * lam * g * prior
+        out = middle + vertex(s0 + 4 * lam * (ramp(uniq(s0)) if a < b else 1.0) * prior)
     elif mode == "rawgate":
-        u = uniq(c)
-        g = np.clip((b - u) / max(b - a, 1e-9), 0, 1)
-        s = sgm(c + lam * g * prior, middle, p1, p2)
+        out = middle + vertex(sgm(c + lam * ramp(uniq(c)) * prior, middle, p1, p2))
     elif mode == "lrgate":
-        s0 = sgm(c, middle, p1, p2)
-        dl = middle + vertex(s0)
-        # right view: costs of right pixel x at disparity k = left pixel x + k
-        cl_, cr_ = census(sl, cr), census(sr, cr)
-        cflip = band_costs(cr_[:, :, ::-1], cl_[:, :, ::-1], middle, half)  # flipped: right as left
+        dl = middle + vertex(sgm(c, middle, p1, p2))
+        # The right view's disparity: its costs as the left view's of the mirrored pair.
+        cflip = band_costs(lv["cr"][:, :, ::-1], lv["cl"][:, :, ::-1], middle, half)
         dr = (middle + vertex(sgm(cflip, middle, p1, p2)))[:, ::-1]
-        hh, ww = dl.shape
-        xs = np.arange(ww)[None, :]
-        xr = np.clip(np.round(xs - dl).astype(int), 0, ww - 1)
-        cons = np.abs(dl - np.take_along_axis(dr, xr, 1)) <= b
-        sp = sgm(c + lam * prior, middle, p1, p2)
-        dp = middle + vertex(sp)
-        out = np.where(cons, dl, dp)
-        out = median(out, cn) if cn else out
-        up = np.repeat(np.repeat(out, f, 0), f, 1)[:h, :w] * f
-        inside = np.clip(np.arange(w)[None, :] - d - border, 0, 1)
-        return d + (up - d) * inside
-    out = middle + vertex(s)
-    out = median(out, cn) if cn else out
-    up = np.repeat(np.repeat(out, f, 0), f, 1)[:h, :w] * f
-    inside = np.clip(np.arange(w)[None, :] - d - border, 0, 1)
-    return d + (up - d) * inside
-
-def refine2(il, ir, d, radius=5, r=3, p1=0.04, p2=0.8, n=11, **kw):
-    d = coarse2(il, ir, d, **kw)
-    base = np.round(np.maximum(d, 0)).astype(int)
-    c = band_costs(census(il, r), census(ir, r), base, radius)
-    out = base + vertex(sgm(c, base, p1, p2))
-    return np.maximum(median(out, n) if n else out, 0)
+        xr = np.clip(np.round(np.arange(dl.shape[1])[None, :] - dl).astype(int), 0, dl.shape[1] - 1)
+        agree = np.abs(dl - np.take_along_axis(dr, xr, 1)) <= b
+        out = np.where(agree, dl, middle + vertex(sgm(c + lam * prior, middle, p1, p2)))
+    return full_size(out, d, f, cn, border)
 
 V = {
  "chosen (inside, 0.3/4)": dict(mode="inside"),
@@ -99,11 +71,7 @@ if __name__ == "__main__":
             m = nonoccluded(folder, gt)
             preds = {"engine": pfm(folder + "engine/disparity.pfm")}
             for k in sel:
-                preds[k] = refine2(s["l"], s["r"], s["raw"], **V[k])
+                preds[k] = refine(s["l"], s["r"], s["raw"], coarse_fn=coarse2, **V[k])
             for k, p in preds.items():
-                e = np.abs(p - gt)[m]
-                rows.setdefault(k, []).append((e.mean(), 100 * ((e > 3) & (e > 0.05 * gt[m])).mean()))
-        print(f"== {kind}")
-        for k, v in rows.items():
-            v = np.array(v)
-            print(f"  {k:40s} {v[:, 0].mean():.3f} / {v[:, 1].mean():.2f}", flush=True)
+                rows.setdefault(k, []).append(score(p, gt, m))
+        report(kind, rows, 40)

@@ -111,31 +111,56 @@ def box(img, f):
     return img.reshape(img.shape[0] // f, f, img.shape[1] // f, f).mean((1, 3))
 
 
-def coarse(il, ir, d, max_disp=64, f=2, lam=0.3, tau=4.0, p1=0.04, p2=0.8, cr=2, cn=5, border=4.0):
-    """The coarse level: every whole disparity at 1/f size (candidates 0 ..= 2 half), plus the
-    network's disparity as a prior lam * min(|k - D / f| / tau, 1); SGM, vertex, separable
-    median, back at full size. Where the network's match is within `border` px of the right
-    view's left edge, its disparity stays."""
-    h, w = il.shape
+def coarse_level(il, ir, d, max_disp=64, f=2, tau=4.0, cr=2):
+    """The coarse level's inputs at 1/f size: census costs `c` of every whole disparity
+    (candidates 0 ..= 2 half around `middle`), the network's prior min(|k - D / f| / tau, 1) and
+    the census maps `cl`, `cr` of the two views."""
     half = int(np.ceil(max_disp / (2 * f)))
     sl, sr, sd = box(il, f), box(ir, f), box(d, f) / f
     middle = np.full(sl.shape, half)
-    c = band_costs(census(sl, cr), census(sr, cr), middle, half)
-    c = c + lam * np.minimum(np.abs(np.arange(2 * half + 1)[:, None, None] - sd[None]) / tau, 1.0)
-    out = middle + vertex(sgm(c, middle, p1, p2))
+    cl, crt = census(sl, cr), census(sr, cr)
+    prior = np.minimum(np.abs(np.arange(2 * half + 1)[:, None, None] - sd[None]) / tau, 1.0)
+    return {"c": band_costs(cl, crt, middle, half), "prior": prior, "middle": middle, "half": half, "cl": cl, "cr": crt}
+
+
+def full_size(out, d, f=2, cn=5, border=4.0):
+    """A coarse disparity `out` back at full size: separable median, upsampled; where the
+    network's match is within `border` px of the right view's left edge, its disparity stays."""
+    h, w = d.shape
     out = median(out, cn) if cn else out
     up = np.repeat(np.repeat(out, f, 0), f, 1)[:h, :w] * f
     inside = np.clip(np.arange(w)[None, :] - d - border, 0, 1)
     return d + (up - d) * inside
 
 
-def refine(il, ir, d, radius=5, r=3, p1=0.04, p2=0.8, cost="census", parabola=False, n=11, levels=2, **coarse_args):
+def coarse(il, ir, d, max_disp=64, f=2, lam=0.3, tau=4.0, p1=0.04, p2=0.8, cr=2, cn=5, border=4.0):
+    """The coarse level: the costs plus lam x the network's prior, SGM, vertex, back at full size."""
+    lv = coarse_level(il, ir, d, max_disp, f, tau, cr)
+    out = lv["middle"] + vertex(sgm(lv["c"] + lam * lv["prior"], lv["middle"], p1, p2))
+    return full_size(out, d, f, cn, border)
+
+
+def refine(il, ir, d, radius=5, r=3, p1=0.04, p2=0.8, cost="census", parabola=False, n=11, levels=2, coarse_fn=coarse, **coarse_args):
     if levels == 2:
-        d = coarse(il, ir, d, **coarse_args)
+        d = coarse_fn(il, ir, d, **coarse_args)
     base = np.round(np.maximum(d, 0)).astype(int)
     c = band_costs(census(il, r), census(ir, r), base, radius) if cost == "census" else sad_costs(il, ir, base, radius)
     out = base + vertex(sgm(c, base, p1, p2), parabola)
     return np.maximum(median(out, n) if n else out, 0)
+
+
+def score(p, gt, m):
+    """Non-occluded EPE (px) and D1 (%) of disparity p."""
+    e = np.abs(p - gt)[m]
+    return e.mean(), 100 * ((e > 3) & (e > 0.05 * gt[m])).mean()
+
+
+def report(title, rows, width=46):
+    """One line per variant: the mean over scenes of its (EPE, D1) rows."""
+    print(f"== {title}")
+    for k, v in rows.items():
+        v = np.array(v)
+        print(f"  {k:{width}s} {v[:, 0].mean():.3f} / {v[:, 1].mean():.2f}", flush=True)
 
 
 VARIANTS = {
@@ -191,13 +216,8 @@ def main():
             preds = {"raw (the branch's disparity)": s["raw"], "engine's step": pfm(folder + "engine/disparity.pfm")}
             preds.update({k: f(s) for k, f in (VARIANTS if a.variants == "two-level" else BAND_VARIANTS).items()})
             for k, p in preds.items():
-                e = np.abs(p - gt)[m]
-                rows.setdefault(k, []).append((e.mean(), 100 * ((e > 3) & (e > 0.05 * gt[m])).mean()))
-        print(f"== {kind} (6 scenes, seed 770001; non-occluded EPE px / D1 %)")
-        for k, v in rows.items():
-            v = np.array(v)
-            print(f"  {k:46s} {v[:, 0].mean():.3f} / {v[:, 1].mean():.2f}")
-        sys.stdout.flush()
+                rows.setdefault(k, []).append(score(p, gt, m))
+        report(f"{kind} (6 scenes, seed 770001; non-occluded EPE px / D1 %)", rows)
 
 
 if __name__ == "__main__":

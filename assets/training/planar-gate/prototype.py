@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The planar gate's prototype (training README, "Trusting the plane fits where the disparity is
-planar"): after predict's fusion of the upsampled branch N with the full-size plane fits P, P
-where the disparity is planar (the best voting window's RMS fit residual r, in pixels). Needs
-the 512x768 held-out sets and predict's outputs with the fusion off and on:
+planar"): the upsampled branch N, or its fusion with the full-size plane fits P, replaced by P
+where the disparity is planar (the best voting window's RMS fit residual r, in pixels). Needs the
+512x768 held-out sets and predict's outputs without the gate and with its default:
 
     for k in scenes hard floor dense; do
       geostereo synth --out /tmp/fuse768/$k --count 8 --kind $k --seed 770001 --height 512 --width 768 --max-disp 64
@@ -14,7 +14,9 @@ the 512x768 held-out sets and predict's outputs with the fusion off and on:
     python3 assets/training/planar-gate/prototype.py scenes,hard,floor,dense
 
 Prints the mean angular error (pixels with ground truth, pooled over a set's scenes) of each rule.
-`residual` is the op's (`Tensor::plane_fits`): the window's moments, the vote's candidates."""
+`best_window`'s residual is the op's (`Tensor::plane_fits`: the window's moments, the vote's
+candidates). The first row is predict's own output (`fuse/`): the gate alone since it was
+adopted (the fusion alone before), so it matches the row "gate alone 0.05..0.2"."""
 import sys, glob, os
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "matching-step"))
 import numpy as np
@@ -22,30 +24,31 @@ from prototype import pfm
 from scipy.ndimage import uniform_filter, correlate1d
 
 W = 25
-def residual(d, win=W):
-    """The RMS residual of the least-squares plane of each win x win window (replicated borders),
-    and its smallest over the windows that vote at each pixel (its own and the eight centred half
-    a window away that lie inside the image)."""
+def best_window(d, win=W):
+    """The best of the windows that vote at each pixel (its own and the eight centred half a
+    window away that lie inside the image), by the RMS residual of their least-squares planes
+    (replicated borders): that residual, and that window's plane evaluated at the pixel."""
     r = win // 2
     ramp = np.arange(win) - r
     s2 = (ramp ** 2).sum()
-    d = d - d.mean()
-    m1 = uniform_filter(d, win, mode="nearest")
-    m2 = uniform_filter(d * d, win, mode="nearest")
-    a = correlate1d(uniform_filter(d, (win, 1), mode="nearest"), ramp / s2, axis=1, mode="nearest")
-    b = correlate1d(uniform_filter(d, (1, win), mode="nearest"), ramp / s2, axis=0, mode="nearest")
-    var = m2 - m1 ** 2 - (a ** 2 + b ** 2) * s2 / win
-    rms = np.sqrt(np.maximum(var, 0) + 1e-6)
+    mu = d.mean()
+    x = d - mu
+    c = uniform_filter(x, win, mode="nearest")
+    m2 = uniform_filter(x * x, win, mode="nearest")
+    a = correlate1d(uniform_filter(x, (win, 1), mode="nearest"), ramp / s2, axis=1, mode="nearest")
+    b = correlate1d(uniform_filter(x, (1, win), mode="nearest"), ramp / s2, axis=0, mode="nearest")
+    rms = np.sqrt(np.maximum(m2 - c ** 2 - (a ** 2 + b ** 2) * s2 / win, 0) + 1e-6)
     h, w = d.shape
-    best = np.full_like(rms, np.inf)
+    best, value = np.full_like(rms, np.inf), d.copy()
     for dy in (-1, 0, 1):
         for dx in (-1, 0, 1):
-            ys = np.arange(h)[:, None] + dy * r
-            xs = np.arange(w)[None, :] + dx * r
+            ys, xs = np.arange(h)[:, None] + dy * r, np.arange(w)[None, :] + dx * r
             ok = ((ys >= r) & (ys + r < h) & (xs >= r) & (xs + r < w)) | ((dy == 0) & (dx == 0))
-            v = rms[np.clip(ys, 0, h - 1), np.clip(xs, 0, w - 1)]
-            best = np.where(ok, np.minimum(best, v), best)
-    return rms, best
+            yc, xc = np.clip(ys, 0, h - 1), np.clip(xs, 0, w - 1)
+            better = ok & (rms[yc, xc] < best)
+            best = np.where(better, rms[yc, xc], best)
+            value = np.where(better, mu + c[yc, xc] - a[yc, xc] * dx * r - b[yc, xc] * dy * r, value)
+    return best, value
 
 def norm(v):
     return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-6)
@@ -66,19 +69,18 @@ def load(folder):
     d = pfm(folder + "nofuse/disparity.pfm")
     return n, p, d
 
+# The gate (weight 1 at r0 falling to 0 at r1) on the branch (t None) or on its fusion at t degrees.
+def gated(t, r0=0.05, r1=0.2):
+    return lambda n, p, r: (lambda f, g: norm(g * p + (1 - g) * f))(n if t is None else fuse(n, p, s_of(t)), np.clip((r1 - r) / (r1 - r0), 0, 1)[..., None])
 VARIANTS = {
-  "fused t10 (engine)": None,
+  "predict (its default: the gate alone)": None,
   "t10": lambda n, p, r: fuse(n, p, s_of(10)),
 }
-def ramp(r0, r1):
-    return lambda n, p, r: (lambda f, g: norm(g * p + (1 - g) * f))(fuse(n, p, s_of(10)), np.clip((r1 - r) / (r1 - r0), 0, 1)[..., None])
 for r0 in (0.07, 0.1, 0.14, 0.2):
     VARIANTS[f"P where r < {r0}, else t10"] = (lambda r0: lambda n, p, r: np.where((r < r0)[..., None], p, fuse(n, p, s_of(10))))(r0)
 for r0, r1 in ((0.05, 0.15), (0.05, 0.2), (0.1, 0.2), (0.0, 0.2), (0.0, 0.3), (0.07, 0.14)):
-    VARIANTS[f"ramp {r0}..{r1}"] = ramp(r0, r1)
+    VARIANTS[f"ramp {r0}..{r1}"] = gated(10, r0, r1)
 # The gate after the fusion at other t, and the gate on the upsampled branch alone (what predict runs).
-def gated(t, r0=0.05, r1=0.2):
-    return lambda n, p, r: (lambda f, g: norm(g * p + (1 - g) * f))(n if t is None else fuse(n, p, s_of(t)), np.clip((r1 - r) / (r1 - r0), 0, 1)[..., None])
 for t in (5, 10, 20):
     VARIANTS[f"gate after the fusion, t {t}"] = gated(t)
 for r0, r1 in ((0.05, 0.2), (0.0, 0.2), (0.0, 0.3), (0.05, 0.3), (0.1, 0.3), (0.1, 0.4)):
@@ -96,7 +98,7 @@ if __name__ == "__main__":
             n, p, d = load(f)
             gt = pfm(f + "normals0.pfm")
             m = np.isfinite(gt).all(-1) & (np.linalg.norm(np.nan_to_num(gt), axis=-1) > 0.5)
-            _, r = residual(d)
+            r, _ = best_window(d)
             for k, fn in VARIANTS.items():
                 out = pfm(f + "fuse/normals.pfm") if fn is None else fn(n, p, r)
                 e = ang(out, gt, m)
