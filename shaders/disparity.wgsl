@@ -307,11 +307,30 @@ fn subpixel_argmin_backward(@builtin(global_invocation_id) gid: vec3<u32>, @buil
 // to the pixel its median came from: the first window position, in row-major order, holding that
 // value (a border pixel stands for all its replicated positions).
 
-// The input index of window position (dy, dx) (0 .. 2r, 0 .. 2s) around pixel (y, x) of plane n.
+// The window's dilation: p.k for weighted_median_filter, 1 for median_blur (p.k = 0).
+fn median_dilation() -> i32 {
+    return i32(max(p.k, 1u));
+}
+
+// Window row dy (0 .. 2r) around row y as the offset sy W of its plane, and window column dx
+// (0 .. 2s) around column x: clamped into the plane (replicated borders).
+fn window_row(y: u32, dy: u32) -> u32 {
+    return u32(clamp(i32(y) + (i32(dy) - i32(p.r)) * median_dilation(), 0, i32(p.h) - 1)) * p.w;
+}
+
+fn window_col(x: u32, dx: u32) -> u32 {
+    return u32(clamp(i32(x) + (i32(dx) - i32(p.s)) * median_dilation(), 0, i32(p.w) - 1));
+}
+
+// The input index of window position (dy, dx) around pixel (y, x) of plane n.
 fn median_source(n: u32, y: u32, x: u32, dy: u32, dx: u32) -> u32 {
-    let sy = u32(clamp(i32(y + dy) - i32(p.r), 0, i32(p.h) - 1));
-    let sx = u32(clamp(i32(x + dx) - i32(p.s), 0, i32(p.w) - 1));
-    return (n * p.h + sy) * p.w + sx;
+    return n * p.h * p.w + window_row(y, dy) + window_col(x, dx);
+}
+
+// (plane, row, column) of element e of (N, 1, H, W) planes.
+fn plane_pixel(e: u32) -> vec3<u32> {
+    let hw = p.h * p.w;
+    return vec3<u32>(e / hw, (e % hw) / p.w, e % p.w);
 }
 
 // b1 = input, b2 = out. A selection sort up to the middle of the window's values.
@@ -320,9 +339,10 @@ fn median_blur_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(n
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
     if (e >= p.b * hw) { return; }
-    let n = e / hw;
-    let y = (e % hw) / p.w;
-    let x = e % p.w;
+    let px = plane_pixel(e);
+    let n = px.x;
+    let y = px.y;
+    let x = px.z;
     let kh = 2u * p.r + 1u;
     let kw = 2u * p.s + 1u;
     var a: array<f32, 225>;
@@ -366,9 +386,10 @@ fn median_blur_forward11(@builtin(global_invocation_id) gid: vec3<u32>, @builtin
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
     if (e >= p.b * hw) { return; }
-    let n = e / hw;
-    let y = (e % hw) / p.w;
-    let x = e % p.w;
+    let px = plane_pixel(e);
+    let n = px.x;
+    let y = px.y;
+    let x = px.z;
     // Written out: LLVM keeps a looped version in memory. After row i, v_i is the i-th smallest.
     var v0 = median_tap(n, y, x, 0u); var v1 = median_tap(n, y, x, 1u); var v2 = median_tap(n, y, x, 2u);
     var v3 = median_tap(n, y, x, 3u); var v4 = median_tap(n, y, x, 4u); var v5 = median_tap(n, y, x, 5u);
@@ -396,14 +417,17 @@ fn median_blur_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
     if (e >= p.b * hw) { return; }
-    let n = e / hw;
-    let y = (e % hw) / p.w;
-    let x = e % p.w;
+    let px = plane_pixel(e);
+    let n = px.x;
+    let y = px.y;
+    let x = px.z;
     let kw = 2u * p.s + 1u;
     let len = (2u * p.r + 1u) * kw;
+    let ry = i32(p.r) * median_dilation();
+    let rx = i32(p.s) * median_dilation();
     var acc = 0.0;
-    for (var oy = max(i32(y) - i32(p.r), 0); oy <= min(i32(y) + i32(p.r), i32(p.h) - 1); oy++) {
-        for (var ox = max(i32(x) - i32(p.s), 0); ox <= min(i32(x) + i32(p.s), i32(p.w) - 1); ox++) {
+    for (var oy = max(i32(y) - ry, 0); oy <= min(i32(y) + ry, i32(p.h) - 1); oy++) {
+        for (var ox = max(i32(x) - rx, 0); ox <= min(i32(x) + rx, i32(p.w) - 1); ox++) {
             let o = (n * p.h + u32(oy)) * p.w + u32(ox);
             let m = b2[o];
             var src = 0xffffffffu;
@@ -415,4 +439,119 @@ fn median_blur_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(
         }
     }
     b4[e] = acc;
+}
+
+// weighted_median_filter: the joint weighted median (OpenCV's ximgproc::weightedMedianFilter with
+// its WMF_EXP weights, computed exactly where OpenCV quantizes) of (N, C, H, W) planes (p.b =
+// N C, p.c = C) guided by a joint image (N, G, H, W) (p.g = G <= 4). Window position q of the
+// (2 p.r + 1)^2 window around pixel x (borders replicated, as median_source) weighs
+// exp(-|J_q - J_x|^2 p.f0), p.f0 = 1 / (2 sigma^2), its taps p.k (the dilation) pixels apart; the
+// output is the smallest window value v whose weight of values <= v reaches half the window's
+// weight; with max_diff > 0 (p.f1), pixels whose median is within it of their own value keep
+// that value. The backward is median_blur_backward's with p.s = p.r (the first window position
+// holding the output).
+
+// The most window positions (r <= 10).
+const WMF_MAX: u32 = 441u;
+
+// The weight of the first `len` values of `v` that are <= t.
+fn wmf_below(v: ptr<function, array<f32, 441>>, wt: ptr<function, array<f32, 441>>, len: u32, t: f32) -> f32 {
+    var s = 0.0;
+    for (var j = 0u; j < len; j++) { s += select(0.0, (*wt)[j], (*v)[j] <= t); }
+    return s;
+}
+
+// The joint vector of pixel offset q (y W + x) of joint image jb (at most 4 channels).
+fn wmf_joint(jb: u32, q: u32) -> vec4<f32> {
+    // Uniform branches, not a loop indexing the vector (a per-lane store to memory on a CPU).
+    let hw = p.h * p.w;
+    var v = vec4<f32>(b2[jb + q], 0.0, 0.0, 0.0);
+    if (p.g > 1u) { v.y = b2[jb + hw + q]; }
+    if (p.g > 2u) { v.z = b2[jb + 2u * hw + q]; }
+    if (p.g > 3u) { v.w = b2[jb + 3u * hw + q]; }
+    return v;
+}
+
+// The value and the weight exp(-|J_q - J_x|^2 p.f0) of pixel offset q: plane nb of the input,
+// joint image jb, the centre's joint vector cj.
+fn wmf_tap(nb: u32, jb: u32, q: u32, cj: vec4<f32>) -> vec2<f32> {
+    let d = wmf_joint(jb, q) - cj;
+    return vec2<f32>(b1[nb + q], exp(-dot(d, d) * p.f0));
+}
+
+// b1 = input, b2 = joint, b3 = out.
+@compute @workgroup_size(64)
+fn weighted_median_filter_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    let hw = p.h * p.w;
+    if (e >= p.b * hw) { return; }
+    let px = plane_pixel(e);
+    let n = px.x;
+    let y = px.y;
+    let x = px.z;
+    let nb = n * hw;
+    let jb = (n / p.c) * p.g * hw;
+    let cj = wmf_joint(jb, e - nb);
+    let k = 2u * p.r + 1u;
+    let len = k * k;
+    // One pass for the window's weight and, with p.f1 = max_diff > 0, the weights below
+    // x -+ max_diff: a pixel whose median m lies in (x - max_diff, x + max_diff] keeps its own
+    // value x, and the selection below runs only where it does not (near edges).
+    let own = b1[e];
+    var total = 0.0;
+    var below_lo = 0.0;
+    var below_hi = 0.0;
+    for (var dy = 0u; dy < k; dy++) {
+        let row = window_row(y, dy);
+        for (var dx = 0u; dx < k; dx++) {
+            let t = wmf_tap(nb, jb, row + window_col(x, dx), cj);
+            total += t.y;
+            below_lo += select(0.0, t.y, t.x <= own - p.f1);
+            below_hi += select(0.0, t.y, t.x <= own + p.f1);
+        }
+    }
+    let half = 0.5 * total;
+    if (p.f1 > 0.0 && below_lo < half && below_hi >= half) {
+        b3[e] = own;
+        return;
+    }
+    var v: array<f32, 441>;
+    var wt: array<f32, 441>;
+    var lo = own;
+    var hi = own;
+    for (var dy = 0u; dy < k; dy++) {
+        let row = window_row(y, dy);
+        for (var dx = 0u; dx < k; dx++) {
+            let t = wmf_tap(nb, jb, row + window_col(x, dx), cj);
+            v[dy * k + dx] = t.x;
+            wt[dy * k + dx] = t.y;
+            lo = min(lo, t.x);
+            hi = max(hi, t.x);
+        }
+    }
+    if (wmf_below(&v, &wt, len, lo) >= half) {
+        b3[e] = lo;
+        return;
+    }
+    // Bisection on the value narrows (lo, hi], which holds the answer (the weight below lo is
+    // short of half, below hi it is not), to a few window values ...
+    for (var i = 0u; i < 8u; i++) {
+        let mid = 0.5 * (lo + hi);
+        if (mid <= lo || mid >= hi) { break; }
+        if (wmf_below(&v, &wt, len, mid) >= half) { hi = mid; } else { lo = mid; }
+    }
+    // ... then the window values above lo in increasing order, up to the first that reaches half.
+    var out = hi;
+    for (var i = 0u; i < len; i++) {
+        var c = hi;
+        for (var j = 0u; j < len; j++) {
+            if (v[j] > lo && v[j] < c) { c = v[j]; }
+        }
+        if (c >= hi || wmf_below(&v, &wt, len, c) >= half) {
+            out = c;
+            break;
+        }
+        lo = c;
+    }
+    b3[e] = out;
 }

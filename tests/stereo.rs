@@ -412,3 +412,43 @@ fn plane_normals_reject_bad_arguments() {
         assert!(e.starts_with("plane_normals") && e.contains(want), "{e}");
     }
 }
+
+/// predict's colour-guided outlier filter (`subpixel::GUIDED_*`) on a depth edge whose
+/// foreground disparity is fattened 3 px past the colour edge: the fattened columns take the
+/// background's disparity, the rest of the foreground and a slanted background keep their own
+/// values exactly (their medians are within `GUIDED_MAX_DIFF`).
+#[test]
+fn the_guided_filter_moves_a_fattened_edge_back_to_the_colour_edge() {
+    use geostereo::models::stereo::subpixel::{GUIDED_DILATION, GUIDED_MAX_DIFF, GUIDED_RADIUS, GUIDED_SIGMA};
+    let dev = device();
+    let (h, w, edge, fat) = (24usize, 48usize, 20usize, 3usize);
+    let background = |x: usize| 2.0 + 0.05 * x as f32;
+    let mut disp = vec![0.0f32; h * w];
+    let mut rgb = vec![0.0f32; 3 * h * w];
+    for y in 0..h {
+        for x in 0..w {
+            disp[y * w + x] = if x < edge + fat { 12.0 } else { background(x) };
+            let colour = if x < edge { [0.8, 0.3, 0.2] } else { [0.2, 0.4, 0.7] };
+            for c in 0..3 {
+                rgb[(c * h + y) * w + x] = colour[c];
+            }
+        }
+    }
+    let d = Tensor::from_slice(&dev, &disp, &[1, 1, h, w]).unwrap();
+    let left = Tensor::from_slice(&dev, &rgb, &[1, 3, h, w]).unwrap();
+    let out = d.weighted_median_filter(&left, GUIDED_RADIUS, GUIDED_SIGMA, GUIDED_DILATION, GUIDED_MAX_DIFF).unwrap().to_vec().unwrap();
+    for y in 0..h {
+        for x in 0..w {
+            let got = out[y * w + x];
+            if x < edge {
+                assert_eq!(got, 12.0, "foreground ({y}, {x})");
+            } else if x < edge + fat {
+                // The background's weighted median: one of its window values, within the
+                // window's reach (8 px) of the slant's value here.
+                assert!((got - background(x)).abs() <= 0.05 * 8.0 + 1e-6, "fattened ({y}, {x}): {got}");
+            } else {
+                assert_eq!(got, background(x), "background ({y}, {x})");
+            }
+        }
+    }
+}

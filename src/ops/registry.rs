@@ -733,6 +733,14 @@ pub static OPS: &[OpSpec] = &[
     },
     OpSpec {
         multi: None,
+        name: "weighted_median_filter",
+        inputs: &["input", "joint"],
+        optional: &[],
+        attrs: &[req("r"), req("sigma"), a("dilation", "1"), a("max_diff", "0")],
+        run: |x| x.t("input")?.weighted_median_filter(x.t("joint")?, x.count("r")?, x.f("sigma")?, x.count("dilation")?, x.f("max_diff")?),
+    },
+    OpSpec {
+        multi: None,
         name: "conv_gru",
         inputs: &["h", "z", "q"],
         optional: &[],

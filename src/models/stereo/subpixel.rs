@@ -14,7 +14,9 @@
 //! `CENSUS` x `CENSUS` windows), SGM along the four scanlines (`Tensor::sgm_aggregate`,
 //! penalties `P1`, `P2`), the equiangular vertex around the best candidate
 //! (`Tensor::subpixel_argmin`; both in `Tensor::sgm_disparity`, which takes the vertex inside the
-//! last pass at inference), then the separable 11-tap median.
+//! last pass at inference), then the separable 11-tap median and the colour-guided outlier filter
+//! (`GUIDED_*`: a pixel more than 1 px from the weighted median of the pixels coloured like it
+//! takes that median).
 //!
 //! The classical parts need no training, so they transfer to real textures as they are: census
 //! depends on the order of intensities only, and SGM's smoothness keeps the choice coherent along
@@ -44,8 +46,18 @@ pub const COARSE_HALF_RANGE: usize = 16;
 /// network's disparity as the band's centre (the coarse level's windows reach 2 x 2 px beyond).
 pub const BORDER: f32 = 4.0;
 
+/// The colour-guided outlier filter after the median (`Tensor::weighted_median_filter` on the
+/// left view): a 5 x 5 window of taps 4 px apart, colour distances at sigma 0.12 (of RGB in
+/// [0, 1]); a pixel keeps its disparity unless the window's weighted median is more than 1 px
+/// from it. Fattened foreground at a depth edge takes the disparity of the pixels coloured like
+/// it; slanted surfaces keep their sub-pixel values (the plane fits need them).
+pub const GUIDED_RADIUS: usize = 2;
+pub const GUIDED_DILATION: usize = 4;
+pub const GUIDED_SIGMA: f32 = 0.12;
+pub const GUIDED_MAX_DIFF: f32 = 1.0;
+
 /// Rows of context a strip carries above and below the rows it keeps (`refine_in_strips`): the
-/// census and median windows need 3 and 5, the vertical SGM paths as many as they can get.
+/// census, median and guided windows need 3, 5 and 8, the vertical SGM paths as many as they can get.
 pub const STRIP_OVERLAP: usize = 32;
 
 /// The disparity (B, 1, H, W) of the pair `left`, `right` ((B, 3, H, W) in [0, 1]) that the
@@ -109,7 +121,8 @@ fn refine_strip(left: &Tensor, right: &Tensor, disp: &Tensor, max_disp: f32) -> 
     let centre = disp.add(&coarse(&gl, &gr, disp, max_disp)?.sub(disp)?.mul(&inside)?)?;
     // round(max(D, 0)) + the vertex of the aggregated band (`Tensor::sgm_disparity`).
     let stepped = gl.census_costs(&gr, &centre, BAND, CENSUS / 2)?.sgm_disparity(&centre, P1, P2)?;
-    stepped.median_blur([1, MEDIAN])?.median_blur([MEDIAN, 1])?.clamp(Some(0.0), None)
+    let smoothed = stepped.median_blur([1, MEDIAN])?.median_blur([MEDIAN, 1])?;
+    smoothed.weighted_median_filter(left, GUIDED_RADIUS, GUIDED_SIGMA, GUIDED_DILATION, GUIDED_MAX_DIFF)?.clamp(Some(0.0), None)
 }
 
 /// The coarse level on grey views (B, 1, H, W): every whole disparity of the range at

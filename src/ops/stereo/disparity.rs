@@ -1,6 +1,6 @@
 //! Disparity heads (shaders/disparity.wgsl): soft-argmin over a disparity axis, the convex
 //! 3x3 context upsampling of FoundationStereo / LightStereo, the left-right consistency fill
-//! of SGM's post-processing, the sub-pixel vertex of a few matching costs, and a median filter.
+//! of SGM's post-processing, the sub-pixel vertex of a few matching costs, a median filter and the joint weighted median.
 use super::{if_grad, Launch, Params};
 use crate::error::{shape_err, Result};
 use crate::gpu::entries;
@@ -53,8 +53,17 @@ fn median_blur_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) ->
     Ok(vec![gi])
 }
 
+fn weighted_median_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
+    // median_blur's backward over the square window (p.s = p.r): the pixel the output came from.
+    Ok(vec![median_blur_backward(k, &ins[..1], out, g)?.remove(0), None])
+}
+
 /// The most values of a `median_blur` window (the kernel's private array).
 pub const MEDIAN_MAX_WINDOW: usize = 225;
+
+/// The largest radius of a `weighted_median_filter` window (the kernel's private arrays hold
+/// (2 r + 1)^2 = 441 values and weights).
+pub const WEIGHTED_MEDIAN_MAX_RADIUS: usize = 10;
 
 impl Tensor {
     /// Soft-argmin over dim 1 of logits (B, D, H, W): softmax over D, then sum_d d p_d -> (B, 1, H, W).
@@ -175,5 +184,65 @@ impl Tensor {
         // The separable median's 11-value windows take the kernel over constant indices.
         let entry = if kh * kw == 11 { entries::disparity::MEDIAN_BLUR_FORWARD11 } else { entries::disparity::MEDIAN_BLUR_FORWARD };
         Launch::new(op, entry, p, n * c * h * w).with_backward(median_blur_backward).record(vec![self.clone()], vec![n, c, h, w])
+    }
+
+    /// The joint weighted median filter (OpenCV's `ximgproc::weightedMedianFilter(joint, src, r,
+    /// sigma)` with WMF_EXP weights, exactly where OpenCV quantizes) of every (H, W) plane of self
+    /// ((N, C, H, W)) guided by `joint` ((N, G, H, W), G <= 4): in the (2 r + 1) x (2 r + 1) window
+    /// around a pixel (borders replicated), a position weighs exp(-|J_q - J_p|^2 / (2 sigma^2))
+    /// by its joint vector's distance from the pixel's, and the output is the smallest window
+    /// value at which the weight of the values up to it reaches half the window's. Edges of the
+    /// joint image stay edges of the output (a disparity's fattened foreground gives way to the
+    /// background it is coloured like). The window's taps are `dilation` pixels apart (1:
+    /// OpenCV's; 2 reaches as far as 2 r with a quarter of the taps). With `max_diff` > 0 a pixel
+    /// whose median m is within it of its own value x (x - max_diff < m <= x + max_diff) keeps x:
+    /// an outlier filter that leaves a slanted surface's sub-pixel values alone, and a faster one
+    /// (the selection runs only where it replaces). r <= 10; the gradient goes to the pixel each
+    /// output came from (as `median_blur`'s), none to the joint image.
+    pub fn weighted_median_filter(&self, joint: &Tensor, r: usize, sigma: f32, dilation: usize, max_diff: f32) -> Result<Tensor> {
+        let op = "weighted_median_filter";
+        let [n, c, h, w] = dims4(op, "input", self)?;
+        let [nj, g, hj, wj] = dims4(op, "joint", joint)?;
+        if (nj, hj, wj) != (n, h, w) || !(1..=4).contains(&g) {
+            return shape_err(
+                op,
+                format!(
+                    "joint must be (N, G, H, W) with the input's N, H, W and 1 <= G <= 4; got {:?} for input {:?}",
+                    joint.shape(),
+                    self.shape()
+                ),
+            );
+        }
+        if r > WEIGHTED_MEDIAN_MAX_RADIUS {
+            return Err(crate::error::Error::Argument {
+                op: op.into(),
+                msg: format!("r must be at most {WEIGHTED_MEDIAN_MAX_RADIUS}, got {r}"),
+            });
+        }
+        if !(sigma.is_finite() && sigma > 0.0) {
+            return Err(crate::error::Error::Argument { op: op.into(), msg: format!("sigma must be finite and > 0, got {sigma}") });
+        }
+        if !(max_diff.is_finite() && max_diff >= 0.0) {
+            return Err(crate::error::Error::Argument { op: op.into(), msg: format!("max_diff must be finite and >= 0, got {max_diff}") });
+        }
+        if dilation == 0 {
+            return Err(crate::error::Error::Argument { op: op.into(), msg: "dilation must be >= 1, got 0".into() });
+        }
+        let p = Params {
+            b: (n * c) as u32,
+            c: c as u32,
+            g: g as u32,
+            h: h as u32,
+            w: w as u32,
+            r: r as u32,
+            s: r as u32,
+            k: dilation as u32,
+            f0: 1.0 / (2.0 * sigma * sigma),
+            f1: max_diff,
+            ..Default::default()
+        };
+        Launch::new(op, entries::disparity::WEIGHTED_MEDIAN_FILTER_FORWARD, p, n * c * h * w)
+            .with_backward(weighted_median_backward)
+            .record(vec![self.clone(), joint.clone()], vec![n, c, h, w])
     }
 }

@@ -1042,6 +1042,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         "lr_consistency_fill" => stereo::lr_consistency_fill(t("disparity")?, t("right_disparity")?, a)?,
         "subpixel_argmin" => stereo::subpixel_argmin(t("costs")?),
         "median_blur" => stereo::median_blur(input()?, a.pair("kernel_size")?),
+        "weighted_median_filter" => stereo::weighted_median_filter(input()?, t("joint")?, a)?,
         "census_costs" => stereo::census_costs(t("left")?, t("right")?, t("disparity")?, a)?,
         "sgm_path" => stereo::sgm_path(t("costs")?, t("disparity")?, a)?,
         "disparity_prior" => stereo::disparity_prior(t("costs")?, t("disparity")?, a)?,

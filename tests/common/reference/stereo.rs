@@ -411,6 +411,44 @@ pub(super) fn median_blur(x: &RefTensor, [kh, kw]: [usize; 2]) -> RefTensor {
     RefTensor { shape: x.shape.clone(), data: out }
 }
 
+/// The joint weighted median from its definition: each window position (`dilation` pixels
+/// apart, clamped into the plane) weighs exp(-|J_q - J_p|^2 / (2 sigma^2)); the values sorted, the first whose running
+/// weight reaches half the window's; with max_diff > 0 the pixel keeps its own value where that
+/// median is in (x - max_diff, x + max_diff].
+pub(super) fn weighted_median_filter(x: &RefTensor, joint: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+    let [n, c, h, w] = d4(x);
+    let g = joint.shape[1];
+    let (r, sigma, dl) = (a.count("r")? as i64, a.f("sigma")? as f64, a.count("dilation")? as i64);
+    let max_diff = a.f("max_diff")? as f64;
+    let mut out = vec![0.0; x.data.len()];
+    let at = |plane: usize, y: i64, u: i64| (plane * h + y.clamp(0, h as i64 - 1) as usize) * w + u.clamp(0, w as i64 - 1) as usize;
+    for plane in 0..n * c {
+        let jp = plane / c * g;
+        for y in 0..h as i64 {
+            for u in 0..w as i64 {
+                let mut vw: Vec<(f64, f64)> = (-r..=r)
+                    .flat_map(|dy| (-r..=r).map(move |dx| (dy * dl, dx * dl)))
+                    .map(|(dy, dx)| {
+                        let d2: f64 = (0..g).map(|k| (joint.data[at(jp + k, y + dy, u + dx)] - joint.data[at(jp + k, y, u)]).powi(2)).sum();
+                        (x.data[at(plane, y + dy, u + dx)], (-d2 / (2.0 * sigma * sigma)).exp())
+                    })
+                    .collect();
+                vw.sort_by(|p, q| p.0.total_cmp(&q.0));
+                let half = vw.iter().map(|p| p.1).sum::<f64>() / 2.0;
+                let mut run = 0.0;
+                let m = vw.iter().find(|p| {
+                    run += p.1;
+                    run >= half
+                });
+                let (m, own) = (m.unwrap_or(&vw[vw.len() - 1]).0, x.data[at(plane, y, u)]);
+                let keep = max_diff > 0.0 && m > own - max_diff && m <= own + max_diff;
+                out[at(plane, y, u)] = if keep { own } else { m };
+            }
+        }
+    }
+    Ok(RefTensor { shape: x.shape.clone(), data: out })
+}
+
 /// The whole disparity at the middle of a pixel's matching band: round(max(d, 0)), halves to even.
 fn band_base(d: f64) -> i64 {
     d.max(0.0).round_ties_even() as i64
