@@ -416,7 +416,7 @@ fn plane_normals_reject_bad_arguments() {
 /// predict's colour-guided outlier filter (`subpixel::GUIDED_*`) on a depth edge whose
 /// foreground disparity is fattened 3 px past the colour edge: the fattened columns take the
 /// background's disparity, the rest of the foreground and a slanted background keep their own
-/// values exactly (their medians are within `GUIDED_MAX_DIFF`).
+/// values exactly (their medians are within `GUIDED_MAX_DIFF`). Bad arguments are typed errors.
 #[test]
 fn the_guided_filter_moves_a_fattened_edge_back_to_the_colour_edge() {
     use geostereo::models::stereo::subpixel::{GUIDED_DILATION, GUIDED_MAX_DIFF, GUIDED_RADIUS, GUIDED_SIGMA};
@@ -451,4 +451,19 @@ fn the_guided_filter_moves_a_fattened_edge_back_to_the_colour_edge() {
             }
         }
     }
+    // Bad arguments name what is wrong.
+    let bad = |e: geostereo::Result<Tensor>, want: &str| {
+        let msg = format!("{:?}", e.expect_err("an error"));
+        assert!(msg.contains(want) && msg.contains("weighted_median_filter"), "{msg}");
+    };
+    let grey = Tensor::from_slice(&dev, &rgb[..h * w], &[1, 1, h, w]).unwrap();
+    let other = Tensor::from_slice(&dev, &rgb[..h * (w - 1)], &[1, 1, h, w - 1]).unwrap();
+    let five = Tensor::from_slice(&dev, &vec![0.0; 5 * h * w], &[1, 5, h, w]).unwrap();
+    bad(d.weighted_median_filter(&other, 2, 0.1, 1, 0.0), "joint must be (N, G, H, W)");
+    bad(d.weighted_median_filter(&five, 2, 0.1, 1, 0.0), "1 <= G <= 4");
+    bad(d.weighted_median_filter(&grey, 11, 0.1, 1, 0.0), "r must be at most 10");
+    bad(d.weighted_median_filter(&grey, 2, 0.0, 1, 0.0), "sigma must be finite and > 0");
+    bad(d.weighted_median_filter(&grey, 2, f32::NAN, 1, 0.0), "sigma must be finite and > 0");
+    bad(d.weighted_median_filter(&grey, 2, 0.1, 0, 0.0), "dilation must be >= 1");
+    bad(d.weighted_median_filter(&grey, 2, 0.1, 1, -1.0), "max_diff must be finite and >= 0");
 }
