@@ -1,8 +1,9 @@
 //! Disparity heads (shaders/disparity.wgsl): soft-argmin over a disparity axis, the convex
 //! 3x3 context upsampling of FoundationStereo / LightStereo, the left-right consistency fill
-//! of SGM's post-processing, the sub-pixel vertex of a few matching costs, a median filter and the joint weighted median.
+//! of SGM's post-processing, the sub-pixel vertex of a few matching costs, a median filter and
+//! the joint weighted median.
 use super::{if_grad, Launch, Params};
-use crate::error::{shape_err, Result};
+use crate::error::{arg_err, shape_err, Result};
 use crate::gpu::entries;
 use crate::ops::dims4;
 use crate::tensor::Tensor;
@@ -214,19 +215,16 @@ impl Tensor {
             );
         }
         if r > WEIGHTED_MEDIAN_MAX_RADIUS {
-            return Err(crate::error::Error::Argument {
-                op: op.into(),
-                msg: format!("r must be at most {WEIGHTED_MEDIAN_MAX_RADIUS}, got {r}"),
-            });
+            return arg_err(op, format!("r must be at most {WEIGHTED_MEDIAN_MAX_RADIUS}, got {r}"));
         }
         if !(sigma.is_finite() && sigma > 0.0) {
-            return Err(crate::error::Error::Argument { op: op.into(), msg: format!("sigma must be finite and > 0, got {sigma}") });
+            return arg_err(op, format!("sigma must be finite and > 0, got {sigma}"));
         }
         if !(max_diff.is_finite() && max_diff >= 0.0) {
-            return Err(crate::error::Error::Argument { op: op.into(), msg: format!("max_diff must be finite and >= 0, got {max_diff}") });
+            return arg_err(op, format!("max_diff must be finite and >= 0, got {max_diff}"));
         }
         if dilation == 0 {
-            return Err(crate::error::Error::Argument { op: op.into(), msg: "dilation must be >= 1, got 0".into() });
+            return arg_err(op, "dilation must be >= 1, got 0");
         }
         let p = Params {
             b: (n * c) as u32,
