@@ -327,22 +327,15 @@ fn median_source(n: u32, y: u32, x: u32, dy: u32, dx: u32) -> u32 {
     return n * p.h * p.w + window_row(y, dy) + window_col(x, dx);
 }
 
-// (plane, row, column) of element e of (N, 1, H, W) planes.
-fn plane_pixel(e: u32) -> vec3<u32> {
-    let hw = p.h * p.w;
-    return vec3<u32>(e / hw, (e % hw) / p.w, e % p.w);
-}
-
 // b1 = input, b2 = out. A selection sort up to the middle of the window's values.
 @compute @workgroup_size(64)
 fn median_blur_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
     if (e >= p.b * hw) { return; }
-    let px = plane_pixel(e);
-    let n = px.x;
-    let y = px.y;
-    let x = px.z;
+    let n = e / hw;
+    let y = (e % hw) / p.w;
+    let x = e % p.w;
     let kh = 2u * p.r + 1u;
     let kw = 2u * p.s + 1u;
     var a: array<f32, 225>;
@@ -386,10 +379,9 @@ fn median_blur_forward11(@builtin(global_invocation_id) gid: vec3<u32>, @builtin
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
     if (e >= p.b * hw) { return; }
-    let px = plane_pixel(e);
-    let n = px.x;
-    let y = px.y;
-    let x = px.z;
+    let n = e / hw;
+    let y = (e % hw) / p.w;
+    let x = e % p.w;
     // Written out: LLVM keeps a looped version in memory. After row i, v_i is the i-th smallest.
     var v0 = median_tap(n, y, x, 0u); var v1 = median_tap(n, y, x, 1u); var v2 = median_tap(n, y, x, 2u);
     var v3 = median_tap(n, y, x, 3u); var v4 = median_tap(n, y, x, 4u); var v5 = median_tap(n, y, x, 5u);
@@ -417,10 +409,9 @@ fn median_blur_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
     if (e >= p.b * hw) { return; }
-    let px = plane_pixel(e);
-    let n = px.x;
-    let y = px.y;
-    let x = px.z;
+    let n = e / hw;
+    let y = (e % hw) / p.w;
+    let x = e % p.w;
     let kw = 2u * p.s + 1u;
     let len = (2u * p.r + 1u) * kw;
     let ry = i32(p.r) * median_dilation();
@@ -451,11 +442,11 @@ fn median_blur_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(
 // that value. The backward is median_blur_backward's with p.s = p.r (the first window position
 // holding the output).
 
-// The most window positions (r <= 10).
+// The most window positions (r <= 10: WEIGHTED_MEDIAN_MAX_RADIUS).
 const WMF_MAX: u32 = 441u;
 
 // The weight of the first `len` values of `v` that are <= t.
-fn wmf_below(v: ptr<function, array<f32, 441>>, wt: ptr<function, array<f32, 441>>, len: u32, t: f32) -> f32 {
+fn wmf_below(v: ptr<function, array<f32, WMF_MAX>>, wt: ptr<function, array<f32, WMF_MAX>>, len: u32, t: f32) -> f32 {
     var s = 0.0;
     for (var j = 0u; j < len; j++) { s += select(0.0, (*wt)[j], (*v)[j] <= t); }
     return s;
@@ -485,10 +476,9 @@ fn weighted_median_filter_forward(@builtin(global_invocation_id) gid: vec3<u32>,
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
     if (e >= p.b * hw) { return; }
-    let px = plane_pixel(e);
-    let n = px.x;
-    let y = px.y;
-    let x = px.z;
+    let n = e / hw;
+    let y = (e % hw) / p.w;
+    let x = e % p.w;
     let nb = n * hw;
     let jb = (n / p.c) * p.g * hw;
     let cj = wmf_joint(jb, e - nb);
@@ -515,8 +505,10 @@ fn weighted_median_filter_forward(@builtin(global_invocation_id) gid: vec3<u32>,
         b3[e] = own;
         return;
     }
-    var v: array<f32, 441>;
-    var wt: array<f32, 441>;
+    // The taps again, kept this time: the first pass stores nothing, so the pixels that stop
+    // there (93 % of Motorcycle's in predict) skip the private arrays.
+    var v: array<f32, WMF_MAX>;
+    var wt: array<f32, WMF_MAX>;
     var lo = own;
     var hi = own;
     for (var dy = 0u; dy < k; dy++) {
