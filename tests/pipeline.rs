@@ -788,6 +788,51 @@ fn the_matching_step_takes_the_network_s_side_where_matches_repeat() {
     }
 }
 
+/// The coarse level's prior weakens next to the network's own depth edges
+/// (`subpixel::prior_weight`): on random disparities of odd size (7 x 10, two batches) with jumps
+/// of every size, each pixel's weight is `PRIOR_WEIGHT` x (1 - (jump - `JUMP_LOW`) / (`JUMP_HIGH` -
+/// `JUMP_LOW`)) clamped to [0, 1], the jump being max - min over the `JUMP_WINDOW` window inside
+/// the image (an f64 reference here); a flat disparity keeps the whole weight.
+#[test]
+fn the_coarse_prior_gives_way_next_to_the_network_s_depth_edges() {
+    use geostereo::models::stereo::subpixel::{prior_weight, JUMP_HIGH, JUMP_LOW, JUMP_WINDOW, PRIOR_WEIGHT};
+    use geostereo::Tensor;
+    let dev = device();
+    let (b, h, w) = (2, 7, 10);
+    let mut rnd = uniform(31);
+    // Steps of 0 ..= 8 px between random plateaus, so every part of the ramp is crossed.
+    let d: Vec<f32> = (0..b * h * w).map(|_| (rnd() * 9.0).floor() * if rnd() < 0.5 { 1.0 } else { 0.0 } + 10.0).collect();
+    let got = prior_weight(&Tensor::from_slice(&dev, &d, &[b, 1, h, w]).unwrap()).unwrap();
+    assert_eq!(got.shape(), &[b, 1, h, w]);
+    let got = got.to_vec().unwrap();
+    let r = (JUMP_WINDOW / 2) as i64;
+    let (mut ramped, mut gone) = (0, 0);
+    for n in 0..b {
+        for y in 0..h as i64 {
+            for x in 0..w as i64 {
+                let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+                for v in y - r..=y + r {
+                    for u in x - r..=x + r {
+                        if (0..h as i64).contains(&v) && (0..w as i64).contains(&u) {
+                            let q = d[n * h * w + v as usize * w + u as usize] as f64;
+                            (lo, hi) = (lo.min(q), hi.max(q));
+                        }
+                    }
+                }
+                let t = ((hi - lo - JUMP_LOW as f64) / (JUMP_HIGH - JUMP_LOW) as f64).clamp(0.0, 1.0);
+                let want = PRIOR_WEIGHT as f64 * (1.0 - t);
+                let i = n * h * w + y as usize * w + x as usize;
+                assert!((got[i] as f64 - want).abs() < 1e-6, "pixel {i}: weight {} against {want} (jump {})", got[i], hi - lo);
+                ramped += (t > 0.0 && t < 1.0) as usize;
+                gone += (t == 1.0) as usize;
+            }
+        }
+    }
+    assert!(ramped > 0 && gone > 0, "the disparities crossed the ramp at {ramped} and passed it at {gone} pixels");
+    let flat = prior_weight(&Tensor::full(&dev, &[1, 1, 3, 4], 12.5).unwrap()).unwrap().to_vec().unwrap();
+    assert!(flat.iter().all(|&v| v == PRIOR_WEIGHT), "a flat disparity: {flat:?}");
+}
+
 /// A pair taller than its strips (what a device's binding limit forces on full-size pairs)
 /// runs the step strip by strip: each strip's rows with their context, put back in order. From
 /// 10 everywhere it still lands within 0.15 px of a known 10.3 px shift, row after row, and off

@@ -8,6 +8,8 @@
 //! answer where the images do not decide (textureless, periodic, occluded); strong matching
 //! evidence overrides it where the network is far off (background seen through a wheel or a
 //! railing that the branch fills with the foreground's disparity: the band alone cannot reach it).
+//! Next to the network's own depth edges, where it fattens and blurs, the prior's weight ramps
+//! down to 0 (`prior_weight`) and the census costs decide alone.
 //!
 //! The fine level is a band around the coarse disparity: census costs of the grey views over the
 //! whole disparities round(D) - `BAND` ..= round(D) + `BAND` (`Tensor::census_costs`,
@@ -39,6 +41,11 @@ pub const COARSE_CENSUS: usize = 5;
 pub const COARSE_MEDIAN: usize = 5;
 pub const PRIOR_WEIGHT: f32 = 0.3;
 pub const PRIOR_TRUNCATION: f32 = 4.0;
+/// Where the network's disparity jumps (max - min over `JUMP_WINDOW` x `JUMP_WINDOW` coarse
+/// pixels) by more than `JUMP_LOW` coarse px, its prior weakens, and it is gone from `JUMP_HIGH` on.
+pub const JUMP_WINDOW: usize = 3;
+pub const JUMP_LOW: f32 = 2.0;
+pub const JUMP_HIGH: f32 = 6.0;
 /// The coarse level searches at most this many whole disparities either side of the middle of its
 /// range (SGM's band holds 2 x 16 + 1 candidates).
 pub const COARSE_HALF_RANGE: usize = 16;
@@ -145,7 +152,23 @@ fn coarse(gl: &Tensor, gr: &Tensor, disp: &Tensor, max_disp: f32) -> Result<Tens
     let (sl, sr, sd) = (small(gl)?, small(gr)?, small(disp)?.mul_scalar(1.0 / f as f32)?);
     // The band's middle at `half` everywhere: candidate k is disparity k, 0 ..= 2 half.
     let middle = Tensor::full(gl.device(), &[b, 1, ph / f, pw / f], half as f32)?;
-    let costs = sl.census_costs(&sr, &middle, half, COARSE_CENSUS / 2)?.disparity_prior(&sd, PRIOR_WEIGHT, PRIOR_TRUNCATION)?;
+    let census = sl.census_costs(&sr, &middle, half, COARSE_CENSUS / 2)?;
+    let prior = Tensor::zeros(gl.device(), census.shape())?.disparity_prior(&sd, 1.0, PRIOR_TRUNCATION)?;
+    let costs = census.add(&prior.mul(&prior_weight(&sd)?)?)?;
     let d = costs.sgm_disparity(&middle, P1, P2)?.median_blur([1, COARSE_MEDIAN])?.median_blur([COARSE_MEDIAN, 1])?;
     d.interpolate(Some(&[ph, pw]), None, "nearest", None)?.mul_scalar(f as f32)?.slice(2, 0, h as i64, 1)?.slice(3, 0, w as i64, 1)
+}
+
+/// The prior's weight per pixel of the coarse level: `PRIOR_WEIGHT`, ramped down to 0 where the
+/// network's own disparity `sd` (B, 1, h, w) jumps by `JUMP_LOW` ..= `JUMP_HIGH` coarse px within
+/// the `JUMP_WINDOW` x `JUMP_WINDOW` window: next to its depth edges the network fattens and blurs,
+/// so there the census costs decide alone.
+pub fn prior_weight(sd: &Tensor) -> Result<Tensor> {
+    let r = JUMP_WINDOW / 2;
+    let max = |x: &Tensor| x.max_pool2d([JUMP_WINDOW, JUMP_WINDOW], Some([1, 1]), [r, r], [1, 1], false);
+    let jump = max(sd)?.add(&max(&sd.neg()?)?)?;
+    jump.add_scalar(-JUMP_LOW)?
+        .mul_scalar(-PRIOR_WEIGHT / (JUMP_HIGH - JUMP_LOW))?
+        .add_scalar(PRIOR_WEIGHT)?
+        .clamp(Some(0.0), Some(PRIOR_WEIGHT))
 }
