@@ -109,6 +109,9 @@ VARIANTS = {
     "gate 5x5, 2..6, below only": dict(gate=dict(win=5, lo=2, hi=6, two=False, side="below")),
     "gate 9x9, 2..6, below only": dict(gate=dict(win=9, lo=2, hi=6, two=False, side="below")),
     "gate 5x5, 2..6, above only": dict(gate=dict(win=5, lo=2, hi=6, two=False, side="above")),
+    "gate 3x3, 2..6, prior 0.5": dict(gate=dict(win=3, lo=2, hi=6, lam=0.5)),
+    "gate 5x5, 2..6, prior 0.5": dict(gate=dict(win=5, lo=2, hi=6, lam=0.5)),
+    "gate 5x5, 1..3, prior 0.5": dict(gate=dict(win=5, lo=1, hi=3, lam=0.5)),
 }
 
 
