@@ -789,7 +789,7 @@ fn the_matching_step_takes_the_network_s_side_where_matches_repeat() {
 }
 
 /// The coarse level's prior weakens next to the network's own depth edges
-/// (`subpixel::prior_weight`): on random disparities of odd size (7 x 10, two batches) with jumps
+/// (`subpixel::prior_weight`): on random disparities (two batches of 7 x 10) with jumps
 /// of every size, each pixel's weight is `PRIOR_WEIGHT` x (1 - (jump - `JUMP_LOW`) / (`JUMP_HIGH` -
 /// `JUMP_LOW`)) clamped to [0, 1], the jump being max - min over the `JUMP_WINDOW` window inside
 /// the image (an f64 reference here); a flat disparity keeps the whole weight.
