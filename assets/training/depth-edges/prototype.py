@@ -3,7 +3,7 @@
 held-out scenes (6 of each kind at seed 770001, 256x384; `assets/training/matching-step/prototype.py`
 renders them and predicts `raw/`, the branch's own disparity).
 
-    python3 assets/training/depth-edges/prototype.py [--kinds scenes,hard,floor,dense] [--variants "A;B"] [--extra DIR ...]
+    python3 assets/training/depth-edges/prototype.py [--kinds scenes,hard,floor,dense] [--variants "A;B"] [--extra DIR ...] [--all-pixels]
 
 1. Colour-weighted census (not taken): a census window at a depth edge holds pixels of both
    surfaces, and the wrong surface's bits pull the match to it. Each bit of the left pixel's
@@ -14,12 +14,14 @@ renders them and predicts `raw/`, the branch's own disparity).
    fattens and blurs there, so its prior min(|k - D| / 4, 1) x 0.3 ramps down to 0 where the
    branch's coarse disparity jumps (max - min over a win x win window of coarse pixels) from lo
    to hi coarse px (`two`: for every candidate; `side` below / above: only for the candidates
-   below / above the branch's disparity; `floor`: the weight's least share).
+   below / above the branch's disparity; `floor`: the weight's least share; `keep_occluded`:
+   the full prior where the branch's own disparity says the pixel is occluded).
 
 Everything else is predict's step (the matching prototype's `refine`, then the guided
 prototype's filter with predict's constants); the first variant is predict before the change.
 `--extra` adds other folders with im0/im1/disp0/mask0nocc and raw/ (reported only, never used to
-choose: Motorcycle). Prints non-occluded EPE / D1."""
+choose: Motorcycle). Prints non-occluded EPE / D1 (with `--all-pixels`: over every pixel with
+ground truth, occluded ones included)."""
 import argparse, glob, os, sys
 import numpy as np
 from PIL import Image
@@ -65,12 +67,25 @@ def coarse_w(il, ir, rgb, d, sigma, max_disp=64, f=2, lam=0.3, tau=4.0, p1=0.04,
     return full_size(out, d, f, cn)
 
 
-def coarse_gated(il, ir, d, win, lo, hi, two=True, side="below", floor=0.0, lam=0.3, f=2, tau=4.0):
-    """The coarse level with the prior's weight ramped down next to the branch's depth edges."""
+def occluded(sd, margin=1.0):
+    """Pixels that the disparity sd itself says are occluded in the right view: a pixel further
+    right lands at or left of this one's match (a right-to-left scan of max(sd(x') - (x' - x)))."""
+    out, m = np.zeros(sd.shape, bool), np.full(sd.shape[0], -np.inf)
+    for x in range(sd.shape[1] - 1, -1, -1):
+        out[:, x] = m > sd[:, x] + margin
+        m = np.maximum(m, sd[:, x]) - 1
+    return out
+
+
+def coarse_gated(il, ir, d, win, lo, hi, two=True, side="below", floor=0.0, lam=0.3, f=2, tau=4.0, keep_occluded=False):
+    """The coarse level with the prior's weight ramped down next to the branch's depth edges
+    (with `keep_occluded`, not where the branch's own disparity says the pixel is occluded)."""
     lv = mp.coarse_level(il, ir, d, 64, f, tau, 2)
     sd = box(d, f) / f
     jump = maximum_filter(sd, win, mode="nearest") - minimum_filter(sd, win, mode="nearest")
     g = 1 - np.clip((jump - lo) / (hi - lo), 0, 1) * (1 - floor)
+    if keep_occluded:
+        g = np.where(occluded(sd), 1.0, g)
     if not two:
         below = np.arange(lv["prior"].shape[0])[:, None, None] < sd[None]
         g = np.where(below, g[None], 1.0) if side == "below" else np.where(below, 1.0, g[None])
@@ -112,6 +127,8 @@ VARIANTS = {
     "gate 3x3, 2..6, prior 0.5": dict(gate=dict(win=3, lo=2, hi=6, lam=0.5)),
     "gate 5x5, 2..6, prior 0.5": dict(gate=dict(win=5, lo=2, hi=6, lam=0.5)),
     "gate 5x5, 1..3, prior 0.5": dict(gate=dict(win=5, lo=1, hi=3, lam=0.5)),
+    "gate 5x5, 2..6, the branch's occluded keep the prior": dict(gate=dict(win=5, lo=2, hi=6, keep_occluded=True)),
+    "gate 5x5, 1..3, the branch's occluded keep the prior": dict(gate=dict(win=5, lo=1, hi=3, keep_occluded=True)),
 }
 
 
@@ -121,6 +138,7 @@ def main():
     ap.add_argument("--work", default="/tmp/matching-step")
     ap.add_argument("--variants", default=";".join(VARIANTS), help="names separated by ;")
     ap.add_argument("--extra", nargs="*", default=[], help="other folders with im0/im1/disp0/mask0nocc and raw/ (reported only)")
+    ap.add_argument("--all-pixels", action="store_true", help="score every pixel with ground truth, occluded ones included")
     a = ap.parse_args()
     chosen = {k: VARIANTS[k] for k in a.variants.split(";")}
     sets = [(kind, sorted(glob.glob(os.path.join(a.work, kind, "*/")))) for kind in a.kinds.split(",") if kind]
@@ -131,10 +149,10 @@ def main():
             rgb = np.asarray(Image.open(folder + "im0.png").convert("RGB"), np.float64) / 255
             il, ir, raw = grey(folder + "im0.png"), grey(folder + "im1.png"), pfm(folder + "raw/disparity.pfm")
             gt = pfm(folder + "disp0.pfm")
-            m, g = nonoccluded(folder, gt), np.where(np.isfinite(gt), gt, 0)
+            m, g = np.isfinite(gt) if a.all_pixels else nonoccluded(folder, gt), np.where(np.isfinite(gt), gt, 0)
             for k, v in chosen.items():
                 rows.setdefault(k, []).append(score(refine_w(il, ir, rgb, raw, **v), g, m))
-        report(f"{title} ({len(folders)} pairs; non-occluded EPE px / D1 %)", rows, width=44)
+        report(f"{title} ({len(folders)} pairs; {'all' if a.all_pixels else 'non-occluded'} EPE px / D1 %)", rows, width=52)
 
 
 if __name__ == "__main__":
