@@ -304,8 +304,14 @@ fn sgm_path_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num
 }
 
 // disparity_prior: whole-range costs C (B, K, H, W) (b1), candidate k at disparity k, plus a
-// truncated L1 prior towards a disparity D (B, 1, H, W) (b2): out (b3) = C + p.f0 min(|k - D| /
-// p.f1, 1). One invocation per pixel writes its K costs (D read once).
+// truncated L1 prior towards a disparity D (B, 1, H, W) (b2): out = C + p.f0 w min(|k - D| / p.f1,
+// 1), with w = 1 (disparity_prior_forward, out b3) or a weight per pixel (B, 1, H, W)
+// (disparity_prior_weighted_forward: b3 = w, out b4). One invocation per pixel writes its K costs
+// (D and w read once).
+fn prior_term(k: u32, d: f32) -> f32 {
+    return min(abs(f32(k) - d) / p.f1, 1.0);
+}
+
 @compute @workgroup_size(64)
 fn disparity_prior_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
@@ -316,28 +322,58 @@ fn disparity_prior_forward(@builtin(global_invocation_id) gid: vec3<u32>, @built
     let d = b2[e];
     for (var k = 0u; k < p.d; k++) {
         let i = (bb * p.d + k) * hw + q;
-        b3[i] = b1[i] + p.f0 * min(abs(f32(k) - d) / p.f1, 1.0);
+        b3[i] = b1[i] + p.f0 * prior_term(k, d);
     }
 }
 
-// The prior's gradient for D: b1 = D, b2 = the output's gradient (B, K, H, W), b3 = D's gradient
-// (B, 1, H, W) = -p.f0 / p.f1 sum_k g(k) sign(k - D) over the candidates where |k - D| / p.f1 <= 1
-// (a clamp passes the gradient at its bound, as PyTorch's). One invocation per pixel. (The costs'
-// gradient is the output's: no kernel.)
 @compute @workgroup_size(64)
-fn disparity_prior_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+fn disparity_prior_weighted_forward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let e = lin_id(gid, nwg, 64u);
     let hw = p.h * p.w;
     if (e >= p.b * hw) { return; }
     let q = e % hw;
     let bb = e / hw;
-    let d = b1[e];
-    var acc = 0.0;
+    let d = b2[e];
+    let a = p.f0 * b3[e];
     for (var k = 0u; k < p.d; k++) {
+        let i = (bb * p.d + k) * hw + q;
+        b4[i] = b1[i] + a * prior_term(k, d);
+    }
+}
+
+// The prior's gradients from the output's gradient g (B, K, H, W), one invocation per pixel, both
+// entries with b1 = D, b2 = g, b3 = the gradient (B, 1, H, W): for D (disparity_prior_backward),
+// -p.f0 / p.f1 sum_k g(k) sign(k - D) over the candidates where |k - D| / p.f1 <= 1 (a clamp
+// passes the gradient at its bound, as PyTorch's), times w where weighted (an elementwise product
+// outside the kernel); for w (disparity_prior_weights_backward), p.f0 sum_k g(k) min(|k - D| /
+// p.f1, 1). (The costs' gradient is the output's: no kernel.) Returns (D's, w's) at pixel e.
+fn prior_grads(e: u32) -> vec2<f32> {
+    let hw = p.h * p.w;
+    let q = e % hw;
+    let bb = e / hw;
+    let d = b1[e];
+    var acc = vec2<f32>(0.0);
+    for (var k = 0u; k < p.d; k++) {
+        let g = b2[(bb * p.d + k) * hw + q];
         let diff = f32(k) - d;
         if (abs(diff) / p.f1 <= 1.0) {
-            acc += b2[(bb * p.d + k) * hw + q] * sign(diff);
+            acc.x += g * sign(diff);
         }
+        acc.y += g * prior_term(k, d);
     }
-    b3[e] = -p.f0 / p.f1 * acc;
+    return vec2<f32>(-p.f0 / p.f1 * acc.x, p.f0 * acc.y);
+}
+
+@compute @workgroup_size(64)
+fn disparity_prior_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * p.h * p.w) { return; }
+    b3[e] = prior_grads(e).x;
+}
+
+@compute @workgroup_size(64)
+fn disparity_prior_weights_backward(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let e = lin_id(gid, nwg, 64u);
+    if (e >= p.b * p.h * p.w) { return; }
+    b3[e] = prior_grads(e).y;
 }

@@ -323,7 +323,7 @@ pub const PLANAR_RESIDUAL: [f32; 2] = [0.05, 0.2];
 /// (`PLANAR_RESIDUAL`), normalized; what predict gives a downscaled branch's upsampled normals.
 pub fn trust_planar(normals: &Tensor, plane: &PlaneFits) -> Result<Tensor> {
     let [lo, hi] = PLANAR_RESIDUAL;
-    let g = plane.residual.mul_scalar(-1.0 / (hi - lo))?.add_scalar(hi / (hi - lo))?.clamp(Some(0.0), Some(1.0))?;
+    let g = plane.residual.ramp(hi, lo, 1.0)?;
     l2_normalize(&normals.add(&plane.normals.sub(normals)?.mul(&g)?)?, 1e-6)
 }
 

@@ -486,3 +486,26 @@ fn untracked_context_upsample_takes_the_softmax_inline() {
         }
     }
 }
+
+/// `Tensor::ramp` is the clamped line through (start, 0) and (end, height), rising or falling,
+/// in one affine and one clamp dispatch; start = end and non-finite arguments are errors.
+#[test]
+fn ramp_is_the_clamped_line_through_its_two_points() {
+    use geostereo::Tensor;
+    let dev = device();
+    let xs = [-3.0f32, 0.04, 0.05, 0.1, 0.125, 0.2, 0.35, 2.0, 4.0, 5.0, 6.0, 7.5];
+    let x = Tensor::from_slice(&dev, &xs, &[2, 6]).unwrap();
+    for (start, end, height) in [(0.05, 0.2, 1.0), (0.2, 0.05, 1.0), (6.0, 2.0, 0.3), (4.0, 5.0, -2.0)] {
+        let mut got = Vec::new();
+        let ran = entries_run(&dev, || got = x.ramp(start, end, height).unwrap().to_vec().unwrap());
+        assert_eq!(ran.len(), 2, "{ran:?}");
+        for (&v, &g) in xs.iter().zip(&got) {
+            let t = ((v as f64 - start as f64) / (end as f64 - start as f64)).clamp(0.0, 1.0) * height as f64;
+            assert!((g as f64 - t).abs() < 1e-6, "ramp({start}, {end}, {height}) at {v}: {g} against {t}");
+        }
+    }
+    for (start, end, height) in [(1.0, 1.0, 1.0), (f32::NAN, 1.0, 1.0), (0.0, f32::INFINITY, 1.0), (0.0, 1.0, f32::NAN)] {
+        let err = x.ramp(start, end, height).unwrap_err().to_string();
+        assert!(err.contains("ramp"), "{err}");
+    }
+}

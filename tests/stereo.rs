@@ -216,10 +216,12 @@ fn bad_stereo_inputs_are_errors_that_name_the_op() {
         (t(&[1, 5, 3, 4]).sgm_path(&t(&[1, 1, 4, 3]), 0, 0.1, 1.0), "sgm_path"),
         (t(&[1, 5, 3, 4]).sgm_path(&t(&[1, 1, 3, 4]), 4, 0.1, 1.0), "sgm_path"),
         (t(&[1, 5, 3, 4]).sgm_aggregate(&t(&[1, 1, 3, 4]), f32::NAN, 1.0), "sgm_path"),
-        (t(&[1, 5, 3, 4]).disparity_prior(&t(&[1, 5, 3, 4]), 0.3, 4.0), "disparity_prior"),
-        (t(&[1, 5, 3]).disparity_prior(&t(&[1, 1, 3]), 0.3, 4.0), "disparity_prior"),
-        (t(&[1, 5, 3, 4]).disparity_prior(&t(&[1, 1, 3, 4]), 0.3, 0.0), "disparity_prior"),
-        (t(&[1, 5, 3, 4]).disparity_prior(&t(&[1, 1, 3, 4]), f32::INFINITY, 4.0), "disparity_prior"),
+        (t(&[1, 5, 3, 4]).disparity_prior(&t(&[1, 5, 3, 4]), 0.3, 4.0, None), "disparity_prior"),
+        (t(&[1, 5, 3]).disparity_prior(&t(&[1, 1, 3]), 0.3, 4.0, None), "disparity_prior"),
+        (t(&[1, 5, 3, 4]).disparity_prior(&t(&[1, 1, 3, 4]), 0.3, 0.0, None), "disparity_prior"),
+        (t(&[1, 5, 3, 4]).disparity_prior(&t(&[1, 1, 3, 4]), f32::INFINITY, 4.0, None), "disparity_prior"),
+        (t(&[1, 5, 3, 4]).disparity_prior(&t(&[1, 1, 3, 4]), 0.3, 4.0, Some(&t(&[1, 5, 3, 4]))), "disparity_prior"),
+        (t(&[2, 5, 3, 4]).disparity_prior(&t(&[2, 1, 3, 4]), 0.3, 4.0, Some(&t(&[1, 1, 3, 4]))), "disparity_prior"),
     ];
     for (i, (r, op)) in cases.into_iter().enumerate() {
         let e = r.expect_err(&format!("case {i} should fail")).to_string();

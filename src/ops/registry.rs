@@ -719,9 +719,9 @@ pub static OPS: &[OpSpec] = &[
         multi: None,
         name: "disparity_prior",
         inputs: &["costs", "disparity"],
-        optional: &[],
+        optional: &["weights"],
         attrs: &[req("weight"), req("truncation")],
-        run: |x| x.t("costs")?.disparity_prior(x.t("disparity")?, x.f("weight")?, x.f("truncation")?),
+        run: |x| x.t("costs")?.disparity_prior(x.t("disparity")?, x.f("weight")?, x.f("truncation")?, x.opt("weights")),
     },
     OpSpec {
         multi: None,

@@ -261,4 +261,14 @@ impl Tensor {
     pub fn add_scalar(&self, s: f32) -> Result<Tensor> {
         self.unary(UnaryOp::Affine { alpha: 1.0, beta: s })
     }
+    /// 0 up to `start`, `height` from `end` on, linear in between (`end` < `start` ramps down):
+    /// clamp((x - start) / (end - start), 0, 1) * height in two dispatches (one affine, one
+    /// clamp). Not a PyTorch op: the soft gates of the matching step and the planar normals.
+    pub fn ramp(&self, start: f32, end: f32, height: f32) -> Result<Tensor> {
+        if !(start.is_finite() && end.is_finite() && height.is_finite() && start != end) {
+            return arg_err("ramp", format!("start and end must be finite and differ, height finite; got {start}, {end}, {height}"));
+        }
+        let alpha = height / (end - start);
+        self.unary(UnaryOp::Affine { alpha, beta: -start * alpha })?.clamp(Some(height.min(0.0)), Some(height.max(0.0)))
+    }
 }

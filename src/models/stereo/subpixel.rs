@@ -124,7 +124,7 @@ fn refine_strip(left: &Tensor, right: &Tensor, disp: &Tensor, max_disp: f32) -> 
     // BORDER px inside the view on, over a one-pixel ramp).
     let w = left.shape()[3];
     let xs: Vec<f32> = (0..w).map(|x| x as f32).collect();
-    let inside = Tensor::from_slice(left.device(), &xs, &[1, 1, 1, w])?.sub(disp)?.add_scalar(-BORDER)?.clamp(Some(0.0), Some(1.0))?;
+    let inside = Tensor::from_slice(left.device(), &xs, &[1, 1, 1, w])?.sub(disp)?.ramp(BORDER, BORDER + 1.0, 1.0)?;
     let centre = disp.add(&coarse(&gl, &gr, disp, max_disp)?.sub(disp)?.mul(&inside)?)?;
     // round(max(D, 0)) + the vertex of the aggregated band (`Tensor::sgm_disparity`).
     let stepped = gl.census_costs(&gr, &centre, BAND, CENSUS / 2)?.sgm_disparity(&centre, P1, P2)?;
@@ -153,8 +153,7 @@ fn coarse(gl: &Tensor, gr: &Tensor, disp: &Tensor, max_disp: f32) -> Result<Tens
     // The band's middle at `half` everywhere: candidate k is disparity k, 0 ..= 2 half.
     let middle = Tensor::full(gl.device(), &[b, 1, ph / f, pw / f], half as f32)?;
     let census = sl.census_costs(&sr, &middle, half, COARSE_CENSUS / 2)?;
-    let prior = Tensor::zeros(gl.device(), census.shape())?.disparity_prior(&sd, 1.0, PRIOR_TRUNCATION)?;
-    let costs = census.add(&prior.mul(&prior_weight(&sd)?)?)?;
+    let costs = census.disparity_prior(&sd, 1.0, PRIOR_TRUNCATION, Some(&prior_weight(&sd)?))?;
     let d = costs.sgm_disparity(&middle, P1, P2)?.median_blur([1, COARSE_MEDIAN])?.median_blur([COARSE_MEDIAN, 1])?;
     d.interpolate(Some(&[ph, pw]), None, "nearest", None)?.mul_scalar(f as f32)?.slice(2, 0, h as i64, 1)?.slice(3, 0, w as i64, 1)
 }
@@ -167,8 +166,5 @@ pub fn prior_weight(sd: &Tensor) -> Result<Tensor> {
     let r = JUMP_WINDOW / 2;
     let max = |x: &Tensor| x.max_pool2d([JUMP_WINDOW, JUMP_WINDOW], Some([1, 1]), [r, r], [1, 1], false);
     let jump = max(sd)?.add(&max(&sd.neg()?)?)?;
-    jump.add_scalar(-JUMP_LOW)?
-        .mul_scalar(-PRIOR_WEIGHT / (JUMP_HIGH - JUMP_LOW))?
-        .add_scalar(PRIOR_WEIGHT)?
-        .clamp(Some(0.0), Some(PRIOR_WEIGHT))
+    jump.ramp(JUMP_HIGH, JUMP_LOW, PRIOR_WEIGHT)
 }

@@ -30,13 +30,20 @@ fn sgm_path_backward(k: &Launch, ins: &[Tensor], out: &Tensor, g: &Tensor) -> Re
     Ok(vec![gc, None])
 }
 
-/// The costs' gradient is the output's; the disparity's comes from its own kernel.
+/// The costs' gradient is the output's; the disparity's and the weights' come from their own
+/// kernels (the disparity's times the weights where weighted).
 fn disparity_prior_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) -> Result<Vec<Option<Tensor>>> {
-    let (costs, disp) = (&ins[0], &ins[1]);
+    let (costs, disp, weights) = (&ins[0], &ins[1], ins.get(2));
+    let per_pixel = |entry| k.sibling(entry, disp.numel()).record(vec![disp.clone(), g.clone()], disp.shape().to_vec());
     let gd = if_grad(disp, || {
-        k.sibling(entries::matching::DISPARITY_PRIOR_BACKWARD, disp.numel()).record(vec![disp.clone(), g.clone()], disp.shape().to_vec())
+        let gd = per_pixel(entries::matching::DISPARITY_PRIOR_BACKWARD)?;
+        weights.map_or(Ok(gd.clone()), |w| gd.mul(w))
     })?;
-    Ok(vec![costs.requires_grad().then(|| g.clone()), gd])
+    let mut grads = vec![costs.requires_grad().then(|| g.clone()), gd];
+    if let Some(w) = weights {
+        grads.push(if_grad(w, || per_pixel(entries::matching::DISPARITY_PRIOR_WEIGHTS_BACKWARD))?);
+    }
+    Ok(grads)
 }
 
 /// The band's disparity (B, 1, H, W) of costs (B, K, H, W) with K odd, at most MAX_BAND.
@@ -138,22 +145,28 @@ impl Tensor {
 
     /// Whole-range matching costs (self, (B, K, H, W): candidate k is the disparity k) plus a
     /// truncated L1 prior towards `disparity` (B, 1, H, W):
-    /// C + weight * min(|k - D| / truncation, 1). A soft preference for another estimate's
-    /// disparity that strong matching evidence (a cost lower by more than `weight`) overrides.
-    /// The gradient reaches both inputs.
-    pub fn disparity_prior(&self, disparity: &Tensor, weight: f32, truncation: f32) -> Result<Tensor> {
+    /// C + weight * w * min(|k - D| / truncation, 1), with w = 1 or, given `weights` (B, 1, H, W),
+    /// each pixel's own. A soft preference for another estimate's disparity that strong matching
+    /// evidence (a cost lower by more than weight * w) overrides. The gradient reaches every input.
+    pub fn disparity_prior(&self, disparity: &Tensor, weight: f32, truncation: f32, weights: Option<&Tensor>) -> Result<Tensor> {
         let op = "disparity_prior";
         let [b, k, h, w] = dims4(op, "costs", self)?;
-        if disparity.shape() != [b, 1, h, w] {
-            return shape_err(op, format!("disparity must be (B, 1, H, W) = {:?}, got {:?}", [b, 1, h, w], disparity.shape()));
+        for (name, t) in std::iter::once(("disparity", disparity)).chain(weights.map(|w| ("weights", w))) {
+            if t.shape() != [b, 1, h, w] {
+                return shape_err(op, format!("{name} must be (B, 1, H, W) = {:?}, got {:?}", [b, 1, h, w], t.shape()));
+            }
         }
         if !(weight.is_finite() && truncation.is_finite() && truncation > 0.0) {
             return arg_err(op, format!("weight must be finite and truncation finite and > 0, got {weight} and {truncation}"));
         }
         let p = Params { b: b as u32, d: k as u32, h: h as u32, w: w as u32, f0: weight, f1: truncation, ..Default::default() };
-        Launch::new(op, entries::matching::DISPARITY_PRIOR_FORWARD, p, b * h * w)
-            .with_backward(disparity_prior_backward)
-            .record(vec![self.clone(), disparity.clone()], self.shape().to_vec())
+        let entry = match weights {
+            None => entries::matching::DISPARITY_PRIOR_FORWARD,
+            Some(_) => entries::matching::DISPARITY_PRIOR_WEIGHTED_FORWARD,
+        };
+        let mut inputs = vec![self.clone(), disparity.clone()];
+        inputs.extend(weights.cloned());
+        Launch::new(op, entry, p, b * h * w).with_backward(disparity_prior_backward).record(inputs, self.shape().to_vec())
     }
 
     /// SGM's path costs of band costs (self, (B, K, H, W), K odd <= 33, the bands of `disparity`

@@ -1045,7 +1045,7 @@ pub fn eval(op: &str, x: &BTreeMap<String, RefTensor>, a: &Attrs) -> Result<RefT
         "weighted_median_filter" => stereo::weighted_median_filter(input()?, t("joint")?, a)?,
         "census_costs" => stereo::census_costs(t("left")?, t("right")?, t("disparity")?, a)?,
         "sgm_path" => stereo::sgm_path(t("costs")?, t("disparity")?, a)?,
-        "disparity_prior" => stereo::disparity_prior(t("costs")?, t("disparity")?, a)?,
+        "disparity_prior" => stereo::disparity_prior(t("costs")?, t("disparity")?, x.get("weights"), a)?,
         "conv_gru" => stereo::conv_gru(t("h")?, t("z")?, t("q")?),
         "context_upsample" => stereo::context_upsample(t("disparity")?, t("mask")?),
         "d2n" => stereo::d2n(t("disparity")?, a)?,

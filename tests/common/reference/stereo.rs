@@ -487,14 +487,16 @@ pub(super) fn census_costs(l: &RefTensor, r: &RefTensor, disp: &RefTensor, a: &A
     Ok(RefTensor::new(vec![b, n, h, w], out))
 }
 
-/// The truncated L1 prior added to whole-range costs, candidate k at disparity k.
-pub(super) fn disparity_prior(c: &RefTensor, disp: &RefTensor, a: &Attrs) -> Result<RefTensor> {
+/// The truncated L1 prior added to whole-range costs, candidate k at disparity k, weighted per
+/// pixel where `weights` are given.
+pub(super) fn disparity_prior(c: &RefTensor, disp: &RefTensor, weights: Option<&RefTensor>, a: &Attrs) -> Result<RefTensor> {
     let [b, k, h, w] = d4(c);
     let (weight, trunc) = (a.f("weight")? as f64, a.f("truncation")? as f64);
     let mut out = c.data.clone();
     for (i, v) in out.iter_mut().enumerate() {
         let (q, kk, bb) = (i % (h * w), i / (h * w) % k, i / (h * w * k));
-        *v += weight * ((kk as f64 - disp.data[bb * h * w + q]).abs() / trunc).min(1.0);
+        let p = bb * h * w + q;
+        *v += weight * weights.map_or(1.0, |wt| wt.data[p]) * ((kk as f64 - disp.data[p]).abs() / trunc).min(1.0);
     }
     Ok(RefTensor::new(vec![b, k, h, w], out))
 }
