@@ -34,6 +34,7 @@ pub mod models;
 pub mod nn;
 pub mod ops;
 pub mod optim;
+mod parallel;
 pub mod pipeline;
 pub mod progress;
 pub mod tensor;

@@ -71,26 +71,39 @@ pub fn predict(dev: &Device, a: &PredictArgs) -> Result<Report> {
     let t = Instant::now();
     std::fs::create_dir_all(&a.out).map_err(|e| Error::Io { path: a.out.display().to_string(), msg: e.to_string() })?;
     let mut out = Staged::new(&a.out);
-    pfm::write(out.path("disparity.pfm"), &p.disparity)?;
-    image::write_disparity_png(out.path("disparity.png"), &p.disparity, Some(p.max_disp))?;
-    pfm::write(out.path("normals.pfm"), &p.normals)?;
-    image::write_normals_png(out.path("normals.png"), &p.normals)?;
+    // Encoding the PNGs dominates; the files are independent, so they are written side by side.
+    type Write<'a> = Box<dyn Fn(&std::path::Path) -> Result<()> + Sync + 'a>;
+    let mut writes: Vec<(&str, Write)> = Vec::new();
+    let mut add = |name, w| writes.push((name, w));
+    add("disparity.pfm", Box::new(|f| pfm::write(f, &p.disparity)));
+    add("disparity.png", Box::new(|f| image::write_disparity_png(f, &p.disparity, Some(p.max_disp))));
+    add("normals.pfm", Box::new(|f| pfm::write(f, &p.normals)));
+    add("normals.png", Box::new(|f| image::write_normals_png(f, &p.normals)));
     if p.from_normal_branch {
-        pfm::write(out.path("normals_init.pfm"), &p.normals_init)?;
-        image::write_normals_png(out.path("normals_init.png"), &p.normals_init)?;
+        add("normals_init.pfm", Box::new(|f| pfm::write(f, &p.normals_init)));
+        add("normals_init.png", Box::new(|f| image::write_normals_png(f, &p.normals_init)));
     }
-    pfm::write(out.path("normals_plane.pfm"), &p.normals_plane)?;
-    image::write_normals_png(out.path("normals_plane.png"), &p.normals_plane)?;
+    add("normals_plane.pfm", Box::new(|f| pfm::write(f, &p.normals_plane)));
+    add("normals_plane.png", Box::new(|f| image::write_normals_png(f, &p.normals_plane)));
     if a.overview {
-        let (d, n) = (image::disparity_rgb(&p.disparity, Some(p.max_disp)), image::normals_rgb(&p.normals));
-        let n0 = image::normals_rgb(&p.normals_init);
-        let parts: Vec<&pfm::FloatImage> = if p.from_normal_branch { vec![&left, &d, &n, &n0] } else { vec![&left, &d, &n] };
-        image::write_rgb(out.path("overview.png"), &image::hconcat(&parts)?)?;
+        let (left, p) = (&left, &p);
+        add(
+            "overview.png",
+            Box::new(move |f| {
+                let (d, n) = (image::disparity_rgb(&p.disparity, Some(p.max_disp)), image::normals_rgb(&p.normals));
+                let n0 = image::normals_rgb(&p.normals_init);
+                let parts: Vec<&pfm::FloatImage> = if p.from_normal_branch { vec![left, &d, &n, &n0] } else { vec![left, &d, &n] };
+                image::write_rgb(f, &image::hconcat(&parts)?)
+            }),
+        );
     }
     if let (Some(depth), Some(points)) = (&p.depth, &p.points) {
-        pfm::write(out.path("depth.pfm"), depth)?;
-        points.write_ply(out.path("points.ply"), a.ascii_ply)?;
+        add("depth.pfm", Box::new(move |f| pfm::write(f, depth)));
+        add("points.ply", Box::new(move |f| points.write_ply(f, a.ascii_ply)));
     }
+    let writes: Vec<(PathBuf, Write)> = writes.into_iter().map(|(name, w)| (out.path(name), w)).collect();
+    let written = crate::parallel::in_parallel(&writes, crate::parallel::cores(), |(f, w)| w(f));
+    written.into_iter().collect::<Result<Vec<()>>>()?;
     let files = out.commit()?;
     stages.push(("write outputs", t.elapsed().as_secs_f64()));
     if let Some(s) = spin {

@@ -453,7 +453,7 @@ impl DeviceInner {
 }
 
 fn compile_threads() -> usize {
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get()).min(8);
+    let cores = crate::parallel::cores().min(8);
     std::env::var("GEOSTEREO_COMPILE_THREADS").ok().and_then(|v| v.parse().ok()).unwrap_or(cores).max(1)
 }
 

@@ -5,6 +5,7 @@
 //! a written one at `STORAGE_TEXTURE_BINDING`.
 use super::shaders;
 use crate::error::{Error, Result};
+use crate::parallel::in_parallel;
 use std::collections::HashMap;
 use std::rc::Rc;
 
@@ -199,21 +200,4 @@ fn compute_pipeline(
         compilation_options: wgpu::PipelineCompilationOptions { constants: &constants, zero_initialize_workgroup_memory: false },
         cache: None,
     })
-}
-
-/// `f` of each item, in order, over `threads` scoped threads taking every threads-th item.
-fn in_parallel<T: Sync, R: Send>(items: &[T], threads: usize, f: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    let threads = threads.min(items.len()).max(1);
-    let mut parts: Vec<Vec<(usize, R)>> = std::thread::scope(|s| {
-        let handles: Vec<_> = (0..threads)
-            .map(|t| {
-                let f = &f;
-                s.spawn(move || items.iter().enumerate().skip(t).step_by(threads).map(|(i, x)| (i, f(x))).collect::<Vec<_>>())
-            })
-            .collect();
-        handles.into_iter().map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))).collect()
-    });
-    let mut all: Vec<(usize, R)> = parts.drain(..).flatten().collect();
-    all.sort_by_key(|(i, _)| *i);
-    all.into_iter().map(|(_, r)| r).collect()
 }
