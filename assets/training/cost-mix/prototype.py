@@ -16,24 +16,13 @@ Everything else is predict's step (the depth-edges prototype's `refine_w` with t
 gate); the first variant is predict as it is. `--extra` adds other folders with
 im0/im1/disp0/mask0nocc and raw/ (reported only, never used to choose: Motorcycle). Prints
 non-occluded and all-pixel EPE / D1."""
-import argparse, glob, os, sys
-import importlib.util
+import os, sys
 import numpy as np
-from PIL import Image
 from scipy.ndimage import uniform_filter
 
-here = os.path.dirname(os.path.abspath(__file__))
-
-
-def load(name, path):
-    spec = importlib.util.spec_from_file_location(name, path)
-    m = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(m)
-    return m
-
-
-edges = load("edges", os.path.join(here, "..", "depth-edges", "prototype.py"))
-mp = edges.mp
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "matching-step"))
+import harness  # noqa: E402
+edges, mp = harness.depth_edges(), harness.mp
 MIX = {"kind": None, "a": 0.0, "r": 2, "t": 0.1}
 plain_level = mp.coarse_level
 
@@ -81,30 +70,13 @@ VARIANTS = {
 }
 
 
+def predict(il, ir, rgb, raw, **mix):
+    MIX.update({"kind": None, "a": 0.0, "r": 2, "t": 0.1, **mix})
+    return edges.refine_w(il, ir, rgb, raw, gate=GATE)
+
+
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--kinds", default="scenes,hard,floor,dense")
-    ap.add_argument("--work", default="/tmp/matching-step")
-    ap.add_argument("--variants", default=";".join(VARIANTS), help="names separated by ;")
-    ap.add_argument("--extra", nargs="*", default=[], help="other folders with im0/im1/disp0/mask0nocc and raw/ (reported only)")
-    a = ap.parse_args()
-    chosen = {k: VARIANTS[k] for k in a.variants.split(";")}
-    sets = [(kind, sorted(glob.glob(os.path.join(a.work, kind, "*/")))) for kind in a.kinds.split(",") if kind]
-    sets += [(os.path.basename(e.rstrip("/")), [e.rstrip("/") + "/"]) for e in a.extra]
-    for title, folders in sets:
-        rows = {}
-        for folder in folders:
-            rgb = np.asarray(Image.open(folder + "im0.png").convert("RGB"), np.float64) / 255
-            il, ir, raw = mp.grey(folder + "im0.png"), mp.grey(folder + "im1.png"), mp.pfm(folder + "raw/disparity.pfm")
-            gt = mp.pfm(folder + "disp0.pfm")
-            g = np.where(np.isfinite(gt), gt, 0)
-            masks = {"noc": mp.nonoccluded(folder, gt), "all": np.isfinite(gt)}
-            for k, v in chosen.items():
-                MIX.update({"kind": None, "a": 0.0, "r": 2, "t": 0.1, **v})
-                out = edges.refine_w(il, ir, rgb, raw, gate=GATE)
-                for mk, m in masks.items():
-                    rows.setdefault(f"{k} [{mk}]", []).append(mp.score(out, g, m))
-        mp.report(f"{title} ({len(folders)} pairs; non-occluded [noc] and all [all] EPE px / D1 %)", rows, width=44)
+    harness.compare(VARIANTS, predict, width=44)
 
 
 if __name__ == "__main__":

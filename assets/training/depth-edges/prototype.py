@@ -3,7 +3,7 @@
 held-out scenes (6 of each kind at seed 770001, 256x384; `assets/training/matching-step/prototype.py`
 renders them and predicts `raw/`, the branch's own disparity).
 
-    python3 assets/training/depth-edges/prototype.py [--kinds scenes,hard,floor,dense] [--variants "A;B"] [--extra DIR ...] [--all-pixels]
+    python3 assets/training/depth-edges/prototype.py [--kinds scenes,hard,floor,dense] [--variants "A;B"] [--extra DIR ...]
 
 1. Colour-weighted census (not taken): a census window at a depth edge holds pixels of both
    surfaces, and the wrong surface's bits pull the match to it. Each bit of the left pixel's
@@ -20,17 +20,16 @@ renders them and predicts `raw/`, the branch's own disparity).
 Everything else is predict's step (the matching prototype's `refine`, then the guided
 prototype's filter with predict's constants); the first variant is predict before the change.
 `--extra` adds other folders with im0/im1/disp0/mask0nocc and raw/ (reported only, never used to
-choose: Motorcycle). Prints non-occluded EPE / D1 (with `--all-pixels`: over every pixel with
-ground truth, occluded ones included)."""
-import argparse, glob, os, sys
+choose: Motorcycle). Prints EPE / D1 without occlusions [noc] and over every pixel with ground
+truth [all] (`matching-step/harness.py`)."""
+import os, sys
 import numpy as np
-from PIL import Image
 from scipy.ndimage import maximum_filter, minimum_filter
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "matching-step"))
 import prototype as mp  # noqa: E402  (the guided prototype imports it by this name too)
-from prototype import box, census, grey, median, nonoccluded, pfm, report, score, sgm, vertex, full_size  # noqa: E402
+from prototype import box, census, median, sgm, vertex, full_size  # noqa: E402
 import importlib.util  # noqa: E402
 spec = importlib.util.spec_from_file_location("guided", os.path.join(here, "..", "guided-filter", "prototype.py"))
 guided = importlib.util.module_from_spec(spec)
@@ -133,26 +132,8 @@ VARIANTS = {
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--kinds", default="scenes,hard,floor,dense")
-    ap.add_argument("--work", default="/tmp/matching-step")
-    ap.add_argument("--variants", default=";".join(VARIANTS), help="names separated by ;")
-    ap.add_argument("--extra", nargs="*", default=[], help="other folders with im0/im1/disp0/mask0nocc and raw/ (reported only)")
-    ap.add_argument("--all-pixels", action="store_true", help="score every pixel with ground truth, occluded ones included")
-    a = ap.parse_args()
-    chosen = {k: VARIANTS[k] for k in a.variants.split(";")}
-    sets = [(kind, sorted(glob.glob(os.path.join(a.work, kind, "*/")))) for kind in a.kinds.split(",") if kind]
-    sets += [(os.path.basename(e.rstrip("/")), [e.rstrip("/") + "/"]) for e in a.extra]
-    for title, folders in sets:
-        rows = {}
-        for folder in folders:
-            rgb = np.asarray(Image.open(folder + "im0.png").convert("RGB"), np.float64) / 255
-            il, ir, raw = grey(folder + "im0.png"), grey(folder + "im1.png"), pfm(folder + "raw/disparity.pfm")
-            gt = pfm(folder + "disp0.pfm")
-            m, g = np.isfinite(gt) if a.all_pixels else nonoccluded(folder, gt), np.where(np.isfinite(gt), gt, 0)
-            for k, v in chosen.items():
-                rows.setdefault(k, []).append(score(refine_w(il, ir, rgb, raw, **v), g, m))
-        report(f"{title} ({len(folders)} pairs; {'all' if a.all_pixels else 'non-occluded'} EPE px / D1 %)", rows, width=52)
+    import harness
+    harness.compare(VARIANTS, refine_w)
 
 
 if __name__ == "__main__":
