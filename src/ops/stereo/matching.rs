@@ -37,7 +37,10 @@ fn disparity_prior_backward(k: &Launch, ins: &[Tensor], _: &Tensor, g: &Tensor) 
     let per_pixel = |entry| k.sibling(entry, disp.numel()).record(vec![disp.clone(), g.clone()], disp.shape().to_vec());
     let gd = if_grad(disp, || {
         let gd = per_pixel(entries::matching::DISPARITY_PRIOR_BACKWARD)?;
-        weights.map_or(Ok(gd.clone()), |w| gd.mul(w))
+        match weights {
+            Some(w) => gd.mul(w),
+            None => Ok(gd),
+        }
     })?;
     let mut grads = vec![costs.requires_grad().then(|| g.clone()), gd];
     if let Some(w) = weights {
