@@ -437,6 +437,33 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
             run: Box::new(|x| Ok(vec![x[0].sgm_disparity(&x[1], 0.04, 0.8)?])),
         });
     }
+    // The fine level's census alone: both grey views' 48-bit census (48 comparisons a pixel,
+    // CENSUS_RUN pixels of a row sharing each window row's loads; two words written a pixel),
+    // then 11 Hamming distances a pixel (two words of the left, 22 of the right, one write each).
+    v.push(Case {
+        name: "census_costs",
+        shape: format!("(1,1,{fh},{fw}) band=5 census=7"),
+        flops: ((2 * 48 + 11 * 4) * fh * fw) as f64,
+        bytes: (4 * (2 * (1 + 2) + 2 + 22 + 1 + 11) * fh * fw) as f64,
+        inputs: vec![
+            rand(dev, &[1, 1, fh, fw], 91, false),
+            rand(dev, &[1, 1, fh, fw], 92, false),
+            scaled(rand(dev, &[1, 1, fh, fw], 93, false), 40.0, 20.0),
+        ],
+        run: Box::new(|x| Ok(vec![x[0].census_costs(&x[1], &x[2], 5, 3)?])),
+    });
+    // predict's smoothing of the normals where the view has no texture: at full size the grey
+    // (3 reads), the noise mask (9 taps), g^2, the cell means of g, g^2 and the normals, the
+    // upsampling of the confidence and of the smoothed normals (4 taps a channel), the blend and
+    // two renormalizations; the boxes run on a sixteenth of the pixels (about 40 reads a pixel).
+    v.push(Case {
+        name: "smooth_textureless",
+        shape: format!("(1,3,{fh},{fw}) texture=33 smooth=65 scale=1/4"),
+        flops: (3 + 18 + 2 + 1 + 5 + 4 * 8 + 9 + 18) as f64 * (fh * fw) as f64,
+        bytes: (4 * (3 + 1 + 2 + 2 + 1 + 5 + 4 * 4 + 3 * 3 + 2 * 6 + 3) * fh * fw) as f64,
+        inputs: vec![rand(dev, &[1, 3, fh, fw], 94, false), rand(dev, &[1, 3, fh, fw], 95, false)],
+        run: Box::new(|x| Ok(vec![geostereo::models::textureless::smooth_textureless(&x[0], &x[1])?])),
+    });
     // predict's matching step on a full-size pair. Fine level: the census of both grey views (48
     // comparisons a pixel each), the band's 11 Hamming distances, SGM's four paths (about 8
     // operations per candidate and path; each pass reads the costs and the running sum and writes

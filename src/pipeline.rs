@@ -116,6 +116,9 @@ pub struct Options {
     /// normal branch take the disparity after it: D2N of the stepped and median-filtered
     /// disparity is 3-11 degrees better on generated scenes than of the branch's own.
     pub subpixel: bool,
+    /// The normal branch's normals smoothed where the left view has no texture above its noise
+    /// (`models::textureless`).
+    pub smooth_textureless: bool,
     /// With intrinsics the prediction has depth and a point cloud.
     pub intrinsics: Option<Intrinsics>,
     /// Points beyond this depth (metres) are dropped from the point cloud.
@@ -131,6 +134,7 @@ impl Default for Options {
             max_disp: None,
             lr_check: None,
             subpixel: true,
+            smooth_textureless: true,
             intrinsics: None,
             z_far: f32::INFINITY,
         }
@@ -154,6 +158,8 @@ pub struct Plan {
     pub lr_check: Option<f32>,
     /// `Options::subpixel`.
     pub subpixel: bool,
+    /// `Options::smooth_textureless`.
+    pub smooth_textureless: bool,
     /// The camera of the plane-fit normals: `Options::intrinsics` or `Intrinsics::assumed`.
     pub camera: crate::ops::stereo::coupling::Camera,
 }
@@ -176,6 +182,7 @@ impl Plan {
             normals: m.normal.is_some() && !o.stereo_only,
             lr_check: o.lr_check,
             subpixel: o.subpixel,
+            smooth_textureless: o.smooth_textureless,
             camera: o.intrinsics.unwrap_or_else(|| Intrinsics::assumed(h, w)).camera(),
         })
     }
@@ -271,7 +278,10 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
             return Ok(vec![d, n_init, plane.normals]);
         };
         dev.scope("normal branch", || {
-            let (normals, n_init) = branch_at(b, np, [l, r, &d], Some(&plane), max_disp, k, plan.sampling)?;
+            let (mut normals, n_init) = branch_at(b, np, [l, r, &d], Some(&plane), max_disp, k, plan.sampling)?;
+            if plan.smooth_textureless {
+                normals = dev.scope("textureless smoothing", || crate::models::textureless::smooth_textureless(l, &normals))?;
+            }
             Ok(vec![d.clone(), n_init, plane.normals.clone(), normals])
         })
     })

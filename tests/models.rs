@@ -7,6 +7,7 @@ use geostereo::eval::metrics;
 use geostereo::io::safetensors as st;
 use geostereo::models::diffusion::{self, normal};
 use geostereo::models::stereo::{StereoBranch, StereoConfig};
+use geostereo::models::textureless;
 use geostereo::nn::{loss, Params};
 use geostereo::optim::{clip_grad_norm, AdamW};
 use geostereo::train;
@@ -643,4 +644,178 @@ fn the_branch_options_read_n_init_and_refuse_unknown_kinds() {
     std::fs::write(d.join("geostereo.json"), r#"{"residual": true}"#).unwrap();
     assert_eq!(NormalSpec::read(&d).unwrap().n_init, normal::NInit::D2n, "absent: the paper's D2N");
     std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// Gaussian samples N(0, sigma) from the tests' uniform stream (Box-Muller).
+fn gaussian(seed: u64, sigma: f64) -> impl FnMut() -> f64 {
+    let mut u = common::uniform(seed);
+    move || {
+        let (a, b) = (u() as f64 + 1e-9, u() as f64);
+        sigma * (-2.0 * a.ln()).sqrt() * (2.0 * std::f64::consts::PI * b).cos()
+    }
+}
+
+/// Immerkaer's estimator in f64 on a grey (h, w) image.
+fn immerkaer(g: &[f64], h: usize, w: usize) -> f64 {
+    let m = [1.0, -2.0, 1.0, -2.0, 4.0, -2.0, 1.0, -2.0, 1.0];
+    let mut sum = 0.0;
+    for y in 1..h - 1 {
+        for x in 1..w - 1 {
+            let r: f64 = (0..9).map(|k| m[k] * g[(y + k / 3 - 1) * w + x + k % 3 - 1]).sum();
+            sum += r.abs();
+        }
+    }
+    (std::f64::consts::PI / 2.0).sqrt() / 6.0 * sum / ((h - 2) * (w - 2)) as f64
+}
+
+#[test]
+fn noise_sigma_is_immerkaers_estimate_of_white_noise_per_image() {
+    let dev = device();
+    let (h, w) = (41, 57);
+    // Two images: planes (which the mask cancels) with white noise of 0.03 and of 0.01.
+    let mut grey = Vec::new();
+    for (seed, sigma) in [(5, 0.03), (6, 0.01)] {
+        let mut n = gaussian(seed, sigma);
+        grey.push((0..h * w).map(|i| 0.3 + 0.002 * (i % w) as f64 + 0.001 * (i / w) as f64 + n()).collect::<Vec<f64>>());
+    }
+    let data: Vec<f32> = grey.concat().iter().map(|&v| v as f32).collect();
+    let got = textureless::noise_sigma(&Tensor::from_slice(&dev, &data, &[2, 1, h, w]).unwrap()).unwrap();
+    assert_eq!(got.shape(), &[2, 1, 1, 1]);
+    let got = got.to_vec().unwrap();
+    for (k, want_sigma) in [0.03, 0.01].into_iter().enumerate() {
+        let want = immerkaer(&grey[k], h, w);
+        assert!((got[k] as f64 - want).abs() < 1e-5 * want.max(1e-3) + 1e-7, "image {k}: {} vs the f64 estimator's {want}", got[k]);
+        // 2 000 pixels estimate the noise to a few per cent.
+        assert!((want / want_sigma - 1.0).abs() < 0.1, "image {k}: estimated {want}, the noise is {want_sigma}");
+    }
+}
+
+/// How far from a pixel `textureless::box_mean` of window f reaches: half its low-resolution
+/// box, its own cell and the bilinear interpolation's neighbour cell.
+fn reach(f: usize) -> usize {
+    let k = textureless::BOX_SCALE;
+    ((f / k) | 1) / 2 * k + 2 * k
+}
+
+/// A grey image (1, 3, h, w) textured left of `x_tex` (a vertical sine of period 16 and
+/// amplitude 0.1, which Immerkaer's mask cancels), flat right of it, with white noise of 0.01.
+fn half_textured(dev: &Device, h: usize, w: usize, x_tex: usize) -> Tensor {
+    let mut n = gaussian(11, 0.01);
+    let grey: Vec<f32> = (0..h * w)
+        .map(|i| {
+            let x = i % w;
+            let t = if x < x_tex { 0.1 * (2.0 * std::f64::consts::PI * x as f64 / 16.0).sin() } else { 0.0 };
+            (0.4 + t + n()) as f32
+        })
+        .collect();
+    Tensor::from_slice(dev, &grey.repeat(3), &[1, 3, h, w]).unwrap()
+}
+
+#[test]
+fn texture_confidence_is_one_on_texture_and_zero_on_noise() {
+    let dev = device();
+    let (h, w, x_tex) = (48, 160, 64);
+    let c = textureless::texture_confidence(&half_textured(&dev, h, w, x_tex)).unwrap();
+    assert_eq!(c.shape(), &[1, 1, h, w]);
+    let c = c.to_vec().unwrap();
+    let r = reach(textureless::TEXTURE_WINDOW);
+    for y in 0..h {
+        for x in 0..w {
+            let v = c[y * w + x];
+            // Texture of ~7 times the noise wherever a window reaches far enough into the sine;
+            // pure noise (a texture measure near 0) wherever a window sees none of it.
+            if x + r < x_tex - 16 {
+                assert_eq!(v, 1.0, "textured pixel ({y}, {x})");
+            } else if x > x_tex + r {
+                assert_eq!(v, 0.0, "flat pixel ({y}, {x})");
+            }
+        }
+    }
+}
+
+#[test]
+fn smooth_textureless_keeps_textured_normals_and_boxes_the_rest() {
+    let dev = device();
+    let (h, w, x_tex) = (42, 150, 60);
+    let image = half_textured(&dev, h, w, x_tex);
+    let mut u = common::uniform(21);
+    let mut normals = vec![0f32; 3 * h * w];
+    for i in 0..h * w {
+        let v = [u() - 0.5, u() - 0.5, -1.0 - u()];
+        let len = v.iter().map(|a| a * a).sum::<f32>().sqrt();
+        (0..3).for_each(|c| normals[c * h * w + i] = v[c] / len);
+    }
+    let n = Tensor::from_slice(&dev, &normals, &[1, 3, h, w]).unwrap();
+    let got = textureless::smooth_textureless(&image, &n).unwrap().to_vec().unwrap();
+    // In f64: the cell means, their box mean over the cells inside the image, PyTorch's bilinear
+    // upsampling (align_corners=False), renormalized.
+    let k = textureless::BOX_SCALE;
+    let (ch, cw) = (h.div_ceil(k), w.div_ceil(k));
+    let plane = |c: usize| -> Vec<f64> {
+        let mut cells = vec![0f64; ch * cw];
+        for cy in 0..ch {
+            for cx in 0..cw {
+                let (ys, xs) = (cy * k..(cy * k + k).min(h), cx * k..(cx * k + k).min(w));
+                let n = (ys.len() * xs.len()) as f64;
+                cells[cy * cw + cx] =
+                    ys.flat_map(|y| xs.clone().map(move |x| (y, x))).map(|(y, x)| normals[c * h * w + y * w + x] as f64).sum::<f64>() / n;
+            }
+        }
+        let r = ((textureless::SMOOTH_WINDOW / k) | 1) as i64 / 2;
+        let mut boxed = vec![0f64; ch * cw];
+        for cy in 0..ch as i64 {
+            for cx in 0..cw as i64 {
+                let (mut s, mut n) = (0.0, 0.0);
+                for yy in (cy - r).max(0)..(cy + r + 1).min(ch as i64) {
+                    for xx in (cx - r).max(0)..(cx + r + 1).min(cw as i64) {
+                        s += cells[yy as usize * cw + xx as usize];
+                        n += 1.0;
+                    }
+                }
+                boxed[cy as usize * cw + cx as usize] = s / n;
+            }
+        }
+        let axis = |i: usize, n_in: usize, n_out: usize| {
+            let src = (((i as f64 + 0.5) * n_in as f64 / n_out as f64) - 0.5).max(0.0);
+            let i0 = (src.floor() as usize).min(n_in - 1);
+            (i0, (i0 + 1).min(n_in - 1), src - i0 as f64)
+        };
+        (0..h * w)
+            .map(|i| {
+                let ((y0, y1, ly), (x0, x1, lx)) = (axis(i / w, ch, h), axis(i % w, cw, w));
+                let at = |y: usize, x: usize| boxed[y * cw + x];
+                (1.0 - ly) * ((1.0 - lx) * at(y0, x0) + lx * at(y0, x1)) + ly * ((1.0 - lx) * at(y1, x0) + lx * at(y1, x1))
+            })
+            .collect()
+    };
+    let smooth: Vec<Vec<f64>> = (0..3).map(plane).collect();
+    let boxed = |y: usize, x: usize| {
+        let s = [0, 1, 2].map(|c| smooth[c][y * w + x]);
+        let len = s.iter().map(|a| a * a).sum::<f64>().sqrt();
+        s.map(|a| a / len)
+    };
+    let tr = reach(textureless::TEXTURE_WINDOW);
+    for y in (0..h).step_by(3) {
+        for x in 0..w {
+            let g = [0, 1, 2].map(|c| got[c * h * w + y * w + x] as f64);
+            let want = if x + tr < x_tex - 16 {
+                [0, 1, 2].map(|c| normals[c * h * w + y * w + x] as f64)
+            } else if x > x_tex + tr {
+                boxed(y, x)
+            } else {
+                continue;
+            };
+            let err = (0..3).map(|c| (g[c] - want[c]).abs()).fold(0.0, f64::max);
+            assert!(err < 2e-5, "pixel ({y}, {x}): {g:?} vs {want:?}");
+        }
+    }
+}
+
+#[test]
+fn smooth_textureless_names_mismatched_shapes() {
+    let dev = device();
+    let image = half_textured(&dev, 20, 40, 20);
+    let n = Tensor::from_slice(&dev, &vec![0.0; 3 * 20 * 39], &[1, 3, 20, 39]).unwrap();
+    let e = textureless::smooth_textureless(&image, &n).unwrap_err();
+    assert!(matches!(e, Error::Shape { .. }), "{e}");
 }

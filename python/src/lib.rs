@@ -203,7 +203,7 @@ impl PyGeoStereo {
 
     /// predict(left, right, intrinsics=None, *, stereo_only=False, normal_steps=None,
     /// normal_seed=None, normal_downscale=None, max_disp=None, lr_check=None, subpixel=True,
-    /// z_far=inf) -> dict
+    /// smooth_textureless=True, z_far=inf) -> dict
     ///
     /// left, right: H x W x 3 arrays (uint8, uint16, or float in [0, 1]; H x W grey and H x W x 4
     /// RGBA accepted). Returns disparity (H, W), normals, normals_init and normals_plane (H, W, 3), depth (H, W),
@@ -212,7 +212,9 @@ impl PyGeoStereo {
     /// largest difference in pixels (the CLI's --lr-check; None: off). subpixel: the matching
     /// step on the disparity (census and SGM over the whole range at half size with the network's
     /// disparity as a prior, then within 5 px of that; False: the CLI's --no-subpixel).
-    #[pyo3(signature = (left, right, intrinsics=None, *, stereo_only=false, normal_steps=None, normal_seed=None, normal_downscale=None, max_disp=None, lr_check=None, subpixel=true, z_far=f32::INFINITY))]
+    /// smooth_textureless: the normals blended with a wide box mean of themselves where the left
+    /// view has no texture above its noise (False: the CLI's --no-textureless-smoothing).
+    #[pyo3(signature = (left, right, intrinsics=None, *, stereo_only=false, normal_steps=None, normal_seed=None, normal_downscale=None, max_disp=None, lr_check=None, subpixel=true, smooth_textureless=true, z_far=f32::INFINITY))]
     #[allow(clippy::too_many_arguments)]
     fn predict<'py>(
         &self,
@@ -227,6 +229,7 @@ impl PyGeoStereo {
         max_disp: Option<usize>,
         lr_check: Option<f32>,
         subpixel: bool,
+        smooth_textureless: bool,
         z_far: f32,
     ) -> PyResult<Bound<'py, PyDict>> {
         let (l, r) = (image(py, "left", left)?, image(py, "right", right)?);
@@ -248,6 +251,7 @@ impl PyGeoStereo {
             max_disp,
             lr_check,
             subpixel,
+            smooth_textureless,
             intrinsics: self::intrinsics(intrinsics)?,
             z_far,
         };

@@ -164,6 +164,22 @@ def test_the_subpixel_step_is_on_by_default_and_moves_the_disparity_a_little(mod
     np.testing.assert_allclose(np.linalg.norm(on["normals_init"], axis=-1), 1.0, atol=1e-4)
 
 
+def test_textureless_smoothing_changes_only_the_normal_branchs_normals(model):
+    # A flat grey pair with noise: no texture anywhere, so the smoothing replaces every normal.
+    rng = np.random.default_rng(3)
+    left = np.clip(0.3 + 0.01 * rng.standard_normal((64, 96, 3)), 0, 1).astype(np.float32)
+    right = np.clip(0.3 + 0.01 * rng.standard_normal((64, 96, 3)), 0, 1).astype(np.float32)
+    on = model.predict(left, right)
+    off = model.predict(left, right, smooth_textureless=False)
+    assert on["from_normal_branch"] and off["from_normal_branch"]
+    for k in ("disparity", "normals_init", "normals_plane"):
+        np.testing.assert_array_equal(on[k], off[k])
+    assert not np.array_equal(on["normals"], off["normals"])
+    np.testing.assert_allclose(np.linalg.norm(on["normals"], axis=-1), 1.0, atol=1e-4)
+    # A 65-pixel box mean of the normals varies less across the image than the normals do.
+    assert on["normals"].reshape(-1, 3).std(0).sum() < off["normals"].reshape(-1, 3).std(0).sum()
+
+
 def test_kernel_matches_numpy_forward_and_backward():
     rng = np.random.default_rng(0)
     a, b = rng.standard_normal((3, 5)).astype(np.float32), rng.standard_normal((5, 2)).astype(np.float32)

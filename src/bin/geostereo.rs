@@ -95,6 +95,10 @@ struct ModelOpts {
     /// of that at full size, the vertex of an equiangular fit, a median).
     #[arg(long)]
     no_subpixel: bool,
+    /// The normal branch's normals as they come, also where the left view has no texture above
+    /// its noise (by default a wide box mean of them there, weighted by a texture confidence).
+    #[arg(long)]
+    no_textureless_smoothing: bool,
 }
 
 #[derive(Args)]
@@ -332,6 +336,7 @@ fn predict(a: PredictCmd) -> Result<(), Fail> {
         max_disp: a.model.max_disp,
         lr_check: a.model.lr_check,
         subpixel: !a.model.no_subpixel,
+        smooth_textureless: !a.model.no_textureless_smoothing,
         sampling,
         ..Default::default()
     };
@@ -379,6 +384,7 @@ fn eval(a: EvalCmd) -> Result<(), Fail> {
         argmin_radius: a.model.argmin_radius,
         lr_check: a.model.lr_check,
         no_subpixel: a.model.no_subpixel,
+        no_textureless_smoothing: a.model.no_textureless_smoothing,
         out: a.out,
     };
     let dev = Device::new()?;

@@ -29,6 +29,9 @@ pub struct EvalArgs {
     pub lr_check: Option<f32>,
     /// Leaves out predict's sub-pixel step (`Options::subpixel`).
     pub no_subpixel: bool,
+    /// Leaves out predict's smoothing of the normals where the view has no texture
+    /// (`Options::smooth_textureless`).
+    pub no_textureless_smoothing: bool,
     /// Writes per-scene pictures (`maps`) and the summary (table and JSON) into this folder.
     pub out: Option<PathBuf>,
 }
@@ -195,6 +198,7 @@ pub fn eval(dev: &Device, a: &EvalArgs) -> Result<Vec<SceneResult>> {
         max_disp: a.max_disp,
         lr_check: a.lr_check,
         subpixel: !a.no_subpixel,
+        smooth_textureless: !a.no_textureless_smoothing,
         ..Default::default()
     };
     let branch_max = m.stereo.config().max_disp();
