@@ -453,7 +453,7 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         run: Box::new(|x| Ok(vec![x[0].census_costs(&x[1], &x[2], 5, 3)?])),
     });
     // predict's smoothing of the normals where the view has no texture: at full size the grey
-    // (3 reads), the noise mask (9 taps), g^2, the cell means of g, g^2 and the normals, the
+    // (3 reads), the noise's two second differences (9 operations), g^2, the cell means of g, g^2 and the normals, the
     // upsampling of the confidence and of the smoothed normals (4 taps a channel), the blend and
     // two renormalizations; the boxes run on a sixteenth of the pixels (about 40 reads a pixel).
     v.push(Case {
@@ -462,7 +462,7 @@ fn cases(dev: &Device, quick: bool) -> Vec<Case> {
         flops: (3 + 18 + 2 + 1 + 5 + 4 * 8 + 9 + 18) as f64 * (fh * fw) as f64,
         bytes: (4 * (3 + 1 + 2 + 2 + 1 + 5 + 4 * 4 + 3 * 3 + 2 * 6 + 3) * fh * fw) as f64,
         inputs: vec![rand(dev, &[1, 3, fh, fw], 94, false), rand(dev, &[1, 3, fh, fw], 95, false)],
-        run: Box::new(|x| Ok(vec![geostereo::models::textureless::smooth_textureless(&x[0], &x[1])?])),
+        run: Box::new(|x| Ok(vec![geostereo::models::textureless::smooth_textureless(&x[0], &x[1], None)?])),
     });
     // predict's matching step on a full-size pair. Fine level: the census of both grey views (48
     // comparisons a pixel each), the band's 11 Hamming distances, SGM's four paths (about 8

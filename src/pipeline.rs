@@ -162,6 +162,10 @@ pub struct Plan {
     pub smooth_textureless: bool,
     /// The camera of the plane-fit normals: `Options::intrinsics` or `Intrinsics::assumed`.
     pub camera: crate::ops::stereo::coupling::Camera,
+    /// The unpadded input's (H, W): the textureless smoothing looks at these pixels only, so
+    /// that the replicated padding (whose second differences are 0) does not lower the noise
+    /// estimate (by 6 % on Motorcycle's 741x500 padded to 768x512) or enter the box means.
+    pub size: [usize; 2],
 }
 
 impl Plan {
@@ -184,6 +188,7 @@ impl Plan {
             subpixel: o.subpixel,
             smooth_textureless: o.smooth_textureless,
             camera: o.intrinsics.unwrap_or_else(|| Intrinsics::assumed(h, w)).camera(),
+            size: [h, w],
         })
     }
 
@@ -280,7 +285,8 @@ pub fn forward_at(dev: &Device, m: &Model, l: &Tensor, r: &Tensor, plan: &Plan) 
         dev.scope("normal branch", || {
             let (mut normals, n_init) = branch_at(b, np, [l, r, &d], Some(&plane), max_disp, k, plan.sampling)?;
             if plan.smooth_textureless {
-                normals = dev.scope("textureless smoothing", || crate::models::textureless::smooth_textureless(l, &normals))?;
+                normals =
+                    dev.scope("textureless smoothing", || crate::models::textureless::smooth_textureless(l, &normals, Some(plan.size)))?;
             }
             Ok(vec![d.clone(), n_init, plane.normals.clone(), normals])
         })
@@ -334,7 +340,7 @@ pub const PLANAR_RESIDUAL: [f32; 2] = [0.05, 0.2];
 pub fn trust_planar(normals: &Tensor, plane: &PlaneFits) -> Result<Tensor> {
     let [lo, hi] = PLANAR_RESIDUAL;
     let g = plane.residual.ramp(hi, lo, 1.0)?;
-    l2_normalize(&normals.add(&plane.normals.sub(normals)?.mul(&g)?)?, 1e-6)
+    l2_normalize(&normals.lerp(&plane.normals, &g)?, 1e-6)
 }
 
 /// `Tensor::fuse_plane_fits`' scale as v9's first bundle ran it before the planar gate

@@ -509,3 +509,21 @@ fn ramp_is_the_clamped_line_through_its_two_points() {
         assert!(err.contains("ramp"), "{err}");
     }
 }
+
+/// `Tensor::lerp` is torch.lerp with a tensor weight, broadcast: input + weight (end - input).
+#[test]
+fn lerp_is_torch_lerp_with_a_broadcast_weight() {
+    use geostereo::Tensor;
+    let dev = device();
+    let mut u = common::uniform(31);
+    let (a, b): (Vec<f32>, Vec<f32>) = ((0..2 * 3 * 5).map(|_| u() - 0.5).collect(), (0..2 * 3 * 5).map(|_| 2.0 * u()).collect());
+    let wt: Vec<f32> = (0..2 * 5).map(|_| 1.5 * u() - 0.25).collect();
+    let t = |d: &[f32], s: &[usize]| Tensor::from_slice(&dev, d, s).unwrap();
+    let got = t(&a, &[2, 3, 5]).lerp(&t(&b, &[2, 3, 5]), &t(&wt, &[2, 1, 5])).unwrap().to_vec().unwrap();
+    for i in 0..30 {
+        let k = (i / 15) * 5 + i % 5;
+        let want = a[i] as f64 + wt[k] as f64 * (b[i] as f64 - a[i] as f64);
+        assert!((got[i] as f64 - want).abs() < 1e-6, "element {i}: {} against {want}", got[i]);
+    }
+    assert!(t(&a, &[2, 3, 5]).lerp(&t(&b, &[2, 3, 5]), &t(&wt[..6], &[2, 3, 1, 1])).is_err());
+}

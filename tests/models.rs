@@ -746,7 +746,7 @@ fn smooth_textureless_keeps_textured_normals_and_boxes_the_rest() {
         (0..3).for_each(|c| normals[c * h * w + i] = v[c] / len);
     }
     let n = Tensor::from_slice(&dev, &normals, &[1, 3, h, w]).unwrap();
-    let got = textureless::smooth_textureless(&image, &n).unwrap().to_vec().unwrap();
+    let got = textureless::smooth_textureless(&image, &n, None).unwrap().to_vec().unwrap();
     // In f64: the cell means, their box mean over the cells inside the image, PyTorch's bilinear
     // upsampling (align_corners=False), renormalized.
     let k = textureless::BOX_SCALE;
@@ -816,6 +816,41 @@ fn smooth_textureless_names_mismatched_shapes() {
     let dev = device();
     let image = half_textured(&dev, 20, 40, 20);
     let n = Tensor::from_slice(&dev, &vec![0.0; 3 * 20 * 39], &[1, 3, 20, 39]).unwrap();
-    let e = textureless::smooth_textureless(&image, &n).unwrap_err();
+    let e = textureless::smooth_textureless(&image, &n, None).unwrap_err();
     assert!(matches!(e, Error::Shape { .. }), "{e}");
+}
+
+/// With a valid region the rule sees those pixels alone: whatever the padding holds, the valid
+/// corner is the unpadded pair's result and the padding repeats its edge. A region outside the
+/// image is an error naming the op.
+#[test]
+fn smooth_textureless_sees_only_the_valid_region() {
+    let dev = device();
+    let (h, w, ph, pw) = (37, 90, 48, 96);
+    let image = half_textured(&dev, h, w, 40).to_vec().unwrap();
+    let mut u = common::uniform(41);
+    let normals: Vec<f32> = (0..3 * h * w).map(|i| if i < 2 * h * w { u() - 0.5 } else { -1.0 }).collect();
+    // Padded with junk (a bright, noisy image and other normals), not with replicated edges.
+    let pad = |x: &[f32], fill: &mut dyn FnMut() -> f32| -> Vec<f32> {
+        (0..3 * ph * pw)
+            .map(|i| (i / (ph * pw), i / pw % ph, i % pw))
+            .map(|(c, y, x0)| if y < h && x0 < w { x[(c * h + y) * w + x0] } else { fill() })
+            .collect()
+    };
+    let t = |d: &[f32], hh, ww| Tensor::from_slice(&dev, d, &[1, 3, hh, ww]).unwrap();
+    let (pi, pn) = (pad(&image, &mut || 0.9 + 0.1 * u()), pad(&normals, &mut || 0.5));
+    let want = textureless::smooth_textureless(&t(&image, h, w), &t(&normals, h, w), None).unwrap().to_vec().unwrap();
+    let got = textureless::smooth_textureless(&t(&pi, ph, pw), &t(&pn, ph, pw), Some([h, w])).unwrap().to_vec().unwrap();
+    for c in 0..3 {
+        for y in 0..ph {
+            for x in 0..pw {
+                let v = got[(c * ph + y) * pw + x];
+                assert_eq!(v, want[(c * h + y.min(h - 1)) * w + x.min(w - 1)], "channel {c} pixel ({y}, {x})");
+            }
+        }
+    }
+    for valid in [[h, pw + 1], [0, w]] {
+        let e = textureless::smooth_textureless(&t(&pi, ph, pw), &t(&pn, ph, pw), Some(valid)).unwrap_err();
+        assert!(matches!(e, Error::Shape { .. }) && e.to_string().contains("smooth_textureless"), "{e}");
+    }
 }

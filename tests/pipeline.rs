@@ -1000,3 +1000,29 @@ fn the_upsampled_normals_take_the_plane_fits_where_they_agree() {
     assert!(angle(&px(1), &planes[1]) < 0.3 * angle(&planes[1], &n), "5 degrees apart: the plane fits should win");
     assert!(angle(&px(3), &n) < 0.1 * angle(&planes[3], &n), "20 degrees apart: the branch should win");
 }
+
+/// Predict's textureless smoothing sees the pair as given, not its padding: on a size that the
+/// model pads (45 x 70), predict's normals are `smooth_textureless` of its normals without the
+/// smoothing, on the unpadded left view. (On the padded view the replicated rows and columns
+/// would lower the noise estimate and enter the box means.)
+#[test]
+fn predict_smooths_textureless_normals_on_the_unpadded_pair() {
+    use geostereo::{GeoStereo, Options, Tensor};
+    let dev = device();
+    let (h, w) = (45, 70);
+    let p = synthetic::plane_and_box(h, w, 20.0, 5);
+    // A darker, noisier copy, so that the confidence is neither 0 nor 1 everywhere.
+    let mut u = uniform(9);
+    let mut dim = |d: &[f32]| FloatImage { channels: 3, height: h, width: w, data: d.iter().map(|v| 0.2 * v + 0.02 * u()).collect() };
+    let (l, r) = (dim(&p.left), dim(&p.right));
+    let model = GeoStereo::load_on(&dev, geostereo::pipeline::BUNDLED).unwrap();
+    let on = model.predict(&l, &r, &Options::default()).unwrap();
+    let off = model.predict(&l, &r, &Options { smooth_textureless: false, ..Default::default() }).unwrap();
+    let t = |d: &[f32]| Tensor::from_slice(&dev, d, &[1, 3, h, w]).unwrap();
+    let c = geostereo::models::textureless::texture_confidence(&t(&l.data)).unwrap().to_vec().unwrap();
+    assert!(c.iter().any(|&v| v < 0.99) && c.iter().any(|&v| v > 0.01), "the confidence must vary for the test to mean anything");
+    let want = geostereo::models::textureless::smooth_textureless(&t(&l.data), &t(&off.normals.data), None).unwrap().to_vec().unwrap();
+    assert_eq!(off.disparity.data, on.disparity.data);
+    let worst = want.iter().zip(&on.normals.data).map(|(a, b)| (a - b).abs()).fold(0.0f32, f32::max);
+    assert!(worst < 1e-6, "predict's normals differ from the smoothing of the unpadded pair by {worst}");
+}

@@ -5,10 +5,11 @@
 //! a texture measure (`texture_confidence`), the way OpenCV's block matcher gates matches with
 //! its texture threshold, except that the output stays dense.
 //!
-//! The rule and its constants come from `assets/training/texture-fallback/prototype.py` on 64
-//! held-out generated scenes (seed 770001, 16 of each of hard, scenes, floor and dense): mean
-//! normal error 16.96 -> 15.13, 12.05 -> 11.54, 11.28 -> 10.86 and 22.09 -> 21.54 degrees
-//! (assets/training/README.md, "Normals where the view has no texture").
+//! The rule and its constants come from `assets/training/texture-fallback/prototype.py` on
+//! held-out generated scenes (seed 770001; 16 of each of hard, scenes, floor and dense at
+//! 256x384, 8 at 512x768): mean normal error 16.96 -> 15.09, 12.05 -> 11.53, 11.28 -> 10.86 and
+//! 22.09 -> 21.51 degrees at 256x384 (assets/training/README.md, "Normals where the view has no
+//! texture").
 use crate::error::{Error, Result};
 use crate::models::diffusion::normal::l2_normalize;
 use crate::tensor::Tensor;
@@ -23,7 +24,7 @@ pub const SMOOTH_WINDOW: usize = 65;
 /// The box means run at 1 / `BOX_SCALE` of the size: on `BOX_SCALE`-pixel cell means, with a
 /// box of `window / BOX_SCALE` taps (rounded to odd), upsampled back (bilinear). At full size the
 /// 65-tap windows cost 0.4 s of predict at 512x768 on lavapipe; the quarter size measures the same
-/// on the held-out sets (15.10 against 15.13 degrees on hard, the rest within 0.04).
+/// or better on the held-out sets (15.09 against 15.13 degrees on hard; no set worse, none better by more than 0.09).
 pub const BOX_SCALE: usize = 4;
 /// The smallest noise level (of [0, 1] images) assumed, so that a synthetic image without any
 /// noise still has a finite texture measure.
@@ -66,13 +67,6 @@ pub fn noise_sigma(grey: &Tensor) -> Result<Tensor> {
     response.mean_dims(&[2, 3], true)?.mul_scalar((std::f32::consts::PI / 2.0).sqrt() / 6.0)
 }
 
-/// The channel mean (B, 1, H, W) of an image (B, 3, H, W): three channel slices (views of its
-/// buffer) added, a third of a reduction over the channel dim's time.
-fn grey(image: &Tensor) -> Result<Tensor> {
-    let [r, g, b] = [0, 1, 2].map(|k| image.slice(1, k, k + 1, 1));
-    r?.add(&g?)?.add(&b?)?.mul_scalar(1.0 / 3.0)
-}
-
 /// Checks that `image` is (B, 3, H, W) and returns (H, W).
 fn check_image(op: &str, image: &Tensor) -> Result<[usize; 2]> {
     let [_, c, h, w] = crate::ops::dims4(op, "image", image)?;
@@ -87,29 +81,50 @@ fn check_image(op: &str, image: &Tensor) -> Result<[usize; 2]> {
 /// the noise (`noise_sigma`) in quadrature, in multiples of the noise, through `TEXTURE_RAMP`, at
 /// 1 / `BOX_SCALE` of the size and upsampled back.
 pub fn texture_confidence(image: &Tensor) -> Result<Tensor> {
-    let size = check_image("texture_confidence", image)?;
-    let grey = grey(image)?;
-    let sigma = noise_sigma(&grey)?.clamp(Some(MIN_NOISE), None)?;
-    let mean = box_mean_small(&grey, TEXTURE_WINDOW)?;
-    let var = box_mean_small(&grey.mul(&grey)?, TEXTURE_WINDOW)?.sub(&mean.mul(&mean)?)?;
+    check_image("texture_confidence", image)?;
+    confidence_of_grey(&crate::models::stereo::grey(image)?)
+}
+
+/// `texture_confidence` of a grey image (B, 1, H, W).
+fn confidence_of_grey(grey: &Tensor) -> Result<Tensor> {
+    let [_, _, h, w] = crate::ops::dims4("texture_confidence", "grey image", grey)?;
+    let sigma = noise_sigma(grey)?.clamp(Some(MIN_NOISE), None)?;
+    let mean = box_mean_small(grey, TEXTURE_WINDOW)?;
+    let var = box_mean_small(&grey.mul(grey)?, TEXTURE_WINDOW)?.sub(&mean.mul(&mean)?)?;
     let texture = var.sub(&sigma.mul(&sigma)?)?.relu()?.sqrt()?.div(&sigma)?;
     let [lo, hi] = TEXTURE_RAMP;
-    upsample(&texture.ramp(lo, hi, 1.0)?, size)
+    upsample(&texture.ramp(lo, hi, 1.0)?, [h, w])
 }
 
 /// `normals` (B, 3, H, W) of the pair whose left view is `image` (B, 3, H, W), blended by the
 /// texture confidence (`texture_confidence`) with their box mean over `SMOOTH_WINDOW`
 /// (`box_mean_small`, upsampled back, renormalized) and renormalized.
-pub fn smooth_textureless(image: &Tensor, normals: &Tensor) -> Result<Tensor> {
+///
+/// `valid` (h, w): only the top-left h x w pixels are the pair (the rest padding, as predict
+/// pads to the model's stride). The rule then sees those pixels alone (replicated padding has
+/// no noise and would lower the noise estimate) and the padding takes their edge's values.
+/// None: every pixel.
+pub fn smooth_textureless(image: &Tensor, normals: &Tensor, valid: Option<[usize; 2]>) -> Result<Tensor> {
     let op = "smooth_textureless";
-    let size = check_image(op, image)?;
+    let [ph, pw] = check_image(op, image)?;
     if normals.shape() != image.shape() {
         return Err(Error::Shape {
             op: op.into(),
             msg: format!("the normals must be (B, 3, H, W) like the image {:?}, got {:?}", image.shape(), normals.shape()),
         });
     }
-    let c = texture_confidence(image)?;
-    let smooth = l2_normalize(&upsample(&box_mean_small(normals, SMOOTH_WINDOW)?, size)?, 1e-6)?;
-    l2_normalize(&smooth.add(&normals.sub(&smooth)?.mul(&c)?)?, 1e-6)
+    let [h, w] = valid.unwrap_or([ph, pw]);
+    if h == 0 || w == 0 || h > ph || w > pw {
+        return Err(Error::Shape { op: op.into(), msg: format!("the valid region {h}x{w} must lie inside the image's {ph}x{pw}") });
+    }
+    // The grey from the whole image (its channel slices are views of the buffer), then cropped.
+    let crop = |x: &Tensor| if (h, w) == (ph, pw) { Ok(x.clone()) } else { x.slice(2, 0, h as i64, 1)?.slice(3, 0, w as i64, 1) };
+    let (grey, normals) = (crop(&crate::models::stereo::grey(image)?)?, crop(normals)?);
+    let c = confidence_of_grey(&grey)?;
+    let smooth = l2_normalize(&upsample(&box_mean_small(&normals, SMOOTH_WINDOW)?, [h, w])?, 1e-6)?;
+    let out = l2_normalize(&smooth.lerp(&normals, &c)?, 1e-6)?;
+    if (h, w) == (ph, pw) {
+        return Ok(out);
+    }
+    out.pad(&[0, (pw - w) as i64, 0, (ph - h) as i64], crate::ops::PadMode::Replicate, 0.0)
 }

@@ -307,4 +307,9 @@ impl Tensor {
     pub fn eq_mask(&self, other: &Tensor) -> Result<Tensor> {
         self.binary(other, BinaryOp::Eq)
     }
+    /// torch.lerp(input, end, weight) with a tensor weight: input + weight * (end - input), all
+    /// three broadcast. Composed of sub, mul and add (their kernels and gradients).
+    pub fn lerp(&self, end: &Tensor, weight: &Tensor) -> Result<Tensor> {
+        self.add(&end.sub(self)?.mul(weight)?)
+    }
 }
